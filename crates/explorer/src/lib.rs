@@ -1,0 +1,20 @@
+//! The robot's side of Vantage — everything the explorer knows and decides.
+//!
+//! This crate follows the pipeline of the thesis (Gartshore 2005, Figure 1.1) from observations
+//! to the next move:
+//!
+//! | module | thesis | what |
+//! |---|---|---|
+//! | [`observation`] | §1.4, §4.4 | what a sensor hands the explorer: vertical edges seen from a pose |
+//! | [`robot`] | §2.2 | the robot's own geometry (radius, camera offset, field of view, range) and its moves |
+//! | [`world_map`] | §4.2, eq 2.13, eq 4.1 | world features, the triangulated mesh, construction lines and Co |
+//!
+//! The crate has no dependency on the simulator: ground truth (`vantage_sim::Scene`) cannot be
+//! named here, so no planner can read it by accident. A real robot plugs in by producing
+//! [`observation::View`]s and executing [`robot::Move`]s.
+
+pub mod observation;
+pub mod robot;
+pub mod world_map;
+
+pub use vantage_geometry as geometry;

@@ -1,0 +1,199 @@
+//! Scenes: the ground truth a simulated robot explores.
+//!
+//! A scene is a set of walls (polylines, metres), the explorable region (the thesis restricts
+//! exploration to a limited area, §4.1: "if the vision system detects features outside of this
+//! area they are ignored") and the robot's start pose. Every polyline vertex is a vertical edge a
+//! camera can see: the thesis' look-up table returns exactly these (§1.4, §4.4).
+//!
+//! Scenes come from TOML files ([`format`]), from the built-in set ([`builtin`]), or from
+//! importers of real maps.
+
+pub mod builtin;
+pub mod format;
+
+use serde::Serialize;
+use vantage_geometry::{Pose, Segment, Vec2, distance_point_segment};
+
+pub use format::SceneError;
+
+/// One wall: a polyline of at least two points, optionally closed into a polygon.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Wall {
+    /// The vertices in order, metres.
+    pub points: Vec<Vec2>,
+    /// When true the last point joins the first (a box-like obstacle).
+    pub closed: bool,
+}
+
+impl Wall {
+    /// An open polyline.
+    pub fn polyline(points: Vec<Vec2>) -> Self {
+        Self {
+            points,
+            closed: false,
+        }
+    }
+
+    /// A closed polygon.
+    pub fn polygon(points: Vec<Vec2>) -> Self {
+        Self {
+            points,
+            closed: true,
+        }
+    }
+
+    /// The wall's straight pieces, in order.
+    pub fn segments(&self) -> impl Iterator<Item = Segment> + '_ {
+        let n = self.points.len();
+        let count = if self.closed && n > 2 {
+            n
+        } else {
+            n.saturating_sub(1)
+        };
+        (0..count).map(move |i| Segment::new(self.points[i], self.points[(i + 1) % n]))
+    }
+}
+
+/// A wall segment with the index of the wall it belongs to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WallSegment {
+    /// The segment itself.
+    pub segment: Segment,
+    /// Index into [`Scene::walls`].
+    pub wall: usize,
+}
+
+/// Ground truth: walls, explorable region and start pose. Built validated (see [`format`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Scene {
+    /// Short name (built-in name or file stem).
+    pub name: String,
+    /// One line on what the scene is for.
+    pub description: String,
+    /// The walls.
+    pub walls: Vec<Wall>,
+    /// The explorable region, a simple polygon (metres), anticlockwise.
+    pub region: Vec<Vec2>,
+    /// The robot's start pose (rotation centre and heading).
+    pub start: Pose,
+    segments: Vec<WallSegment>,
+    vertices: Vec<Vec2>,
+}
+
+/// Two vertices closer than this are one vertical edge, metres.
+pub const SAME_VERTEX_M: f64 = 1e-3;
+
+impl Scene {
+    /// Assembles a scene and derives its segment and vertex lists. Does not validate: use
+    /// [`Scene::validated`] or load through [`format`].
+    pub fn new(
+        name: impl Into<String>,
+        description: impl Into<String>,
+        walls: Vec<Wall>,
+        region: Vec<Vec2>,
+        start: Pose,
+    ) -> Self {
+        let segments: Vec<WallSegment> = walls
+            .iter()
+            .enumerate()
+            .flat_map(|(i, w)| {
+                w.segments()
+                    .map(move |segment| WallSegment { segment, wall: i })
+            })
+            .collect();
+        let mut vertices: Vec<Vec2> = Vec::new();
+        for w in &walls {
+            for &p in &w.points {
+                if !vertices.iter().any(|v| (*v - p).length() < SAME_VERTEX_M) {
+                    vertices.push(p);
+                }
+            }
+        }
+        let mut region = region;
+        if signed_area(&region) < 0.0 {
+            region.reverse();
+        }
+        Self {
+            name: name.into(),
+            description: description.into(),
+            walls,
+            region,
+            start,
+            segments,
+            vertices,
+        }
+    }
+
+    /// Assembles and validates a scene against a robot radius; `origin` names it in errors.
+    pub fn validated(self, origin: &str, robot_radius_m: f64) -> Result<Self, SceneError> {
+        format::validate(&self, origin, robot_radius_m)?;
+        Ok(self)
+    }
+
+    /// Every wall segment.
+    pub fn segments(&self) -> &[WallSegment] {
+        &self.segments
+    }
+
+    /// Every distinct wall vertex: the vertical edges a camera can see.
+    pub fn vertices(&self) -> &[Vec2] {
+        &self.vertices
+    }
+
+    /// Distance from a point to the nearest wall, metres (infinite in a scene with no walls).
+    pub fn clearance(&self, p: Vec2) -> f64 {
+        self.segments
+            .iter()
+            .map(|s| distance_point_segment(p, &s.segment))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// True when `p` lies inside the explorable region.
+    pub fn in_region(&self, p: Vec2) -> bool {
+        point_in_polygon(p, &self.region)
+    }
+
+    /// Axis-aligned bounds of the walls and the region: (min, max).
+    pub fn bounds(&self) -> (Vec2, Vec2) {
+        let mut lo = Vec2::splat(f64::INFINITY);
+        let mut hi = Vec2::splat(f64::NEG_INFINITY);
+        for p in self
+            .region
+            .iter()
+            .chain(self.walls.iter().flat_map(|w| w.points.iter()))
+        {
+            lo = lo.min(*p);
+            hi = hi.max(*p);
+        }
+        (lo, hi)
+    }
+
+    /// Area of the explorable region, square metres.
+    pub fn region_area_m2(&self) -> f64 {
+        signed_area(&self.region).abs()
+    }
+}
+
+/// Signed area of a polygon (positive when anticlockwise), square metres.
+pub fn signed_area(poly: &[Vec2]) -> f64 {
+    let n = poly.len();
+    (0..n)
+        .map(|i| poly[i].perp_dot(poly[(i + 1) % n]))
+        .sum::<f64>()
+        * 0.5
+}
+
+/// Even–odd point-in-polygon test.
+pub fn point_in_polygon(p: Vec2, poly: &[Vec2]) -> bool {
+    let n = poly.len();
+    let mut inside = false;
+    let mut j = n.wrapping_sub(1);
+    for i in 0..n {
+        let (a, b) = (poly[i], poly[j]);
+        if (a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x {
+            inside = !inside;
+        }
+        j = i;
+    }
+    inside
+}

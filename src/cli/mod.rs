@@ -1,0 +1,38 @@
+//! Command-line interface: one file per subcommand, parsed by clap.
+
+mod scenes;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+/// Vantage: a robot with one camera explores an unknown scene on its own (Gartshore 2005).
+#[derive(Debug, Parser)]
+#[command(name = "vantage", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// List the built-in scenes.
+    Scenes,
+    /// Inspect a scene: draw it, or export it as TOML.
+    Scene(scenes::SceneArgs),
+}
+
+/// Parses the arguments, runs the command, and turns errors into a message and exit code 1.
+pub fn run() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Scenes => scenes::list(),
+        Command::Scene(args) => scenes::scene(args),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,22 @@
+//! Vantage: autonomous exploration of unknown indoor scenes with one camera, after Gartshore,
+//! *Autonomous Robotic Exploration of Unknown Environments* (University of Surrey, 2005), and a
+//! workbench that measures exploration strategies against each other on real floor plans.
+//!
+//! The work is split along the thesis' pipeline (DESIGN.md §1):
+//!
+//! | crate | side | what |
+//! |---|---|---|
+//! | [`geometry`] | both | poses, segments, intersections, the swept disc |
+//! | [`explorer`] | robot | observations, world map (Ch 4.2), next-best-view (Ch 3), exploration (Ch 4–5), map building (Ch 2) |
+//! | [`sim`] | world | scenes, simulated robot and sensors, importers, ground-truth metrics |
+//! | this crate | user | runs, outputs, pictures and the `vantage` command |
+//!
+//! The explorer crate does not depend on the simulator, so nothing that plans can read ground
+//! truth.
+
+pub mod output;
+pub mod plot;
+
+pub use vantage_explorer as explorer;
+pub use vantage_geometry as geometry;
+pub use vantage_sim as sim;

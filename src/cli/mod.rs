@@ -1,5 +1,6 @@
 //! Command-line interface: one file per subcommand, parsed by clap.
 
+mod explore;
 mod scenes;
 
 use clap::{Parser, Subcommand};
@@ -15,6 +16,8 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
+    /// Explore a scene: the initial scan, then moves chosen by a strategy.
+    Explore(explore::ExploreArgs),
     /// List the built-in scenes.
     Scenes,
     /// Inspect a scene: draw it, or export it as TOML.
@@ -25,6 +28,7 @@ enum Command {
 pub fn run() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
+        Command::Explore(args) => explore::explore(args),
         Command::Scenes => scenes::list(),
         Command::Scene(args) => scenes::scene(args),
     };

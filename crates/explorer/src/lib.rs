@@ -6,14 +6,18 @@
 //! | module | thesis | what |
 //! |---|---|---|
 //! | [`observation`] | §1.4, §4.4 | what a sensor hands the explorer: vertical edges seen from a pose |
-//! | [`robot`] | §2.2 | the robot's own geometry (radius, camera offset, field of view, range) and its moves |
+//! | [`robot`] | §2.2, §3.1 | the robot's own geometry (radius, camera offset, field of view, range) and its moves |
+//! | [`region`] | §4.1 | the explorable region, the mission's one restriction |
 //! | [`world_map`] | §4.2, eq 2.13, eq 4.1 | world features, the triangulated mesh, construction lines and Co |
+//! | [`exploration`] | §4.4, Ch 5 | the explorer loop: initial scan, strategies, termination |
 //!
 //! The crate has no dependency on the simulator: ground truth (`vantage_sim::Scene`) cannot be
 //! named here, so no planner can read it by accident. A real robot plugs in by producing
-//! [`observation::View`]s and executing [`robot::Move`]s.
+//! [`observation::CornerObservation`]s and executing [`robot::Move`]s.
 
+pub mod exploration;
 pub mod observation;
+pub mod region;
 pub mod robot;
 pub mod world_map;
 

@@ -3,10 +3,17 @@
 //! | module | thesis | what |
 //! |---|---|---|
 //! | [`scene`] | §4.1, §4.4, §5.4, §5.5, §3.5.4 | scenes: walls, explorable region, start pose; file format and built-ins |
+//! | [`sensor`] | §1.4, §4.4 | the corner look-up-table sensor, line of sight |
+//! | [`robot`] | §2.2, §3.1 | the simulated robot: moves, bumper, odometry noise |
+//! | [`metrics`] | DESIGN.md §5 | available area, area seen, obstacles seen |
 //!
 //! The explorer (`vantage_explorer`) does not depend on this crate; it is handed observations
 //! made here. Metrics read ground truth from here too, separately from the explorer.
 
+pub mod index;
+pub mod metrics;
+pub mod robot;
 pub mod scene;
+pub mod sensor;
 
 pub use scene::{Scene, SceneError, Wall};

@@ -1,1 +1,470 @@
-//! The world map (thesis §4.2): world features in a triangulated mesh of construction lines.
+//! The world map (thesis §4.2): world features connected in a triangular mesh whose edges —
+//! construction lines — carry the confidence Co of being a real obstacle.
+//!
+//! Each view updates the map in the order the thesis gives:
+//! 1. associate the observed edges with known features (nearest within `merge_radius_m`) and
+//!    fuse their positions, or add new features; count votes V and sightings S for Cf (eq 2.13);
+//! 2. insert new features into the mesh (§4.2, Fig 4.1), move features whose estimate moved;
+//! 3. add the view's visibility lines and recompute Co of every construction line (eq 4.1);
+//! 4. test the diagonals of every quadrilateral and keep the more likely obstacle (§4.2.2);
+//!
+//! and answers the planner's questions: which lines are obstacles (Co ≥ 0.7), is a straight
+//! path of the robot feasible (§4.2.1), is a point visible from a position.
+//!
+//! Each construction line has two sides (left and right of the line from its lower to its
+//! higher feature id), which carry separate view histograms and importance (§4.4, §5.2.1).
+
+pub mod confidence;
+pub mod feature;
+pub mod mesh;
+
+pub use confidence::{OBSTACLE_CO, SightLine, obstacle_confidence};
+pub use feature::{Covariance, FeatureId, WorldFeature, feature_confidence};
+pub use mesh::{Mesh, MeshError, Quad, edge_key};
+
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use vantage_geometry::{
+    Pose, Segment, Vec2, angle_between, segment_capsule_clearance, segments_intersect_properly,
+};
+
+/// Settings of the world map. Defaults are documented per field.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct WorldMapConfig {
+    /// An observation within this distance of a feature is that feature, metres. Default
+    /// 0.2 m: well above the sensors' noise, well below the spacing of real corners.
+    pub merge_radius_m: f64,
+    /// Co at or above which a construction line is an obstacle (§4.2.1: 0.7).
+    pub obstacle_co: f64,
+    /// A feature's mesh vertex follows its estimate once it has moved this far, metres.
+    pub anchor_move_m: f64,
+    /// Most passes of the diagonal test per update (each pass tests every quadrilateral).
+    pub max_diagonal_passes: usize,
+    /// Inner margin of the field of view when counting S (a feature at the very edge of the
+    /// view may be missed by any sensor), radians.
+    pub seen_fov_margin_rad: f64,
+}
+
+impl Default for WorldMapConfig {
+    fn default() -> Self {
+        Self {
+            merge_radius_m: 0.2,
+            obstacle_co: OBSTACLE_CO,
+            anchor_move_m: 0.01,
+            max_diagonal_passes: 8,
+            seen_fov_margin_rad: 1f64.to_radians(),
+        }
+    }
+}
+
+/// One edge seen in a view, already in world coordinates.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FeatureObservation {
+    /// Position in the world, metres.
+    pub position: Vec2,
+    /// Its covariance, m².
+    pub covariance: Covariance,
+    /// A confidence computed by the sensor itself (vision accumulator), if any.
+    pub confidence: Option<f64>,
+}
+
+/// What a view changed in the map.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct MapUpdate {
+    /// Features created by this view.
+    pub new_features: Vec<FeatureId>,
+    /// Features observed in this view (new or known).
+    pub observed: Vec<FeatureId>,
+    /// Known features whose estimate moved enough to move their mesh vertex.
+    pub moved: Vec<FeatureId>,
+    /// How many diagonals the test of §4.2.2 changed.
+    pub flips: usize,
+}
+
+/// A construction line as the planner sees it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ConstructionLine {
+    /// Lower feature id.
+    pub a: FeatureId,
+    /// Higher feature id.
+    pub b: FeatureId,
+    /// The segment between the two features' positions.
+    pub segment: Segment,
+    /// Obstacle confidence (eq 4.1).
+    pub co: f64,
+}
+
+/// A view the map was updated from: the camera pose as estimated then.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct MapView {
+    /// Camera pose in the world (estimated), metres / radians.
+    pub camera: Pose,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Association {
+    Known(FeatureId),
+    New,
+    Duplicate,
+}
+
+/// The world map.
+#[derive(Debug, Clone, Default)]
+pub struct WorldMap {
+    config: WorldMapConfig,
+    features: Vec<WorldFeature>,
+    anchors: Vec<Vec2>,
+    mesh: Mesh,
+    sight_lines: Vec<SightLine>,
+    views: Vec<MapView>,
+    /// Visibility-line indices crossing each evaluated pair (mesh edges and tested diagonals).
+    crossings: BTreeMap<(FeatureId, FeatureId), Vec<u32>>,
+    /// Co of the current mesh edges.
+    lines: BTreeMap<(FeatureId, FeatureId), f64>,
+}
+
+/// Errors of the world map.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum MapError {
+    /// An observation or pose was not finite.
+    #[error("non-finite {0} given to the world map")]
+    NonFinite(&'static str),
+}
+
+impl WorldMap {
+    /// An empty map.
+    pub fn new(config: WorldMapConfig) -> Self {
+        Self {
+            config,
+            ..Default::default()
+        }
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &WorldMapConfig {
+        &self.config
+    }
+
+    /// Every feature, indexed by id.
+    pub fn features(&self) -> &[WorldFeature] {
+        &self.features
+    }
+
+    /// The views integrated so far.
+    pub fn views(&self) -> &[MapView] {
+        &self.views
+    }
+
+    /// The visibility lines so far.
+    pub fn sight_lines(&self) -> &[SightLine] {
+        &self.sight_lines
+    }
+
+    /// The position of a feature as used by the mesh (its anchor).
+    pub fn anchor(&self, id: FeatureId) -> Vec2 {
+        self.anchors[id as usize]
+    }
+
+    /// Every construction line (mesh edge) with its Co, in a deterministic order.
+    pub fn lines(&self) -> impl Iterator<Item = ConstructionLine> + '_ {
+        self.lines.iter().map(|(&(a, b), &co)| ConstructionLine {
+            a,
+            b,
+            segment: Segment::new(self.anchors[a as usize], self.anchors[b as usize]),
+            co,
+        })
+    }
+
+    /// The construction lines that are obstacles (Co ≥ the obstacle threshold).
+    pub fn obstacles(&self) -> impl Iterator<Item = ConstructionLine> + '_ {
+        let t = self.config.obstacle_co;
+        self.lines().filter(move |l| l.co >= t)
+    }
+
+    /// Co of the mesh edge `a–b`, if it is one.
+    pub fn line_co(&self, a: FeatureId, b: FeatureId) -> Option<f64> {
+        self.lines.get(&edge_key(a, b)).copied()
+    }
+
+    /// The mesh (for inspection and tests).
+    pub fn mesh(&self) -> &Mesh {
+        &self.mesh
+    }
+
+    /// Integrates one view: the camera pose (estimated), its field of view and range, and the
+    /// edges it saw in world coordinates.
+    pub fn integrate(
+        &mut self,
+        camera: Pose,
+        fov_rad: f64,
+        range_m: f64,
+        observations: &[FeatureObservation],
+    ) -> Result<MapUpdate, MapError> {
+        if !camera.is_finite() {
+            return Err(MapError::NonFinite("camera pose"));
+        }
+        if observations.iter().any(|o| {
+            !o.position.is_finite() || o.covariance.iter().flatten().any(|c| !c.is_finite())
+        }) {
+            return Err(MapError::NonFinite("observation"));
+        }
+        let view_index = self.views.len() as u32;
+        self.views.push(MapView { camera });
+        let mut update = MapUpdate::default();
+
+        // 1. Associate: each known feature takes at most one observation per view, nearest
+        //    pairs first (deterministic: ties by index).
+        let assoc = self.associate(observations);
+        let mut observed_now = vec![false; self.features.len()];
+        for (obs_index, target) in assoc.iter().enumerate() {
+            let obs = &observations[obs_index];
+            match *target {
+                Association::Duplicate => {}
+                Association::Known(id) => {
+                    let f = &mut self.features[id as usize];
+                    let (m, c) = feature::fuse_gaussians(
+                        f.position,
+                        &f.covariance,
+                        obs.position,
+                        &obs.covariance,
+                    );
+                    f.position = m;
+                    f.covariance = c;
+                    f.votes += 1;
+                    f.seen_from.push(view_index);
+                    if obs.confidence.is_some() {
+                        f.confidence_override = obs.confidence;
+                    }
+                    observed_now[id as usize] = true;
+                    update.observed.push(id);
+                }
+                Association::New => {
+                    let id = self.features.len() as FeatureId;
+                    self.features.push(WorldFeature {
+                        id,
+                        position: obs.position,
+                        covariance: obs.covariance,
+                        votes: 1,
+                        seen: 0,
+                        seen_from: vec![view_index],
+                        confidence_override: obs.confidence,
+                    });
+                    self.anchors.push(obs.position);
+                    observed_now.push(true);
+                    update.new_features.push(id);
+                    update.observed.push(id);
+                }
+            }
+        }
+
+        // 2. S: every feature whose place was in view (observed, or in the field of view,
+        //    in range and not hidden behind a known obstacle) was "seen" once more.
+        let half = (fov_rad / 2.0 - self.config.seen_fov_margin_rad).max(0.0);
+        for id in 0..self.features.len() {
+            let in_view = observed_now[id] || {
+                let p = self.features[id].position;
+                let d = (p - camera.position).length();
+                d <= range_m
+                    && camera.bearing_to(p).abs() <= half
+                    && self.is_visible(camera.position, p, Some(id as FeatureId))
+            };
+            if in_view {
+                self.features[id].seen += 1;
+            }
+        }
+
+        // 3. Mesh: move features whose estimate moved, insert new ones.
+        for id in 0..self.features.len() {
+            let is_new = update.new_features.contains(&(id as FeatureId));
+            let p = self.features[id].position;
+            if is_new {
+                if let Err(MeshError::OutOfRange(..)) = self.mesh.insert(id as FeatureId, p) {
+                    return Err(MapError::NonFinite("feature position"));
+                }
+            } else if (p - self.anchors[id]).length() > self.config.anchor_move_m {
+                self.anchors[id] = p;
+                let _ = self.mesh.move_vertex(id as FeatureId, p);
+                update.moved.push(id as FeatureId);
+            }
+        }
+        if !update.moved.is_empty() {
+            // Visibility lines end at feature positions: when one moves, every cached crossing
+            // may change.
+            self.crossings.clear();
+        }
+
+        // 4. Visibility lines of this view.
+        let first_new_sight = self.sight_lines.len();
+        for &id in &update.observed {
+            self.sight_lines.push(SightLine {
+                from: camera.position,
+                feature: id,
+            });
+        }
+        let new_sights: Vec<u32> =
+            (first_new_sight as u32..self.sight_lines.len() as u32).collect();
+        let keys: Vec<_> = self.crossings.keys().copied().collect();
+        for key in keys {
+            let extra: Vec<u32> = new_sights
+                .iter()
+                .copied()
+                .filter(|&s| self.sight_crosses(s, key))
+                .collect();
+            if let Some(list) = self.crossings.get_mut(&key) {
+                list.extend(extra);
+            }
+        }
+
+        // 5. The diagonal test (§4.2.2), then Co of every line.
+        update.flips = self.test_diagonals();
+        self.refresh_lines();
+        Ok(update)
+    }
+
+    /// Data association: each observation becomes a known feature (nearest within the merge
+    /// radius, each feature taking at most one observation per view, nearest pairs first), a
+    /// new feature, or — when two observations of one view lie closer than the merge radius —
+    /// a duplicate to drop.
+    fn associate(&self, observations: &[FeatureObservation]) -> Vec<Association> {
+        let r = self.config.merge_radius_m;
+        let mut pairs: Vec<(f64, usize, FeatureId)> = Vec::new();
+        for (i, o) in observations.iter().enumerate() {
+            for f in &self.features {
+                let d = (f.position - o.position).length();
+                if d < r {
+                    pairs.push((d, i, f.id));
+                }
+            }
+        }
+        pairs.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)).then(x.2.cmp(&y.2)));
+        let mut out = vec![Association::New; observations.len()];
+        let mut taken = std::collections::BTreeSet::new();
+        for (_, i, id) in pairs {
+            if out[i] == Association::New && !taken.contains(&id) {
+                out[i] = Association::Known(id);
+                taken.insert(id);
+            }
+        }
+        let mut fresh: Vec<Vec2> = Vec::new();
+        for (i, o) in observations.iter().enumerate() {
+            if out[i] == Association::New {
+                if fresh.iter().any(|p| (*p - o.position).length() < r) {
+                    out[i] = Association::Duplicate;
+                } else {
+                    fresh.push(o.position);
+                }
+            }
+        }
+        out
+    }
+
+    fn sight_crosses(&self, sight: u32, (a, b): (FeatureId, FeatureId)) -> bool {
+        let s = self.sight_lines[sight as usize];
+        let line = Segment::new(self.anchors[a as usize], self.anchors[b as usize]);
+        confidence::violates(
+            s.from,
+            s.feature,
+            self.anchors[s.feature as usize],
+            &line,
+            a,
+            b,
+        )
+    }
+
+    fn crossings_of(&mut self, key: (FeatureId, FeatureId)) -> &Vec<u32> {
+        if !self.crossings.contains_key(&key) {
+            let list: Vec<u32> = (0..self.sight_lines.len() as u32)
+                .filter(|&s| self.sight_crosses(s, key))
+                .collect();
+            self.crossings.insert(key, list);
+        }
+        &self.crossings[&key]
+    }
+
+    /// Eq 4.1 for the pair `a–b` (a mesh edge or a candidate diagonal), with current Cf values.
+    fn co_of(&mut self, a: FeatureId, b: FeatureId) -> f64 {
+        let key = edge_key(a, b);
+        let list = self.crossings_of(key).clone();
+        obstacle_confidence(
+            list.iter().map(|&s| {
+                self.features[self.sight_lines[s as usize].feature as usize].confidence()
+            }),
+        )
+    }
+
+    /// §4.2.2: for each quadrilateral, keep as its diagonal the line more likely to be an
+    /// obstacle (higher Co); ties keep the current (Delaunay) one. Returns the flips made.
+    fn test_diagonals(&mut self) -> usize {
+        let mut flips = 0;
+        for _ in 0..self.config.max_diagonal_passes {
+            let mut changed = false;
+            for quad in self.mesh.quads() {
+                if !self.mesh.has_edge(quad.a, quad.b) {
+                    continue; // an earlier flip in this pass removed it
+                }
+                let ab = Segment::new(self.anchors[quad.a as usize], self.anchors[quad.b as usize]);
+                let cd = Segment::new(self.anchors[quad.c as usize], self.anchors[quad.d as usize]);
+                if !segments_intersect_properly(&ab, &cd, 1e-9) {
+                    continue; // not convex: the other diagonal would leave the quadrilateral
+                }
+                let co_ab = self.co_of(quad.a, quad.b);
+                let co_cd = self.co_of(quad.c, quad.d);
+                if co_cd > co_ab + 1e-9 && self.mesh.flip(&quad) {
+                    flips += 1;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        flips
+    }
+
+    fn refresh_lines(&mut self) {
+        let edges = self.mesh.edges();
+        let mut lines = BTreeMap::new();
+        for (a, b) in edges {
+            let co = self.co_of(a, b);
+            lines.insert((a, b), co);
+        }
+        self.lines = lines;
+    }
+
+    /// True when the segment from `from` to `point` crosses no obstacle line (Co ≥ threshold),
+    /// ignoring lines that end at feature `target` (the feature being looked at).
+    pub fn is_visible(&self, from: Vec2, point: Vec2, target: Option<FeatureId>) -> bool {
+        let sight = Segment::new(from, point);
+        self.obstacles().all(|l| {
+            Some(l.a) == target
+                || Some(l.b) == target
+                || !segments_intersect_properly(&sight, &l.segment, confidence::CROSSING_MARGIN_M)
+        })
+    }
+
+    /// §4.2.1: a straight move of a disc of `radius_m` from `from` to `to` is feasible when it
+    /// passes no obstacle line (Co ≥ threshold) closer than the radius.
+    pub fn path_is_feasible(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+        let path = Segment::new(from, to);
+        self.obstacles()
+            .all(|l| segment_capsule_clearance(&path, &l.segment) >= radius_m)
+    }
+
+    /// The direction from a feature pair's line to a viewer, as a side: `true` for the left of
+    /// the line from `a` (lower id) to `b`.
+    pub fn side_of(line: &ConstructionLine, viewer: Vec2) -> bool {
+        line.segment.side_of(viewer) > 0.0
+    }
+
+    /// The bearing change to face `p` from `camera` (for callers' field-of-view tests).
+    pub fn bearing(camera: &Pose, p: Vec2) -> f64 {
+        angle_between(
+            camera.heading_rad,
+            (p - camera.position).y.atan2((p - camera.position).x),
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests;

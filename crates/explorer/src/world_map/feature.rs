@@ -1,0 +1,130 @@
+//! World features (thesis glossary, §1.6: "world element"): a reconstructed vertical edge with
+//! an estimate of its position error, a confidence that it exists, and the views it was seen from.
+
+use serde::{Deserialize, Serialize};
+use vantage_geometry::Vec2;
+
+/// Identifier of a world feature: its index in the world map, stable for the map's lifetime.
+pub type FeatureId = u32;
+
+/// A 2×2 covariance, row major, square metres.
+pub type Covariance = [[f64; 2]; 2];
+
+/// A world feature.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct WorldFeature {
+    /// Stable identifier.
+    pub id: FeatureId,
+    /// Estimated position in the world, metres.
+    pub position: Vec2,
+    /// Covariance of the position estimate, m².
+    pub covariance: Covariance,
+    /// V: how many times the feature was observed (votes).
+    pub votes: u32,
+    /// S: how many times the place of the feature was in view, observed or not (S ≥ V).
+    pub seen: u32,
+    /// Indices of the views (in the map's view list) the feature was observed from.
+    pub seen_from: Vec<u32>,
+    /// A confidence imposed by the sensor (the vision accumulator computes Cf itself); `None`
+    /// means eq 2.13 from `seen` and `votes`.
+    pub confidence_override: Option<f64>,
+}
+
+impl WorldFeature {
+    /// Feature confidence Cf (eq 2.13): `Cf = 1 − S / V²`, clamped to [0, 1].
+    ///
+    /// With S = V (seen every time it was in view) this is `1 − 1/V`: 0 after one sighting, 0.5
+    /// after two, 0.67 after three. A feature in view more often than it was detected loses
+    /// confidence quadratically in its missed detections.
+    pub fn confidence(&self) -> f64 {
+        if let Some(c) = self.confidence_override {
+            return if c.is_finite() {
+                c.clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+        }
+        feature_confidence(self.seen, self.votes)
+    }
+}
+
+/// Eq 2.13: `Cf = 1 − S/V²` for S sightings of the area and V votes, clamped to [0, 1]; 0 when
+/// there are no votes.
+pub fn feature_confidence(seen: u32, votes: u32) -> f64 {
+    if votes == 0 {
+        return 0.0;
+    }
+    let v = f64::from(votes);
+    (1.0 - f64::from(seen.max(votes)) / (v * v)).clamp(0.0, 1.0)
+}
+
+/// Fuses two Gaussian estimates by multiplying them (DESIGN.md: "fuse by multiplying the two
+/// Gaussians", §2.5.2): the information-weighted mean and the combined covariance.
+///
+/// Degenerate (singular) covariances are regularised by 1 mm² so the result is always finite.
+pub fn fuse_gaussians(m1: Vec2, c1: &Covariance, m2: Vec2, c2: &Covariance) -> (Vec2, Covariance) {
+    let reg = 1e-6;
+    let i1 = invert(&add_diag(c1, reg));
+    let i2 = invert(&add_diag(c2, reg));
+    let info = [
+        [i1[0][0] + i2[0][0], i1[0][1] + i2[0][1]],
+        [i1[1][0] + i2[1][0], i1[1][1] + i2[1][1]],
+    ];
+    let cov = invert(&info);
+    let v1 = mul(&i1, m1);
+    let v2 = mul(&i2, m2);
+    let mean = mul(&cov, v1 + v2);
+    if mean.is_finite() {
+        (mean, cov)
+    } else {
+        ((m1 + m2) * 0.5, *c1)
+    }
+}
+
+fn add_diag(c: &Covariance, d: f64) -> Covariance {
+    [[c[0][0] + d, c[0][1]], [c[1][0], c[1][1] + d]]
+}
+
+fn invert(c: &Covariance) -> Covariance {
+    let det = c[0][0] * c[1][1] - c[0][1] * c[1][0];
+    let det = if det.abs() < 1e-18 { 1e-18 } else { det };
+    [
+        [c[1][1] / det, -c[0][1] / det],
+        [-c[1][0] / det, c[0][0] / det],
+    ]
+}
+
+fn mul(c: &Covariance, v: Vec2) -> Vec2 {
+    Vec2::new(c[0][0] * v.x + c[0][1] * v.y, c[1][0] * v.x + c[1][1] * v.y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    #[test]
+    fn confidence_follows_eq_2_13() {
+        assert_eq!(feature_confidence(1, 1), 0.0);
+        assert!((feature_confidence(2, 2) - 0.5).abs() < 1e-12);
+        assert!((feature_confidence(4, 2) - 0.0).abs() < 1e-12);
+        assert!((feature_confidence(3, 2) - 0.25).abs() < 1e-12);
+        assert_eq!(feature_confidence(5, 0), 0.0);
+    }
+
+    #[test]
+    fn fusing_equal_gaussians_halves_covariance() {
+        let c = [[0.01, 0.0], [0.0, 0.04]];
+        let (m, f) = fuse_gaussians(Vec2::new(0.0, 0.0), &c, Vec2::new(1.0, 2.0), &c);
+        assert!((m - Vec2::new(0.5, 1.0)).length() < 1e-9);
+        assert!((f[0][0] - 0.005).abs() < 1e-6 && (f[1][1] - 0.02).abs() < 1e-6);
+    }
+
+    proptest! {
+        #[test]
+        fn confidence_in_range(s in 0u32..1000, v in 0u32..1000) {
+            let c = feature_confidence(s, v);
+            prop_assert!((0.0..=1.0).contains(&c));
+        }
+    }
+}

@@ -1,0 +1,130 @@
+//! Tests of the world map as a whole: mesh validity, Co, the diagonal test.
+
+use super::*;
+use proptest::prelude::*;
+
+fn obs(x: f64, y: f64) -> FeatureObservation {
+    FeatureObservation {
+        position: Vec2::new(x, y),
+        covariance: [[1e-4, 0.0], [0.0, 1e-4]],
+        confidence: None,
+    }
+}
+
+const FOV: f64 = 6.0; // wide: these tests are about the map, not the field of view
+const RANGE: f64 = 100.0;
+
+#[test]
+fn repeated_sightings_raise_confidence() {
+    let mut map = WorldMap::new(WorldMapConfig::default());
+    let cam = Pose::new(0.0, 0.0, 0.0);
+    map.integrate(cam, FOV, RANGE, &[obs(3.0, 0.0)]).unwrap();
+    assert_eq!(map.features()[0].confidence(), 0.0);
+    map.integrate(cam, FOV, RANGE, &[obs(3.0, 0.0)]).unwrap();
+    assert!((map.features()[0].confidence() - 0.5).abs() < 1e-12);
+    // In view but not detected: S grows, V does not.
+    map.integrate(cam, FOV, RANGE, &[]).unwrap();
+    assert!((map.features()[0].confidence() - 0.25).abs() < 1e-12);
+}
+
+#[test]
+fn a_sight_line_through_a_line_clears_it() {
+    // Two features A, B form a line; the camera then sees C behind it through the line.
+    let mut map = WorldMap::new(WorldMapConfig::default());
+    let cam = Pose::new(0.0, -3.0, std::f64::consts::FRAC_PI_2);
+    for _ in 0..2 {
+        map.integrate(cam, FOV, RANGE, &[obs(-1.0, 0.0), obs(1.0, 0.0)])
+            .unwrap();
+    }
+    assert_eq!(map.line_co(0, 1), Some(1.0));
+    for _ in 0..2 {
+        map.integrate(
+            cam,
+            FOV,
+            RANGE,
+            &[obs(-1.0, 0.0), obs(1.0, 0.0), obs(0.0, 3.0)],
+        )
+        .unwrap();
+    }
+    let co = map.line_co(0, 1).unwrap();
+    assert!(
+        co < OBSTACLE_CO,
+        "line A–B crossed by two sight lines to C still has Co {co}"
+    );
+    assert!(map.path_is_feasible(Vec2::new(0.0, -2.0), Vec2::new(0.0, 2.0), 0.25));
+}
+
+#[test]
+fn diagonal_test_keeps_the_wall() {
+    // A wall from A(0,0) to B(4,0.2) with features C, D above and below it, arranged so Delaunay
+    // connects C–D across the wall. Views from below and above see C and D, but never through
+    // A–B (a real wall blocks them), while lines of sight to A and B cross C–D.
+    let mut map = WorldMap::new(WorldMapConfig::default());
+    let (a, b, c, d) = (obs(0.0, 0.0), obs(4.0, 0.2), obs(2.0, 1.0), obs(2.1, -1.0));
+    let below = Pose::new(2.0, -3.0, std::f64::consts::FRAC_PI_2);
+    let above = Pose::new(2.0, 3.0, -std::f64::consts::FRAC_PI_2);
+    let left = Pose::new(-3.0, 0.1, 0.0);
+    for _ in 0..2 {
+        map.integrate(below, FOV, RANGE, &[a, b, d]).unwrap();
+        map.integrate(above, FOV, RANGE, &[a, b, c]).unwrap();
+    }
+    // From the far left, looking along the wall, the camera sees B past C–D.
+    for _ in 0..3 {
+        map.integrate(left, FOV, RANGE, &[a, b, c, d]).unwrap();
+    }
+    assert!(
+        map.mesh().has_edge(0, 1),
+        "the wall A–B must be a construction line"
+    );
+    assert!(map.line_co(0, 1).unwrap() >= OBSTACLE_CO);
+    assert!(!map.path_is_feasible(Vec2::new(2.0, -2.0), Vec2::new(2.0, 2.0), 0.25));
+}
+
+#[test]
+fn non_finite_input_is_rejected() {
+    let mut map = WorldMap::new(WorldMapConfig::default());
+    assert!(
+        map.integrate(Pose::new(f64::NAN, 0.0, 0.0), FOV, RANGE, &[])
+            .is_err()
+    );
+    assert!(
+        map.integrate(
+            Pose::new(0.0, 0.0, 0.0),
+            FOV,
+            RANGE,
+            &[obs(f64::INFINITY, 0.0)]
+        )
+        .is_err()
+    );
+    assert!(map.features().is_empty());
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    #[test]
+    fn mesh_stays_valid_and_co_in_range(
+        views in proptest::collection::vec(
+            ((-5.0f64..5.0, -5.0f64..5.0, -3.2f64..3.2),
+             proptest::collection::vec((-8.0f64..8.0, -8.0f64..8.0), 0..8)),
+            1..8)
+    ) {
+        let mut map = WorldMap::new(WorldMapConfig::default());
+        for ((cx, cy, h), pts) in views {
+            let o: Vec<_> = pts.iter().map(|(x, y)| obs(*x, *y)).collect();
+            map.integrate(Pose::new(cx, cy, h), 1.2, 6.0, &o).unwrap();
+            prop_assert!(map.mesh().is_valid_with(0..map.features().len() as FeatureId));
+            let mut count = 0;
+            for l in map.lines() {
+                prop_assert!((0.0..=1.0).contains(&l.co));
+                count += 1;
+            }
+            prop_assert_eq!(count, map.mesh().edges().len());
+            for f in map.features() {
+                let c = f.confidence();
+                prop_assert!((0.0..=1.0).contains(&c));
+                prop_assert!(f.seen >= f.votes);
+            }
+        }
+    }
+}

@@ -1,0 +1,95 @@
+//! `vantage explore`: one exploration, with its outputs in a run directory.
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use std::path::PathBuf;
+use vantage::output::write_json;
+use vantage::run::{RunSpec, run};
+use vantage_explorer::exploration::strategy::ScanOnly;
+use vantage_explorer::exploration::{ExplorerConfig, Strategy};
+use vantage_sim::scene::format;
+
+#[derive(Debug, Args)]
+pub struct ExploreArgs {
+    /// Built-in scene name (see `vantage scenes`) or a scene file.
+    #[arg(long, default_value = "basic")]
+    scene: String,
+    /// How to choose moves after the initial scan.
+    #[arg(long, default_value = "scan-only")]
+    strategy: String,
+    /// Sensor mode.
+    #[arg(long, default_value = "corners")]
+    sensor: String,
+    /// Seed of the simulator's noise.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// Stop after this many moves (after the initial scan).
+    #[arg(long)]
+    max_moves: Option<usize>,
+    /// Stop once this distance has been driven, metres.
+    #[arg(long)]
+    max_distance: Option<f64>,
+    /// Output directory (default: runs/SCENE-STRATEGY-sSEED).
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+fn strategy_by_name(name: &str) -> Result<Box<dyn Strategy>> {
+    match name {
+        "scan-only" => Ok(Box::new(ScanOnly)),
+        other => bail!("unknown strategy {other:?} (available: scan-only)"),
+    }
+}
+
+pub fn explore(args: ExploreArgs) -> Result<()> {
+    let explorer = ExplorerConfig::default();
+    let scene = format::load(&args.scene, explorer.robot.radius_m)?;
+    if args.sensor != "corners" {
+        bail!("unknown sensor {:?} (available: corners)", args.sensor);
+    }
+    if let Some(d) = args.max_distance
+        && !(d.is_finite() && d >= 0.0)
+    {
+        bail!("--max-distance must be a non-negative number of metres, got {d}");
+    }
+    let mut strategy = strategy_by_name(&args.strategy)?;
+    let out = args.out.unwrap_or_else(|| {
+        PathBuf::from(format!(
+            "runs/{}-{}-s{}",
+            scene.name.replace(':', "_"),
+            args.strategy,
+            args.seed
+        ))
+    });
+    std::fs::create_dir_all(&out)
+        .with_context(|| format!("cannot create output directory {}", out.display()))?;
+    let mut spec = RunSpec::new(scene.clone());
+    spec.explorer = explorer;
+    spec.seed = args.seed;
+    spec.max_moves = args.max_moves;
+    spec.max_distance_m = args.max_distance;
+    let result = run(&spec, strategy.as_mut(), |_| {})?;
+    write_json(&out.join("summary.json"), &result.summary)?;
+    vantage::plot::map::draw_run_map(&result, &scene, &out.join("map.png"))?;
+    let s = &result.summary;
+    println!(
+        "{} / {}: {} moves, {} views, {:.2} m driven, {:.1} rad turned\n  area seen {:.1}% of {:.1} m², obstacles seen {:.1}% ({} of {} walls), {} features, {} collisions, ended: {:?}",
+        s.scene,
+        s.strategy,
+        s.moves,
+        s.views,
+        s.distance_m,
+        s.rotation_rad,
+        s.area_seen_pct,
+        s.available_area_m2,
+        s.obstacles_seen_pct,
+        s.correct_walls,
+        s.observable_walls,
+        s.features,
+        s.collisions,
+        s.terminated
+    );
+    println!("{}", out.join("summary.json").display());
+    println!("{}", out.join("map.png").display());
+    Ok(())
+}

@@ -1,0 +1,223 @@
+//! One exploration run in the simulator: the loop of Figure 1.1 with ground truth on one side
+//! and the explorer on the other, and the metrics that watch both.
+//!
+//! ```text
+//! SimRobot (true pose) ──camera pose──► CornerSensor ──observations──► Explorer ──move──┐
+//!     ▲                                                                                   │
+//!     └────────────── execute (bumper, odometry noise) ◄──────────────────────────────────┘
+//! CoverageGrid / score_obstacles read the true views and the explorer's map, never the reverse.
+//! ```
+
+pub mod summary;
+
+pub use summary::{MoveRecord, Summary};
+
+use anyhow::{Result, anyhow};
+use vantage_explorer::exploration::{Decision, Explorer, ExplorerConfig, Strategy, Termination};
+use vantage_explorer::region::Region;
+use vantage_geometry::Pose;
+use vantage_sim::metrics::obstacles::observable_walls;
+use vantage_sim::metrics::{CoverageConfig, CoverageGrid, score_obstacles};
+use vantage_sim::robot::{OdometryNoise, SimRobot};
+use vantage_sim::scene::Scene;
+use vantage_sim::sensor::{CornerNoise, CornerSensor};
+
+/// Everything that defines a run. Same spec and seed, same outputs.
+#[derive(Debug, Clone)]
+pub struct RunSpec {
+    /// Ground truth.
+    pub scene: Scene,
+    /// The explorer's settings.
+    pub explorer: ExplorerConfig,
+    /// Seed of every random choice in the simulator (sensor and odometry noise).
+    pub seed: u64,
+    /// Corner-sensor noise.
+    pub corner_noise: CornerNoise,
+    /// Odometry noise.
+    pub odometry_noise: OdometryNoise,
+    /// Stop after this many moves after the initial scan.
+    pub max_moves: Option<usize>,
+    /// Stop once this distance has been driven, metres.
+    pub max_distance_m: Option<f64>,
+    /// Coverage grid settings.
+    pub coverage: CoverageConfig,
+    /// Tolerance for a mapped feature to stand for a true wall end, metres.
+    pub obstacle_tolerance_m: f64,
+}
+
+impl RunSpec {
+    /// A noise-free run of `scene` with default settings.
+    pub fn new(scene: Scene) -> Self {
+        Self {
+            scene,
+            explorer: ExplorerConfig::default(),
+            seed: 1,
+            corner_noise: CornerNoise::default(),
+            odometry_noise: OdometryNoise::default(),
+            max_moves: None,
+            max_distance_m: None,
+            coverage: CoverageConfig::default(),
+            obstacle_tolerance_m: 0.15,
+        }
+    }
+}
+
+/// What a run produced.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// The numbers.
+    pub summary: Summary,
+    /// One record per move (the initial scan's rotations included, flagged).
+    pub moves: Vec<MoveRecord>,
+    /// The explorer at the end (its map, views, path).
+    pub explorer: Explorer,
+    /// True camera poses of every view.
+    pub true_views: Vec<Pose>,
+    /// True robot poses after every move, from the start.
+    pub true_path: Vec<Pose>,
+    /// The coverage grid at the end.
+    pub coverage: CoverageGrid,
+}
+
+/// A hard ceiling on moves when the caller gives none, so that no strategy can loop forever.
+pub const MOVE_CEILING: usize = 100_000;
+
+/// Runs one exploration. `on_move` is called after every move (progress bars, logs).
+pub fn run(
+    spec: &RunSpec,
+    strategy: &mut dyn Strategy,
+    mut on_move: impl FnMut(&MoveRecord),
+) -> Result<RunResult> {
+    let scene = &spec.scene;
+    let robot_cfg = spec.explorer.robot;
+    robot_cfg.validate().map_err(|e| anyhow!(e))?;
+    let mut robot = SimRobot::new(
+        scene.start,
+        robot_cfg.radius_m,
+        spec.odometry_noise,
+        spec.seed ^ 0x0D0_0E7E,
+    );
+    let mut sensor = CornerSensor::new(
+        robot_cfg.fov_rad,
+        robot_cfg.range_m,
+        spec.corner_noise,
+        spec.seed ^ 0x5E_4502,
+    );
+    let mut coverage =
+        CoverageGrid::new(scene, robot_cfg.radius_m, robot_cfg.range_m, spec.coverage);
+    let observable = observable_walls(scene, coverage.samples(), robot_cfg.range_m);
+    let mut explorer = Explorer::new(
+        spec.explorer,
+        Region::new(scene.region.clone()),
+        scene.start,
+    );
+
+    let mut true_views = Vec::new();
+    let mut true_path = vec![robot.true_pose()];
+    let mut moves: Vec<MoveRecord> = Vec::new();
+    let mut distance_m = 0.0;
+    let mut rotation_rad = 0.0;
+    let mut collisions = 0usize;
+    let mut strategy_moves = 0usize;
+
+    let mut look = |robot: &SimRobot,
+                    explorer: &mut Explorer,
+                    coverage: &mut CoverageGrid,
+                    views: &mut Vec<Pose>|
+     -> Result<usize> {
+        let camera = robot_cfg.camera_pose(&robot.true_pose());
+        let corners = sensor.observe(scene, &camera);
+        coverage.mark_view(&camera, robot_cfg.fov_rad, robot_cfg.range_m);
+        views.push(camera);
+        let update = explorer
+            .observe(&corners)
+            .map_err(|e| anyhow!("world map: {e}"))?;
+        Ok(update.new_features.len())
+    };
+    look(&robot, &mut explorer, &mut coverage, &mut true_views)?;
+
+    let terminated = loop {
+        let scanning = explorer.scanning();
+        if !scanning {
+            if spec.max_moves.is_some_and(|m| strategy_moves >= m) {
+                break Termination::MaxMoves;
+            }
+            if spec.max_distance_m.is_some_and(|d| distance_m >= d) {
+                break Termination::MaxDistance;
+            }
+            if strategy_moves >= MOVE_CEILING {
+                break Termination::MaxMoves;
+            }
+        }
+        let decision: Decision = match explorer.next_move(strategy) {
+            Ok(d) => d,
+            Err(t) => break t,
+        };
+        if !decision.mv.is_valid() {
+            return Err(anyhow!(
+                "strategy {} produced an invalid move {:?}",
+                strategy.name(),
+                decision.mv
+            ));
+        }
+        let outcome = robot.execute(scene, &decision.mv);
+        explorer.apply_odometry(&outcome.odometry);
+        true_path.push(robot.true_pose());
+        distance_m += outcome.executed.drive_m;
+        rotation_rad += outcome.executed.rotation_rad();
+        collisions += usize::from(outcome.collided);
+        if !scanning {
+            strategy_moves += 1;
+        }
+        let new_features = look(&robot, &mut explorer, &mut coverage, &mut true_views)?;
+        let obstacles = score_obstacles(
+            scene,
+            &observable,
+            explorer.map(),
+            spec.obstacle_tolerance_m,
+        );
+        let record = MoveRecord {
+            index: moves.len(),
+            scan: scanning,
+            decision,
+            true_pose: robot.true_pose(),
+            estimated_pose: explorer.robot_estimate(),
+            collided: outcome.collided,
+            distance_m,
+            rotation_rad,
+            area_seen_pct: coverage.area_seen_pct(),
+            obstacles_seen_pct: obstacles.pct,
+            new_features,
+        };
+        on_move(&record);
+        moves.push(record);
+    };
+
+    let obstacles = score_obstacles(
+        scene,
+        &observable,
+        explorer.map(),
+        spec.obstacle_tolerance_m,
+    );
+    let summary = Summary::new(
+        spec,
+        strategy.name(),
+        &explorer,
+        &coverage,
+        &obstacles,
+        &moves,
+        strategy_moves,
+        distance_m,
+        rotation_rad,
+        collisions,
+        terminated,
+    );
+    Ok(RunResult {
+        summary,
+        moves,
+        explorer,
+        true_views,
+        true_path,
+        coverage,
+    })
+}

@@ -1,0 +1,128 @@
+//! `summary.json`: the numbers of a run. Nothing that varies between identical runs (wall-clock
+//! times) goes here, so two runs with the same arguments write identical files.
+
+use super::RunSpec;
+use serde::Serialize;
+use vantage_explorer::exploration::{Decision, Explorer, Termination};
+use vantage_geometry::Pose;
+use vantage_sim::metrics::{CoverageGrid, ObstacleScore};
+
+/// One executed move.
+#[derive(Debug, Clone, Serialize)]
+pub struct MoveRecord {
+    /// Position in the run, from 0 (initial scan rotations included).
+    pub index: usize,
+    /// True for the rotations of the initial scan.
+    pub scan: bool,
+    /// What was decided and why.
+    pub decision: Decision,
+    /// True robot pose after the move.
+    pub true_pose: Pose,
+    /// The explorer's estimate after the move.
+    pub estimated_pose: Pose,
+    /// The drive stopped at a wall.
+    pub collided: bool,
+    /// Cumulative distance driven, metres.
+    pub distance_m: f64,
+    /// Cumulative rotation, radians.
+    pub rotation_rad: f64,
+    /// Area seen after the move, percent of the available area.
+    pub area_seen_pct: f64,
+    /// Obstacles seen after the move, percent of the observable walls.
+    pub obstacles_seen_pct: f64,
+    /// World features created by the view after the move.
+    pub new_features: usize,
+}
+
+/// The summary of a run.
+#[derive(Debug, Clone, Serialize)]
+pub struct Summary {
+    /// Scene name.
+    pub scene: String,
+    /// Strategy name.
+    pub strategy: String,
+    /// Sensor mode.
+    pub sensor: String,
+    /// Seed.
+    pub seed: u64,
+    /// Moves chosen by the strategy (after the initial scan).
+    pub moves: usize,
+    /// Views taken (the initial scan's included).
+    pub views: usize,
+    /// Distance driven, metres.
+    pub distance_m: f64,
+    /// Total rotation, radians.
+    pub rotation_rad: f64,
+    /// Area seen, percent of the available area.
+    pub area_seen_pct: f64,
+    /// Available area, m².
+    pub available_area_m2: f64,
+    /// Obstacles seen, percent of the observable walls.
+    pub obstacles_seen_pct: f64,
+    /// Observable walls.
+    pub observable_walls: usize,
+    /// Correctly mapped walls.
+    pub correct_walls: usize,
+    /// World features at the end.
+    pub features: usize,
+    /// Construction lines at the end.
+    pub lines: usize,
+    /// Lines with Co ≥ 0.7 at the end.
+    pub obstacle_lines: usize,
+    /// Drives stopped by a wall (must be zero).
+    pub collisions: usize,
+    /// Why the run ended.
+    pub terminated: Termination,
+    /// Error of the final pose estimate, metres.
+    pub final_pose_error_m: f64,
+}
+
+impl Summary {
+    #[allow(clippy::too_many_arguments)] // assembling the record from the loop's accumulators
+    pub(super) fn new(
+        spec: &RunSpec,
+        strategy: &str,
+        explorer: &Explorer,
+        coverage: &CoverageGrid,
+        obstacles: &ObstacleScore,
+        moves: &[MoveRecord],
+        strategy_moves: usize,
+        distance_m: f64,
+        rotation_rad: f64,
+        collisions: usize,
+        terminated: Termination,
+    ) -> Self {
+        let final_true = moves
+            .last()
+            .map(|m| m.true_pose)
+            .unwrap_or(spec.scene.start);
+        let round = |v: f64, digits: i32| {
+            let k = 10f64.powi(digits);
+            (v * k).round() / k
+        };
+        Self {
+            scene: spec.scene.name.clone(),
+            strategy: strategy.to_string(),
+            sensor: "corners".into(),
+            seed: spec.seed,
+            moves: strategy_moves,
+            views: explorer.views().len(),
+            distance_m: round(distance_m, 4),
+            rotation_rad: round(rotation_rad, 4),
+            area_seen_pct: round(coverage.area_seen_pct(), 3),
+            available_area_m2: round(coverage.available_m2(), 3),
+            obstacles_seen_pct: round(obstacles.pct, 3),
+            observable_walls: obstacles.observable,
+            correct_walls: obstacles.correct,
+            features: explorer.map().features().len(),
+            lines: explorer.map().lines().count(),
+            obstacle_lines: explorer.map().obstacles().count(),
+            collisions,
+            terminated,
+            final_pose_error_m: round(
+                (explorer.robot_estimate().position - final_true.position).length(),
+                6,
+            ),
+        }
+    }
+}

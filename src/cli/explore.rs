@@ -5,8 +5,8 @@ use clap::Args;
 use std::path::PathBuf;
 use vantage::output::write_json;
 use vantage::run::{RunSpec, run};
-use vantage_explorer::exploration::strategy::ScanOnly;
-use vantage_explorer::exploration::{ExplorerConfig, Strategy};
+
+use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
 use vantage_sim::scene::format;
 
 #[derive(Debug, Args)]
@@ -15,7 +15,7 @@ pub struct ExploreArgs {
     #[arg(long, default_value = "basic")]
     scene: String,
     /// How to choose moves after the initial scan.
-    #[arg(long, default_value = "scan-only")]
+    #[arg(long, default_value = "joint")]
     strategy: String,
     /// Sensor mode.
     #[arg(long, default_value = "corners")]
@@ -35,9 +35,9 @@ pub struct ExploreArgs {
 }
 
 fn strategy_by_name(name: &str) -> Result<Box<dyn Strategy>> {
-    match name {
-        "scan-only" => Ok(Box::new(ScanOnly)),
-        other => bail!("unknown strategy {other:?} (available: scan-only)"),
+    match strategies::by_name(name) {
+        Some(s) => Ok(s),
+        None => bail!("unknown strategy {name:?} (available: {})", strategies::NAMES.join(", ")),
     }
 }
 

@@ -9,16 +9,20 @@
 //! | [`robot`] | §2.2, §3.1 | the robot's own geometry (radius, camera offset, field of view, range) and its moves |
 //! | [`region`] | §4.1 | the explorable region, the mission's one restriction |
 //! | [`world_map`] | §4.2, eq 2.13, eq 4.1 | world features, the triangulated mesh, construction lines and Co |
-//! | [`exploration`] | §4.4, Ch 5 | the explorer loop: initial scan, strategies, termination |
+//! | [`view_memory`] | §4.3.1, §4.3.2 | obstacle histograms and the seen-area histogram |
+//! | [`measures`] | eq 4.2–4.4, eq 5.1, §5.2.1 | Io, Ia, Ip, joint improvement IJ, obstacle importance Oi |
+//! | [`exploration`] | §4.4, Ch 5 | the explorer loop: initial scan, candidates, strategies, stopping |
 //!
 //! The crate has no dependency on the simulator: ground truth (`vantage_sim::Scene`) cannot be
 //! named here, so no planner can read it by accident. A real robot plugs in by producing
 //! [`observation::CornerObservation`]s and executing [`robot::Move`]s.
 
 pub mod exploration;
+pub mod measures;
 pub mod observation;
 pub mod region;
 pub mod robot;
+pub mod view_memory;
 pub mod world_map;
 
 pub use vantage_geometry as geometry;

@@ -6,7 +6,9 @@
 //! move after the initial scan (§4.4: 16 views 24° apart, rotating on the spot; the camera's
 //! offset from the rotation centre gives the baseline).
 
+pub mod candidates;
 pub mod initial_scan;
+pub mod strategies;
 pub mod strategy;
 
 pub use strategy::{Decision, Strategy, StrategyContext};

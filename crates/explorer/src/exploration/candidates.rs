@@ -1,0 +1,210 @@
+//! Candidate viewpoints (thesis §4.4): for every obstacle side that may be worth a view, the
+//! next-best viewpoints of Chapter 3 for each move distance r ∈ {0, 0.4, 1.2} m, and at each the
+//! view orientations from which the obstacle would be in the field of view; only candidates
+//! whose path is feasible (§4.2.1) and from which the obstacle is visible are kept.
+//!
+//! The planner keeps clearance for its own uncertainty: besides the world map's obstacle lines
+//! (with a safety margin on the robot's radius), a path must stay inside the explorable region
+//! and cross only area the camera has already seen — the field of view is limited, and a wall
+//! whose corners were never seen is not in the map (§5.5.1).
+
+use super::strategy::StrategyContext;
+use crate::measures::similarity::position_similarity;
+use crate::robot::Move;
+use crate::view_memory::obstacle_histogram::{bin_centres, visible_bins};
+use crate::view_memory::{Side, SideKey, ViewMemory};
+use crate::world_map::ConstructionLine;
+use serde::{Deserialize, Serialize};
+use vantage_geometry::{Pose, Vec2, angle_between};
+
+/// Settings of candidate generation.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CandidateConfig {
+    /// Move distances r, metres (§4.4: 0, 0.4, 1.2).
+    pub moves_m: Vec<f64>,
+    /// Extra clearance beyond the robot's radius on every path, metres. Default 0.05.
+    pub safety_margin_m: f64,
+    /// Require paths to cross only area already seen. Default true.
+    pub require_seen_path: bool,
+    /// Radius D of the similarity measure, metres (eq 4.4: 3r, with r the largest move).
+    pub similarity_radius_m: f64,
+}
+
+impl Default for CandidateConfig {
+    fn default() -> Self {
+        Self { moves_m: vec![0.0, 0.4, 1.2], safety_margin_m: 0.05, require_seen_path: true, similarity_radius_m: 3.6 }
+    }
+}
+
+/// One candidate: a move, the pose it reaches and what the camera would see there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Candidate {
+    /// The obstacle side the move views.
+    pub side: SideKey,
+    /// The line itself.
+    pub line: ConstructionLine,
+    /// Move distance, metres.
+    pub r_m: f64,
+    /// World direction of the drive, radians.
+    pub direction_rad: f64,
+    /// Robot position after the move.
+    pub target: Vec2,
+    /// World view orientation after the move, radians.
+    pub view_rad: f64,
+    /// The camera pose after the move.
+    pub camera: Pose,
+    /// The move.
+    pub mv: Move,
+    /// Obstacle bins visible from the camera pose: (bin, ξ).
+    pub visible_bins: Vec<(usize, f64)>,
+    /// Bins of the obstacle side.
+    pub bins_total: usize,
+    /// Area cells visible from the camera pose.
+    pub visible_cells: Vec<usize>,
+    /// Position similarity Ip (eq 4.4).
+    pub similarity: f64,
+}
+
+/// The drive direction that maximises the angle the line subtends from the end of a move of
+/// `r_m` (the opening case of Chapter 3, J2), with the end on `side`. `None` when no direction
+/// ends on that side.
+pub fn line_viewpoint_direction(robot: Vec2, line: &ConstructionLine, side: Side, r_m: f64) -> Option<f64> {
+    let subtended = |theta: f64| {
+        let p = robot + Vec2::from_angle(theta) * r_m;
+        if Side::of(line, p) != side {
+            return -1.0;
+        }
+        let (u, v) = (line.segment.a - p, line.segment.b - p);
+        angle_between(u.y.atan2(u.x), v.y.atan2(v.x)).abs()
+    };
+    // A coarse scan, then golden-section refinement around the best sample.
+    let n = 72;
+    let step = std::f64::consts::TAU / n as f64;
+    let (mut best, mut best_v) = (0.0, -1.0);
+    for k in 0..n {
+        let t = k as f64 * step;
+        let v = subtended(t);
+        if v > best_v {
+            best = t;
+            best_v = v;
+        }
+    }
+    if best_v < 0.0 {
+        return None;
+    }
+    let (mut lo, mut hi) = (best - step, best + step);
+    let g = 0.618_033_988_75;
+    for _ in 0..30 {
+        let (m1, m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
+        if subtended(m1) >= subtended(m2) { hi = m2 } else { lo = m1 }
+    }
+    let t = 0.5 * (lo + hi);
+    Some(if subtended(t) >= best_v { t } else { best })
+}
+
+/// All candidates for the current state, in a deterministic order (side, r, orientation).
+pub fn generate(ctx: &StrategyContext<'_>, memory: &ViewMemory, config: &CandidateConfig) -> Vec<Candidate> {
+    let robot_cfg = &ctx.config.robot;
+    let bin_m = memory.config().obstacle_bin_m;
+    let mut out = Vec::new();
+    let lines: Vec<ConstructionLine> = ctx.map.obstacles().collect();
+    for line in &lines {
+        let centres = bin_centres(line, bin_m);
+        for side in [Side::Left, Side::Right] {
+            let key = (line.a, line.b, side);
+            for &r in &config.moves_m {
+                let target_and_dir = if r <= 0.0 {
+                    Some((ctx.robot.position, ctx.robot.heading_rad))
+                } else {
+                    line_viewpoint_direction(ctx.robot.position, line, side, r).map(|d| (ctx.robot.position + Vec2::from_angle(d) * r, d))
+                };
+                let Some((target, direction)) = target_and_dir else { continue };
+                if Side::of(line, target) != side || !path_is_safe(ctx, memory, config, ctx.robot.position, target) {
+                    continue;
+                }
+                for view in view_orientations(target, line, robot_cfg.fov_rad) {
+                    if r <= 0.0 && angle_between(ctx.robot.heading_rad, view).abs() < 2f64.to_radians() {
+                        continue; // not a move
+                    }
+                    let robot_pose = Pose { position: target, heading_rad: view };
+                    let camera = robot_cfg.camera_pose(&robot_pose);
+                    let visible = visible_bins(line, side, &centres, &camera, robot_cfg.fov_rad, robot_cfg.range_m, memory.occlusion());
+                    if visible.is_empty() {
+                        continue;
+                    }
+                    let cells = memory.area().visible_cells(&camera, robot_cfg.fov_rad, robot_cfg.range_m, memory.occlusion());
+                    let similarity = position_similarity(&camera, ctx.views, config.similarity_radius_m);
+                    out.push(Candidate {
+                        side: key,
+                        line: *line,
+                        r_m: r,
+                        direction_rad: direction,
+                        target,
+                        view_rad: view,
+                        camera,
+                        mv: Move::towards(&ctx.robot, direction, r, view),
+                        visible_bins: visible,
+                        bins_total: centres.len(),
+                        visible_cells: cells,
+                        similarity,
+                    });
+                }
+            }
+        }
+    }
+    out
+}
+
+/// The view orientations at `target` that put the line in the field of view: facing its
+/// middle, and turned so that either end sits just inside the edge of the view.
+pub fn view_orientations(target: Vec2, line: &ConstructionLine, fov_rad: f64) -> Vec<f64> {
+    let dir = |p: Vec2| (p - target).y.atan2((p - target).x);
+    let mid = dir(line.segment.midpoint());
+    let (da, db) = (dir(line.segment.a), dir(line.segment.b));
+    let inset = fov_rad / 2.0 * 0.8;
+    let mut out = vec![mid];
+    for end in [da, db] {
+        let off = angle_between(mid, end);
+        // Turn towards the end so that it lies `inset` inside the view's edge.
+        let o = vantage_geometry::wrap_angle(end - off.signum() * inset);
+        if out.iter().all(|v: &f64| angle_between(*v, o).abs() > 5f64.to_radians()) {
+            out.push(o);
+        }
+    }
+    out
+}
+
+fn path_is_safe(ctx: &StrategyContext<'_>, memory: &ViewMemory, config: &CandidateConfig, from: Vec2, to: Vec2) -> bool {
+    let radius = ctx.config.robot.radius_m + config.safety_margin_m;
+    if !ctx.region.contains(to) || ctx.region.boundary_distance(to) < radius {
+        return false;
+    }
+    if (to - from).length() < 1e-9 {
+        return true;
+    }
+    if !ctx.map.path_is_feasible(from, to, radius) {
+        return false;
+    }
+    if config.require_seen_path {
+        let area = memory.area();
+        let d = to - from;
+        let len = d.length();
+        let dir = d / len;
+        let lateral = dir.perp() * ctx.config.robot.radius_m;
+        let n = (len / 0.1).ceil() as usize;
+        for k in 0..=n {
+            let p = from + dir * (len * k as f64 / n as f64);
+            for q in [p, p + lateral, p - lateral, p + dir * ctx.config.robot.radius_m] {
+                if (q - from).length() < ctx.config.robot.radius_m + area.cell_m() {
+                    continue; // the camera never sees the robot's own footprint
+                }
+                match area.cell_of(q) {
+                    Some(i) if area.is_seen(i) => {}
+                    _ => return false,
+                }
+            }
+        }
+    }
+    true
+}

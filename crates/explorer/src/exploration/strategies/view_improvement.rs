@@ -1,0 +1,285 @@
+//! The view-improvement strategies of Chapters 4 and 5: score every candidate viewpoint with
+//! one of the measures (or their joint form with obstacle importance) and execute the best.
+//!
+//! Each decision:
+//! 1. bring the view memory up to date with the map (re-assessing it when obstacles changed);
+//! 2. feed back the last move's outcome into obstacle importance (§5.2.1): the surprise
+//!    between the area predicted from the chosen pose and the area actually seen there, the
+//!    discovery of new obstacle sides, the ÷10 decay of the chosen obstacle when well seen;
+//! 3. generate candidates (§4.4) and score them;
+//! 4. pick the best; ties go to the first candidate in generation order (obstacle line by
+//!    feature ids, left side before right, r ascending, orientation: middle, then ends), so a
+//!    run is repeatable (§6.1);
+//! 5. stop by the stopping rule (the thesis leaves stopping to an operator, §4.4).
+
+use crate::exploration::candidates::{self, Candidate, CandidateConfig};
+use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
+use crate::exploration::Termination;
+use crate::measures::area_view::area_view_improvement;
+use crate::measures::importance::Importance;
+use crate::measures::joint::{Normalisation, joint_improvement};
+use crate::measures::obstacle_view::obstacle_view_improvement;
+use crate::view_memory::obstacle_histogram::{bin_centres, visible_bins};
+use crate::view_memory::{ObstacleHistogram, SideKey, ViewMemory, ViewMemoryConfig};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use vantage_geometry::{Pose, Vec2};
+
+/// Which measure a strategy maximises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Measure {
+    /// Max Io (§4.4.1).
+    ObstacleView,
+    /// Max Ia (§4.4.2).
+    AreaView,
+    /// Min Ip (§4.4.3).
+    Similarity,
+    /// Max IJ = Oi · (Ĩo + Ĩa + 1 − Ĩp) (eq 5.1, E5).
+    Joint,
+}
+
+impl Measure {
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Measure::ObstacleView => "obstacle-view",
+            Measure::AreaView => "area-view",
+            Measure::Similarity => "similarity",
+            Measure::Joint => "joint",
+        }
+    }
+}
+
+/// When to stop (the thesis leaves it to an operator, §4.4). Defaults are documented per field.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct StoppingRule {
+    /// Joint strategy: stop when the best IJ has stayed below this for `patience` moves.
+    /// Default 0.05 (a fully explored obstacle has Oi ≤ 0.01 after four ÷10 decays).
+    pub joint_epsilon: f64,
+    /// Moves the best IJ must stay below ε. Default 10.
+    pub patience: usize,
+    /// Every strategy: stop when `stale_moves` moves in a row found no new feature and did not
+    /// grow the area the explorer believes it has seen. Default 40.
+    pub stale_moves: usize,
+}
+
+impl Default for StoppingRule {
+    fn default() -> Self {
+        Self { joint_epsilon: 0.05, patience: 10, stale_moves: 40 }
+    }
+}
+
+#[derive(Debug, Clone)]
+struct Pending {
+    side: SideKey,
+    predicted_cells: usize,
+    features_before: usize,
+}
+
+/// A view-improvement strategy.
+#[derive(Debug, Clone)]
+pub struct ViewImprovement {
+    measure: Measure,
+    candidates: CandidateConfig,
+    memory_config: ViewMemoryConfig,
+    stopping: StoppingRule,
+    memory: Option<ViewMemory>,
+    importance: Importance,
+    geometry: BTreeMap<SideKey, (Vec2, Vec2)>,
+    pending: Option<Pending>,
+    below_epsilon: usize,
+    stale: usize,
+    best_seen_cells: usize,
+    last_features: usize,
+}
+
+impl ViewImprovement {
+    /// A strategy with default settings.
+    pub fn new(measure: Measure) -> Self {
+        Self {
+            measure,
+            candidates: CandidateConfig::default(),
+            memory_config: ViewMemoryConfig::default(),
+            stopping: StoppingRule::default(),
+            memory: None,
+            importance: Importance::default(),
+            geometry: BTreeMap::new(),
+            pending: None,
+            below_epsilon: 0,
+            stale: 0,
+            best_seen_cells: 0,
+            last_features: 0,
+        }
+    }
+
+    /// Replaces the stopping rule.
+    pub fn with_stopping(mut self, rule: StoppingRule) -> Self {
+        self.stopping = rule;
+        self
+    }
+
+    /// Replaces the candidate settings.
+    pub fn with_candidates(mut self, config: CandidateConfig) -> Self {
+        self.candidates = config;
+        self
+    }
+
+    /// The view memory as of the last decision.
+    pub fn memory(&self) -> Option<&ViewMemory> {
+        self.memory.as_ref()
+    }
+
+    /// Obstacle importance as of the last decision.
+    pub fn importance(&self) -> &Importance {
+        &self.importance
+    }
+
+    /// §5.2.1: feed the outcome of the last move into obstacle importance.
+    fn feed_back(&mut self, ctx: &StrategyContext<'_>, memory: &ViewMemory) {
+        let robot = &ctx.config.robot;
+        let cell_area = memory.area().cell_m().powi(2);
+        let mut surprise_m2 = 0.0;
+        if let (Some(p), Some(camera)) = (self.pending.take(), ctx.views.last()) {
+            let actual = memory.area().visible_cells(camera, robot.fov_rad, robot.range_m, memory.occlusion()).len();
+            if ctx.map.features().len() > p.features_before {
+                surprise_m2 = (actual as f64 - p.predicted_cells as f64) * cell_area;
+            }
+            // The chosen obstacle, if it still exists: divided by 10 when > 70 % seen.
+            if let Some(line) = ctx.map.obstacles().find(|l| (l.a, l.b) == (p.side.0, p.side.1)) {
+                let centres = bin_centres(&line, memory.config().obstacle_bin_m);
+                let seen = visible_bins(&line, p.side.2, &centres, camera, robot.fov_rad, robot.range_m, memory.occlusion()).len();
+                self.importance.viewed(p.side, seen as f64 / centres.len() as f64);
+            }
+        }
+        // New sides get the initial importance times the surprise; moved lines are amplified.
+        for (key, _) in memory.obstacles() {
+            let Some(line) = ctx.map.obstacles().find(|l| (l.a, l.b) == (key.0, key.1)) else { continue };
+            let geom = (line.segment.a, line.segment.b);
+            if !self.importance.knows(key) {
+                self.importance.discover(*key, surprise_m2);
+            } else if let Some(old) = self.geometry.get(key)
+                && ((old.0 - geom.0).length() > 0.05 || (old.1 - geom.1).length() > 0.05)
+            {
+                self.importance.amplify(*key, surprise_m2);
+            }
+            self.geometry.insert(*key, geom);
+        }
+    }
+
+    fn score(&self, c: &Candidate, memory: &ViewMemory, norm: &Normalisation) -> Scored {
+        let empty = ObstacleHistogram::default();
+        let hist = memory.obstacle(&c.side).unwrap_or(&empty);
+        let io = obstacle_view_improvement(hist, &c.visible_bins);
+        let ia = area_view_improvement(memory.area(), c.camera.position, &c.visible_cells);
+        let ip = c.similarity;
+        let (io_n, ia_n, ip_n) = norm.apply(io, ia, ip);
+        let oi = self.importance.get(&c.side);
+        let ij = joint_improvement(oi, io_n, ia_n, ip_n);
+        let score = match self.measure {
+            Measure::ObstacleView => io,
+            Measure::AreaView => ia,
+            Measure::Similarity => -ip,
+            Measure::Joint => ij,
+        };
+        Scored { score, io, ia, ip, io_n, ia_n, ip_n, oi, ij }
+    }
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Scored {
+    score: f64,
+    io: f64,
+    ia: f64,
+    ip: f64,
+    io_n: f64,
+    ia_n: f64,
+    ip_n: f64,
+    oi: f64,
+    ij: f64,
+}
+
+impl Strategy for ViewImprovement {
+    fn name(&self) -> &str {
+        self.measure.name()
+    }
+
+    fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
+        let robot = ctx.config.robot;
+        let mut memory = self.memory.take().unwrap_or_else(|| ViewMemory::new(self.memory_config, ctx.region));
+        memory.update(ctx.region, ctx.map, ctx.views, &robot);
+        self.feed_back(ctx, &memory);
+
+        // Staleness: no new feature and no growth of the believed-seen area.
+        let seen_cells = memory.area().seen_cells();
+        let features = ctx.map.features().len();
+        if seen_cells > self.best_seen_cells || features > self.last_features {
+            self.stale = 0;
+        } else {
+            self.stale += 1;
+        }
+        self.best_seen_cells = self.best_seen_cells.max(seen_cells);
+        self.last_features = features;
+        if self.stale >= self.stopping.stale_moves {
+            self.memory = Some(memory);
+            return Err(Termination::Converged);
+        }
+
+        let candidates = candidates::generate(ctx, &memory, &self.candidates);
+        let norm = Normalisation::for_camera(robot.fov_rad, robot.range_m, memory.config().obstacle_bin_m, memory.config().area_cell_m);
+        let mut best: Option<(usize, Scored)> = None;
+        for (i, c) in candidates.iter().enumerate() {
+            let s = self.score(c, &memory, &norm);
+            if !s.score.is_finite() {
+                continue;
+            }
+            if best.is_none_or(|(_, b)| s.score > b.score) {
+                best = Some((i, s));
+            }
+        }
+        let Some((index, s)) = best else {
+            self.memory = Some(memory);
+            return Err(Termination::NoCandidate);
+        };
+        if self.measure == Measure::Joint {
+            if s.ij < self.stopping.joint_epsilon {
+                self.below_epsilon += 1;
+            } else {
+                self.below_epsilon = 0;
+            }
+            if self.below_epsilon >= self.stopping.patience {
+                self.memory = Some(memory);
+                return Err(Termination::Converged);
+            }
+        }
+        let c = &candidates[index];
+        self.pending = Some(Pending { side: c.side, predicted_cells: c.visible_cells.len(), features_before: features });
+        let decision = Decision {
+            mv: c.mv,
+            label: self.measure.name().to_string(),
+            obstacle: Some((c.side.0, c.side.1)),
+            target: Some(c.target),
+            score: s.score,
+            parts: vec![
+                ("IJ".into(), s.ij),
+                ("Io".into(), s.io),
+                ("Ia".into(), s.ia),
+                ("Ip".into(), s.ip),
+                ("Io_n".into(), s.io_n),
+                ("Ia_n".into(), s.ia_n),
+                ("Ip_n".into(), s.ip_n),
+                ("Oi".into(), s.oi),
+                ("r".into(), c.r_m),
+            ],
+            candidates: candidates.len(),
+        };
+        self.memory = Some(memory);
+        Ok(decision)
+    }
+}
+
+/// The camera pose a candidate reaches (re-exported for tests and pictures).
+pub fn candidate_camera(c: &Candidate) -> Pose {
+    c.camera
+}

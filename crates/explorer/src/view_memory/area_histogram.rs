@@ -1,0 +1,114 @@
+//! The area histogram (thesis §4.3.2, Fig 4.6): the explorable region split into equal cells,
+//! each storing the directions it was seen from.
+//!
+//! Area cells have no normal (DESIGN.md E3), so a cell stores the world-frame direction of the
+//! viewline from the camera to the cell; two views of a cell differ by the angle between their
+//! viewlines.
+
+use super::occlusion::OcclusionGrid;
+use crate::region::Region;
+use serde::{Deserialize, Serialize};
+use vantage_geometry::{Pose, Vec2};
+
+/// The seen-area histogram.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct AreaHistogram {
+    origin: Vec2,
+    cell_m: f64,
+    nx: usize,
+    ny: usize,
+    inside: Vec<bool>,
+    /// Per cell, the viewline directions (radians, world frame) it was seen from.
+    directions: Vec<Vec<f32>>,
+    inside_count: usize,
+}
+
+impl AreaHistogram {
+    /// An empty histogram of `cell_m` cells over the region.
+    pub fn new(region: &Region, cell_m: f64) -> Self {
+        let (lo, hi) = region.bounds();
+        let cell_m = cell_m.max(0.01);
+        let nx = (((hi.x - lo.x) / cell_m).ceil() as usize).clamp(1, 10_000);
+        let ny = (((hi.y - lo.y) / cell_m).ceil() as usize).clamp(1, 10_000);
+        let mut h = Self { origin: lo, cell_m, nx, ny, inside: vec![false; nx * ny], directions: vec![Vec::new(); nx * ny], inside_count: 0 };
+        for i in 0..nx * ny {
+            h.inside[i] = region.contains(h.centre(i));
+        }
+        h.inside_count = h.inside.iter().filter(|b| **b).count();
+        h
+    }
+
+    /// Cell size, metres.
+    pub fn cell_m(&self) -> f64 {
+        self.cell_m
+    }
+
+    /// Centre of cell `i`.
+    pub fn centre(&self, i: usize) -> Vec2 {
+        self.origin + (Vec2::new((i % self.nx) as f64, (i / self.nx) as f64) + 0.5) * self.cell_m
+    }
+
+    /// The cell holding `p`, if inside the region.
+    pub fn cell_of(&self, p: Vec2) -> Option<usize> {
+        let q = (p - self.origin) / self.cell_m;
+        if !(q.x >= 0.0 && q.y >= 0.0) {
+            return None;
+        }
+        let (x, y) = (q.x as usize, q.y as usize);
+        let i = y * self.nx + x;
+        (x < self.nx && y < self.ny && self.inside[i]).then_some(i)
+    }
+
+    /// The region cells a camera pose sees (field of view, range, occlusion by the world map),
+    /// each once, in index order.
+    pub fn visible_cells(&self, camera: &Pose, fov_rad: f64, range_m: f64, occlusion: &OcclusionGrid) -> Vec<usize> {
+        // Rays close enough that neighbouring rays are at most half a cell apart at full range.
+        let rays = ((fov_rad * range_m / (self.cell_m * 0.5)).ceil() as usize).clamp(4, 2048);
+        let mut cells = Vec::new();
+        for r in 0..=rays {
+            let a = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
+            occlusion.march(camera.position, Vec2::from_angle(a), range_m, |p| {
+                if let Some(i) = self.cell_of(p) {
+                    cells.push(i);
+                }
+            });
+        }
+        cells.sort_unstable();
+        cells.dedup();
+        cells
+    }
+
+    /// Records that `camera` saw `cells`.
+    pub fn record(&mut self, camera: Vec2, cells: &[usize]) {
+        for &i in cells {
+            let w = self.centre(i) - camera;
+            self.directions[i].push(w.y.atan2(w.x) as f32);
+        }
+    }
+
+    /// The directions cell `i` was seen from.
+    pub fn directions(&self, i: usize) -> &[f32] {
+        &self.directions[i]
+    }
+
+    /// Share of the region's cells seen at least once, in [0, 1] (the explorer's own estimate).
+    pub fn seen_fraction(&self) -> f64 {
+        let seen = self.directions.iter().zip(&self.inside).filter(|(d, i)| **i && !d.is_empty()).count();
+        if self.inside_count == 0 { 0.0 } else { seen as f64 / self.inside_count as f64 }
+    }
+
+    /// Number of region cells seen at least once.
+    pub fn seen_cells(&self) -> usize {
+        self.directions.iter().zip(&self.inside).filter(|(d, i)| **i && !d.is_empty()).count()
+    }
+
+    /// True when cell `i` has been seen at least once.
+    pub fn is_seen(&self, i: usize) -> bool {
+        !self.directions[i].is_empty()
+    }
+
+    /// Every region cell with its centre and how often it was seen, for pictures.
+    pub fn cells(&self) -> impl Iterator<Item = (Vec2, usize)> + '_ {
+        (0..self.inside.len()).filter(|&i| self.inside[i]).map(|i| (self.centre(i), self.directions[i].len()))
+    }
+}

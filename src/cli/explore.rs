@@ -37,7 +37,10 @@ pub struct ExploreArgs {
 fn strategy_by_name(name: &str) -> Result<Box<dyn Strategy>> {
     match strategies::by_name(name) {
         Some(s) => Ok(s),
-        None => bail!("unknown strategy {name:?} (available: {})", strategies::NAMES.join(", ")),
+        None => bail!(
+            "unknown strategy {name:?} (available: {})",
+            strategies::NAMES.join(", ")
+        ),
     }
 }
 
@@ -70,6 +73,10 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     spec.max_distance_m = args.max_distance;
     let result = run(&spec, strategy.as_mut(), |_| {})?;
     write_json(&out.join("summary.json"), &result.summary)?;
+    vantage::output::write_atomic(
+        &out.join("moves.csv"),
+        vantage::run::moves_csv::moves_csv(&result.moves).as_bytes(),
+    )?;
     vantage::plot::map::draw_run_map(&result, &scene, &out.join("map.png"))?;
     let s = &result.summary;
     println!(

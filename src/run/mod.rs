@@ -8,6 +8,7 @@
 //! CoverageGrid / score_obstacles read the true views and the explorer's map, never the reverse.
 //! ```
 
+pub mod moves_csv;
 pub mod summary;
 
 pub use summary::{MoveRecord, Summary};

@@ -33,7 +33,12 @@ pub struct CandidateConfig {
 
 impl Default for CandidateConfig {
     fn default() -> Self {
-        Self { moves_m: vec![0.0, 0.4, 1.2], safety_margin_m: 0.05, require_seen_path: true, similarity_radius_m: 3.6 }
+        Self {
+            moves_m: vec![0.0, 0.4, 1.2],
+            safety_margin_m: 0.05,
+            require_seen_path: true,
+            similarity_radius_m: 3.6,
+        }
     }
 }
 
@@ -69,7 +74,12 @@ pub struct Candidate {
 /// The drive direction that maximises the angle the line subtends from the end of a move of
 /// `r_m` (the opening case of Chapter 3, J2), with the end on `side`. `None` when no direction
 /// ends on that side.
-pub fn line_viewpoint_direction(robot: Vec2, line: &ConstructionLine, side: Side, r_m: f64) -> Option<f64> {
+pub fn line_viewpoint_direction(
+    robot: Vec2,
+    line: &ConstructionLine,
+    side: Side,
+    r_m: f64,
+) -> Option<f64> {
     let subtended = |theta: f64| {
         let p = robot + Vec2::from_angle(theta) * r_m;
         if Side::of(line, p) != side {
@@ -97,14 +107,22 @@ pub fn line_viewpoint_direction(robot: Vec2, line: &ConstructionLine, side: Side
     let g = 0.618_033_988_75;
     for _ in 0..30 {
         let (m1, m2) = (hi - g * (hi - lo), lo + g * (hi - lo));
-        if subtended(m1) >= subtended(m2) { hi = m2 } else { lo = m1 }
+        if subtended(m1) >= subtended(m2) {
+            hi = m2
+        } else {
+            lo = m1
+        }
     }
     let t = 0.5 * (lo + hi);
     Some(if subtended(t) >= best_v { t } else { best })
 }
 
 /// All candidates for the current state, in a deterministic order (side, r, orientation).
-pub fn generate(ctx: &StrategyContext<'_>, memory: &ViewMemory, config: &CandidateConfig) -> Vec<Candidate> {
+pub fn generate(
+    ctx: &StrategyContext<'_>,
+    memory: &ViewMemory,
+    config: &CandidateConfig,
+) -> Vec<Candidate> {
     let robot_cfg = &ctx.config.robot;
     let bin_m = memory.config().obstacle_bin_m;
     let mut out = Vec::new();
@@ -117,24 +135,48 @@ pub fn generate(ctx: &StrategyContext<'_>, memory: &ViewMemory, config: &Candida
                 let target_and_dir = if r <= 0.0 {
                     Some((ctx.robot.position, ctx.robot.heading_rad))
                 } else {
-                    line_viewpoint_direction(ctx.robot.position, line, side, r).map(|d| (ctx.robot.position + Vec2::from_angle(d) * r, d))
+                    line_viewpoint_direction(ctx.robot.position, line, side, r)
+                        .map(|d| (ctx.robot.position + Vec2::from_angle(d) * r, d))
                 };
-                let Some((target, direction)) = target_and_dir else { continue };
-                if Side::of(line, target) != side || !path_is_safe(ctx, memory, config, ctx.robot.position, target) {
+                let Some((target, direction)) = target_and_dir else {
+                    continue;
+                };
+                if Side::of(line, target) != side
+                    || !path_is_safe(ctx, memory, config, ctx.robot.position, target)
+                {
                     continue;
                 }
                 for view in view_orientations(target, line, robot_cfg.fov_rad) {
-                    if r <= 0.0 && angle_between(ctx.robot.heading_rad, view).abs() < 2f64.to_radians() {
+                    if r <= 0.0
+                        && angle_between(ctx.robot.heading_rad, view).abs() < 2f64.to_radians()
+                    {
                         continue; // not a move
                     }
-                    let robot_pose = Pose { position: target, heading_rad: view };
+                    let robot_pose = Pose {
+                        position: target,
+                        heading_rad: view,
+                    };
                     let camera = robot_cfg.camera_pose(&robot_pose);
-                    let visible = visible_bins(line, side, &centres, &camera, robot_cfg.fov_rad, robot_cfg.range_m, memory.occlusion());
+                    let visible = visible_bins(
+                        line,
+                        side,
+                        &centres,
+                        &camera,
+                        robot_cfg.fov_rad,
+                        robot_cfg.range_m,
+                        memory.occlusion(),
+                    );
                     if visible.is_empty() {
                         continue;
                     }
-                    let cells = memory.area().visible_cells(&camera, robot_cfg.fov_rad, robot_cfg.range_m, memory.occlusion());
-                    let similarity = position_similarity(&camera, ctx.views, config.similarity_radius_m);
+                    let cells = memory.area().visible_cells(
+                        &camera,
+                        robot_cfg.fov_rad,
+                        robot_cfg.range_m,
+                        memory.occlusion(),
+                    );
+                    let similarity =
+                        position_similarity(&camera, ctx.views, config.similarity_radius_m);
                     out.push(Candidate {
                         side: key,
                         line: *line,
@@ -168,14 +210,23 @@ pub fn view_orientations(target: Vec2, line: &ConstructionLine, fov_rad: f64) ->
         let off = angle_between(mid, end);
         // Turn towards the end so that it lies `inset` inside the view's edge.
         let o = vantage_geometry::wrap_angle(end - off.signum() * inset);
-        if out.iter().all(|v: &f64| angle_between(*v, o).abs() > 5f64.to_radians()) {
+        if out
+            .iter()
+            .all(|v: &f64| angle_between(*v, o).abs() > 5f64.to_radians())
+        {
             out.push(o);
         }
     }
     out
 }
 
-fn path_is_safe(ctx: &StrategyContext<'_>, memory: &ViewMemory, config: &CandidateConfig, from: Vec2, to: Vec2) -> bool {
+fn path_is_safe(
+    ctx: &StrategyContext<'_>,
+    memory: &ViewMemory,
+    config: &CandidateConfig,
+    from: Vec2,
+    to: Vec2,
+) -> bool {
     let radius = ctx.config.robot.radius_m + config.safety_margin_m;
     if !ctx.region.contains(to) || ctx.region.boundary_distance(to) < radius {
         return false;
@@ -195,7 +246,12 @@ fn path_is_safe(ctx: &StrategyContext<'_>, memory: &ViewMemory, config: &Candida
         let n = (len / 0.1).ceil() as usize;
         for k in 0..=n {
             let p = from + dir * (len * k as f64 / n as f64);
-            for q in [p, p + lateral, p - lateral, p + dir * ctx.config.robot.radius_m] {
+            for q in [
+                p,
+                p + lateral,
+                p - lateral,
+                p + dir * ctx.config.robot.radius_m,
+            ] {
                 if (q - from).length() < ctx.config.robot.radius_m + area.cell_m() {
                     continue; // the camera never sees the robot's own footprint
                 }

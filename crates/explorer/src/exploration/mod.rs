@@ -49,6 +49,10 @@ impl Default for ExplorerConfig {
     }
 }
 
+/// Share of the robot's radius taken as certainly free along its path (the rest allows for
+/// odometry error).
+pub const BODY_FRACTION: f64 = 0.5;
+
 /// Why an exploration ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -157,10 +161,19 @@ impl Explorer {
         )
     }
 
-    /// Updates the pose estimate with the move the odometry measured.
+    /// Updates the pose estimate with the move the odometry measured, and tells the world map
+    /// where the robot's body has been (see [`WorldMap::add_body_path`]).
     pub fn apply_odometry(&mut self, measured: &Move) {
+        let before = self.robot_estimate.position;
         if measured.is_valid() {
             self.robot_estimate = measured.apply(&self.robot_estimate);
+        }
+        if (self.robot_estimate.position - before).length() > 1e-9 || self.path.len() == 1 {
+            self.map.add_body_path(
+                before,
+                self.robot_estimate.position,
+                self.config.robot.radius_m * BODY_FRACTION,
+            );
         }
         self.path.push(self.robot_estimate);
     }

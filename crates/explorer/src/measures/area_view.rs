@@ -19,7 +19,10 @@ pub fn area_view_improvement(area: &AreaHistogram, camera: Vec2, visible: &[usiz
         .map(|&i| {
             let w = area.centre(i) - camera;
             let dir = w.y.atan2(w.x);
-            area.directions(i).iter().map(|&p| angle_difference_factor(dir, f64::from(p))).product::<f64>()
+            area.directions(i)
+                .iter()
+                .map(|&p| angle_difference_factor(dir, f64::from(p)))
+                .product::<f64>()
         })
         .sum()
 }

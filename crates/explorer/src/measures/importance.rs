@@ -72,7 +72,11 @@ impl Importance {
 
 /// The surprise (m² of area seen beyond, or short of, the prediction) as a multiplier ≥ 1.
 pub fn surprise_factor(surprise_m2: f64) -> f64 {
-    if surprise_m2.is_finite() { surprise_m2.abs().max(1.0) } else { 1.0 }
+    if surprise_m2.is_finite() {
+        surprise_m2.abs().max(1.0)
+    } else {
+        1.0
+    }
 }
 
 #[cfg(test)]

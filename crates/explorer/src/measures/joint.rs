@@ -42,7 +42,13 @@ impl Normalisation {
 
     /// The three normalised measures (Ĩo, Ĩa, Ĩp), each in [0, 1].
     pub fn apply(&self, io: f64, ia: f64, ip: f64) -> (f64, f64, f64) {
-        let n = |v: f64, m: f64| if v.is_finite() { (v / m).clamp(0.0, 1.0) } else { 0.0 };
+        let n = |v: f64, m: f64| {
+            if v.is_finite() {
+                (v / m).clamp(0.0, 1.0)
+            } else {
+                0.0
+            }
+        };
         (n(io, self.io_max), n(ia, self.ia_max), n(ip, self.ip_max))
     }
 }

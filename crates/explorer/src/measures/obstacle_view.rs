@@ -19,7 +19,14 @@ use crate::view_memory::ObstacleHistogram;
 pub fn obstacle_view_improvement(histogram: &ObstacleHistogram, visible: &[(usize, f64)]) -> f64 {
     visible
         .iter()
-        .map(|&(i, xi)| histogram.bins.get(i).map_or(1.0, |stored| stored.iter().map(|&p| angle_difference_factor(xi, p)).product::<f64>()))
+        .map(|&(i, xi)| {
+            histogram.bins.get(i).map_or(1.0, |stored| {
+                stored
+                    .iter()
+                    .map(|&p| angle_difference_factor(xi, p))
+                    .product::<f64>()
+            })
+        })
         .sum()
 }
 
@@ -29,7 +36,9 @@ mod tests {
 
     #[test]
     fn unseen_bins_count_one_and_repeats_count_nothing() {
-        let h = ObstacleHistogram { bins: vec![vec![], vec![0.3], vec![0.3, -0.3]] };
+        let h = ObstacleHistogram {
+            bins: vec![vec![], vec![0.3], vec![0.3, -0.3]],
+        };
         assert_eq!(obstacle_view_improvement(&h, &[(0, 0.1)]), 1.0);
         assert_eq!(obstacle_view_improvement(&h, &[(1, 0.3)]), 0.0);
         let mirrored = obstacle_view_improvement(&h, &[(1, -0.3)]);

@@ -25,7 +25,9 @@ pub fn position_similarity(candidate: &Pose, previous: &[Pose], radius_m: f64) -
         .iter()
         .filter_map(|p| {
             let d = (p.position - candidate.position).length();
-            (d < radius_m).then(|| (1.0 + (p.heading_rad - candidate.heading_rad).cos()) / 2.0 * (1.0 - d / radius_m))
+            (d < radius_m).then(|| {
+                (1.0 + (p.heading_rad - candidate.heading_rad).cos()) / 2.0 * (1.0 - d / radius_m)
+            })
         })
         .sum()
 }
@@ -42,6 +44,9 @@ mod tests {
         let opposite = position_similarity(&c, &[Pose::new(0.5, 0.0, std::f64::consts::PI)], 3.6);
         assert!(same > far && far > opposite);
         assert!(opposite.abs() < 1e-12);
-        assert_eq!(position_similarity(&c, &[Pose::new(4.0, 0.0, 0.0)], 3.6), 0.0);
+        assert_eq!(
+            position_similarity(&c, &[Pose::new(4.0, 0.0, 0.0)], 3.6),
+            0.0
+        );
     }
 }

@@ -30,7 +30,15 @@ impl AreaHistogram {
         let cell_m = cell_m.max(0.01);
         let nx = (((hi.x - lo.x) / cell_m).ceil() as usize).clamp(1, 10_000);
         let ny = (((hi.y - lo.y) / cell_m).ceil() as usize).clamp(1, 10_000);
-        let mut h = Self { origin: lo, cell_m, nx, ny, inside: vec![false; nx * ny], directions: vec![Vec::new(); nx * ny], inside_count: 0 };
+        let mut h = Self {
+            origin: lo,
+            cell_m,
+            nx,
+            ny,
+            inside: vec![false; nx * ny],
+            directions: vec![Vec::new(); nx * ny],
+            inside_count: 0,
+        };
         for i in 0..nx * ny {
             h.inside[i] = region.contains(h.centre(i));
         }
@@ -61,7 +69,13 @@ impl AreaHistogram {
 
     /// The region cells a camera pose sees (field of view, range, occlusion by the world map),
     /// each once, in index order.
-    pub fn visible_cells(&self, camera: &Pose, fov_rad: f64, range_m: f64, occlusion: &OcclusionGrid) -> Vec<usize> {
+    pub fn visible_cells(
+        &self,
+        camera: &Pose,
+        fov_rad: f64,
+        range_m: f64,
+        occlusion: &OcclusionGrid,
+    ) -> Vec<usize> {
         // Rays close enough that neighbouring rays are at most half a cell apart at full range.
         let rays = ((fov_rad * range_m / (self.cell_m * 0.5)).ceil() as usize).clamp(4, 2048);
         let mut cells = Vec::new();
@@ -93,13 +107,26 @@ impl AreaHistogram {
 
     /// Share of the region's cells seen at least once, in [0, 1] (the explorer's own estimate).
     pub fn seen_fraction(&self) -> f64 {
-        let seen = self.directions.iter().zip(&self.inside).filter(|(d, i)| **i && !d.is_empty()).count();
-        if self.inside_count == 0 { 0.0 } else { seen as f64 / self.inside_count as f64 }
+        let seen = self
+            .directions
+            .iter()
+            .zip(&self.inside)
+            .filter(|(d, i)| **i && !d.is_empty())
+            .count();
+        if self.inside_count == 0 {
+            0.0
+        } else {
+            seen as f64 / self.inside_count as f64
+        }
     }
 
     /// Number of region cells seen at least once.
     pub fn seen_cells(&self) -> usize {
-        self.directions.iter().zip(&self.inside).filter(|(d, i)| **i && !d.is_empty()).count()
+        self.directions
+            .iter()
+            .zip(&self.inside)
+            .filter(|(d, i)| **i && !d.is_empty())
+            .count()
     }
 
     /// True when cell `i` has been seen at least once.
@@ -109,6 +136,8 @@ impl AreaHistogram {
 
     /// Every region cell with its centre and how often it was seen, for pictures.
     pub fn cells(&self) -> impl Iterator<Item = (Vec2, usize)> + '_ {
-        (0..self.inside.len()).filter(|&i| self.inside[i]).map(|i| (self.centre(i), self.directions[i].len()))
+        (0..self.inside.len())
+            .filter(|&i| self.inside[i])
+            .map(|i| (self.centre(i), self.directions[i].len()))
     }
 }

@@ -43,7 +43,11 @@ pub struct ViewMemoryConfig {
 
 impl Default for ViewMemoryConfig {
     fn default() -> Self {
-        Self { obstacle_bin_m: 0.25, area_cell_m: 0.25, occlusion_cell_m: 0.1 }
+        Self {
+            obstacle_bin_m: 0.25,
+            area_cell_m: 0.25,
+            occlusion_cell_m: 0.1,
+        }
     }
 }
 
@@ -80,19 +84,40 @@ impl ViewMemory {
             .obstacles()
             .map(|l| {
                 let q = |v: f64| (v * 1000.0).round() as i64;
-                (l.a, l.b, [q(l.segment.a.x), q(l.segment.a.y), q(l.segment.b.x), q(l.segment.b.y)])
+                (
+                    l.a,
+                    l.b,
+                    [
+                        q(l.segment.a.x),
+                        q(l.segment.a.y),
+                        q(l.segment.b.x),
+                        q(l.segment.b.y),
+                    ],
+                )
             })
             .collect();
         let obstacles: Vec<ConstructionLine> = map.obstacles().collect();
         if signature != self.signature {
             let (lo, hi) = region.bounds();
-            self.occlusion = OcclusionGrid::new(lo, hi, self.config.occlusion_cell_m, obstacles.iter().copied());
+            self.occlusion = OcclusionGrid::new(
+                lo,
+                hi,
+                self.config.occlusion_cell_m,
+                obstacles.iter().copied(),
+            );
             self.area = AreaHistogram::new(region, self.config.area_cell_m);
             self.obstacles = obstacles
                 .iter()
                 .flat_map(|l| {
                     let n = obstacle_histogram::bin_count(l, self.config.obstacle_bin_m);
-                    [Side::Left, Side::Right].map(|s| ((l.a, l.b, s), ObstacleHistogram { bins: vec![Vec::new(); n] }))
+                    [Side::Left, Side::Right].map(|s| {
+                        (
+                            (l.a, l.b, s),
+                            ObstacleHistogram {
+                                bins: vec![Vec::new(); n],
+                            },
+                        )
+                    })
                 })
                 .collect();
             self.signature = signature;
@@ -100,7 +125,9 @@ impl ViewMemory {
             self.rebuilds += 1;
         }
         for view in &views[self.views_recorded.min(views.len())..] {
-            let cells = self.area.visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion);
+            let cells =
+                self.area
+                    .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion);
             self.area.record(view.position, &cells);
             for l in &obstacles {
                 if distance_point_segment(view.position, &l.segment) > robot.range_m {
@@ -108,7 +135,15 @@ impl ViewMemory {
                 }
                 let side = Side::of(l, view.position);
                 let centres = obstacle_histogram::bin_centres(l, self.config.obstacle_bin_m);
-                let seen = obstacle_histogram::visible_bins(l, side, &centres, view, robot.fov_rad, robot.range_m, &self.occlusion);
+                let seen = obstacle_histogram::visible_bins(
+                    l,
+                    side,
+                    &centres,
+                    view,
+                    robot.fov_rad,
+                    robot.range_m,
+                    &self.occlusion,
+                );
                 if let Some(h) = self.obstacles.get_mut(&(l.a, l.b, side)) {
                     for (i, xi) in seen {
                         h.bins[i].push(xi);

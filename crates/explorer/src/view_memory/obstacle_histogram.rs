@@ -25,7 +25,11 @@ pub enum Side {
 impl Side {
     /// The side of `line` that `p` is on (points on the line count as left).
     pub fn of(line: &ConstructionLine, p: Vec2) -> Side {
-        if line.segment.side_of(p) >= 0.0 { Side::Left } else { Side::Right }
+        if line.segment.side_of(p) >= 0.0 {
+            Side::Left
+        } else {
+            Side::Right
+        }
     }
 
     /// The unit normal of `line` pointing into this side.
@@ -48,7 +52,9 @@ pub struct ObstacleHistogram {
 /// Bin centres of a line divided into `ceil(length / bin_m)` equal bins (at least one).
 pub fn bin_centres(line: &ConstructionLine, bin_m: f64) -> Vec<Vec2> {
     let n = bin_count(line, bin_m);
-    (0..n).map(|i| line.segment.point_at((i as f64 + 0.5) / n as f64)).collect()
+    (0..n)
+        .map(|i| line.segment.point_at((i as f64 + 0.5) / n as f64))
+        .collect()
 }
 
 /// Number of bins of a line.
@@ -88,7 +94,9 @@ pub fn visible_bins(
                 return None;
             }
             let xi = view_angle(line, side, c, camera.position)?;
-            occlusion.visible(camera.position, c, Some((line.a, line.b)), 0.15).then_some((i, xi))
+            occlusion
+                .visible(camera.position, c, Some((line.a, line.b)), 0.15)
+                .then_some((i, xi))
         })
         .collect()
 }

@@ -24,18 +24,35 @@ const FREE: (FeatureId, FeatureId) = (FeatureId::MAX, FeatureId::MAX);
 
 impl OcclusionGrid {
     /// Rasterises `lines` onto a grid of `cell_m` covering `lo..hi`.
-    pub fn new(lo: Vec2, hi: Vec2, cell_m: f64, lines: impl Iterator<Item = ConstructionLine>) -> Self {
+    pub fn new(
+        lo: Vec2,
+        hi: Vec2,
+        cell_m: f64,
+        lines: impl Iterator<Item = ConstructionLine>,
+    ) -> Self {
         let origin = lo - Vec2::splat(cell_m);
         let nx = (((hi.x - lo.x) / cell_m).ceil() as usize + 3).clamp(1, 20_000);
         let ny = (((hi.y - lo.y) / cell_m).ceil() as usize + 3).clamp(1, 20_000);
-        let mut grid = Self { origin, cell_m, nx, ny, cells: vec![FREE; nx * ny] };
+        let mut grid = Self {
+            origin,
+            cell_m,
+            nx,
+            ny,
+            cells: vec![FREE; nx * ny],
+        };
         let h = cell_m * 0.25;
         for line in lines {
             let len = line.segment.length();
             let n = (len / (cell_m * 0.25)).ceil() as usize + 1;
             for k in 0..=n {
                 let p = line.segment.point_at(k as f64 / n as f64);
-                for d in [Vec2::ZERO, Vec2::new(h, 0.0), Vec2::new(-h, 0.0), Vec2::new(0.0, h), Vec2::new(0.0, -h)] {
+                for d in [
+                    Vec2::ZERO,
+                    Vec2::new(h, 0.0),
+                    Vec2::new(-h, 0.0),
+                    Vec2::new(0.0, h),
+                    Vec2::new(0.0, -h),
+                ] {
                     if let Some(i) = grid.index(p + d) {
                         grid.cells[i] = (line.a, line.b);
                     }
@@ -57,7 +74,13 @@ impl OcclusionGrid {
     /// True when the straight line from `from` to `to` meets no obstacle cell, ignoring cells of
     /// the line `ignore` (the obstacle being looked at) and the last `end_slack_m` metres
     /// before `to` (a point on a wall is visible from its own side).
-    pub fn visible(&self, from: Vec2, to: Vec2, ignore: Option<(FeatureId, FeatureId)>, end_slack_m: f64) -> bool {
+    pub fn visible(
+        &self,
+        from: Vec2,
+        to: Vec2,
+        ignore: Option<(FeatureId, FeatureId)>,
+        end_slack_m: f64,
+    ) -> bool {
         let d = to - from;
         let len = d.length();
         if len < 1e-9 {
@@ -69,7 +92,9 @@ impl OcclusionGrid {
         let dir = d / len;
         // Skip the first half cell: the camera may stand next to a line.
         for s in 1..=n {
-            let Some(i) = self.index(from + dir * (s as f64 * step)) else { continue };
+            let Some(i) = self.index(from + dir * (s as f64 * step)) else {
+                continue;
+            };
             let c = self.cells[i];
             if c != FREE && Some(c) != ignore {
                 return false;

@@ -102,6 +102,12 @@ pub struct MapView {
     pub camera: Pose,
 }
 
+#[derive(Debug, Clone, Default, PartialEq)]
+struct Evidence {
+    sights: Vec<u32>,
+    body: bool,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Association {
     Known(FeatureId),
@@ -118,8 +124,12 @@ pub struct WorldMap {
     mesh: Mesh,
     sight_lines: Vec<SightLine>,
     views: Vec<MapView>,
-    /// Visibility-line indices crossing each evaluated pair (mesh edges and tested diagonals).
-    crossings: BTreeMap<(FeatureId, FeatureId), Vec<u32>>,
+    /// Visibility-line indices crossing each evaluated pair (mesh edges and tested diagonals),
+    /// and whether the robot's own body has been through it.
+    crossings: BTreeMap<(FeatureId, FeatureId), Evidence>,
+    /// Straight stretches the robot's centre has travelled, with the body radius that swept
+    /// them (metres): free space the robot has occupied.
+    body_paths: Vec<(Segment, f64)>,
     /// Co of the current mesh edges.
     lines: BTreeMap<(FeatureId, FeatureId), f64>,
 }
@@ -312,7 +322,7 @@ impl WorldMap {
                 .filter(|&s| self.sight_crosses(s, key))
                 .collect();
             if let Some(list) = self.crossings.get_mut(&key) {
-                list.extend(extra);
+                list.sights.extend(extra);
             }
         }
 
@@ -372,25 +382,62 @@ impl WorldMap {
         )
     }
 
-    fn crossings_of(&mut self, key: (FeatureId, FeatureId)) -> &Vec<u32> {
+    fn body_crosses(&self, path: &(Segment, f64), (a, b): (FeatureId, FeatureId)) -> bool {
+        let line = Segment::new(self.anchors[a as usize], self.anchors[b as usize]);
+        segment_capsule_clearance(&path.0, &line) < path.1
+    }
+
+    fn evidence_of(&mut self, key: (FeatureId, FeatureId)) -> &Evidence {
         if !self.crossings.contains_key(&key) {
-            let list: Vec<u32> = (0..self.sight_lines.len() as u32)
+            let sights: Vec<u32> = (0..self.sight_lines.len() as u32)
                 .filter(|&s| self.sight_crosses(s, key))
                 .collect();
-            self.crossings.insert(key, list);
+            let body = self.body_paths.iter().any(|p| self.body_crosses(p, key));
+            self.crossings.insert(key, Evidence { sights, body });
         }
         &self.crossings[&key]
     }
 
-    /// Eq 4.1 for the pair `a–b` (a mesh edge or a candidate diagonal), with current Cf values.
+    /// Eq 4.1 for the pair `a–b` (a mesh edge or a candidate diagonal), with current Cf values;
+    /// 0 for a line the robot's own body has been through (see [`WorldMap::add_body_path`]).
     fn co_of(&mut self, a: FeatureId, b: FeatureId) -> f64 {
         let key = edge_key(a, b);
-        let list = self.crossings_of(key).clone();
+        let evidence = self.evidence_of(key).clone();
+        if evidence.body {
+            return 0.0;
+        }
         obstacle_confidence(
-            list.iter().map(|&s| {
+            evidence.sights.iter().map(|&s| {
                 self.features[self.sight_lines[s as usize].feature as usize].confidence()
             }),
         )
+    }
+
+    /// Records that the robot's body (a disc of `radius_m`) travelled from `from` to `to`.
+    ///
+    /// An extension of the visibility constraint of §4.2.1 (not in the thesis): no obstacle can
+    /// pass through a place the robot has occupied, so a construction line closer than
+    /// `radius_m` to the robot's path is violated with certainty (Co = 0). Without it a line
+    /// through the robot's own position — a mesh diagonal no line of sight ever crosses, since
+    /// the offset camera always looks from the features' side — traps the robot (as in the
+    /// `complex` scene's Area 1). Callers pass a radius smaller than the body's to allow for
+    /// odometry error.
+    pub fn add_body_path(&mut self, from: Vec2, to: Vec2, radius_m: f64) {
+        if !(from.is_finite() && to.is_finite() && radius_m.is_finite() && radius_m > 0.0) {
+            return;
+        }
+        let path = (Segment::new(from, to), radius_m);
+        let keys: Vec<_> = self.crossings.keys().copied().collect();
+        for key in keys {
+            if self.body_crosses(&path, key)
+                && let Some(e) = self.crossings.get_mut(&key)
+            {
+                e.body = true;
+            }
+        }
+        self.body_paths.push(path);
+        self.test_diagonals();
+        self.refresh_lines();
     }
 
     /// §4.2.2: for each quadrilateral, keep as its diagonal the line more likely to be an

@@ -15,7 +15,13 @@ pub use view_improvement::{Measure, StoppingRule, ViewImprovement};
 use super::strategy::{ScanOnly, Strategy};
 
 /// Names accepted by [`by_name`].
-pub const NAMES: [&str; 5] = ["joint", "obstacle-view", "area-view", "similarity", "scan-only"];
+pub const NAMES: [&str; 5] = [
+    "joint",
+    "obstacle-view",
+    "area-view",
+    "similarity",
+    "scan-only",
+];
 
 /// A strategy by its command-line name.
 pub fn by_name(name: &str) -> Option<Box<dyn Strategy>> {

@@ -12,9 +12,9 @@
 //!    run is repeatable (§6.1);
 //! 5. stop by the stopping rule (the thesis leaves stopping to an operator, §4.4).
 
+use crate::exploration::Termination;
 use crate::exploration::candidates::{self, Candidate, CandidateConfig};
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
-use crate::exploration::Termination;
 use crate::measures::area_view::area_view_improvement;
 use crate::measures::importance::Importance;
 use crate::measures::joint::{Normalisation, joint_improvement};
@@ -67,7 +67,11 @@ pub struct StoppingRule {
 
 impl Default for StoppingRule {
     fn default() -> Self {
-        Self { joint_epsilon: 0.05, patience: 10, stale_moves: 40 }
+        Self {
+            joint_epsilon: 0.05,
+            patience: 10,
+            stale_moves: 40,
+        }
     }
 }
 
@@ -142,20 +146,39 @@ impl ViewImprovement {
         let cell_area = memory.area().cell_m().powi(2);
         let mut surprise_m2 = 0.0;
         if let (Some(p), Some(camera)) = (self.pending.take(), ctx.views.last()) {
-            let actual = memory.area().visible_cells(camera, robot.fov_rad, robot.range_m, memory.occlusion()).len();
+            let actual = memory
+                .area()
+                .visible_cells(camera, robot.fov_rad, robot.range_m, memory.occlusion())
+                .len();
             if ctx.map.features().len() > p.features_before {
                 surprise_m2 = (actual as f64 - p.predicted_cells as f64) * cell_area;
             }
             // The chosen obstacle, if it still exists: divided by 10 when > 70 % seen.
-            if let Some(line) = ctx.map.obstacles().find(|l| (l.a, l.b) == (p.side.0, p.side.1)) {
+            if let Some(line) = ctx
+                .map
+                .obstacles()
+                .find(|l| (l.a, l.b) == (p.side.0, p.side.1))
+            {
                 let centres = bin_centres(&line, memory.config().obstacle_bin_m);
-                let seen = visible_bins(&line, p.side.2, &centres, camera, robot.fov_rad, robot.range_m, memory.occlusion()).len();
-                self.importance.viewed(p.side, seen as f64 / centres.len() as f64);
+                let seen = visible_bins(
+                    &line,
+                    p.side.2,
+                    &centres,
+                    camera,
+                    robot.fov_rad,
+                    robot.range_m,
+                    memory.occlusion(),
+                )
+                .len();
+                self.importance
+                    .viewed(p.side, seen as f64 / centres.len() as f64);
             }
         }
         // New sides get the initial importance times the surprise; moved lines are amplified.
         for (key, _) in memory.obstacles() {
-            let Some(line) = ctx.map.obstacles().find(|l| (l.a, l.b) == (key.0, key.1)) else { continue };
+            let Some(line) = ctx.map.obstacles().find(|l| (l.a, l.b) == (key.0, key.1)) else {
+                continue;
+            };
             let geom = (line.segment.a, line.segment.b);
             if !self.importance.knows(key) {
                 self.importance.discover(*key, surprise_m2);
@@ -183,7 +206,17 @@ impl ViewImprovement {
             Measure::Similarity => -ip,
             Measure::Joint => ij,
         };
-        Scored { score, io, ia, ip, io_n, ia_n, ip_n, oi, ij }
+        Scored {
+            score,
+            io,
+            ia,
+            ip,
+            io_n,
+            ia_n,
+            ip_n,
+            oi,
+            ij,
+        }
     }
 }
 
@@ -207,7 +240,10 @@ impl Strategy for ViewImprovement {
 
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
         let robot = ctx.config.robot;
-        let mut memory = self.memory.take().unwrap_or_else(|| ViewMemory::new(self.memory_config, ctx.region));
+        let mut memory = self
+            .memory
+            .take()
+            .unwrap_or_else(|| ViewMemory::new(self.memory_config, ctx.region));
         memory.update(ctx.region, ctx.map, ctx.views, &robot);
         self.feed_back(ctx, &memory);
 
@@ -227,7 +263,12 @@ impl Strategy for ViewImprovement {
         }
 
         let candidates = candidates::generate(ctx, &memory, &self.candidates);
-        let norm = Normalisation::for_camera(robot.fov_rad, robot.range_m, memory.config().obstacle_bin_m, memory.config().area_cell_m);
+        let norm = Normalisation::for_camera(
+            robot.fov_rad,
+            robot.range_m,
+            memory.config().obstacle_bin_m,
+            memory.config().area_cell_m,
+        );
         let mut best: Option<(usize, Scored)> = None;
         for (i, c) in candidates.iter().enumerate() {
             let s = self.score(c, &memory, &norm);
@@ -254,7 +295,11 @@ impl Strategy for ViewImprovement {
             }
         }
         let c = &candidates[index];
-        self.pending = Some(Pending { side: c.side, predicted_cells: c.visible_cells.len(), features_before: features });
+        self.pending = Some(Pending {
+            side: c.side,
+            predicted_cells: c.visible_cells.len(),
+            features_before: features,
+        });
         let decision = Decision {
             mv: c.mv,
             label: self.measure.name().to_string(),

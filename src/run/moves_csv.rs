@@ -1,0 +1,56 @@
+//! `moves.csv`: one row per move — pose, r, θ, the chosen obstacle, its Oi, the scores and the
+//! new features found.
+
+use super::MoveRecord;
+
+/// The CSV text of a run's moves.
+pub fn moves_csv(moves: &[MoveRecord]) -> String {
+    let mut out = String::from(
+        "move,scan,true_x,true_y,true_heading_deg,est_x,est_y,est_heading_deg,r_m,theta_deg,view_deg,obstacle_a,obstacle_b,oi,score,ij,io,ia,ip,candidates,new_features,collided,distance_m,area_seen_pct,obstacles_seen_pct\n",
+    );
+    for m in moves {
+        let part = |name: &str| {
+            m.decision
+                .parts
+                .iter()
+                .find(|(n, _)| n == name)
+                .map(|(_, v)| *v)
+        };
+        let opt = |v: Option<f64>| v.map(|v| format!("{v:.6}")).unwrap_or_default();
+        let (a, b) = m
+            .decision
+            .obstacle
+            .map(|(a, b)| (a.to_string(), b.to_string()))
+            .unwrap_or_default();
+        let mv = &m.decision.mv;
+        out.push_str(&format!(
+            "{},{},{:.4},{:.4},{:.3},{:.4},{:.4},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.6},{},{},{},{},{},{},{},{:.4},{:.3},{:.3}\n",
+            m.index,
+            u8::from(m.scan),
+            m.true_pose.position.x,
+            m.true_pose.position.y,
+            m.true_pose.heading_rad.to_degrees(),
+            m.estimated_pose.position.x,
+            m.estimated_pose.position.y,
+            m.estimated_pose.heading_rad.to_degrees(),
+            mv.drive_m,
+            mv.rotate_rad.to_degrees(),
+            mv.turn_rad.to_degrees(),
+            a,
+            b,
+            opt(part("Oi")),
+            m.decision.score,
+            opt(part("IJ")),
+            opt(part("Io")),
+            opt(part("Ia")),
+            opt(part("Ip")),
+            m.decision.candidates,
+            m.new_features,
+            u8::from(m.collided),
+            m.distance_m,
+            m.area_seen_pct,
+            m.obstacles_seen_pct
+        ));
+    }
+    out
+}

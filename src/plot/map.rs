@@ -32,6 +32,11 @@ pub fn draw_run_map(result: &RunResult, scene: &vantage_sim::Scene, out: &Path) 
                 canvas.rect(corner, corner + Vec2::splat(cell), RGBColor(250, 235, 215))?;
             }
         }
+        let free = result.explorer.free_space();
+        let fc = free.cell_m();
+        for corner in free.cells() {
+            canvas.rect(corner, corner + Vec2::splat(fc), RGBColor(200, 220, 245))?;
+        }
         for sgm in scene.segments() {
             canvas.line(sgm.segment.a, sgm.segment.b, RGBColor(170, 170, 170), 5)?;
         }

@@ -9,6 +9,7 @@
 //! | [`robot`] | §2.2, §3.1 | the robot's own geometry (radius, camera offset, field of view, range) and its moves |
 //! | [`region`] | §4.1 | the explorable region, the mission's one restriction |
 //! | [`world_map`] | §4.2, eq 2.13, eq 4.1 | world features, the triangulated mesh, construction lines and Co |
+//! | [`free_space`] | — (ours) | floor proven free by the fans of lines of sight, for safe paths |
 //! | [`view_memory`] | §4.3.1, §4.3.2 | obstacle histograms and the seen-area histogram |
 //! | [`measures`] | eq 4.2–4.4, eq 5.1, §5.2.1 | Io, Ia, Ip, joint improvement IJ, obstacle importance Oi |
 //! | [`exploration`] | §4.4, Ch 5 | the explorer loop: initial scan, candidates, strategies, stopping |
@@ -18,6 +19,7 @@
 //! [`observation::CornerObservation`]s and executing [`robot::Move`]s.
 
 pub mod exploration;
+pub mod free_space;
 pub mod measures;
 pub mod observation;
 pub mod region;

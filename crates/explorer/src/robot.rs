@@ -30,7 +30,7 @@ impl Default for RobotConfig {
             radius_m: 0.25,
             camera_offset_m: [0.15, 0.0],
             fov_rad: 60f64.to_radians(),
-            range_m: 5.0,
+            range_m: 6.0,
         }
     }
 }

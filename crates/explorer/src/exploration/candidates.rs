@@ -25,8 +25,12 @@ pub struct CandidateConfig {
     pub moves_m: Vec<f64>,
     /// Extra clearance beyond the robot's radius on every path, metres. Default 0.05.
     pub safety_margin_m: f64,
-    /// Require paths to cross only area already seen. Default true.
+    /// Require paths to cross only area already seen, unless they stay in certified free
+    /// space. Default true.
     pub require_seen_path: bool,
+    /// Accept paths in certified free space (see [`crate::free_space`]) even where the
+    /// seen-area rule would not. Default true.
+    pub require_free_path: bool,
     /// Radius D of the similarity measure, metres (eq 4.4: 3r, with r the largest move).
     pub similarity_radius_m: f64,
 }
@@ -34,9 +38,10 @@ pub struct CandidateConfig {
 impl Default for CandidateConfig {
     fn default() -> Self {
         Self {
-            moves_m: vec![0.0, 0.4, 1.2],
+            moves_m: vec![0.0, 0.4, 1.2, 2.5],
             safety_margin_m: 0.05,
             require_seen_path: true,
+            require_free_path: true,
             similarity_radius_m: 3.6,
         }
     }
@@ -234,8 +239,11 @@ fn path_is_safe(
     if (to - from).length() < 1e-9 {
         return true;
     }
-    if !ctx.map.path_is_feasible(from, to, radius) {
+    if !ctx.map.path_is_safe(from, to, radius) {
         return false;
+    }
+    if config.require_free_path && ctx.free.path_is_free(from, to, ctx.config.robot.radius_m) {
+        return true;
     }
     if config.require_seen_path {
         let area = memory.area();

@@ -13,6 +13,7 @@ pub mod strategy;
 
 pub use strategy::{Decision, Strategy, StrategyContext};
 
+use crate::free_space::FreeSpace;
 use crate::observation::CornerObservation;
 use crate::region::Region;
 use crate::robot::{Move, RobotConfig};
@@ -53,6 +54,9 @@ impl Default for ExplorerConfig {
 /// odometry error).
 pub const BODY_FRACTION: f64 = 0.5;
 
+/// Cell of the free-space certificate, metres.
+pub const FREE_CELL_M: f64 = 0.05;
+
 /// Why an exploration ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -75,6 +79,7 @@ pub struct Explorer {
     config: ExplorerConfig,
     region: Region,
     map: WorldMap,
+    free: FreeSpace,
     robot_estimate: Pose,
     /// Camera poses (estimated) of every view taken, in order.
     views: Vec<Pose>,
@@ -86,9 +91,12 @@ pub struct Explorer {
 impl Explorer {
     /// An explorer that believes it starts at `start` (the origin of its map frame) in `region`.
     pub fn new(config: ExplorerConfig, region: Region, start: Pose) -> Self {
+        let mut free = FreeSpace::new(&region, FREE_CELL_M, 0.0);
+        free.add_disc_path(start.position, start.position, config.robot.radius_m);
         Self {
             config,
             region,
+            free,
             map: WorldMap::new(config.map),
             robot_estimate: start,
             views: Vec::new(),
@@ -105,6 +113,11 @@ impl Explorer {
     /// The world map.
     pub fn map(&self) -> &WorldMap {
         &self.map
+    }
+
+    /// The certified free space.
+    pub fn free_space(&self) -> &FreeSpace {
+        &self.free
     }
 
     /// The explorable region.
@@ -141,10 +154,14 @@ impl Explorer {
     pub fn observe(&mut self, corners: &[CornerObservation]) -> Result<MapUpdate, MapError> {
         let camera = self.camera_estimate();
         let sigma2 = self.config.observation_sigma_m.powi(2);
-        let observations: Vec<FeatureObservation> = corners
+        let in_world: Vec<Vec2> = corners
             .iter()
             .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
             .map(|c| camera.transform_point(c.point_in_camera()))
+            .collect();
+        self.free.add_view(camera.position, &in_world);
+        let observations: Vec<FeatureObservation> = in_world
+            .into_iter()
             .filter(|p| self.region.accepts_feature(*p))
             .map(|position| FeatureObservation {
                 position,
@@ -189,6 +206,7 @@ impl Explorer {
             config: &self.config,
             region: &self.region,
             map: &self.map,
+            free: &self.free,
             robot: self.robot_estimate,
             views: &self.views,
             path: &self.path,

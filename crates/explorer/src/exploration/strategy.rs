@@ -16,6 +16,8 @@ pub struct StrategyContext<'a> {
     pub region: &'a Region,
     /// The world map.
     pub map: &'a WorldMap,
+    /// Floor proven free (see [`crate::free_space`]).
+    pub free: &'a crate::free_space::FreeSpace,
     /// The robot's pose estimate.
     pub robot: Pose,
     /// Camera poses of every view so far.

@@ -134,6 +134,55 @@ impl AreaHistogram {
         !self.directions[i].is_empty()
     }
 
+    /// Unseen region area (m²) in the band of `depth_m` behind a segment, on the side opposite
+    /// to `front_normal` (a unit normal pointing to the viewer's side): the area the segment may
+    /// hide.
+    pub fn unseen_behind(
+        &self,
+        segment: &vantage_geometry::Segment,
+        front_normal: Vec2,
+        depth_m: f64,
+    ) -> f64 {
+        let d = segment.delta();
+        let len2 = d.length_squared();
+        if len2 < 1e-12 {
+            return 0.0;
+        }
+        let back = -front_normal;
+        let corners = [
+            segment.a,
+            segment.b,
+            segment.a + back * depth_m,
+            segment.b + back * depth_m,
+        ];
+        let lo = corners
+            .iter()
+            .fold(Vec2::splat(f64::INFINITY), |m, p| m.min(*p));
+        let hi = corners
+            .iter()
+            .fold(Vec2::splat(f64::NEG_INFINITY), |m, p| m.max(*p));
+        let q0 = ((lo - self.origin) / self.cell_m).floor().max(Vec2::ZERO);
+        let q1 = ((hi - self.origin) / self.cell_m).ceil();
+        let (x0, y0) = (q0.x as usize, q0.y as usize);
+        let (x1, y1) = ((q1.x as usize).min(self.nx), (q1.y as usize).min(self.ny));
+        let mut count = 0usize;
+        for y in y0..y1 {
+            for x in x0..x1 {
+                let i = y * self.nx + x;
+                if !self.inside[i] || !self.directions[i].is_empty() {
+                    continue;
+                }
+                let c = self.centre(i);
+                let t = (c - segment.a).dot(d) / len2;
+                let depth = (c - segment.a).dot(back);
+                if (0.0..=1.0).contains(&t) && depth > 0.0 && depth <= depth_m {
+                    count += 1;
+                }
+            }
+        }
+        count as f64 * self.cell_m * self.cell_m
+    }
+
     /// Every region cell with its centre and how often it was seen, for pictures.
     pub fn cells(&self) -> impl Iterator<Item = (Vec2, usize)> + '_ {
         (0..self.inside.len())

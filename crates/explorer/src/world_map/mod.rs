@@ -17,6 +17,7 @@
 pub mod confidence;
 pub mod feature;
 pub mod mesh;
+pub mod pairs;
 
 pub use confidence::{OBSTACLE_CO, SightLine, obstacle_confidence};
 pub use feature::{Covariance, FeatureId, WorldFeature, feature_confidence};
@@ -44,6 +45,8 @@ pub struct WorldMapConfig {
     /// Inner margin of the field of view when counting S (a feature at the very edge of the
     /// view may be missed by any sensor), radians.
     pub seen_fov_margin_rad: f64,
+    /// Longest feature pair tracked as a possible wall for path safety, metres. Default 15.
+    pub max_pair_length_m: f64,
 }
 
 impl Default for WorldMapConfig {
@@ -54,6 +57,7 @@ impl Default for WorldMapConfig {
             anchor_move_m: 0.01,
             max_diagonal_passes: 8,
             seen_fov_margin_rad: 1f64.to_radians(),
+            max_pair_length_m: 15.0,
         }
     }
 }
@@ -130,6 +134,10 @@ pub struct WorldMap {
     /// Straight stretches the robot's centre has travelled, with the body radius that swept
     /// them (metres): free space the robot has occupied.
     body_paths: Vec<(Segment, f64)>,
+    /// Never-crossed feature pairs (possible walls the mesh may lack), for path safety.
+    pairs: pairs::PairWalls,
+    /// Per feature: confident enough that its lines of sight clear pairs.
+    clearing: Vec<bool>,
     /// Co of the current mesh edges.
     lines: BTreeMap<(FeatureId, FeatureId), f64>,
 }
@@ -147,8 +155,14 @@ impl WorldMap {
     pub fn new(config: WorldMapConfig) -> Self {
         Self {
             config,
+            pairs: pairs::PairWalls::new(config.max_pair_length_m),
             ..Default::default()
         }
+    }
+
+    /// The never-crossed feature pairs.
+    pub fn pair_walls(&self) -> &pairs::PairWalls {
+        &self.pairs
     }
 
     /// The settings.
@@ -261,6 +275,7 @@ impl WorldMap {
                         confidence_override: obs.confidence,
                     });
                     self.anchors.push(obs.position);
+                    self.clearing.push(false);
                     observed_now.push(true);
                     update.new_features.push(id);
                     update.observed.push(id);
@@ -314,6 +329,7 @@ impl WorldMap {
         }
         let new_sights: Vec<u32> =
             (first_new_sight as u32..self.sight_lines.len() as u32).collect();
+        self.update_pairs(&update);
         let keys: Vec<_> = self.crossings.keys().copied().collect();
         for key in keys {
             let extra: Vec<u32> = new_sights
@@ -367,6 +383,57 @@ impl WorldMap {
             }
         }
         out
+    }
+
+    fn update_pairs(&mut self, update: &MapUpdate) {
+        let threshold = pairs::CLEARING_CONFIDENCE;
+        for &id in update.new_features.iter().chain(&update.moved) {
+            self.pairs.remove_feature(id);
+        }
+        // Features that became confident enough now clear with all their lines of sight;
+        // already-confident ones with the newest.
+        let newly_confident: Vec<FeatureId> = update
+            .observed
+            .iter()
+            .copied()
+            .filter(|&id| {
+                self.features[id as usize].confidence() >= threshold && !self.clearing[id as usize]
+            })
+            .collect();
+        for &id in &newly_confident {
+            self.clearing[id as usize] = true;
+        }
+        let sights: Vec<(Vec2, Vec2, FeatureId)> = self
+            .sight_lines
+            .iter()
+            .filter(|s| self.clearing[s.feature as usize])
+            .map(|s| (s.from, self.anchors[s.feature as usize], s.feature))
+            .collect();
+        let others: Vec<(FeatureId, Vec2)> = (0..self.features.len())
+            .map(|i| (i as FeatureId, self.anchors[i]))
+            .collect();
+        for &id in update.new_features.iter().chain(&update.moved) {
+            self.pairs.add_feature(
+                id,
+                self.anchors[id as usize],
+                &others,
+                &sights,
+                &self.body_paths,
+            );
+        }
+        let camera = self.views.last().map(|v| v.camera.position);
+        for &(from, to, fid) in &sights {
+            let fresh = Some(from) == camera && update.observed.contains(&fid);
+            if fresh || newly_confident.contains(&fid) {
+                self.pairs.add_sight(from, to, fid);
+            }
+        }
+    }
+
+    /// §4.2.1 plus the pair check: a straight move of a disc is safe when it passes no obstacle
+    /// line and keeps clear of every never-crossed feature pair (see [`pairs`]).
+    pub fn path_is_safe(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+        self.path_is_feasible(from, to, radius_m) && self.pairs.path_is_clear(from, to, radius_m)
     }
 
     fn sight_crosses(&self, sight: u32, (a, b): (FeatureId, FeatureId)) -> bool {
@@ -435,6 +502,7 @@ impl WorldMap {
                 e.body = true;
             }
         }
+        self.pairs.add_body(&path.0, path.1);
         self.body_paths.push(path);
         self.test_diagonals();
         self.refresh_lines();

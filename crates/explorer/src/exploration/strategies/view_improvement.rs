@@ -69,8 +69,8 @@ impl Default for StoppingRule {
     fn default() -> Self {
         Self {
             joint_epsilon: 0.05,
-            patience: 10,
-            stale_moves: 40,
+            patience: 25,
+            stale_moves: 1000,
         }
     }
 }
@@ -97,6 +97,7 @@ pub struct ViewImprovement {
     stale: usize,
     best_seen_cells: usize,
     last_features: usize,
+    frontier_weight: bool,
 }
 
 impl ViewImprovement {
@@ -115,7 +116,18 @@ impl ViewImprovement {
             stale: 0,
             best_seen_cells: 0,
             last_features: 0,
+            frontier_weight: false,
         }
+    }
+
+    /// Weights obstacle importance by the unseen area hidden behind the obstacle (default on;
+    /// off reproduces the thesis' importance exactly). An extension in the direction of §6.2
+    /// (DESIGN.md E7): Oi of §5.2.1 only learns about hidden area after a surprise; weighting
+    /// by `1 + unseen m²` in a 1 m band behind the obstacle points the robot at the obstacles
+    /// most likely to hide something before it is surprised.
+    pub fn with_frontier_weight(mut self, on: bool) -> Self {
+        self.frontier_weight = on;
+        self
     }
 
     /// Replaces the stopping rule.
@@ -199,7 +211,12 @@ impl ViewImprovement {
         let ip = c.similarity;
         let (io_n, ia_n, ip_n) = norm.apply(io, ia, ip);
         let oi = self.importance.get(&c.side);
-        let ij = joint_improvement(oi, io_n, ia_n, ip_n);
+        let hidden = if self.frontier_weight {
+            hidden_behind(memory, c)
+        } else {
+            0.0
+        };
+        let ij = joint_improvement(oi * (1.0 + hidden), io_n, ia_n, ip_n);
         let score = match self.measure {
             Measure::ObstacleView => io,
             Measure::AreaView => ia,
@@ -216,8 +233,20 @@ impl ViewImprovement {
             ip_n,
             oi,
             ij,
+            hidden,
         }
     }
+}
+
+/// Depth of the band behind an obstacle searched for unseen area, metres.
+pub const HIDDEN_BAND_M: f64 = 1.0;
+
+/// Unseen area (m²) in the band behind the candidate's obstacle, as seen from its side.
+fn hidden_behind(memory: &ViewMemory, c: &Candidate) -> f64 {
+    let front = c.side.2.normal(&c.line);
+    memory
+        .area()
+        .unseen_behind(&c.line.segment, front, HIDDEN_BAND_M)
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -231,6 +260,7 @@ struct Scored {
     ip_n: f64,
     oi: f64,
     ij: f64,
+    hidden: f64,
 }
 
 impl Strategy for ViewImprovement {
@@ -315,6 +345,7 @@ impl Strategy for ViewImprovement {
                 ("Ia_n".into(), s.ia_n),
                 ("Ip_n".into(), s.ip_n),
                 ("Oi".into(), s.oi),
+                ("hidden_m2".into(), s.hidden),
                 ("r".into(), c.r_m),
             ],
             candidates: candidates.len(),

@@ -1,0 +1,109 @@
+//! Hypothetical walls between every pair of features, for path safety.
+//!
+//! The mesh holds only some of the lines between features (a triangulation), and the diagonal
+//! test of §4.2.2 can repair only one quadrilateral at a time. A long real wall whose two
+//! ends are known may therefore be missing from the mesh when other features lie near it —
+//! and a path through it looks feasible. For safety the planner also avoids every segment
+//! between two features that no line of sight (of a feature with some confidence) and no
+//! pass of the robot's body has ever crossed: it might be a wall.
+//!
+//! Pairs longer than `max_length_m` are not tracked (the cost is quadratic in the features).
+
+use super::feature::FeatureId;
+use std::collections::BTreeMap;
+use vantage_geometry::{Segment, Vec2, segment_capsule_clearance, segments_intersect_properly};
+
+/// A sight line must come from a feature at least this confident to clear a pair.
+pub const CLEARING_CONFIDENCE: f64 = 0.3;
+
+/// The never-crossed feature pairs.
+#[derive(Debug, Clone, Default)]
+pub struct PairWalls {
+    max_length_m: f64,
+    /// Uncrossed pairs (lower id first) with their segments.
+    open: BTreeMap<(FeatureId, FeatureId), Segment>,
+}
+
+impl PairWalls {
+    /// Tracks pairs up to `max_length_m` long.
+    pub fn new(max_length_m: f64) -> Self {
+        Self {
+            max_length_m,
+            open: BTreeMap::new(),
+        }
+    }
+
+    /// Adds the pairs of a new feature with every earlier one, minus those already crossed by
+    /// `sights` (from, to-feature position, feature id) or by `bodies`.
+    pub fn add_feature(
+        &mut self,
+        id: FeatureId,
+        at: Vec2,
+        others: &[(FeatureId, Vec2)],
+        sights: &[(Vec2, Vec2, FeatureId)],
+        bodies: &[(Segment, f64)],
+    ) {
+        for &(o, p) in others {
+            if o == id || (p - at).length() > self.max_length_m || (p - at).length() < 1e-6 {
+                continue;
+            }
+            let seg = Segment::new(at, p);
+            let crossed = sights.iter().any(|(f, t, fid)| {
+                *fid != id
+                    && *fid != o
+                    && segments_intersect_properly(&Segment::new(*f, *t), &seg, 0.01)
+            }) || bodies
+                .iter()
+                .any(|(b, r)| segment_capsule_clearance(b, &seg) < *r);
+            if !crossed {
+                self.open
+                    .insert(if id < o { (id, o) } else { (o, id) }, seg);
+            }
+        }
+    }
+
+    /// Removes the pairs a new line of sight (to feature `target`) crosses.
+    pub fn add_sight(&mut self, from: Vec2, to: Vec2, target: FeatureId) {
+        let sight = Segment::new(from, to);
+        self.open.retain(|(a, b), seg| {
+            *a == target || *b == target || !segments_intersect_properly(&sight, seg, 0.01)
+        });
+    }
+
+    /// Removes the pairs the robot's body passed through.
+    pub fn add_body(&mut self, path: &Segment, radius_m: f64) {
+        self.open
+            .retain(|_, seg| segment_capsule_clearance(path, seg) >= radius_m);
+    }
+
+    /// Forgets every pair touching a feature (before re-adding it at a new position).
+    pub fn remove_feature(&mut self, id: FeatureId) {
+        self.open.retain(|(a, b), _| *a != id && *b != id);
+    }
+
+    /// True when a disc of `radius_m` moving from `from` to `to` keeps `radius_m` from every
+    /// never-crossed pair.
+    pub fn path_is_clear(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+        let path = Segment::new(from, to);
+        let lo = from.min(to) - Vec2::splat(radius_m);
+        let hi = from.max(to) + Vec2::splat(radius_m);
+        self.open.values().all(|s| {
+            let (slo, shi) = (s.a.min(s.b), s.a.max(s.b));
+            shi.x < lo.x
+                || shi.y < lo.y
+                || slo.x > hi.x
+                || slo.y > hi.y
+                || segment_capsule_clearance(&path, s) >= radius_m
+        })
+    }
+
+    /// Number of pairs still uncrossed.
+    pub fn len(&self) -> usize {
+        self.open.len()
+    }
+
+    /// True when no pair is tracked.
+    pub fn is_empty(&self) -> bool {
+        self.open.is_empty()
+    }
+}

@@ -2,6 +2,7 @@
 //!
 //! | module | thesis | what |
 //! |---|---|---|
+//! | [`import`] | — | importers of real maps (ROS/nav2, HouseExpo, bare images) and a generator of office plans |
 //! | [`scene`] | §4.1, §4.4, §5.4, §5.5, §3.5.4 | scenes: walls, explorable region, start pose; file format and built-ins |
 //! | [`sensor`] | §1.4, §4.4 | the corner look-up-table sensor, line of sight |
 //! | [`robot`] | §2.2, §3.1 | the simulated robot: moves, bumper, odometry noise |
@@ -10,6 +11,7 @@
 //! The explorer (`vantage_explorer`) does not depend on this crate; it is handed observations
 //! made here. Metrics read ground truth from here too, separately from the explorer.
 
+pub mod import;
 pub mod index;
 pub mod metrics;
 pub mod robot;

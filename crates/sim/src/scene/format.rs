@@ -321,10 +321,14 @@ fn field_from_toml_error(e: &toml::de::Error) -> String {
     "file".into()
 }
 
-/// Loads a scene by built-in name or file path.
+/// Loads a scene by built-in name or file path. Map files (`.yaml`, `.json`, `.png@RES`,
+/// `.pgm@RES`) and `generated:SEED[:ROOMS]` go to the importers ([`crate::import::load_spec`]).
 pub fn load(name_or_path: &str, robot_radius_m: f64) -> Result<Scene, SceneError> {
     if let Some(scene) = super::builtin::by_name(name_or_path) {
         return scene.validated(name_or_path, robot_radius_m);
+    }
+    if let Some(result) = crate::import::load_spec(name_or_path, robot_radius_m) {
+        return result;
     }
     let path = Path::new(name_or_path);
     if !path.exists() {

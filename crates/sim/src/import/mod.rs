@@ -1,0 +1,349 @@
+//! Importers: real maps and generated floor plans as Vantage scenes.
+//!
+//! | module | reads | how |
+//! |---|---|---|
+//! | [`ros`] | ROS `map_server` / nav2 YAML + PGM/PNG, or a bare image with a resolution | nav2 `map_io` pixel semantics, then [`raster`] |
+//! | [`raster`] | an occupancy grid | free component → marching-squares boundary → simplified walls and region, start by distance transform |
+//! | [`houseexpo`] | HouseExpo JSON | the boundary polygon is the region and one closed wall |
+//! | [`generate`] | a seed | office-like plans: rooms, corridors, doors, furniture |
+//!
+//! Every importer returns a validated [`Scene`] or a [`SceneError`] naming the file, the field
+//! and the reason; none panics on user data.
+//!
+//! # Names accepted by `scene::format::load`
+//!
+//! Besides built-in names and `.toml` files, [`load_spec`] accepts:
+//! - `map.yaml` / `map.yml` — a ROS map;
+//! - `plan.json` — a HouseExpo plan;
+//! - `image.png@0.05` / `image.pgm@0.05` — a bare image at 0.05 m per pixel (a bare image
+//!   without `@RES` is refused with a message asking for one: a resolution cannot be guessed);
+//! - `generated:SEED` or `generated:SEED:ROOMS` — a generated office plan
+//!   ([`generate::DEFAULT_ROOMS`] rooms by default).
+
+pub mod generate;
+pub mod houseexpo;
+pub mod raster;
+pub mod ros;
+
+use crate::scene::{Scene, SceneError};
+use raster::{RasterOptions, RasterReport};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+use vantage_geometry::Pose;
+
+/// Options shared by the importers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ImportOptions {
+    /// The robot's radius, metres.
+    pub robot_radius_m: f64,
+    /// The start pose; automatic when `None`.
+    pub start: Option<Pose>,
+    /// Metres per pixel for a bare image (no YAML).
+    pub resolution_m: Option<f64>,
+    /// Polyline simplification tolerance, cells.
+    pub simplify_tolerance_cells: f64,
+    /// Obstacles (holes in the free space) smaller than this are dropped, metres; `None` uses
+    /// the robot's radius.
+    pub min_obstacle_m: Option<f64>,
+}
+
+impl ImportOptions {
+    /// Defaults for a robot of this radius.
+    pub fn new(robot_radius_m: f64) -> Self {
+        Self {
+            robot_radius_m,
+            start: None,
+            resolution_m: None,
+            simplify_tolerance_cells: 1.0,
+            min_obstacle_m: None,
+        }
+    }
+
+    fn raster(&self) -> RasterOptions {
+        RasterOptions {
+            robot_radius_m: self.robot_radius_m,
+            start: self.start,
+            simplify_tolerance_cells: self.simplify_tolerance_cells,
+            min_obstacle_m: self.min_obstacle_m,
+        }
+    }
+}
+
+/// The kinds of file the importers read, by extension.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MapFormat {
+    /// `.yaml` / `.yml`.
+    RosYaml,
+    /// `.json`.
+    HouseExpo,
+    /// `.png` / `.pgm`.
+    RawImage,
+}
+
+impl MapFormat {
+    /// The format a path's extension names, if any (case-insensitive).
+    pub fn of(path: &Path) -> Option<Self> {
+        let ext = path.extension()?.to_string_lossy().to_ascii_lowercase();
+        match ext.as_str() {
+            "yaml" | "yml" => Some(Self::RosYaml),
+            "json" => Some(Self::HouseExpo),
+            "png" | "pgm" => Some(Self::RawImage),
+            _ => None,
+        }
+    }
+}
+
+/// A scene and, for raster maps, what the conversion did.
+#[derive(Debug, Clone)]
+pub struct Imported {
+    /// The validated scene.
+    pub scene: Scene,
+    /// Raster statistics (ROS maps and bare images).
+    pub raster: Option<RasterReport>,
+}
+
+/// Imports a map file by its extension.
+pub fn import_path(path: &Path, opts: &ImportOptions) -> Result<Imported, SceneError> {
+    let source = path.display().to_string();
+    let format = MapFormat::of(path).ok_or_else(|| {
+        SceneError::new(
+            &source,
+            "file",
+            "unknown map format: expected .yaml/.yml (ROS map), .json (HouseExpo), .png/.pgm (image)",
+        )
+    })?;
+    if !path.is_file() {
+        return Err(SceneError::new(&source, "file", "no such file"));
+    }
+    match format {
+        MapFormat::RosYaml => ros::load_yaml(path, opts).map(|(scene, r)| Imported {
+            scene,
+            raster: Some(r),
+        }),
+        MapFormat::HouseExpo => houseexpo::load_json(path, opts).map(|scene| Imported {
+            scene,
+            raster: None,
+        }),
+        MapFormat::RawImage => {
+            let resolution = opts.resolution_m.ok_or_else(|| {
+                let beside = path.with_extension("yaml");
+                let hint = if beside.is_file() {
+                    format!(" (or import {} beside it)", beside.display())
+                } else {
+                    String::new()
+                };
+                SceneError::new(
+                    &source,
+                    "resolution",
+                    format!(
+                        "a bare image needs its resolution: pass --resolution M, or name it as {source}@M (metres per pixel){hint}"
+                    ),
+                )
+            })?;
+            ros::load_raw_image(path, resolution, opts).map(|(scene, r)| Imported {
+                scene,
+                raster: Some(r),
+            })
+        }
+    }
+}
+
+/// Loads `spec` if it names something the importers read (see the module docs): `None` when it
+/// is neither a map file nor `generated:…`, so the caller can try other sources.
+pub fn load_spec(spec: &str, robot_radius_m: f64) -> Option<Result<Scene, SceneError>> {
+    if let Some(rest) = spec.strip_prefix("generated:") {
+        return Some(generate::by_spec(rest, spec).and_then(|s| s.validated(spec, robot_radius_m)));
+    }
+    let mut opts = ImportOptions::new(robot_radius_m);
+    let mut path = Path::new(spec);
+    if let Some((before, after)) = spec.rsplit_once('@') {
+        if MapFormat::of(Path::new(before)) == Some(MapFormat::RawImage) {
+            match after.parse::<f64>() {
+                Ok(r) => opts.resolution_m = Some(r),
+                Err(_) => {
+                    return Some(Err(SceneError::new(
+                        before,
+                        "resolution",
+                        format!("`@{after}` is not a number of metres per pixel"),
+                    )));
+                }
+            }
+            path = Path::new(before);
+        }
+    }
+    MapFormat::of(path)?;
+    Some(import_path(path, &opts).map(|i| i.scene))
+}
+
+/// The file stem as a scene name.
+pub(crate) fn file_stem(path: &Path) -> String {
+    path.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "map".into())
+}
+
+/// One map in a survey of a folder.
+#[derive(Debug, Clone)]
+pub struct SurveyRow {
+    /// The sub-folder (set) the map is in.
+    pub set: String,
+    /// The file.
+    pub path: PathBuf,
+    /// Wall-clock import time, milliseconds (a measurement for reports, never asserted).
+    pub millis: f64,
+    /// The result.
+    pub outcome: Result<SurveyOk, SceneError>,
+}
+
+/// A map that imported.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SurveyOk {
+    /// Closed walls (outer boundary + obstacles).
+    pub walls: usize,
+    /// Wall segments.
+    pub segments: usize,
+    /// Region area, m².
+    pub region_area_m2: f64,
+    /// Width and height of the scene's bounds, metres.
+    pub extent_m: (f64, f64),
+    /// Free / occupied / unknown cells, for raster maps.
+    pub counts: Option<(usize, usize, usize)>,
+    /// Obstacles dropped as speckle, for raster maps.
+    pub specks_dropped: usize,
+    /// The simplification tolerance used for the region, cells (raster maps).
+    pub tolerance_used_cells: Option<f64>,
+}
+
+/// Every importable file under `dir` (recursively, sorted): YAML and JSON files, and images
+/// that no YAML in their folder names.
+pub fn find_maps(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        let mut files: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
+        files.sort();
+        let mut referenced: Vec<PathBuf> = Vec::new();
+        for f in &files {
+            if MapFormat::of(f) == Some(MapFormat::RosYaml) {
+                if let Ok(text) = std::fs::read_to_string(f) {
+                    if let Ok(y) = ros::parse_yaml(&text, "", &d) {
+                        referenced.push(y.image);
+                    }
+                }
+            }
+        }
+        for f in files {
+            if f.is_dir() {
+                stack.push(f);
+            } else if match MapFormat::of(&f) {
+                Some(MapFormat::RawImage) => !referenced.contains(&f),
+                Some(_) => true,
+                None => false,
+            } {
+                out.push(f);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+/// Imports every map under `dir` ([`find_maps`]) and records the outcome and time of each.
+pub fn survey(dir: &Path, opts: &ImportOptions) -> Vec<SurveyRow> {
+    find_maps(dir)
+        .into_iter()
+        .map(|path| {
+            let set = path
+                .parent()
+                .and_then(|p| p.strip_prefix(dir).ok())
+                .map(|p| p.display().to_string())
+                .filter(|s| !s.is_empty())
+                .unwrap_or_else(|| ".".into());
+            let t0 = Instant::now();
+            let outcome = import_path(&path, opts).map(|imp| {
+                let (lo, hi) = imp.scene.bounds();
+                SurveyOk {
+                    walls: imp.scene.walls.len(),
+                    segments: imp.scene.segments().len(),
+                    region_area_m2: imp.scene.region_area_m2(),
+                    extent_m: (hi.x - lo.x, hi.y - lo.y),
+                    counts: imp.raster.as_ref().map(|r| r.counts),
+                    specks_dropped: imp.raster.as_ref().map_or(0, |r| r.specks_dropped),
+                    tolerance_used_cells: imp.raster.as_ref().map(|r| r.tolerance_used_cells),
+                }
+            });
+            SurveyRow {
+                set,
+                path,
+                millis: t0.elapsed().as_secs_f64() * 1e3,
+                outcome,
+            }
+        })
+        .collect()
+}
+
+/// A Markdown report of a survey: a table per set, then totals. `command` is printed as the way
+/// to reproduce it.
+pub fn survey_markdown(rows: &[SurveyRow], command: &str) -> String {
+    use std::fmt::Write;
+    let mut out = String::new();
+    let ok = rows.iter().filter(|r| r.outcome.is_ok()).count();
+    let _ = writeln!(out, "<!-- generated by `{command}`; do not edit by hand -->\n");
+    let _ = writeln!(
+        out,
+        "{ok} of {} maps import; {} are rejected with the reason shown.\n",
+        rows.len(),
+        rows.len() - ok
+    );
+    let mut sets: Vec<&str> = rows.iter().map(|r| r.set.as_str()).collect();
+    sets.dedup();
+    for set in sets {
+        let in_set: Vec<&SurveyRow> = rows.iter().filter(|r| r.set == set).collect();
+        let set_ok = in_set.iter().filter(|r| r.outcome.is_ok()).count();
+        let _ = writeln!(out, "### `{set}` ({set_ok} of {} import)\n", in_set.len());
+        let _ = writeln!(
+            out,
+            "| map | result | size (m) | region (m²) | walls | segments | specks dropped | time (ms) |"
+        );
+        let _ = writeln!(out, "|---|---|---|---|---|---|---|---|");
+        for r in in_set {
+            let file = r
+                .path
+                .file_name()
+                .map(|f| f.to_string_lossy().into_owned())
+                .unwrap_or_default();
+            match &r.outcome {
+                Ok(s) => {
+                    let note = match s.tolerance_used_cells {
+                        Some(t) if t < 1.0 => format!(" (region at tolerance {t} cell)"),
+                        _ => String::new(),
+                    };
+                    let _ = writeln!(
+                        out,
+                        "| {file} | ok{note} | {:.1} × {:.1} | {:.0} | {} | {} | {} | {:.0} |",
+                        s.extent_m.0,
+                        s.extent_m.1,
+                        s.region_area_m2,
+                        s.walls,
+                        s.segments,
+                        s.specks_dropped,
+                        r.millis
+                    );
+                }
+                Err(e) => {
+                    let reason = format!("{}: {}", e.field, e.reason).replace('|', "\\|");
+                    let _ = writeln!(
+                        out,
+                        "| {file} | **rejected**: {reason} | | | | | | {:.0} |",
+                        r.millis
+                    );
+                }
+            }
+        }
+        out.push('\n');
+    }
+    out
+}

@@ -210,8 +210,8 @@ pub struct SurveyOk {
     pub counts: Option<(usize, usize, usize)>,
     /// Obstacles dropped as speckle, for raster maps.
     pub specks_dropped: usize,
-    /// The simplification tolerance used for the region, cells (raster maps).
-    pub tolerance_used_cells: Option<f64>,
+    /// Pieces of the region put back to the exact staircase to keep it simple (raster maps).
+    pub restored_pieces: usize,
 }
 
 /// Every importable file under `dir` (recursively, sorted): YAML and JSON files, and images
@@ -272,7 +272,7 @@ pub fn survey(dir: &Path, opts: &ImportOptions) -> Vec<SurveyRow> {
                     extent_m: (hi.x - lo.x, hi.y - lo.y),
                     counts: imp.raster.as_ref().map(|r| r.counts),
                     specks_dropped: imp.raster.as_ref().map_or(0, |r| r.specks_dropped),
-                    tolerance_used_cells: imp.raster.as_ref().map(|r| r.tolerance_used_cells),
+                    restored_pieces: imp.raster.as_ref().map_or(0, |r| r.restored_pieces),
                 }
             });
             SurveyRow {
@@ -317,9 +317,10 @@ pub fn survey_markdown(rows: &[SurveyRow], command: &str) -> String {
                 .unwrap_or_default();
             match &r.outcome {
                 Ok(s) => {
-                    let note = match s.tolerance_used_cells {
-                        Some(t) if t < 1.0 => format!(" (region at tolerance {t} cell)"),
-                        _ => String::new(),
+                    let note = if s.restored_pieces > 0 {
+                        format!(" ({} region pieces kept exact)", s.restored_pieces)
+                    } else {
+                        String::new()
                     };
                     let _ = writeln!(
                         out,

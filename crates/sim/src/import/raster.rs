@@ -27,10 +27,10 @@
 //!    place a wall more precisely than that), starting from a corner of the ring's convex hull
 //!    so that the ring's fixed first point is a real corner. RDP treats a ring as a polyline
 //!    and may make it cross itself where two of its walls are within two cells of each other.
-//!    The outer ring becomes the region, which must be a simple polygon, so if it crosses
-//!    itself it is simplified again at half the tolerance, and at worst only collinear points
-//!    are removed (the exact cell-edge staircase, which never crosses itself; it can touch
-//!    itself at a corner where two cells meet diagonally, which a simple polygon test allows).
+//!    The outer ring becomes the region, which must be a simple polygon, so every simplified
+//!    edge that touches or crosses another is replaced by the exact cell-edge staircase it
+//!    stands for (which never touches itself, see below), repeatedly until none does
+//!    ([`simplify_simple_ring`]).
 //!    Holes keep the full tolerance: they are walls only, and a crossing there changes nothing
 //!    a ray can see.
 //! 5. **Assemble.** The outer ring is the region and a closed wall; every hole kept is a closed
@@ -188,9 +188,6 @@ impl RasterOptions {
     }
 }
 
-/// Tolerance that removes only collinear points (the exact staircase), cells.
-pub const EXACT_TOLERANCE_CELLS: f64 = 1e-6;
-
 /// What the conversion did, for reports.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RasterReport {
@@ -206,9 +203,9 @@ pub struct RasterReport {
     pub specks_dropped: usize,
     /// Free cells cleared to remove diagonal-only contacts ([`make_well_composed`]).
     pub saddles_cleared: usize,
-    /// The RDP tolerance the outer ring was simplified with, cells: the requested one, or a
-    /// finer one when that made the ring cross itself ([`EXACT_TOLERANCE_CELLS`] at the end).
-    pub tolerance_used_cells: f64,
+    /// Pieces of the outer ring put back to the exact staircase because simplifying them made
+    /// the ring touch or cross itself ([`simplify_simple_ring`]).
+    pub restored_pieces: usize,
 }
 
 /// Converts a grid to a validated scene (see the module docs for the steps).
@@ -328,17 +325,9 @@ pub fn grid_to_scene(
         })
         .cloned()
         .collect();
-    // The region must stay a simple polygon: fall back to finer tolerances if RDP made the
-    // outer ring cross itself (holes may cross; they are only walls).
-    let mut exterior = main.exterior().simplify(tol_cells);
-    let mut tolerance_used_cells = tol_cells;
-    for finer in [tol_cells * 0.5, EXACT_TOLERANCE_CELLS] {
-        if !ring_crosses_itself(&exterior) {
-            break;
-        }
-        exterior = main.exterior().simplify(finer);
-        tolerance_used_cells = finer;
-    }
+    // The region must stay a simple polygon: where RDP made the outer ring touch or cross
+    // itself, those pieces go back to the exact staircase (holes may cross; they are walls).
+    let (exterior, restored_pieces) = simplify_simple_ring(main.exterior(), tol_cells);
     let simplified = Polygon::new(
         exterior,
         holes.iter().map(|h| h.simplify(tol_cells)).collect(),
@@ -383,7 +372,7 @@ pub fn grid_to_scene(
         holes_kept,
         specks_dropped,
         saddles_cleared,
-        tolerance_used_cells,
+        restored_pieces,
     };
     Ok((scene, report))
 }
@@ -675,15 +664,58 @@ fn crack_ring(ring: &LineString<f64>) -> LineString<f64> {
     LineString::new(out)
 }
 
-/// True when two non-adjacent edges of a closed ring cross *or touch* (a vertex on another
-/// edge, a shared point, a collinear overlap): the ring is then not safely simple. Exact for
-/// the half-cell grid coordinates the rings are made of. A sweep over the edges sorted by
-/// their left end: O(n log n + pairs whose x ranges overlap).
-pub fn ring_crosses_itself(ring: &LineString<f64>) -> bool {
+/// Simplifies a closed ring by Ramer–Douglas–Peucker at `tolerance_cells`, keeping it simple:
+/// every simplified edge that touches or crosses another ([`ring_touching_edges`]) is replaced
+/// by the original vertices between its ends, and the check repeats. The original ring must be
+/// simple (a cell-edge staircase of a well-composed mask is), so this ends, at worst with the
+/// original ring less its collinear points. Returns the ring and how many edges were restored.
+pub fn simplify_simple_ring(ring: &LineString<f64>, tolerance_cells: f64) -> (LineString<f64>, usize) {
+    let n = ring.0.len();
+    let mut keep = vec![false; n];
+    for i in ring.simplify_idx(tolerance_cells) {
+        keep[i] = true;
+    }
+    // Collinear points carry no shape: the exact fallback keeps only real corners.
+    let exact: Vec<bool> = (0..n)
+        .map(|i| {
+            i == 0 || i + 1 == n || {
+                let (a, b, c) = (ring.0[i - 1], ring.0[i], ring.0[i + 1]);
+                orient(Vec2::new(a.x, a.y), Vec2::new(b.x, b.y), Vec2::new(c.x, c.y)) != 0.0
+            }
+        })
+        .collect();
+    let mut restored = 0;
+    loop {
+        let idx: Vec<usize> = (0..n).filter(|&i| keep[i]).collect();
+        let current = LineString::new(idx.iter().map(|&i| ring.0[i]).collect());
+        let bad = ring_touching_edges(&current);
+        let mut changed = false;
+        for e in bad {
+            let (a, b) = (idx[e], idx[e + 1]);
+            for i in a + 1..b {
+                if exact[i] && !keep[i] {
+                    keep[i] = true;
+                    changed = true;
+                }
+            }
+            restored += 1;
+        }
+        if !changed {
+            return (current, restored);
+        }
+    }
+}
+
+/// The edges of a closed ring that touch or cross a non-adjacent edge (a vertex on another
+/// edge, a shared point, a crossing, a collinear overlap), or fold back onto their neighbour;
+/// empty for a simple ring. Exact for the half-cell grid coordinates the rings are made of. A
+/// sweep over the edges sorted by their left end: O(n log n + pairs whose x ranges overlap).
+pub fn ring_touching_edges(ring: &LineString<f64>) -> Vec<usize> {
     let pts: Vec<Vec2> = ring.0.iter().map(|c| Vec2::new(c.x, c.y)).collect();
     let n = pts.len().saturating_sub(1); // closed: last == first
+    let mut bad = vec![false; n];
     if n < 3 {
-        return false;
+        return Vec::new();
     }
     let edge = |i: usize| (pts[i], pts[i + 1]);
     let mut order: Vec<usize> = (0..n).collect();
@@ -698,19 +730,20 @@ pub fn ring_crosses_itself(ring: &LineString<f64>) -> bool {
             }
             let adjacent = i.abs_diff(j) == 1 || i.abs_diff(j) == n - 1;
             if !adjacent && segments_touch(edge(i), edge(j)) {
-                return true;
+                bad[i] = true;
+                bad[j] = true;
             }
         }
-        // Adjacent edges may only share their common vertex: folding back onto each other is
-        // a touch too.
+        // Adjacent edges may share only their common vertex: folding back is a touch too.
         let j = (i + 1) % n;
         let (a, b) = edge(i);
         let (_, d) = edge(j);
         if orient(a, b, d) == 0.0 && (d - b).dot(a - b) > 0.0 {
-            return true;
+            bad[i] = true;
+            bad[j] = true;
         }
     }
-    false
+    (0..n).filter(|&i| bad[i]).collect()
 }
 
 /// Twice the signed area of the triangle (a, b, c).

@@ -166,7 +166,8 @@ pub fn scene(args: SceneArgs) -> Result<()> {
             }
         }
         SceneAction::Generate { seed, rooms, out } => {
-            let s = generate::generate(seed, rooms)?.validated(&format!("generated:{seed}:{rooms}"), radius)?;
+            let s = generate::generate(seed, rooms)?
+                .validated(&format!("generated:{seed}:{rooms}"), radius)?;
             let text = format::to_toml(&s);
             match out {
                 Some(path) => vantage::output::write_atomic(&path, text.as_bytes())?,

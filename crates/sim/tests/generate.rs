@@ -22,7 +22,10 @@ proptest! {
 #[test]
 fn large_plans_validate() {
     for rooms in [100, 500] {
-        let s = generate::generate(42, rooms).unwrap().validated("big", RADIUS_M).unwrap();
+        let s = generate::generate(42, rooms)
+            .unwrap()
+            .validated("big", RADIUS_M)
+            .unwrap();
         assert!(s.description.contains(&format!("{rooms} rooms")));
         assert!(s.segments().len() > rooms * 3, "walls for every room");
     }

@@ -41,7 +41,12 @@ const YAML: &str = "image: room.pgm\nresolution: 0.05\norigin: [1.0, -2.0, 0.0]\
 #[test]
 fn ros_pgm_map_imports_with_origin_and_walls_on_cell_edges() {
     let dir = tmp();
-    write_pgm(&dir.path().join("room.pgm"), 40, 30, &room_pixels(40, 30, 2));
+    write_pgm(
+        &dir.path().join("room.pgm"),
+        40,
+        30,
+        &room_pixels(40, 30, 2),
+    );
     let yaml = dir.path().join("room.yaml");
     std::fs::write(&yaml, YAML).unwrap();
     let imported = import::import_path(&yaml, &ImportOptions::new(RADIUS_M)).unwrap();
@@ -93,7 +98,10 @@ fn png_map_and_bare_image_load_through_format_load() {
     // Without a resolution the error asks for one, and points at the YAML beside it.
     let e = format::load(png.to_str().unwrap(), RADIUS_M).unwrap_err();
     assert_eq!(e.field, "resolution");
-    assert!(e.reason.contains("--resolution") && e.reason.contains("room.yaml"), "{e}");
+    assert!(
+        e.reason.contains("--resolution") && e.reason.contains("room.yaml"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -176,27 +184,85 @@ fn malformed_inputs_give_the_right_error() {
     };
     let cases = vec![
         yaml_case("missing image", drop("image"), "image", "missing"),
-        yaml_case("missing resolution", drop("resolution"), "resolution", "missing"),
+        yaml_case(
+            "missing resolution",
+            drop("resolution"),
+            "resolution",
+            "missing",
+        ),
         yaml_case("missing origin", drop("origin"), "origin", "missing"),
         yaml_case("missing negate", drop("negate"), "negate", "missing"),
-        yaml_case("missing free_thresh", drop("free_thresh"), "free_thresh", "missing"),
-        yaml_case("negative resolution", y("0.05", "-0.05"), "resolution", "positive"),
+        yaml_case(
+            "missing free_thresh",
+            drop("free_thresh"),
+            "free_thresh",
+            "missing",
+        ),
+        yaml_case(
+            "negative resolution",
+            y("0.05", "-0.05"),
+            "resolution",
+            "positive",
+        ),
         yaml_case("zero resolution", y("0.05", "0"), "resolution", "positive"),
-        yaml_case("NaN resolution", y("0.05", ".nan"), "resolution", "positive"),
-        yaml_case("text resolution", y("0.05", "fine"), "resolution", "must be a number"),
-        yaml_case("two-number origin", y("[1.0, -2.0, 0.0]", "[1.0, -2.0]"), "origin", "three numbers"),
-        yaml_case("infinite origin", y("[1.0, -2.0, 0.0]", "[.inf, -2.0, 0.0]"), "origin[0]", "finite"),
+        yaml_case(
+            "NaN resolution",
+            y("0.05", ".nan"),
+            "resolution",
+            "positive",
+        ),
+        yaml_case(
+            "text resolution",
+            y("0.05", "fine"),
+            "resolution",
+            "must be a number",
+        ),
+        yaml_case(
+            "two-number origin",
+            y("[1.0, -2.0, 0.0]", "[1.0, -2.0]"),
+            "origin",
+            "three numbers",
+        ),
+        yaml_case(
+            "infinite origin",
+            y("[1.0, -2.0, 0.0]", "[.inf, -2.0, 0.0]"),
+            "origin[0]",
+            "finite",
+        ),
         yaml_case("bad negate", y("negate: 0", "negate: 2"), "negate", "0, 1"),
-        yaml_case("threshold above 1", y("0.65", "1.5"), "occupied_thresh", "0 to 1"),
-        yaml_case("thresholds swapped", y("0.196", "0.9"), "free_thresh", "above occupied_thresh"),
-        yaml_case("bad mode", format!("{YAML}mode: fancy\n"), "mode", "trinary, scale or raw"),
-        yaml_case("image not found", y("room.pgm", "nope.pgm"), "image", "not found"),
+        yaml_case(
+            "threshold above 1",
+            y("0.65", "1.5"),
+            "occupied_thresh",
+            "0 to 1",
+        ),
+        yaml_case(
+            "thresholds swapped",
+            y("0.196", "0.9"),
+            "free_thresh",
+            "above occupied_thresh",
+        ),
+        yaml_case(
+            "bad mode",
+            format!("{YAML}mode: fancy\n"),
+            "mode",
+            "trinary, scale or raw",
+        ),
+        yaml_case(
+            "image not found",
+            y("room.pgm", "nope.pgm"),
+            "image",
+            "not found",
+        ),
         yaml_case("empty YAML", String::new(), "file", "empty"),
         yaml_case("not a mapping", "- 1\n- 2\n".into(), "file", "mapping"),
         yaml_case("YAML syntax", "image: [\n".into(), "file", "not valid YAML"),
         Case {
             what: "image not decodable",
-            files: vec![("m.yaml", YAML.into()), ("room.pgm", b"P5\nnonsense".to_vec())],
+            files: vec![
+                ("m.yaml", YAML.into()),
+                ("room.pgm", b"P5\nnonsense".to_vec()),
+            ],
             spec: "m.yaml",
             field: "image",
             reason: "cannot decode",
@@ -240,14 +306,54 @@ fn malformed_inputs_give_the_right_error() {
         json_case("JSON not an object", "[1, 2]", "file", "object"),
         json_case("missing verts", r#"{"id": "x"}"#, "verts", "missing"),
         json_case("verts not a list", r#"{"verts": 3}"#, "verts", "list"),
-        json_case("two verts", r#"{"verts": [[0, 0], [1, 0]]}"#, "verts", "at least 3"),
-        json_case("closed triangle is 2 verts", r#"{"verts": [[0, 0], [1, 0], [0, 0]]}"#, "verts", "at least 3"),
-        json_case("vert not numbers", r#"{"verts": [[0, 0], [1, "a"], [1, 1]]}"#, "verts[1]", "two finite numbers"),
-        json_case("vert with three numbers", r#"{"verts": [[0, 0], [1, 0, 0], [1, 1]]}"#, "verts[1]", "[x, y]"),
-        json_case("bbox without min", r#"{"verts": [[0, 0], [4, 0], [4, 4]], "bbox": {"max": [4, 4]}}"#, "bbox.min", "[x, y]"),
-        json_case("vertex outside bbox", r#"{"verts": [[0, 0], [4, 0], [4, 4]], "bbox": {"min": [0, 0], "max": [2, 2]}}"#, "verts[1]", "outside bbox"),
-        json_case("self-intersecting", r#"{"verts": [[0, 0], [4, 4], [4, 0], [0, 4]]}"#, "region", "self-intersecting"),
-        json_case("too small for the robot", r#"{"verts": [[0, 0], [0.3, 0], [0.3, 0.3], [0, 0.3]]}"#, "start.position", "radius"),
+        json_case(
+            "two verts",
+            r#"{"verts": [[0, 0], [1, 0]]}"#,
+            "verts",
+            "at least 3",
+        ),
+        json_case(
+            "closed triangle is 2 verts",
+            r#"{"verts": [[0, 0], [1, 0], [0, 0]]}"#,
+            "verts",
+            "at least 3",
+        ),
+        json_case(
+            "vert not numbers",
+            r#"{"verts": [[0, 0], [1, "a"], [1, 1]]}"#,
+            "verts[1]",
+            "two finite numbers",
+        ),
+        json_case(
+            "vert with three numbers",
+            r#"{"verts": [[0, 0], [1, 0, 0], [1, 1]]}"#,
+            "verts[1]",
+            "[x, y]",
+        ),
+        json_case(
+            "bbox without min",
+            r#"{"verts": [[0, 0], [4, 0], [4, 4]], "bbox": {"max": [4, 4]}}"#,
+            "bbox.min",
+            "[x, y]",
+        ),
+        json_case(
+            "vertex outside bbox",
+            r#"{"verts": [[0, 0], [4, 0], [4, 4]], "bbox": {"min": [0, 0], "max": [2, 2]}}"#,
+            "verts[1]",
+            "outside bbox",
+        ),
+        json_case(
+            "self-intersecting",
+            r#"{"verts": [[0, 0], [4, 4], [4, 0], [0, 4]]}"#,
+            "region",
+            "self-intersecting",
+        ),
+        json_case(
+            "too small for the robot",
+            r#"{"verts": [[0, 0], [0.3, 0], [0.3, 0.3], [0, 0.3]]}"#,
+            "start.position",
+            "radius",
+        ),
     ];
     let mut failures = Vec::new();
     for case in &cases {
@@ -271,7 +377,13 @@ fn malformed_inputs_give_the_right_error() {
             }
         }
     }
-    assert!(failures.is_empty(), "{} of {} cases wrong:\n{}", failures.len(), cases.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} of {} cases wrong:\n{}",
+        failures.len(),
+        cases.len(),
+        failures.join("\n")
+    );
 }
 
 #[test]
@@ -286,11 +398,18 @@ fn houseexpo_start_avoids_thin_notches() {
     // A 6 m × 4 m room split by a 1 cm thin notch wall from the bottom to y = 3.5 at x = 3:
     // the raster must see the notch, so the start is not on it.
     let verts = [
-        [0.0, 0.0], [2.995, 0.0], [2.995, 3.5], [3.005, 3.5], [3.005, 0.0],
-        [6.0, 0.0], [6.0, 4.0], [0.0, 4.0],
+        [0.0, 0.0],
+        [2.995, 0.0],
+        [2.995, 3.5],
+        [3.005, 3.5],
+        [3.005, 0.0],
+        [6.0, 0.0],
+        [6.0, 4.0],
+        [0.0, 4.0],
     ];
     let json = format!("{{\"verts\": {verts:?}}}");
-    let s = houseexpo::parse_str(&json, "notch.json", "notch", &ImportOptions::new(RADIUS_M)).unwrap();
+    let s =
+        houseexpo::parse_str(&json, "notch.json", "notch", &ImportOptions::new(RADIUS_M)).unwrap();
     assert!(s.clearance(s.start.position) > 1.0, "{:?}", s.start);
 }
 
@@ -365,7 +484,12 @@ fn speck_threshold_is_the_robot_radius_by_default() {
     let dir = tmp();
     write_pgm(&dir.path().join("room.pgm"), w, h, &px);
     std::fs::write(dir.path().join("room.yaml"), YAML).unwrap();
-    let imp = import::import_path(&dir.path().join("room.yaml"), &ImportOptions::new(RADIUS_M)).unwrap();
+    let imp =
+        import::import_path(&dir.path().join("room.yaml"), &ImportOptions::new(RADIUS_M)).unwrap();
     let report: raster::RasterReport = imp.raster.unwrap();
-    assert_eq!((report.holes_kept, report.specks_dropped), (1, 1), "{report:?}");
+    assert_eq!(
+        (report.holes_kept, report.specks_dropped),
+        (1, 1),
+        "{report:?}"
+    );
 }

@@ -60,7 +60,9 @@ pub fn by_spec(spec: &str, origin: &str) -> Result<Scene, SceneError> {
         SceneError::new(
             origin,
             "seed",
-            format!("`{seed_text}` is not a whole number (use generated:SEED or generated:SEED:ROOMS)"),
+            format!(
+                "`{seed_text}` is not a whole number (use generated:SEED or generated:SEED:ROOMS)"
+            ),
         )
     })?;
     let rooms = match rooms_text {
@@ -69,7 +71,10 @@ pub fn by_spec(spec: &str, origin: &str) -> Result<Scene, SceneError> {
         })?,
         None => DEFAULT_ROOMS,
     };
-    generate(seed, rooms).map_err(|e| SceneError { origin: origin.into(), ..e })
+    generate(seed, rooms).map_err(|e| SceneError {
+        origin: origin.into(),
+        ..e
+    })
 }
 
 /// Generates an office plan with exactly `rooms` rooms from `seed` (1 ≤ rooms ≤ [`MAX_ROOMS`]).
@@ -189,10 +194,16 @@ fn room_row(
         let (a, b) = (edges[i], edges[i + 1]);
         let door = rng.random_range(DOOR_WIDTH_M.0..DOOR_WIDTH_M.1);
         let d0 = rng.random_range(a + 0.3..b - 0.3 - door);
-        walls.push(Wall::polyline(vec![Vec2::new(from, door_y), Vec2::new(d0, door_y)]));
+        walls.push(Wall::polyline(vec![
+            Vec2::new(from, door_y),
+            Vec2::new(d0, door_y),
+        ]));
         from = d0 + door;
     }
-    walls.push(Wall::polyline(vec![Vec2::new(from, door_y), Vec2::new(x1, door_y)]));
+    walls.push(Wall::polyline(vec![
+        Vec2::new(from, door_y),
+        Vec2::new(x1, door_y),
+    ]));
     // Furniture.
     for i in 0..n {
         let (a, b) = (edges[i], edges[i + 1]);
@@ -260,7 +271,8 @@ pub fn connectivity(scene: &Scene, robot_radius_m: f64, cell_m: f64) -> Connecti
         .collect();
     let free_cells = free.iter().filter(|&&f| f).count();
     let s = (scene.start.position - lo) / cell_m;
-    let start = (s.y.floor().max(0.0) as usize).min(h - 1) * w + (s.x.floor().max(0.0) as usize).min(w - 1);
+    let start =
+        (s.y.floor().max(0.0) as usize).min(h - 1) * w + (s.x.floor().max(0.0) as usize).min(w - 1);
     let mut seen = vec![false; w * h];
     let mut stack = Vec::new();
     if free[start] {

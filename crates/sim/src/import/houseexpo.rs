@@ -49,7 +49,11 @@ pub fn parse_str(
     let doc: Value = serde_json::from_str(text).map_err(|e| {
         err(
             "file",
-            format!("not valid JSON: {e} (line {}, column {})", e.line(), e.column()),
+            format!(
+                "not valid JSON: {e} (line {}, column {})",
+                e.line(),
+                e.column()
+            ),
         )
     })?;
     let obj = doc
@@ -74,16 +78,8 @@ pub fn parse_str(
         ));
     }
     if let Some(bbox) = obj.get("bbox") {
-        let min = json_point(
-            source,
-            "bbox.min",
-            bbox.get("min").unwrap_or(&Value::Null),
-        )?;
-        let max = json_point(
-            source,
-            "bbox.max",
-            bbox.get("max").unwrap_or(&Value::Null),
-        )?;
+        let min = json_point(source, "bbox.min", bbox.get("min").unwrap_or(&Value::Null))?;
+        let max = json_point(source, "bbox.max", bbox.get("max").unwrap_or(&Value::Null))?;
         if min.x > max.x || min.y > max.y {
             return Err(err("bbox", format!("min {min} is not below max {max}")));
         }
@@ -100,7 +96,11 @@ pub fn parse_str(
         }
     }
     let id = obj.get("id").and_then(Value::as_str).unwrap_or("");
-    let name = if default_name.is_empty() { id } else { default_name };
+    let name = if default_name.is_empty() {
+        id
+    } else {
+        default_name
+    };
     let rooms = obj
         .get("room_num")
         .and_then(Value::as_u64)
@@ -109,9 +109,8 @@ pub fn parse_str(
     let description = format!("imported HouseExpo plan {id}{rooms}");
     let start = match opts.start {
         Some(s) => s,
-        None => widest_point(&verts).ok_or_else(|| {
-            err("verts", "the polygon encloses no free space".into())
-        })?,
+        None => widest_point(&verts)
+            .ok_or_else(|| err("verts", "the polygon encloses no free space".into()))?,
     };
     Scene::new(
         name,
@@ -159,7 +158,8 @@ pub fn widest_point(poly: &[Vec2]) -> Option<Pose> {
     let res = START_RASTER_M.max((size.x * size.y / 4.0e6).sqrt());
     let w = (size.x / res).ceil() as usize + 1;
     let h = (size.y / res).ceil() as usize + 1;
-    let centre = |c: usize, r: usize| lo + Vec2::new((c as f64 + 0.5) * res, (r as f64 + 0.5) * res);
+    let centre =
+        |c: usize, r: usize| lo + Vec2::new((c as f64 + 0.5) * res, (r as f64 + 0.5) * res);
     let mut mask = vec![false; w * h];
     // Scanline fill by cell centres (even–odd rule).
     let n = poly.len();

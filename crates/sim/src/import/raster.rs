@@ -98,19 +98,12 @@ impl OccupancyGrid {
             return Err(SceneError::new(
                 source,
                 "image",
-                format!(
-                    "{} cells for a {width} × {height} grid",
-                    cells.len()
-                ),
+                format!("{} cells for a {width} × {height} grid", cells.len()),
             ));
         }
         check_resolution(source, "resolution", resolution_m)?;
         if !origin.is_finite() {
-            return Err(SceneError::new(
-                source,
-                "origin",
-                "must be finite numbers",
-            ));
+            return Err(SceneError::new(source, "origin", "must be finite numbers"));
         }
         Ok(Self {
             width,
@@ -271,9 +264,8 @@ pub fn grid_to_scene(
     let start = match opts.start {
         Some(s) => s,
         None => {
-            let (col, row, clearance_cells) = best_start_cell(&mask, w, h).ok_or_else(|| {
-                err("image", "the chosen free component is empty".to_string())
-            })?;
+            let (col, row, clearance_cells) = best_start_cell(&mask, w, h)
+                .ok_or_else(|| err("image", "the chosen free component is empty".to_string()))?;
             let clearance_m = clearance_cells * grid.resolution_m;
             let needed_m = opts.robot_radius_m + tol_cells * grid.resolution_m;
             if clearance_m < needed_m {
@@ -364,7 +356,8 @@ pub fn grid_to_scene(
             specks_dropped += 1;
         }
     }
-    let scene = Scene::new(name, description, walls, region, start).validated(source, opts.robot_radius_m)?;
+    let scene = Scene::new(name, description, walls, region, start)
+        .validated(source, opts.robot_radius_m)?;
     let report = RasterReport {
         counts,
         components: sizes.len() - 1,
@@ -435,12 +428,7 @@ pub fn label_components(
 /// rounding error from crossing itself. Of the two set cells, the one with fewer set
 /// 4-neighbours is cleared (ties: the first in row-major order; `protect`, the start, is never
 /// cleared), which only ever removes free space. Returns how many cells were cleared.
-pub fn make_well_composed(
-    mask: &mut [bool],
-    w: usize,
-    h: usize,
-    protect: Option<usize>,
-) -> usize {
+pub fn make_well_composed(mask: &mut [bool], w: usize, h: usize, protect: Option<usize>) -> usize {
     if w < 2 || h < 2 {
         return 0;
     }
@@ -633,6 +621,10 @@ fn trace_mask(mask: &[bool], width: usize, height: usize) -> Result<Vec<Polygon<
 /// the block's middle grid corner; inserting that corner restores the exact staircase, so
 /// axis-aligned walls stay axis-aligned and rectangles keep their corners. Coordinates are
 /// multiples of 0.5, so the integrality tests are exact.
+#[allow(
+    clippy::float_cmp,
+    reason = "ring coordinates are exact multiples of 0.5 (marching squares on a 0/1 mask)"
+)]
 fn crack_ring(ring: &LineString<f64>) -> LineString<f64> {
     let pts = &ring.0;
     let mut out: Vec<Coord<f64>> = Vec::with_capacity(pts.len() * 2);
@@ -669,7 +661,10 @@ fn crack_ring(ring: &LineString<f64>) -> LineString<f64> {
 /// by the original vertices between its ends, and the check repeats. The original ring must be
 /// simple (a cell-edge staircase of a well-composed mask is), so this ends, at worst with the
 /// original ring less its collinear points. Returns the ring and how many edges were restored.
-pub fn simplify_simple_ring(ring: &LineString<f64>, tolerance_cells: f64) -> (LineString<f64>, usize) {
+pub fn simplify_simple_ring(
+    ring: &LineString<f64>,
+    tolerance_cells: f64,
+) -> (LineString<f64>, usize) {
     let n = ring.0.len();
     let mut keep = vec![false; n];
     for i in ring.simplify_idx(tolerance_cells) {
@@ -680,7 +675,11 @@ pub fn simplify_simple_ring(ring: &LineString<f64>, tolerance_cells: f64) -> (Li
         .map(|i| {
             i == 0 || i + 1 == n || {
                 let (a, b, c) = (ring.0[i - 1], ring.0[i], ring.0[i + 1]);
-                orient(Vec2::new(a.x, a.y), Vec2::new(b.x, b.y), Vec2::new(c.x, c.y)) != 0.0
+                orient(
+                    Vec2::new(a.x, a.y),
+                    Vec2::new(b.x, b.y),
+                    Vec2::new(c.x, c.y),
+                ) != 0.0
             }
         })
         .collect();
@@ -758,7 +757,12 @@ fn segments_touch(s: (Vec2, Vec2), t: (Vec2, Vec2)) -> bool {
     };
     let (a, b) = s;
     let (c, d) = t;
-    let (o1, o2, o3, o4) = (orient(a, b, c), orient(a, b, d), orient(c, d, a), orient(c, d, b));
+    let (o1, o2, o3, o4) = (
+        orient(a, b, c),
+        orient(a, b, d),
+        orient(c, d, a),
+        orient(c, d, b),
+    );
     if o1 * o2 < 0.0 && o3 * o4 < 0.0 {
         return true;
     }
@@ -822,7 +826,7 @@ mod tests {
         let (w, h) = (9, 7);
         let feature: Vec<bool> = (0..w * h).map(|i| i % 11 == 3 || i == 40).collect();
         let d2 = squared_distance_transform(&feature, w, h);
-        for i in 0..w * h {
+        for (i, &d) in d2.iter().enumerate() {
             let (c, r) = ((i % w) as f64, (i / w) as f64);
             let brute = (0..w * h)
                 .filter(|&j| feature[j])
@@ -831,7 +835,7 @@ mod tests {
                     (c - cj).powi(2) + (r - rj).powi(2)
                 })
                 .fold(f64::INFINITY, f64::min);
-            assert!((d2[i] - brute).abs() < 1e-9, "cell {i}: {} vs {brute}", d2[i]);
+            assert!((d - brute).abs() < 1e-9, "cell {i}: {d} vs {brute}");
         }
     }
 
@@ -897,9 +901,19 @@ mod tests {
         let (lo, hi) = scene.bounds();
         assert!((lo - Vec2::new(0.1, 0.1)).length() < 1e-9, "{lo}");
         assert!((hi - Vec2::new(2.1, 1.6)).length() < 1e-9, "{hi}");
-        assert_eq!(scene.walls[0].points.len(), 4, "{:?}", scene.walls[0].points);
+        assert_eq!(
+            scene.walls[0].points.len(),
+            4,
+            "{:?}",
+            scene.walls[0].points
+        );
         assert!(scene.clearance(scene.start.position) >= 0.25);
-        assert!((scene.region_area_m2() - 3.0).abs() < 1e-9, "{} {:?}", scene.region_area_m2(), scene.region);
+        assert!(
+            (scene.region_area_m2() - 3.0).abs() < 1e-9,
+            "{} {:?}",
+            scene.region_area_m2(),
+            scene.region
+        );
     }
 
     #[test]
@@ -921,7 +935,9 @@ mod tests {
         rows.push("#".repeat(30));
         let refs: Vec<&str> = rows.iter().map(|s| s.as_str()).collect();
         let g = grid_from(&refs, 0.05);
-        let auto = grid_to_scene(&g, "x", "", "x", &RasterOptions::new(0.2)).unwrap().0;
+        let auto = grid_to_scene(&g, "x", "", "x", &RasterOptions::new(0.2))
+            .unwrap()
+            .0;
         assert!(auto.start.position.x > 0.7, "largest is the right room");
         let mut opts = RasterOptions::new(0.2);
         opts.start = Some(Pose::new(0.35, 0.55, 0.0));

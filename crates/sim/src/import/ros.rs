@@ -83,8 +83,8 @@ impl MapYaml {
 /// Parses map YAML text; `source` names the file in errors, `base_dir` resolves `image`.
 pub fn parse_yaml(text: &str, source: &str, base_dir: &Path) -> Result<MapYaml, SceneError> {
     let err = |field: &str, reason: String| SceneError::new(source, field, reason);
-    let docs = YamlLoader::load_from_str(text)
-        .map_err(|e| err("file", format!("not valid YAML: {e}")))?;
+    let docs =
+        YamlLoader::load_from_str(text).map_err(|e| err("file", format!("not valid YAML: {e}")))?;
     let doc = match docs.first() {
         Some(d @ Yaml::Hash(_)) => d,
         Some(_) => return Err(err("file", "expected a mapping of keys to values".into())),
@@ -144,7 +144,10 @@ pub fn parse_yaml(text: &str, source: &str, base_dir: &Path) -> Result<MapYaml, 
         other => {
             return Err(err(
                 "origin",
-                format!("must be [x, y, yaw] (three numbers), got {}", describe(other)),
+                format!(
+                    "must be [x, y, yaw] (three numbers), got {}",
+                    describe(other)
+                ),
             ));
         }
     };

@@ -149,7 +149,7 @@ pub fn generate(seed: u64, rooms: usize) -> Result<Scene, SceneError> {
     Ok(Scene::new(
         format!("generated-{seed}-{rooms}"),
         format!(
-            "generated office plan: {rooms} rooms in {bands} bands, {width_m:.1} × {height_m:.1} m (seed {seed})"
+            "generated office plan: {rooms} rooms in {bands} band(s), {width_m:.1} × {height_m:.1} m (seed {seed})"
         ),
         walls,
         outer,

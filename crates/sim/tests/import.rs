@@ -493,3 +493,65 @@ fn speck_threshold_is_the_robot_radius_by_default() {
         "{report:?}"
     );
 }
+
+#[test]
+fn scale_mode_makes_translucent_pixels_unknown() {
+    // An RGBA room, free everywhere inside an occupied border, but its right half translucent:
+    // in scale mode that half is unknown, so the region is the left half only; in trinary mode
+    // alpha joins the mean, and white at alpha 220 (mean 0.966, p = 0.034) is free.
+    let (w, h) = (60u32, 30u32);
+    let img = image::RgbaImage::from_fn(w, h, |c, r| {
+        let border = r < 2 || r >= h - 2 || c < 2 || c >= w - 2;
+        let alpha = if c >= 30 { 220 } else { 255 };
+        if border {
+            image::Rgba([0, 0, 0, 255])
+        } else {
+            image::Rgba([255, 255, 255, alpha])
+        }
+    });
+    let dir = tmp();
+    img.save(dir.path().join("room.png")).unwrap();
+    let base = YAML.replace("room.pgm", "room.png");
+    std::fs::write(
+        dir.path().join("scale.yaml"),
+        format!("{base}mode: scale\n"),
+    )
+    .unwrap();
+    std::fs::write(dir.path().join("trinary.yaml"), &base).unwrap();
+    let opts = ImportOptions::new(RADIUS_M);
+    let scale = import::import_path(&dir.path().join("scale.yaml"), &opts)
+        .unwrap()
+        .scene;
+    let trinary = import::import_path(&dir.path().join("trinary.yaml"), &opts)
+        .unwrap()
+        .scene;
+    assert!(
+        (scale.region_area_m2() - 28.0 * 26.0 * 0.0025).abs() < 1e-9,
+        "{}",
+        scale.region_area_m2()
+    );
+    assert!(
+        (trinary.region_area_m2() - 56.0 * 26.0 * 0.0025).abs() < 1e-9,
+        "{}",
+        trinary.region_area_m2()
+    );
+}
+
+#[test]
+fn raw_mode_reads_percentages() {
+    // Raw: 0 is free, 100 occupied, 255 unknown.
+    let (w, h) = (40, 30);
+    let px: Vec<u8> = room_pixels(w, h, 0)
+        .iter()
+        .map(|&v| match v {
+            254 => 0,
+            0 => 100,
+            _ => 255,
+        })
+        .collect();
+    let dir = tmp();
+    write_pgm(&dir.path().join("room.pgm"), w, h, &px);
+    std::fs::write(dir.path().join("room.yaml"), format!("{YAML}mode: raw\n")).unwrap();
+    let s = format::load(dir.path().join("room.yaml").to_str().unwrap(), RADIUS_M).unwrap();
+    assert!((s.region_area_m2() - 1.8 * 1.3).abs() < 1e-9);
+}

@@ -96,6 +96,11 @@ pub fn list() -> Result<()> {
             println!("{name:12} {}", s.description);
         }
     }
+    println!(
+        "{:12} a generated office plan ({} rooms unless given); also map files: .yaml (ROS), .json (HouseExpo), .png@RES / .pgm@RES",
+        "generated:SEED[:ROOMS]",
+        generate::DEFAULT_ROOMS
+    );
     Ok(())
 }
 

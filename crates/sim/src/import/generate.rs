@@ -318,8 +318,6 @@ mod tests {
         let b = generate(7, 9).unwrap();
         assert_eq!(a, b);
         assert_ne!(a, generate(8, 9).unwrap());
-        // One door per room: count the corridor-side wall pieces (horizontal, not the outer
-        // wall, not furniture).
         assert!(a.description.contains("9 rooms"));
     }
 
@@ -332,8 +330,8 @@ mod tests {
     }
 
     #[test]
-    fn a_room_without_a_door_is_found_unreachable() {
-        // The connectivity check can fail: close one door with an extra wall.
+    fn a_wall_across_the_plan_is_found_unreachable() {
+        // The connectivity check can fail: a wall across the whole plan cuts off its right side.
         let s = generate(1, 2).unwrap();
         let door_walls: Vec<Wall> = s.walls.clone();
         let c = connectivity(&s, 0.25, 0.1);

@@ -20,7 +20,9 @@ pub struct RobotConfig {
     pub camera_offset_m: [f64; 2],
     /// Horizontal field of view, radians. Default 60°, a typical 2005 webcam (not in the thesis).
     pub fov_rad: f64,
-    /// Range beyond which edges are not reported, metres. Default 5 m (not in the thesis).
+    /// Range beyond which edges are not reported, metres. Default 8 m (not in the thesis: a
+    /// 2005 webcam resolves a vertical edge across an office; at 6 m the dead-end corridor of
+    /// `complex` cannot be seen into from its entrance, see README).
     pub range_m: f64,
 }
 
@@ -30,7 +32,7 @@ impl Default for RobotConfig {
             radius_m: 0.25,
             camera_offset_m: [0.15, 0.0],
             fov_rad: 60f64.to_radians(),
-            range_m: 6.0,
+            range_m: 8.0,
         }
     }
 }

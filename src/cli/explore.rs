@@ -71,13 +71,27 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     spec.seed = args.seed;
     spec.max_moves = args.max_moves;
     spec.max_distance_m = args.max_distance;
-    let result = run(&spec, strategy.as_mut(), |_| {})?;
+    let bar = indicatif::ProgressBar::new(args.max_moves.map_or(0, |m| m as u64 + 15));
+    bar.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} {pos} moves {wide_msg}")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+    );
+    let result = run(&spec, strategy.as_mut(), |m| {
+        bar.set_position(m.index as u64 + 1);
+        bar.set_message(format!(
+            "{:.1} m, area {:.1}%, obstacles {:.1}%",
+            m.distance_m, m.area_seen_pct, m.obstacles_seen_pct
+        ));
+    })?;
+    bar.finish_and_clear();
     write_json(&out.join("summary.json"), &result.summary)?;
     vantage::output::write_atomic(
         &out.join("moves.csv"),
         vantage::run::moves_csv::moves_csv(&result.moves).as_bytes(),
     )?;
+    write_json(&out.join("timing.json"), &result.timing)?;
     vantage::plot::map::draw_run_map(&result, &scene, &out.join("map.png"))?;
+    vantage::plot::coverage::draw_run_coverage(&result.summary, &out.join("coverage.png"))?;
     let s = &result.summary;
     println!(
         "{} / {}: {} moves, {} views, {:.2} m driven, {:.1} rad turned\n  area seen {:.1}% of {:.1} m², obstacles seen {:.1}% ({} of {} walls), {} features, {} collisions, ended: {:?}",
@@ -98,5 +112,6 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     );
     println!("{}", out.join("summary.json").display());
     println!("{}", out.join("map.png").display());
+    println!("{}", out.join("coverage.png").display());
     Ok(())
 }

@@ -2,6 +2,7 @@
 //! embedded in the binary (so pictures work on machines without system fonts).
 
 pub mod canvas;
+pub mod coverage;
 pub mod map;
 pub mod scene;
 pub mod style;

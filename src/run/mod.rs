@@ -78,6 +78,41 @@ pub struct RunResult {
     pub true_path: Vec<Pose>,
     /// The coverage grid at the end.
     pub coverage: CoverageGrid,
+    /// Wall-clock planning times (not in the summary: they differ between identical runs).
+    pub timing: Timing,
+}
+
+/// `timing.json`: how long decisions took, milliseconds.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Timing {
+    /// Decisions timed (strategy moves, plus the final one that stopped the run).
+    pub decisions: usize,
+    /// Median decision time.
+    pub planning_ms_median: f64,
+    /// 99th percentile decision time.
+    pub planning_ms_p99: f64,
+    /// Longest decision.
+    pub planning_ms_max: f64,
+}
+
+impl Timing {
+    fn from_samples(samples: &[f64]) -> Self {
+        let mut v = samples.to_vec();
+        v.sort_by(f64::total_cmp);
+        let q = |p: f64| {
+            if v.is_empty() {
+                0.0
+            } else {
+                v[((v.len() - 1) as f64 * p).round() as usize]
+            }
+        };
+        Self {
+            decisions: v.len(),
+            planning_ms_median: q(0.5),
+            planning_ms_p99: q(0.99),
+            planning_ms_max: q(1.0),
+        }
+    }
 }
 
 /// A hard ceiling on moves when the caller gives none, so that no strategy can loop forever.
@@ -120,6 +155,7 @@ pub fn run(
     let mut rotation_rad = 0.0;
     let mut collisions = 0usize;
     let mut strategy_moves = 0usize;
+    let mut planning_ms: Vec<f64> = Vec::new();
 
     let mut look = |robot: &SimRobot,
                     explorer: &mut Explorer,
@@ -150,7 +186,12 @@ pub fn run(
                 break Termination::MaxMoves;
             }
         }
-        let decision: Decision = match explorer.next_move(strategy) {
+        let started = std::time::Instant::now();
+        let next = explorer.next_move(strategy);
+        if !scanning {
+            planning_ms.push(started.elapsed().as_secs_f64() * 1e3);
+        }
+        let decision: Decision = match next {
             Ok(d) => d,
             Err(t) => break t,
         };
@@ -220,5 +261,6 @@ pub fn run(
         true_views,
         true_path,
         coverage,
+        timing: Timing::from_samples(&planning_ms),
     })
 }

@@ -75,6 +75,37 @@ pub struct Summary {
     pub terminated: Termination,
     /// Error of the final pose estimate, metres.
     pub final_pose_error_m: f64,
+    /// Distance (metres) at which the area seen first reached 90, 95 and 99 % (null if never).
+    pub distance_to_pct: DistanceToPct,
+    /// Per move after the initial scan: [distance_m, area_seen_pct, obstacles_seen_pct, IJ,
+    /// Ĩo, Ĩa, Ĩp] (the scores of the chosen candidate; 0 where a strategy has none).
+    pub curve: Vec<[f64; 7]>,
+}
+
+/// Distances at which coverage thresholds were first reached.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct DistanceToPct {
+    /// Area seen ≥ 90 %.
+    #[serde(rename = "90")]
+    pub p90: Option<f64>,
+    /// Area seen ≥ 95 %.
+    #[serde(rename = "95")]
+    pub p95: Option<f64>,
+    /// Area seen ≥ 99 %.
+    #[serde(rename = "99")]
+    pub p99: Option<f64>,
+}
+
+impl DistanceToPct {
+    /// From (distance, area %) pairs in order.
+    pub fn from_curve(points: impl Iterator<Item = (f64, f64)> + Clone) -> Self {
+        let first = |t: f64| points.clone().find(|(_, a)| *a >= t).map(|(d, _)| d);
+        Self {
+            p90: first(90.0),
+            p95: first(95.0),
+            p99: first(99.0),
+        }
+    }
 }
 
 impl Summary {
@@ -123,6 +154,43 @@ impl Summary {
                 (explorer.robot_estimate().position - final_true.position).length(),
                 6,
             ),
+            distance_to_pct: DistanceToPct::from_curve(
+                std::iter::once((
+                    0.0,
+                    moves
+                        .iter()
+                        .rev()
+                        .find(|m| m.scan)
+                        .map_or(0.0, |m| m.area_seen_pct),
+                ))
+                .chain(
+                    moves
+                        .iter()
+                        .map(|m| (round(m.distance_m, 4), m.area_seen_pct)),
+                ),
+            ),
+            curve: moves
+                .iter()
+                .filter(|m| !m.scan)
+                .map(|m| {
+                    let part = |name: &str| {
+                        m.decision
+                            .parts
+                            .iter()
+                            .find(|(n, _)| n == name)
+                            .map_or(0.0, |(_, v)| *v)
+                    };
+                    [
+                        round(m.distance_m, 4),
+                        round(m.area_seen_pct, 3),
+                        round(m.obstacles_seen_pct, 3),
+                        part("IJ"),
+                        round(part("Io_n"), 6),
+                        round(part("Ia_n"), 6),
+                        round(part("Ip_n"), 6),
+                    ]
+                })
+                .collect(),
         }
     }
 }

@@ -13,6 +13,7 @@
 //! | [`view_memory`] | §4.3.1, §4.3.2 | obstacle histograms and the seen-area histogram |
 //! | [`measures`] | eq 4.2–4.4, eq 5.1, §5.2.1 | Io, Ia, Ip, joint improvement IJ, obstacle importance Oi |
 //! | [`exploration`] | §4.4, Ch 5 | the explorer loop: initial scan, candidates, strategies, stopping |
+//! | [`nbv`] | Ch 3, eq 3.1–3.41, App. A | next-best viewpoint round a corner, through openings; σθ |
 //!
 //! The crate has no dependency on the simulator: ground truth (`vantage_sim::Scene`) cannot be
 //! named here, so no planner can read it by accident. A real robot plugs in by producing
@@ -21,6 +22,7 @@
 pub mod exploration;
 pub mod free_space;
 pub mod measures;
+pub mod nbv;
 pub mod observation;
 pub mod region;
 pub mod robot;

@@ -1,0 +1,176 @@
+//! The N-corner case (thesis §3.4): several openings and single corners at once.
+//!
+//! With `N/2` openings in view the utility is the sum (eq 3.33)
+//!
+//! ```text
+//!     JN = Σ tan(ψ2i−1 − ψ2i),
+//! ```
+//!
+//! and, as in §3.5.3 (moves 13–14 "use the second and third corners with views around both
+//! corners") and Fig 3.11 (the summed curve of two corners), single corners add their own
+//! `J1 = tan(s·ψ)`. The sum has no closed-form maximum and may have several local maxima (Figs
+//! 3.17–3.19), so it is maximised numerically ([`numeric`](super::numeric)). Each term is
+//! saturated ([`saturated_tan`](super::saturated_tan)) so a corner almost within reach cannot make
+//! the sum infinite.
+
+use super::numeric::maximise_periodic;
+use super::one_corner::CornerGeometry;
+use super::opening::OpeningGeometry;
+use super::{Corner, Method, Opening, Viewpoint, valid_move};
+use std::f64::consts::TAU;
+use vantage_geometry::Vec2;
+
+/// One term of the summed utility: a single corner (with its wall side) or an opening.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ViewTarget {
+    /// A single corner; its `wall` must be set.
+    Corner(Corner),
+    /// An opening between two corners.
+    Opening(Opening),
+}
+
+enum Term {
+    Corner(CornerGeometry),
+    Opening(OpeningGeometry),
+}
+
+impl Term {
+    fn utility(&self, theta_rad: f64, r_m: f64) -> f64 {
+        match self {
+            Term::Corner(c) => c.utility(theta_rad, r_m),
+            Term::Opening(o) => o.utility(theta_rad, r_m),
+        }
+    }
+}
+
+fn terms(robot: Vec2, targets: &[ViewTarget]) -> Option<Vec<Term>> {
+    targets
+        .iter()
+        .map(|t| match t {
+            ViewTarget::Corner(c) => CornerGeometry::new(robot, c).map(Term::Corner),
+            ViewTarget::Opening(o) => OpeningGeometry::new(robot, o).map(Term::Opening),
+        })
+        .collect()
+}
+
+/// The summed utility `JN(θ)` of eq 3.33 for a move of `r_m` in world direction `theta_rad`, or
+/// `None` if a target is unusable (a corner without wall side or on the robot).
+pub fn summed_utility(robot: Vec2, targets: &[ViewTarget], theta_rad: f64, r_m: f64) -> Option<f64> {
+    let terms = terms(robot, targets)?;
+    Some(terms.iter().map(|t| t.utility(theta_rad, r_m)).sum())
+}
+
+/// The next-best viewpoint maximising the summed utility of eq 3.33 over all `targets`,
+/// numerically ([`Method::Numeric`]).
+///
+/// `None` for no targets, `r_m ≤ 0` or not finite, a non-finite robot, or an unusable target
+/// (a single corner without a wall side, or any corner on the robot). With one target it
+/// agrees with [`corner_viewpoint`](super::corner_viewpoint) /
+/// [`opening_viewpoint`](super::opening_viewpoint) to the numeric tolerance.
+pub fn targets_viewpoint(robot: Vec2, targets: &[ViewTarget], r_m: f64) -> Option<Viewpoint> {
+    if targets.is_empty() || !valid_move(r_m) || !robot.is_finite() {
+        return None;
+    }
+    let terms = terms(robot, targets)?;
+    let m = maximise_periodic(|t| terms.iter().map(|term| term.utility(t, r_m)).sum())?;
+    Some(Viewpoint::new(robot, m.arg_rad, r_m, m.value, Method::Numeric))
+}
+
+/// The next-best viewpoint through several openings at once (eq 3.33). See
+/// [`targets_viewpoint`].
+pub fn openings_viewpoint(robot: Vec2, openings: &[Opening], r_m: f64) -> Option<Viewpoint> {
+    let targets: Vec<ViewTarget> = openings.iter().copied().map(ViewTarget::Opening).collect();
+    targets_viewpoint(robot, &targets, r_m)
+}
+
+/// Samples the summed utility at `samples` world directions `θ_k = 2πk/samples`, for plots
+/// (Figs 3.7, 3.10, 3.11, 3.17–3.19). Each pair is `(θ_rad, J)`. Empty if a target is unusable or
+/// `samples` is 0.
+pub fn utility_curve(robot: Vec2, targets: &[ViewTarget], r_m: f64, samples: usize) -> Vec<(f64, f64)> {
+    let Some(terms) = terms(robot, targets) else {
+        return Vec::new();
+    };
+    (0..samples)
+        .map(|k| {
+            let theta = TAU * k as f64 / samples as f64;
+            (theta, terms.iter().map(|t| t.utility(theta, r_m)).sum())
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::nbv::{WallSide, corner_viewpoint, opening_viewpoint};
+    use proptest::prelude::*;
+    use vantage_geometry::angle_between;
+
+    #[test]
+    fn one_opening_agrees_with_the_closed_form() {
+        let robot = Vec2::new(0.5, -1.0);
+        let o = Opening {
+            a: Vec2::new(-2.0, 6.0),
+            b: Vec2::new(3.0, 9.0),
+        };
+        let n = openings_viewpoint(robot, &[o], 2.0).unwrap();
+        let c = opening_viewpoint(robot, &o, 2.0).unwrap();
+        assert!(angle_between(n.direction_rad, c.direction_rad).abs() < 1e-6);
+        assert!((n.utility - c.utility).abs() < 1e-9);
+    }
+
+    #[test]
+    fn one_corner_agrees_with_eq_3_1() {
+        let robot = Vec2::ZERO;
+        let c = Corner {
+            position: Vec2::new(4.0, 3.0),
+            wall: Some(WallSide::Right),
+        };
+        let n = targets_viewpoint(robot, &[ViewTarget::Corner(c)], 1.0).unwrap();
+        let one = corner_viewpoint(robot, &c, 1.0).unwrap();
+        assert!(angle_between(n.direction_rad, one.direction_rad).abs() < 1e-6);
+    }
+
+    #[test]
+    fn a_wide_near_opening_dominates_the_sum() {
+        // Move 12 of Fig 3.16 in spirit: the summed utility follows the dominant opening.
+        let robot = Vec2::ZERO;
+        let wide = Opening {
+            a: Vec2::new(-1.0, 3.0),
+            b: Vec2::new(1.5, 3.2),
+        };
+        let far = Opening {
+            a: Vec2::new(-10.0, -5.0),
+            b: Vec2::new(-10.0, -5.5),
+        };
+        let both = openings_viewpoint(robot, &[wide, far], 1.0).unwrap();
+        let alone = opening_viewpoint(robot, &wide, 1.0).unwrap();
+        assert!(angle_between(both.direction_rad, alone.direction_rad).abs() < 0.2);
+    }
+
+    #[test]
+    fn unusable_targets_are_none() {
+        let no_wall = Corner {
+            position: Vec2::new(1.0, 1.0),
+            wall: None,
+        };
+        assert!(targets_viewpoint(Vec2::ZERO, &[ViewTarget::Corner(no_wall)], 1.0).is_none());
+        assert!(openings_viewpoint(Vec2::ZERO, &[], 1.0).is_none());
+        assert!(utility_curve(Vec2::ZERO, &[ViewTarget::Corner(no_wall)], 1.0, 10).is_empty());
+    }
+
+    proptest! {
+        #[test]
+        fn never_nan(
+            pts in proptest::collection::vec((-50.0f64..50.0, -50.0f64..50.0), 2..9),
+            r in prop_oneof![Just(0.0), 0.0f64..100.0],
+        ) {
+            let openings: Vec<Opening> = pts
+                .chunks_exact(2)
+                .map(|c| Opening { a: Vec2::new(c[0].0, c[0].1), b: Vec2::new(c[1].0, c[1].1) })
+                .collect();
+            if let Some(v) = openings_viewpoint(Vec2::new(0.3, 0.1), &openings, r) {
+                prop_assert!(v.direction_rad.is_finite() && v.utility.is_finite() && v.target.is_finite());
+            }
+        }
+    }
+}

@@ -1,0 +1,178 @@
+//! Robust 1-D maximisation of a periodic function of the direction θ.
+//!
+//! The utilities of Chapter 3 are smooth and 2π-periodic in θ but can be sharply peaked (a
+//! corner almost within reach, §3.5) and, for several openings (eq 3.33), have several local
+//! maxima. The method is the plainest one that is hard to fool:
+//!
+//! 1. sample `f` at `samples` equally spaced directions (non-finite values count as −∞);
+//! 2. around **every** sample that is a local maximum of the samples, run a golden-section
+//!    search on the bracket formed by its two neighbours;
+//! 3. keep the best refined point; ties go to the smallest direction (deterministic).
+//!
+//! A peak narrower than the sample spacing can still be missed; [`DEFAULT_SAMPLES`] (256, a
+//! spacing of 1.4°) catches every peak of a corner at `r ≤ 0.999 R` in the tests, and callers
+//! with sharper peaks can pass more samples.
+
+use std::f64::consts::TAU;
+
+/// Default number of grid samples on the circle.
+pub const DEFAULT_SAMPLES: usize = 256;
+
+/// Default golden-section tolerance on θ, radians.
+pub const DEFAULT_TOLERANCE_RAD: f64 = 1e-9;
+
+/// The result of a maximisation: the maximising direction (radians, in [0, 2π)) and the value.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Maximum {
+    /// Arg max, radians, in [0, 2π).
+    pub arg_rad: f64,
+    /// The function's value there.
+    pub value: f64,
+}
+
+fn finite_or_neg_inf(v: f64) -> f64 {
+    if v.is_finite() { v } else { f64::NEG_INFINITY }
+}
+
+/// Maximises a 2π-periodic function over θ with the default grid and tolerance.
+pub fn maximise_periodic(f: impl Fn(f64) -> f64) -> Option<Maximum> {
+    maximise_periodic_with(f, DEFAULT_SAMPLES, DEFAULT_TOLERANCE_RAD)
+}
+
+/// Maximises a 2π-periodic function over θ: grid of `samples` points, then golden-section
+/// refinement of every local maximum of the grid to `tolerance_rad`.
+///
+/// Returns `None` when `f` is not finite anywhere on the grid. `samples` is raised to at least 8.
+pub fn maximise_periodic_with(
+    f: impl Fn(f64) -> f64,
+    samples: usize,
+    tolerance_rad: f64,
+) -> Option<Maximum> {
+    let n = samples.max(8);
+    let step = TAU / n as f64;
+    let values: Vec<f64> = (0..n)
+        .map(|i| finite_or_neg_inf(f(i as f64 * step)))
+        .collect();
+    let tol = if tolerance_rad.is_finite() && tolerance_rad > 0.0 {
+        tolerance_rad
+    } else {
+        DEFAULT_TOLERANCE_RAD
+    };
+    let mut best: Option<Maximum> = None;
+    for i in 0..n {
+        let v = values[i];
+        if v == f64::NEG_INFINITY {
+            continue;
+        }
+        let prev = values[(i + n - 1) % n];
+        let next = values[(i + 1) % n];
+        // Every sample at least as high as both neighbours is refined (a plateau refines
+        // several; only the cost grows).
+        if v < prev || v < next {
+            continue;
+        }
+        let centre = i as f64 * step;
+        let refined = golden_section(&f, centre - step, centre + step, centre, v, tol);
+        let better = match best {
+            None => true,
+            Some(b) => refined.value > b.value,
+        };
+        if better {
+            best = Some(refined);
+        }
+    }
+    best.map(|m| Maximum {
+        arg_rad: m.arg_rad.rem_euclid(TAU),
+        value: m.value,
+    })
+}
+
+/// Golden-section search for a maximum of `f` in `[lo, hi]`; `(x0, f0)` is a known good point
+/// that is returned if nothing better is found (so a non-unimodal bracket cannot make it worse).
+fn golden_section(
+    f: &impl Fn(f64) -> f64,
+    lo: f64,
+    hi: f64,
+    x0: f64,
+    f0: f64,
+    tolerance_rad: f64,
+) -> Maximum {
+    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let (mut a, mut b) = (lo, hi);
+    let mut c = b - INV_PHI * (b - a);
+    let mut d = a + INV_PHI * (b - a);
+    let mut fc = finite_or_neg_inf(f(c));
+    let mut fd = finite_or_neg_inf(f(d));
+    let mut best = Maximum {
+        arg_rad: x0,
+        value: f0,
+    };
+    // At most 200 iterations: the bracket shrinks by 0.618 each time, far below any tolerance.
+    for _ in 0..200 {
+        if (b - a).abs() <= tolerance_rad {
+            break;
+        }
+        if fc >= fd {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - INV_PHI * (b - a);
+            fc = finite_or_neg_inf(f(c));
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + INV_PHI * (b - a);
+            fd = finite_or_neg_inf(f(d));
+        }
+    }
+    for (x, v) in [(c, fc), (d, fd)] {
+        if v > best.value {
+            best = Maximum { arg_rad: x, value: v };
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn finds_cosine_peak() {
+        let m = maximise_periodic(|t| (t - 1.234).cos()).unwrap();
+        assert!((m.arg_rad - 1.234).abs() < 1e-7, "{m:?}");
+        assert!((m.value - 1.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn finds_global_of_two_peaks() {
+        // Two bumps: the one at 4 rad is higher.
+        let f = |t: f64| (-(t - 1.0).powi(2) * 50.0).exp() + 1.5 * (-(t - 4.0).powi(2) * 50.0).exp();
+        let m = maximise_periodic(f).unwrap();
+        assert!((m.arg_rad - 4.0).abs() < 1e-6, "{m:?}");
+    }
+
+    #[test]
+    fn wraps_peak_at_zero() {
+        let m = maximise_periodic(|t| (t + 0.001).cos()).unwrap();
+        assert!((m.arg_rad - (TAU - 0.001)).abs() < 1e-7, "{m:?}");
+    }
+
+    #[test]
+    fn nowhere_finite_is_none() {
+        assert!(maximise_periodic(|_| f64::NAN).is_none());
+    }
+
+    #[test]
+    fn constant_function_has_a_maximum() {
+        let m = maximise_periodic(|_| 2.0).unwrap();
+        assert!((m.value - 2.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn skips_nan_samples() {
+        let m = maximise_periodic(|t| if t < 1.0 { f64::NAN } else { -(t - 2.0).powi(2) }).unwrap();
+        assert!((m.arg_rad - 2.0).abs() < 1e-6);
+    }
+}

@@ -1,6 +1,8 @@
 //! Command-line interface: one file per subcommand, parsed by clap.
 
 mod explore;
+mod nbv;
+mod nbv_figures;
 mod scenes;
 
 use clap::{Parser, Subcommand};
@@ -22,6 +24,10 @@ enum Command {
     Scenes,
     /// Inspect a scene: draw it, or export it as TOML.
     Scene(scenes::SceneArgs),
+    /// Next-best viewpoint round a corner, through an opening, or for N corners (thesis Ch 3).
+    Nbv(nbv::NbvArgs),
+    /// Draw the Ch 3 figures (Fig 3.7, 3.22, 3.23) and the σθ Monte Carlo check.
+    NbvFigures(nbv_figures::NbvFiguresArgs),
 }
 
 /// Parses the arguments, runs the command, and turns errors into a message and exit code 1.
@@ -31,6 +37,8 @@ pub fn run() -> ExitCode {
         Command::Explore(args) => explore::explore(args),
         Command::Scenes => scenes::list(),
         Command::Scene(args) => scenes::scene(args),
+        Command::Nbv(args) => nbv::nbv(args),
+        Command::NbvFigures(args) => nbv_figures::nbv_figures(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

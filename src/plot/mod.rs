@@ -4,6 +4,7 @@
 pub mod canvas;
 pub mod coverage;
 pub mod map;
+pub mod nbv;
 pub mod scene;
 pub mod style;
 

@@ -230,6 +230,55 @@ pub fn corner_sigma_theta(
     sigma.is_finite().then_some(sigma)
 }
 
+/// Linearised σθ of any planner by central differences, radians: for the N-corner case, whose
+/// optimum has no closed form to differentiate.
+///
+/// `plan(robot, corners)` returns the planned world direction. Each coordinate of the robot and
+/// of every corner is moved by ±`step_m` (a pose error of a few centimetres is the scale of
+/// interest; 1 mm works well), and the variances combine as in eq 3.41, plus `σh²`.
+/// `corner_errors[i]` belongs to `corners[i]` (missing entries count as zero). `None` if any
+/// plan fails.
+pub fn finite_difference_sigma_theta(
+    plan: impl Fn(Vec2, &[Vec2]) -> Option<f64>,
+    robot: Vec2,
+    corners: &[Vec2],
+    pose: &PoseErrors,
+    corner_errors: &[CornerErrors],
+    step_m: f64,
+) -> Option<f64> {
+    if !(step_m.is_finite() && step_m > 0.0) {
+        return None;
+    }
+    let derivative = |moved: &dyn Fn(f64) -> (Vec2, Vec<Vec2>)| -> Option<f64> {
+        let (rp, cp) = moved(step_m);
+        let (rm, cm) = moved(-step_m);
+        let plus = plan(rp, &cp)?;
+        let minus = plan(rm, &cm)?;
+        Some(angle_between(minus, plus) / (2.0 * step_m))
+    };
+    let mut var = pose.sigma_heading_rad.powi(2);
+    for (axis, sigma) in [(Vec2::X, pose.sigma_x_m), (Vec2::Y, pose.sigma_y_m)] {
+        if sigma > 0.0 {
+            let d = derivative(&|h| (robot + axis * h, corners.to_vec()))?;
+            var += sigma * sigma * d * d;
+        }
+    }
+    for (i, e) in corner_errors.iter().enumerate().take(corners.len()) {
+        for (axis, sigma) in [(Vec2::X, e.sigma_x_m), (Vec2::Y, e.sigma_y_m)] {
+            if sigma > 0.0 {
+                let d = derivative(&|h| {
+                    let mut c = corners.to_vec();
+                    c[i] += axis * h;
+                    (robot, c)
+                })?;
+                var += sigma * sigma * d * d;
+            }
+        }
+    }
+    let sigma = var.sqrt();
+    sigma.is_finite().then_some(sigma)
+}
+
 /// The outcome of a Monte Carlo estimate of σθ.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MonteCarloSigma {
@@ -395,6 +444,18 @@ mod tests {
         let (worst, n) = compare_on_grid(&C2_ONLY, 20_000);
         println!("eq 3.41 vs Monte Carlo: worst relative difference {worst:.4} over {n} positions");
         assert!(n >= 10);
+    }
+
+    #[test]
+    fn finite_differences_agree_with_eq_3_41() {
+        let robot = Vec2::new(3.0, 4.0);
+        let lin = opening_sigma_theta(robot, &FIG_3_21_OPENING, 2.0, &POSE, &C2_ONLY).unwrap();
+        let plan = |p: Vec2, c: &[Vec2]| {
+            opening_viewpoint(p, &Opening { a: c[0], b: c[1] }, 2.0).map(|v| v.direction_rad)
+        };
+        let corners = [FIG_3_21_OPENING.a, FIG_3_21_OPENING.b];
+        let fd = finite_difference_sigma_theta(plan, robot, &corners, &POSE, &C2_ONLY, 1e-3).unwrap();
+        assert!((fd / lin - 1.0).abs() < 1e-3, "{fd} vs {lin}");
     }
 
     #[test]

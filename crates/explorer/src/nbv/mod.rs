@@ -82,7 +82,8 @@ pub mod opening;
 pub mod threshold;
 
 pub use error_analysis::{
-    CornerErrors, PoseErrors, corner_sigma_theta, monte_carlo_sigma_theta, opening_sigma_theta,
+    CornerErrors, PoseErrors, corner_sigma_theta, finite_difference_sigma_theta, monte_carlo_sigma_theta,
+    opening_sigma_theta,
 };
 pub use n_corners::{ViewTarget, openings_viewpoint, targets_viewpoint, utility_curve};
 pub use one_corner::{corner_viewpoint, dummy_opening};

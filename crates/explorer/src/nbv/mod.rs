@@ -210,6 +210,13 @@ pub fn corner_angle_psi(phi_rad: f64, range_m: f64, r_m: f64) -> f64 {
     (r_m * s).atan2(range_m - r_m * c)
 }
 
+/// [`corner_angle_psi`] from unit vectors: the move along `direction = (cos θ, sin θ)`, the corner
+/// at bearing `unit = (cos γ, sin γ)`, so `sin φ = direction × unit` and `cos φ = direction · unit`.
+/// Saves the `sin_cos` per corner when one direction is tried against many corners.
+pub fn corner_angle_psi_unit(direction: Vec2, unit: Vec2, range_m: f64, r_m: f64) -> f64 {
+    (r_m * direction.perp_dot(unit)).atan2(range_m - r_m * direction.dot(unit))
+}
+
 /// `dψ/dφ` (eq 3.6): `(R r cos φ − r²)/(R² + r² − 2 R r cos φ)`.
 pub fn corner_angle_psi_derivative(phi_rad: f64, range_m: f64, r_m: f64) -> f64 {
     let c = phi_rad.cos();

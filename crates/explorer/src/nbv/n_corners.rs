@@ -16,7 +16,7 @@
 use super::numeric::maximise_periodic;
 use super::one_corner::CornerGeometry;
 use super::opening::OpeningGeometry;
-use super::{Corner, Method, Opening, Viewpoint, valid_move};
+use super::{Corner, Method, Opening, Viewpoint, corner_angle_psi_unit as psi, saturated_tan, valid_move};
 use std::f64::consts::TAU;
 use vantage_geometry::Vec2;
 
@@ -29,26 +29,61 @@ pub enum ViewTarget {
     Opening(Opening),
 }
 
+/// One prepared term. The corners' unit bearings are computed once, so evaluating the sum at a
+/// direction costs one `sin_cos` for the direction plus one `atan2` per corner (the grid of the
+/// numerical maximiser evaluates it hundreds of times).
 enum Term {
-    Corner(CornerGeometry),
-    Opening(OpeningGeometry),
+    Corner {
+        unit: Vec2,
+        range_m: f64,
+        sign: f64,
+    },
+    Opening {
+        unit1: Vec2,
+        range1_m: f64,
+        unit2: Vec2,
+        range2_m: f64,
+    },
 }
 
 impl Term {
-    fn utility(&self, theta_rad: f64, r_m: f64) -> f64 {
-        match self {
-            Term::Corner(c) => c.utility(theta_rad, r_m),
-            Term::Opening(o) => o.utility(theta_rad, r_m),
+    fn utility(&self, direction: Vec2, r_m: f64) -> f64 {
+        match *self {
+            Term::Corner {
+                unit,
+                range_m,
+                sign,
+            } => saturated_tan(sign * psi(direction, unit, range_m, r_m)),
+            Term::Opening {
+                unit1,
+                range1_m,
+                unit2,
+                range2_m,
+            } => saturated_tan(psi(direction, unit1, range1_m, r_m) - psi(direction, unit2, range2_m, r_m)),
         }
     }
+}
+
+fn sum(terms: &[Term], theta_rad: f64, r_m: f64) -> f64 {
+    let direction = Vec2::from_angle(theta_rad);
+    terms.iter().map(|t| t.utility(direction, r_m)).sum()
 }
 
 fn terms(robot: Vec2, targets: &[ViewTarget]) -> Option<Vec<Term>> {
     targets
         .iter()
         .map(|t| match t {
-            ViewTarget::Corner(c) => CornerGeometry::new(robot, c).map(Term::Corner),
-            ViewTarget::Opening(o) => OpeningGeometry::new(robot, o).map(Term::Opening),
+            ViewTarget::Corner(c) => CornerGeometry::new(robot, c).map(|g| Term::Corner {
+                unit: Vec2::from_angle(g.gamma_rad),
+                range_m: g.range_m,
+                sign: g.sign,
+            }),
+            ViewTarget::Opening(o) => OpeningGeometry::new(robot, o).map(|g| Term::Opening {
+                unit1: Vec2::from_angle(g.gamma1_rad),
+                range1_m: g.range1_m,
+                unit2: Vec2::from_angle(g.gamma2_rad),
+                range2_m: g.range2_m,
+            }),
         })
         .collect()
 }
@@ -57,7 +92,7 @@ fn terms(robot: Vec2, targets: &[ViewTarget]) -> Option<Vec<Term>> {
 /// `None` if a target is unusable (a corner without wall side or on the robot).
 pub fn summed_utility(robot: Vec2, targets: &[ViewTarget], theta_rad: f64, r_m: f64) -> Option<f64> {
     let terms = terms(robot, targets)?;
-    Some(terms.iter().map(|t| t.utility(theta_rad, r_m)).sum())
+    Some(sum(&terms, theta_rad, r_m))
 }
 
 /// The next-best viewpoint maximising the summed utility of eq 3.33 over all `targets`,
@@ -72,7 +107,7 @@ pub fn targets_viewpoint(robot: Vec2, targets: &[ViewTarget], r_m: f64) -> Optio
         return None;
     }
     let terms = terms(robot, targets)?;
-    let m = maximise_periodic(|t| terms.iter().map(|term| term.utility(t, r_m)).sum())?;
+    let m = maximise_periodic(|t| sum(&terms, t, r_m))?;
     Some(Viewpoint::new(robot, m.arg_rad, r_m, m.value, Method::Numeric))
 }
 
@@ -93,7 +128,7 @@ pub fn utility_curve(robot: Vec2, targets: &[ViewTarget], r_m: f64, samples: usi
     (0..samples)
         .map(|k| {
             let theta = TAU * k as f64 / samples as f64;
-            (theta, terms.iter().map(|t| t.utility(theta, r_m)).sum())
+            (theta, sum(&terms, theta, r_m))
         })
         .collect()
 }

@@ -5,8 +5,8 @@
 //! maxima. The method is the plainest one that is hard to fool:
 //!
 //! 1. sample `f` at `samples` equally spaced directions (non-finite values count as −∞);
-//! 2. around **every** sample that is a local maximum of the samples, run a golden-section
-//!    search on the bracket formed by its two neighbours;
+//! 2. around **every** sample that is a local maximum of the samples, run Brent's method
+//!    (golden section with parabolic steps) on the bracket formed by its two neighbours;
 //! 3. keep the best refined point; ties go to the smallest direction (deterministic).
 //!
 //! A peak narrower than the sample spacing can still be missed; [`DEFAULT_SAMPLES`] (256, a
@@ -18,7 +18,7 @@ use std::f64::consts::TAU;
 /// Default number of grid samples on the circle.
 pub const DEFAULT_SAMPLES: usize = 256;
 
-/// Default golden-section tolerance on θ, radians.
+/// Default refinement tolerance on θ, radians.
 pub const DEFAULT_TOLERANCE_RAD: f64 = 1e-9;
 
 /// The result of a maximisation: the maximising direction (radians, in [0, 2π)) and the value.
@@ -39,7 +39,7 @@ pub fn maximise_periodic(f: impl Fn(f64) -> f64) -> Option<Maximum> {
     maximise_periodic_with(f, DEFAULT_SAMPLES, DEFAULT_TOLERANCE_RAD)
 }
 
-/// Maximises a 2π-periodic function over θ: grid of `samples` points, then golden-section
+/// Maximises a 2π-periodic function over θ: grid of `samples` points, then Brent
 /// refinement of every local maximum of the grid to `tolerance_rad`.
 ///
 /// Returns `None` when `f` is not finite anywhere on the grid. `samples` is raised to at least 8.
@@ -72,7 +72,7 @@ pub fn maximise_periodic_with(
             continue;
         }
         let centre = i as f64 * step;
-        let refined = golden_section(&f, centre - step, centre + step, centre, v, tol);
+        let refined = brent_maximum(&f, centre - step, centre + step, centre, v, tol);
         let better = match best {
             None => true,
             Some(b) => refined.value > b.value,
@@ -87,9 +87,11 @@ pub fn maximise_periodic_with(
     })
 }
 
-/// Golden-section search for a maximum of `f` in `[lo, hi]`; `(x0, f0)` is a known good point
-/// that is returned if nothing better is found (so a non-unimodal bracket cannot make it worse).
-fn golden_section(
+/// Brent's method (golden section with parabolic steps; Brent 1973, "Algorithms for
+/// Minimization without Derivatives", ch. 5) for a maximum of `f` in `[lo, hi]`, started from
+/// the known good point `(x0, f0)` inside the bracket. The returned point is never worse than
+/// `x0`, so a bracket that is not unimodal cannot make the answer worse than the grid's.
+fn brent_maximum(
     f: &impl Fn(f64) -> f64,
     lo: f64,
     hi: f64,
@@ -97,41 +99,76 @@ fn golden_section(
     f0: f64,
     tolerance_rad: f64,
 ) -> Maximum {
-    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    // Minimise g = −f; non-finite values of f count as −∞ (g = +∞).
+    let g = |x: f64| -finite_or_neg_inf(f(x));
+    const GOLDEN: f64 = 0.381_966_011_250_105_1;
     let (mut a, mut b) = (lo, hi);
-    let mut c = b - INV_PHI * (b - a);
-    let mut d = a + INV_PHI * (b - a);
-    let mut fc = finite_or_neg_inf(f(c));
-    let mut fd = finite_or_neg_inf(f(d));
-    let mut best = Maximum {
-        arg_rad: x0,
-        value: f0,
-    };
-    // At most 200 iterations: the bracket shrinks by 0.618 each time, far below any tolerance.
-    for _ in 0..200 {
-        if (b - a).abs() <= tolerance_rad {
+    let (mut x, mut w, mut v) = (x0, x0, x0);
+    let (mut gx, mut gw, mut gv) = (-f0, -f0, -f0);
+    let (mut d, mut e) = (0.0f64, 0.0f64);
+    let tol = tolerance_rad;
+    // At most 100 iterations; typically about 10 for a smooth peak.
+    for _ in 0..100 {
+        let xm = 0.5 * (a + b);
+        if (x - xm).abs() <= 2.0 * tol - 0.5 * (b - a) {
             break;
         }
-        if fc >= fd {
-            b = d;
-            d = c;
-            fd = fc;
-            c = b - INV_PHI * (b - a);
-            fc = finite_or_neg_inf(f(c));
+        let mut golden = true;
+        if e.abs() > tol {
+            let r = (x - w) * (gx - gv);
+            let mut q = (x - v) * (gx - gw);
+            let mut p = (x - v) * q - (x - w) * r;
+            q = 2.0 * (q - r);
+            if q > 0.0 {
+                p = -p;
+            }
+            q = q.abs();
+            let e_prev = e;
+            e = d;
+            let acceptable = p.is_finite()
+                && q.is_finite()
+                && p.abs() < (0.5 * q * e_prev).abs()
+                && p > q * (a - x)
+                && p < q * (b - x);
+            if acceptable {
+                d = p / q;
+                let u = x + d;
+                if u - a < 2.0 * tol || b - u < 2.0 * tol {
+                    d = tol.copysign(xm - x);
+                }
+                golden = false;
+            }
+        }
+        if golden {
+            e = if x >= xm { a - x } else { b - x };
+            d = GOLDEN * e;
+        }
+        let u = if d.abs() >= tol { x + d } else { x + tol.copysign(d) };
+        let gu = g(u);
+        if gu <= gx {
+            if u >= x {
+                a = x;
+            } else {
+                b = x;
+            }
+            (v, gv, w, gw, x, gx) = (w, gw, x, gx, u, gu);
         } else {
-            a = c;
-            c = d;
-            fc = fd;
-            d = a + INV_PHI * (b - a);
-            fd = finite_or_neg_inf(f(d));
+            if u < x {
+                a = u;
+            } else {
+                b = u;
+            }
+            if gu <= gw || w == x {
+                (v, gv, w, gw) = (w, gw, u, gu);
+            } else if gu <= gv || v == x || v == w {
+                (v, gv) = (u, gu);
+            }
         }
     }
-    for (x, v) in [(c, fc), (d, fd)] {
-        if v > best.value {
-            best = Maximum { arg_rad: x, value: v };
-        }
+    Maximum {
+        arg_rad: x,
+        value: -gx,
     }
-    best
 }
 
 #[cfg(test)]
@@ -174,5 +211,24 @@ mod tests {
     fn skips_nan_samples() {
         let m = maximise_periodic(|t| if t < 1.0 { f64::NAN } else { -(t - 2.0).powi(2) }).unwrap();
         assert!((m.arg_rad - 2.0).abs() < 1e-6);
+    }
+}
+
+#[cfg(test)]
+mod evaluation_count {
+    use super::*;
+    use std::cell::Cell;
+
+    #[test]
+    fn refinement_is_cheap() {
+        let g = crate::nbv::opening::OpeningGeometry::from_bearings(1.4, 0.87, 10.0, 15.0);
+        let n = Cell::new(0usize);
+        let m = maximise_periodic(|t| {
+            n.set(n.get() + 1);
+            g.gain_rad(t, 3.0)
+        })
+        .unwrap();
+        println!("evaluations: {} (grid {DEFAULT_SAMPLES}), arg {}", n.get(), m.arg_rad);
+        assert!(n.get() < DEFAULT_SAMPLES + 60);
     }
 }

@@ -35,7 +35,8 @@
 
 use super::numeric::{Maximum, maximise_periodic};
 use super::{
-    Method, Opening, Viewpoint, corner_angle_psi, corner_angle_psi_derivative, range_bearing,
+    Method, Opening, Viewpoint, corner_angle_psi, corner_angle_psi_derivative, corner_angle_psi_unit,
+    range_bearing,
     saturated_tan, valid_move,
 };
 use std::f64::consts::PI;
@@ -214,7 +215,13 @@ impl OpeningGeometry {
 
     /// The numerical maximum of the gain over θ ([`maximise_periodic`]).
     pub fn numeric_optimum(&self, r_m: f64) -> Option<Maximum> {
-        maximise_periodic(|t| self.gain_rad(t, r_m))
+        let u1 = Vec2::from_angle(self.gamma1_rad);
+        let u2 = Vec2::from_angle(self.gamma2_rad);
+        let (r1, r2) = (self.range1_m, self.range2_m);
+        maximise_periodic(|t| {
+            let d = Vec2::from_angle(t);
+            corner_angle_psi_unit(d, u1, r1, r_m) - corner_angle_psi_unit(d, u2, r2, r_m)
+        })
     }
 
     /// The optimal direction and the rule used (the dispatch of [`opening_viewpoint`]).

@@ -20,7 +20,9 @@ fn json(out: &std::process::Output) -> serde_json::Value {
 
 #[test]
 fn one_corner_is_the_tangent_of_eq_3_1() {
-    let out = vantage(&["nbv", "--pose", "0,0,90", "--corner", "0,5,left", "--r", "3"]);
+    let out = vantage(&[
+        "nbv", "--pose", "0,0,90", "--corner", "0,5,left", "--r", "3",
+    ]);
     let v = json(&out);
     assert_eq!(v["case"], "one_corner");
     // cos(γ − θ) = r/R = 0.6 with γ = 90°, wall on the left: θ = 90° − 53.13°.
@@ -62,15 +64,30 @@ fn opening_with_sigma_and_plot() {
     assert_eq!(v["method"], "closed_form");
     let sigma = v["sigma_theta_deg"].as_f64().unwrap();
     assert!(sigma > 0.0 && sigma < 5.0, "{sigma}");
-    assert!(std::fs::metadata(&plot).map(|m| m.len() > 1000).unwrap_or(false));
+    assert!(
+        std::fs::metadata(&plot)
+            .map(|m| m.len() > 1000)
+            .unwrap_or(false)
+    );
     let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
 fn three_corners_are_summed() {
     let out = vantage(&[
-        "nbv", "--pose", "0,0,0", "--corner", "-2,13", "--corner", "6,13", "--corner",
-        "5,-3,right", "--r", "2", "--sigma-pose", "0.03,0.03,0.5",
+        "nbv",
+        "--pose",
+        "0,0,0",
+        "--corner",
+        "-2,13",
+        "--corner",
+        "6,13",
+        "--corner",
+        "5,-3,right",
+        "--r",
+        "2",
+        "--sigma-pose",
+        "0.03,0.03,0.5",
     ]);
     let v = json(&out);
     assert_eq!(v["case"], "n_corners");
@@ -86,12 +103,27 @@ fn bad_arguments_fail_cleanly() {
         vec!["nbv", "--pose", "0,0,0", "--corner", "1,1", "--r", "1"],
         vec!["nbv", "--pose", "0,0,0", "--corner", "1,1,up", "--r", "1"],
         vec!["nbv", "--pose", "0,0,0", "--corner", "1,1,left", "--r", "0"],
-        vec!["nbv", "--pose", "0,0,0", "--corner", "1,1,left", "--r", "nan"],
+        vec![
+            "nbv", "--pose", "0,0,0", "--corner", "1,1,left", "--r", "nan",
+        ],
         vec!["nbv", "--pose", "0,0,0", "--r", "1"],
         vec!["nbv", "--pose", "0,0,0", "--corner", "0,0,left", "--r", "1"],
         vec!["nbv", "--pose", "a,b,c", "--corner", "1,1,left", "--r", "1"],
-        vec!["nbv", "--pose", "0,0,0", "--corner", "1,1", "--corner", "2,2", "--corner", "3,3", "--r", "1"],
-        vec!["nbv", "--pose", "0,0,0", "--corner", "1,1,left", "--r", "1", "--sigma-pose", "-1,0"],
+        vec![
+            "nbv", "--pose", "0,0,0", "--corner", "1,1", "--corner", "2,2", "--corner", "3,3",
+            "--r", "1",
+        ],
+        vec![
+            "nbv",
+            "--pose",
+            "0,0,0",
+            "--corner",
+            "1,1,left",
+            "--r",
+            "1",
+            "--sigma-pose",
+            "-1,0",
+        ],
     ] {
         let out = vantage(&args);
         assert_eq!(out.status.code(), Some(1), "{args:?}");
@@ -103,7 +135,15 @@ fn bad_arguments_fail_cleanly() {
 
 #[test]
 fn negative_coordinates_parse() {
-    let v = json(&vantage(&["nbv", "--pose", "-1,-2,-90", "--corner", "-4,-6,right", "--r", "1"]));
+    let v = json(&vantage(&[
+        "nbv",
+        "--pose",
+        "-1,-2,-90",
+        "--corner",
+        "-4,-6,right",
+        "--r",
+        "1",
+    ]));
     assert!(v["theta_world_deg"].as_f64().unwrap().is_finite());
 }
 
@@ -121,7 +161,11 @@ fn figures_command_writes_the_pictures() {
         "--map-step",
         "1",
     ]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     for name in [
         "nbv_fig_3_7.png",
         "nbv_fig_3_7_gain.png",

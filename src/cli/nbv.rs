@@ -170,7 +170,10 @@ pub fn nbv(args: NbvArgs) -> Result<()> {
         .iter()
         .map(|c| parse_corner(c))
         .collect::<Result<Vec<_>>>()?;
-    if let Some(c) = corners.iter().find(|c| (c.position - robot).length() < 1e-6) {
+    if let Some(c) = corners
+        .iter()
+        .find(|c| (c.position - robot).length() < 1e-6)
+    {
         bail!("corner {:?} is on the robot", c.position.to_array());
     }
     let pose_errors = match &args.sigma_pose {
@@ -216,7 +219,9 @@ pub fn nbv(args: NbvArgs) -> Result<()> {
                 "one_corner",
                 nbv::corner_viewpoint(robot, c, r_m),
                 want_sigma
-                    .then(|| nbv::corner_sigma_theta(robot, c, r_m, &pose_errors, &corner_errors[0]))
+                    .then(|| {
+                        nbv::corner_sigma_theta(robot, c, r_m, &pose_errors, &corner_errors[0])
+                    })
                     .flatten(),
                 vec![ViewTarget::Corner(*c)],
             ),
@@ -314,8 +319,16 @@ fn draw_utility(
 ) -> Result<()> {
     let curve = nbv::utility_curve(robot, targets, r_m, 1440);
     let points: Vec<(f64, f64)> = curve.iter().map(|&(t, j)| (t.to_degrees(), j)).collect();
-    let lo = points.iter().map(|p| p.1).fold(f64::INFINITY, f64::min).max(-10.0);
-    let hi = points.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max).min(10.0);
+    let lo = points
+        .iter()
+        .map(|p| p.1)
+        .fold(f64::INFINITY, f64::min)
+        .max(-10.0);
+    let hi = points
+        .iter()
+        .map(|p| p.1)
+        .fold(f64::NEG_INFINITY, f64::max)
+        .min(10.0);
     let pad = ((hi - lo) * 0.08).max(1e-3);
     let best = (
         vantage::geometry::wrap_angle_positive(viewpoint.direction_rad).to_degrees(),

@@ -113,7 +113,8 @@ impl Comparison {
         r1.min(r2) - r_m
     }
     fn range_difference(&self) -> f64 {
-        ((FIG_3_21_OPENING.a - self.robot).length() - (FIG_3_21_OPENING.b - self.robot).length()).abs()
+        ((FIG_3_21_OPENING.a - self.robot).length() - (FIG_3_21_OPENING.b - self.robot).length())
+            .abs()
     }
 }
 
@@ -152,7 +153,15 @@ fn compare(step: f64, r_m: f64, corners: &[CornerErrors; 2], samples: usize) -> 
                 opening_sigma_theta(robot, o, r_m, &POSE, corners),
                 opening_sigma_theta_as_printed(robot, o, r_m, &POSE, corners),
                 // A seed per position, so the sampling noise is independent between positions.
-                monte_carlo_sigma_theta(robot, o, r_m, &POSE, corners, samples, 2005 + (iy * nx + ix) as u64),
+                monte_carlo_sigma_theta(
+                    robot,
+                    o,
+                    r_m,
+                    &POSE,
+                    corners,
+                    samples,
+                    2005 + (iy * nx + ix) as u64,
+                ),
             ) else {
                 continue;
             };
@@ -182,10 +191,29 @@ fn table(title: &str, rows: &[Comparison], r_m: f64) -> String {
         .iter()
         .filter(|c| c.margin(r_m) > 0.5 && c.range_difference() <= 0.5)
         .collect();
-    s += &summary_row("regular: R1, R2 > r + 0.5 m and \\|R1 − R2\\| > 0.5 m", &regular, false);
-    s += &summary_row("near a corner: min(R1, R2) − r ≤ 0.5 m", &near_corner, false);
-    s += &summary_row("near R1 = R2: \\|R1 − R2\\| ≤ 0.5 m (away from corners)", &near_equal, false);
-    for (lo, hi) in [(0.0, 0.1), (0.1, 0.25), (0.25, 0.5), (0.5, 1.0), (1.0, 2.0), (2.0, f64::INFINITY)] {
+    s += &summary_row(
+        "regular: R1, R2 > r + 0.5 m and \\|R1 − R2\\| > 0.5 m",
+        &regular,
+        false,
+    );
+    s += &summary_row(
+        "near a corner: min(R1, R2) − r ≤ 0.5 m",
+        &near_corner,
+        false,
+    );
+    s += &summary_row(
+        "near R1 = R2: \\|R1 − R2\\| ≤ 0.5 m (away from corners)",
+        &near_equal,
+        false,
+    );
+    for (lo, hi) in [
+        (0.0, 0.1),
+        (0.1, 0.25),
+        (0.25, 0.5),
+        (0.5, 1.0),
+        (1.0, 2.0),
+        (2.0, f64::INFINITY),
+    ] {
         let band: Vec<&Comparison> = rows
             .iter()
             .filter(|c| c.margin(r_m) > lo && c.margin(r_m) <= hi)
@@ -200,15 +228,17 @@ fn table(title: &str, rows: &[Comparison], r_m: f64) -> String {
 pub fn nbv_figures(args: NbvFiguresArgs) -> Result<()> {
     let out = &args.out;
     let r = args.r_m;
-    let mut report = String::from(
-        "<!-- written by `vantage nbv-figures`; do not edit by hand -->\n\n",
-    );
+    let mut report =
+        String::from("<!-- written by `vantage nbv-figures`; do not edit by hand -->\n\n");
 
     // Fig 3.7: J2 over θ for increasing r.
     let g = OpeningGeometry::from_bearings(80f64.to_radians(), 50f64.to_radians(), 10.0, 15.0);
     let mut curves = Vec::new();
     let mut gains = Vec::new();
-    let _ = writeln!(report, "## Fig 3.7: optimum for γ1 = 80°, γ2 = 50°, R1 = 10 m, R2 = 15 m\n");
+    let _ = writeln!(
+        report,
+        "## Fig 3.7: optimum for γ1 = 80°, γ2 = 50°, R1 = 10 m, R2 = 15 m\n"
+    );
     report += "| r (m) | θ* (deg) | rule | gain ψ1 − ψ2 (deg) | J2 = tan(ψ1 − ψ2) |\n|---|---|---|---|---|\n";
     for rr in [1.0, 3.0, 5.0, 7.0, 9.0, 9.9] {
         let points: Vec<(f64, f64)> = (0..=3600)
@@ -275,7 +305,12 @@ pub fn nbv_figures(args: NbvFiguresArgs) -> Result<()> {
             .then(|| opening_viewpoint(p, &FIG_3_21_OPENING, r))
             .flatten()
             // (−90°, 270°]: the robot is below the opening, so the map has no cut.
-            .map(|v| 270.0 - (270f64.to_radians() - v.direction_rad).rem_euclid(std::f64::consts::TAU).to_degrees())
+            .map(|v| {
+                270.0
+                    - (270f64.to_radians() - v.direction_rad)
+                        .rem_euclid(std::f64::consts::TAU)
+                        .to_degrees()
+            })
     });
     let mut all: Vec<f64> = theta.values.iter().flatten().flatten().copied().collect();
     let (lo, hi) = (percentile(&mut all, 0.0), percentile(&mut all, 1.0));
@@ -289,7 +324,11 @@ pub fn nbv_figures(args: NbvFiguresArgs) -> Result<()> {
         &corners,
     )?;
     for (name, title, errs) in [
-        ("nbv_fig_3_22_sigma.png", "Fig 3.22(b): σθ (deg), eq 3.38, σPx = σPy = 30 mm", NO_CORNER),
+        (
+            "nbv_fig_3_22_sigma.png",
+            "Fig 3.22(b): σθ (deg), eq 3.38, σPx = σPy = 30 mm",
+            NO_CORNER,
+        ),
         (
             "nbv_fig_3_23_sigma.png",
             "Fig 3.23: σθ (deg), eq 3.41, robot 30 mm and C2 30 mm",
@@ -321,8 +360,16 @@ pub fn nbv_figures(args: NbvFiguresArgs) -> Result<()> {
         AREA_LO.x, AREA_HI.x, AREA_LO.y, AREA_HI.y, args.mc_step, args.samples
     );
     for (name, title, errs) in [
-        ("nbv_mc_pose.png", "pose errors only (§3.6.2, eq 3.38)", NO_CORNER),
-        ("nbv_mc_pose_corner.png", "pose and C2 errors (§3.6.4, eq 3.41)", C2_30MM),
+        (
+            "nbv_mc_pose.png",
+            "pose errors only (§3.6.2, eq 3.38)",
+            NO_CORNER,
+        ),
+        (
+            "nbv_mc_pose_corner.png",
+            "pose and C2 errors (§3.6.4, eq 3.41)",
+            C2_30MM,
+        ),
     ] {
         let rows = compare(args.mc_step, r, &errs, args.samples);
         report += &table(title, &rows, r);

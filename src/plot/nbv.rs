@@ -136,7 +136,11 @@ pub struct Field {
 
 /// A blue–white–red or sequential colour for `t ∈ [0, 1]`.
 fn colour_map(t: f64, diverging: bool) -> RGBColor {
-    let t = if t.is_finite() { t.clamp(0.0, 1.0) } else { 0.0 };
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     let stops: &[(f64, (f64, f64, f64))] = if diverging {
         &[
             (0.0, (33.0, 102.0, 172.0)),
@@ -224,7 +228,10 @@ pub fn draw_field(
                     Some(v) if v.is_finite() => colour_map((v - range.0) / span, diverging),
                     _ => RGBColor(190, 190, 190),
                 };
-                Rectangle::new([(cx - half, cy - half), (cx + half, cy + half)], colour.filled())
+                Rectangle::new(
+                    [(cx - half, cy - half), (cx + half, cy + half)],
+                    colour.filled(),
+                )
             })
         });
         chart.draw_series(cells).map_err(err)?;

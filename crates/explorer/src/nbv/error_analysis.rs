@@ -109,8 +109,10 @@ pub fn theta_sensitivity(
             d_range2: 0.0,
         });
     }
-    let (g_phi1, g_r1) = psi_derivative_partials(geometry.gamma1_rad - theta_rad, geometry.range1_m, r_m);
-    let (g_phi2, g_r2) = psi_derivative_partials(geometry.gamma2_rad - theta_rad, geometry.range2_m, r_m);
+    let (g_phi1, g_r1) =
+        psi_derivative_partials(geometry.gamma1_rad - theta_rad, geometry.range1_m, r_m);
+    let (g_phi2, g_r2) =
+        psi_derivative_partials(geometry.gamma2_rad - theta_rad, geometry.range2_m, r_m);
     let h = g_phi1 - g_phi2;
     let scale = g_phi1.abs() + g_phi2.abs();
     if !(h.is_finite() && h.abs() > 1e-12 * scale.max(1e-300)) {
@@ -129,7 +131,13 @@ pub fn theta_sensitivity(
 }
 
 /// `∂θ/∂(Px, Py)` and `∂θ/∂(Cx, Cy)` of one corner's contribution, from `∂θ/∂γ` and `∂θ/∂R`.
-fn corner_chain(robot: Vec2, corner: Vec2, d_gamma: f64, d_range: f64, printed: bool) -> ([f64; 2], [f64; 2]) {
+fn corner_chain(
+    robot: Vec2,
+    corner: Vec2,
+    d_gamma: f64,
+    d_range: f64,
+    printed: bool,
+) -> ([f64; 2], [f64; 2]) {
     let x = corner.x - robot.x;
     let y = corner.y - robot.y;
     let r2 = x * x + y * y;
@@ -311,8 +319,16 @@ pub fn monte_carlo_sigma_theta(
     for _ in 0..samples {
         let robot_est = robot + Vec2::new(pose.sigma_x_m * normal(), pose.sigma_y_m * normal());
         let heading_error = pose.sigma_heading_rad * normal();
-        let a = opening.a + Vec2::new(corners[0].sigma_x_m * normal(), corners[0].sigma_y_m * normal());
-        let b = opening.b + Vec2::new(corners[1].sigma_x_m * normal(), corners[1].sigma_y_m * normal());
+        let a = opening.a
+            + Vec2::new(
+                corners[0].sigma_x_m * normal(),
+                corners[0].sigma_y_m * normal(),
+            );
+        let b = opening.b
+            + Vec2::new(
+                corners[1].sigma_x_m * normal(),
+                corners[1].sigma_y_m * normal(),
+            );
         match opening_viewpoint(robot_est, &Opening { a, b }, r_m) {
             Some(v) => {
                 let dev = angle_between(nominal, v.direction_rad - heading_error);
@@ -393,7 +409,10 @@ mod tests {
         assert!((fd(&|g| g.gamma2_rad += h) - s.d_gamma2).abs() < 1e-4);
         assert!((fd(&|g| g.range1_m += h) - s.d_range1).abs() < 1e-4);
         assert!((fd(&|g| g.range2_m += h) - s.d_range2).abs() < 1e-4);
-        assert!((s.d_gamma1 + s.d_gamma2 - 1.0).abs() < 1e-12, "rotating both corners rotates θ");
+        assert!(
+            (s.d_gamma1 + s.d_gamma2 - 1.0).abs() < 1e-12,
+            "rotating both corners rotates θ"
+        );
     }
 
     #[test]
@@ -419,12 +438,24 @@ mod tests {
                     continue;
                 }
                 let lin = opening_sigma_theta(robot, &FIG_3_21_OPENING, r, &POSE, corners).unwrap();
-                let mc = monte_carlo_sigma_theta(robot, &FIG_3_21_OPENING, r, &POSE, corners, samples, 7)
-                    .unwrap();
+                let mc = monte_carlo_sigma_theta(
+                    robot,
+                    &FIG_3_21_OPENING,
+                    r,
+                    &POSE,
+                    corners,
+                    samples,
+                    7,
+                )
+                .unwrap();
                 let rel = (lin / mc.sigma_rad - 1.0).abs();
                 worst = worst.max(rel);
                 checked += 1;
-                assert!(rel < 0.10, "at {robot}: linear {lin}, Monte Carlo {}", mc.sigma_rad);
+                assert!(
+                    rel < 0.10,
+                    "at {robot}: linear {lin}, Monte Carlo {}",
+                    mc.sigma_rad
+                );
             }
         }
         (worst, checked)
@@ -454,7 +485,8 @@ mod tests {
             opening_viewpoint(p, &Opening { a: c[0], b: c[1] }, 2.0).map(|v| v.direction_rad)
         };
         let corners = [FIG_3_21_OPENING.a, FIG_3_21_OPENING.b];
-        let fd = finite_difference_sigma_theta(plan, robot, &corners, &POSE, &C2_ONLY, 1e-3).unwrap();
+        let fd =
+            finite_difference_sigma_theta(plan, robot, &corners, &POSE, &C2_ONLY, 1e-3).unwrap();
         assert!((fd / lin - 1.0).abs() < 1e-3, "{fd} vs {lin}");
     }
 
@@ -468,7 +500,9 @@ mod tests {
         let r = 2.0;
         let lin = corner_sigma_theta(robot, &c, r, &POSE, &C2_ONLY[1]).unwrap();
         let mut rng = ChaCha8Rng::seed_from_u64(3);
-        let nominal = crate::nbv::corner_viewpoint(robot, &c, r).unwrap().direction_rad;
+        let nominal = crate::nbv::corner_viewpoint(robot, &c, r)
+            .unwrap()
+            .direction_rad;
         let n = 20_000;
         let mut s2 = 0.0;
         for _ in 0..n {
@@ -482,6 +516,9 @@ mod tests {
             s2 += angle_between(nominal, v.direction_rad).powi(2);
         }
         let mc = (s2 / n as f64).sqrt();
-        assert!((lin / mc - 1.0).abs() < 0.05, "linear {lin}, Monte Carlo {mc}");
+        assert!(
+            (lin / mc - 1.0).abs() < 0.05,
+            "linear {lin}, Monte Carlo {mc}"
+        );
     }
 }

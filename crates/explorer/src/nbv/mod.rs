@@ -60,8 +60,9 @@
 //! A.1 (the two fractions swapped). **Eq 3.31 is right.** It follows from dividing eq 3.28 by
 //! `r(R1² − R2²)` (we redid the algebra), and the test
 //! `opening::tests::e2_closed_form_matches_numeric_maximum` compares both with a numerical
-//! maximisation of `J2` over 10 000 random configurations: eq 3.31 agrees to rounding, eq 3.34
-//! is wrong by tens of degrees (numbers in docs/nbv.md). The appendix's σθ derivatives are built
+//! maximisation of `J2` over 10 000 random configurations: eq 3.31 agrees to 5·10⁻⁸ rad (the
+//! numeric tolerance), eq 3.34 is off by more than 1° in 98.6 % of them, by up to 163° (docs/nbv.md).
+//! The printed minus sign of eq 3.32 picks the maximum only when `R1 < R2`; we evaluate both roots. The appendix's σθ derivatives are built
 //! on the swapped definition, so [`error_analysis`] differentiates the optimum itself instead.
 //!
 //! # Fallbacks (never NaN)
@@ -82,8 +83,8 @@ pub mod opening;
 pub mod threshold;
 
 pub use error_analysis::{
-    CornerErrors, PoseErrors, corner_sigma_theta, finite_difference_sigma_theta, monte_carlo_sigma_theta,
-    opening_sigma_theta,
+    CornerErrors, PoseErrors, corner_sigma_theta, finite_difference_sigma_theta,
+    monte_carlo_sigma_theta, opening_sigma_theta,
 };
 pub use n_corners::{ViewTarget, openings_viewpoint, targets_viewpoint, utility_curve};
 pub use one_corner::{corner_viewpoint, dummy_opening};
@@ -179,7 +180,13 @@ pub struct Viewpoint {
 
 impl Viewpoint {
     /// A viewpoint for direction `direction_rad`, driving `r_m` from `robot`.
-    pub(crate) fn new(robot: Vec2, direction_rad: f64, r_m: f64, utility: f64, method: Method) -> Self {
+    pub(crate) fn new(
+        robot: Vec2,
+        direction_rad: f64,
+        r_m: f64,
+        utility: f64,
+        method: Method,
+    ) -> Self {
         let direction_rad = vantage_geometry::wrap_angle(direction_rad);
         Self {
             direction_rad,

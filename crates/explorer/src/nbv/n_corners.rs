@@ -16,7 +16,9 @@
 use super::numeric::maximise_periodic;
 use super::one_corner::CornerGeometry;
 use super::opening::OpeningGeometry;
-use super::{Corner, Method, Opening, Viewpoint, corner_angle_psi_unit as psi, saturated_tan, valid_move};
+use super::{
+    Corner, Method, Opening, Viewpoint, corner_angle_psi_unit as psi, saturated_tan, valid_move,
+};
 use std::f64::consts::TAU;
 use vantage_geometry::Vec2;
 
@@ -59,7 +61,9 @@ impl Term {
                 range1_m,
                 unit2,
                 range2_m,
-            } => saturated_tan(psi(direction, unit1, range1_m, r_m) - psi(direction, unit2, range2_m, r_m)),
+            } => saturated_tan(
+                psi(direction, unit1, range1_m, r_m) - psi(direction, unit2, range2_m, r_m),
+            ),
         }
     }
 }
@@ -90,7 +94,12 @@ fn terms(robot: Vec2, targets: &[ViewTarget]) -> Option<Vec<Term>> {
 
 /// The summed utility `JN(θ)` of eq 3.33 for a move of `r_m` in world direction `theta_rad`, or
 /// `None` if a target is unusable (a corner without wall side or on the robot).
-pub fn summed_utility(robot: Vec2, targets: &[ViewTarget], theta_rad: f64, r_m: f64) -> Option<f64> {
+pub fn summed_utility(
+    robot: Vec2,
+    targets: &[ViewTarget],
+    theta_rad: f64,
+    r_m: f64,
+) -> Option<f64> {
     let terms = terms(robot, targets)?;
     Some(sum(&terms, theta_rad, r_m))
 }
@@ -108,7 +117,13 @@ pub fn targets_viewpoint(robot: Vec2, targets: &[ViewTarget], r_m: f64) -> Optio
     }
     let terms = terms(robot, targets)?;
     let m = maximise_periodic(|t| sum(&terms, t, r_m))?;
-    Some(Viewpoint::new(robot, m.arg_rad, r_m, m.value, Method::Numeric))
+    Some(Viewpoint::new(
+        robot,
+        m.arg_rad,
+        r_m,
+        m.value,
+        Method::Numeric,
+    ))
 }
 
 /// The next-best viewpoint through several openings at once (eq 3.33). See
@@ -121,7 +136,12 @@ pub fn openings_viewpoint(robot: Vec2, openings: &[Opening], r_m: f64) -> Option
 /// Samples the summed utility at `samples` world directions `θ_k = 2πk/samples`, for plots
 /// (Figs 3.7, 3.10, 3.11, 3.17–3.19). Each pair is `(θ_rad, J)`. Empty if a target is unusable or
 /// `samples` is 0.
-pub fn utility_curve(robot: Vec2, targets: &[ViewTarget], r_m: f64, samples: usize) -> Vec<(f64, f64)> {
+pub fn utility_curve(
+    robot: Vec2,
+    targets: &[ViewTarget],
+    r_m: f64,
+    samples: usize,
+) -> Vec<(f64, f64)> {
     let Some(terms) = terms(robot, targets) else {
         return Vec::new();
     };

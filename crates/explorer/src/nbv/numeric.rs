@@ -10,8 +10,8 @@
 //! 3. keep the best refined point; ties go to the smallest direction (deterministic).
 //!
 //! A peak narrower than the sample spacing can still be missed; [`DEFAULT_SAMPLES`] (256, a
-//! spacing of 1.4°) catches every peak of a corner at `r ≤ 0.999 R` in the tests, and callers
-//! with sharper peaks can pass more samples.
+//! spacing of 1.4°) caught every peak in the property tests (corners at `r ≤ 0.99 R`, openings at
+//! `r ≤ 0.999 min R`); callers with sharper peaks can pass more samples.
 
 use std::f64::consts::TAU;
 
@@ -91,6 +91,10 @@ pub fn maximise_periodic_with(
 /// Minimization without Derivatives", ch. 5) for a maximum of `f` in `[lo, hi]`, started from
 /// the known good point `(x0, f0)` inside the bracket. The returned point is never worse than
 /// `x0`, so a bracket that is not unimodal cannot make the answer worse than the grid's.
+#[allow(
+    clippy::float_cmp,
+    reason = "Brent's bookkeeping asks whether two iterates are the very same point"
+)]
 fn brent_maximum(
     f: &impl Fn(f64) -> f64,
     lo: f64,
@@ -143,7 +147,11 @@ fn brent_maximum(
             e = if x >= xm { a - x } else { b - x };
             d = GOLDEN * e;
         }
-        let u = if d.abs() >= tol { x + d } else { x + tol.copysign(d) };
+        let u = if d.abs() >= tol {
+            x + d
+        } else {
+            x + tol.copysign(d)
+        };
         let gu = g(u);
         if gu <= gx {
             if u >= x {
@@ -185,7 +193,8 @@ mod tests {
     #[test]
     fn finds_global_of_two_peaks() {
         // Two bumps: the one at 4 rad is higher.
-        let f = |t: f64| (-(t - 1.0).powi(2) * 50.0).exp() + 1.5 * (-(t - 4.0).powi(2) * 50.0).exp();
+        let f =
+            |t: f64| (-(t - 1.0).powi(2) * 50.0).exp() + 1.5 * (-(t - 4.0).powi(2) * 50.0).exp();
         let m = maximise_periodic(f).unwrap();
         assert!((m.arg_rad - 4.0).abs() < 1e-6, "{m:?}");
     }
@@ -209,7 +218,14 @@ mod tests {
 
     #[test]
     fn skips_nan_samples() {
-        let m = maximise_periodic(|t| if t < 1.0 { f64::NAN } else { -(t - 2.0).powi(2) }).unwrap();
+        let m = maximise_periodic(|t| {
+            if t < 1.0 {
+                f64::NAN
+            } else {
+                -(t - 2.0).powi(2)
+            }
+        })
+        .unwrap();
         assert!((m.arg_rad - 2.0).abs() < 1e-6);
     }
 }
@@ -228,7 +244,11 @@ mod evaluation_count {
             g.gain_rad(t, 3.0)
         })
         .unwrap();
-        println!("evaluations: {} (grid {DEFAULT_SAMPLES}), arg {}", n.get(), m.arg_rad);
+        println!(
+            "evaluations: {} (grid {DEFAULT_SAMPLES}), arg {}",
+            n.get(),
+            m.arg_rad
+        );
         assert!(n.get() < DEFAULT_SAMPLES + 60);
     }
 }

@@ -151,7 +151,10 @@ mod tests {
         // γ = 90°, cos(γ − θ) = 3/5.
         let phi = std::f64::consts::FRAC_PI_2 - v.direction_rad;
         assert!((phi.cos() - 0.6).abs() < 1e-12);
-        assert!(phi > 0.0, "wall on the left: move to the right of the corner");
+        assert!(
+            phi > 0.0,
+            "wall on the left: move to the right of the corner"
+        );
         // eq 3.8: J1 = r / sqrt(R² − r²) = 3/4.
         assert!((v.utility - 0.75).abs() < 1e-12);
         // The end point is the tangent point: P'C ⟂ PP'.
@@ -164,7 +167,10 @@ mod tests {
         let l = corner_viewpoint(robot, &corner(4.0, 6.0, WallSide::Left), 1.5).unwrap();
         let r = corner_viewpoint(robot, &corner(4.0, 6.0, WallSide::Right), 1.5).unwrap();
         let gamma = (4.0f64).atan2(3.0);
-        assert!((angle_between(gamma, l.direction_rad) + angle_between(gamma, r.direction_rad)).abs() < 1e-12);
+        assert!(
+            (angle_between(gamma, l.direction_rad) + angle_between(gamma, r.direction_rad)).abs()
+                < 1e-12
+        );
         assert!((l.utility - r.utility).abs() < 1e-12);
     }
 

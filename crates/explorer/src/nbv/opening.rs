@@ -35,9 +35,8 @@
 
 use super::numeric::{Maximum, maximise_periodic};
 use super::{
-    Method, Opening, Viewpoint, corner_angle_psi, corner_angle_psi_derivative, corner_angle_psi_unit,
-    range_bearing,
-    saturated_tan, valid_move,
+    Method, Opening, Viewpoint, corner_angle_psi, corner_angle_psi_derivative,
+    corner_angle_psi_unit, range_bearing, saturated_tan, valid_move,
 };
 use std::f64::consts::PI;
 use vantage_geometry::{Vec2, wrap_angle_positive};
@@ -165,7 +164,7 @@ impl OpeningGeometry {
     pub fn closed_form_roots(&self, r_m: f64, definition: PqDefinition) -> Option<[f64; 2]> {
         let (p, q) = self.pq(r_m, definition);
         let lambda = p * p + q * q;
-        if !(lambda > 1.0) {
+        if lambda.is_nan() || lambda <= 1.0 {
             return None;
         }
         let delta = if lambda.is_finite() {
@@ -206,11 +205,16 @@ impl OpeningGeometry {
             return None;
         }
         let (p, q) = self.pq(r_m, PqDefinition::Eq3_31);
-        if !(p * p + q * q > 1.0 + LAMBDA_MARGIN) {
+        let lambda = p * p + q * q;
+        if lambda.is_nan() || lambda <= 1.0 + LAMBDA_MARGIN {
             return None;
         }
         let [a, b] = self.closed_form_roots(r_m, PqDefinition::Eq3_31)?;
-        Some(if self.gain_rad(a, r_m) >= self.gain_rad(b, r_m) { a } else { b })
+        Some(if self.gain_rad(a, r_m) >= self.gain_rad(b, r_m) {
+            a
+        } else {
+            b
+        })
     }
 
     /// The numerical maximum of the gain over θ ([`maximise_periodic`]).
@@ -380,13 +384,21 @@ mod tests {
         let best_root = |def| {
             move |g: &OpeningGeometry, r| {
                 let [a, b] = g.closed_form_roots(r, def)?;
-                Some(if g.gain_rad(a, r) >= g.gain_rad(b, r) { a } else { b })
+                Some(if g.gain_rad(a, r) >= g.gain_rad(b, r) {
+                    a
+                } else {
+                    b
+                })
             }
         };
         let eq31 = error_vs_numeric(&configs, best_root(PqDefinition::Eq3_31));
         let eq34 = error_vs_numeric(&configs, best_root(PqDefinition::Eq3_34));
-        let printed31 = error_vs_numeric(&configs, |g, r| g.closed_form_as_printed(r, PqDefinition::Eq3_31));
-        let printed34 = error_vs_numeric(&configs, |g, r| g.closed_form_as_printed(r, PqDefinition::Eq3_34));
+        let printed31 = error_vs_numeric(&configs, |g, r| {
+            g.closed_form_as_printed(r, PqDefinition::Eq3_31)
+        });
+        let printed34 = error_vs_numeric(&configs, |g, r| {
+            g.closed_form_as_printed(r, PqDefinition::Eq3_34)
+        });
         let used = error_vs_numeric(&configs, |g, r| g.optimum(r).map(|(t, _)| t));
         for (name, s) in [
             ("eq 3.31, better root", &eq31),
@@ -404,9 +416,33 @@ mod tests {
                 s.no_solution
             );
         }
+        // The printed sign of eq 3.32 against the sign of R1 − R2 (the §3.6.4 instability).
+        let printed_wrong = |closer_first: bool| {
+            configs
+                .iter()
+                .filter(|(g, _, _)| (g.range1_m < g.range2_m) == closer_first)
+                .filter(|(g, r, numeric)| {
+                    g.closed_form_as_printed(*r, PqDefinition::Eq3_31)
+                        .is_none_or(|t| angle_between(*numeric, t).abs() > 1e-6)
+                })
+                .count()
+        };
+        let wrong_r1_closer = printed_wrong(true);
+        let wrong_r1_farther = printed_wrong(false);
+        println!(
+            "E2 eq 3.31, printed sign: wrong in {wrong_r1_closer} configurations with R1 < R2 and {wrong_r1_farther} with R1 > R2"
+        );
         assert_eq!(eq31.no_solution, 0);
-        assert!(eq31.max_error_rad < 1e-6, "eq 3.31 max error {}", eq31.max_error_rad);
-        assert!(used.max_error_rad < 1e-6, "optimum max error {}", used.max_error_rad);
+        assert!(
+            eq31.max_error_rad < 1e-6,
+            "eq 3.31 max error {}",
+            eq31.max_error_rad
+        );
+        assert!(
+            used.max_error_rad < 1e-6,
+            "optimum max error {}",
+            used.max_error_rad
+        );
         assert!(
             eq34.wrong_by_1deg + eq34.no_solution > configs.len() / 2,
             "eq 3.34 should be wrong: {} wrong, {} unsolved",

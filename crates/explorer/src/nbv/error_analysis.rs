@@ -477,6 +477,21 @@ mod tests {
         assert!(n >= 10);
     }
 
+    proptest::proptest! {
+        /// σθ is finite or `None`, never NaN, for any opening and move.
+        #[test]
+        fn sigma_never_nan(
+            px in -50.0f64..50.0, py in -50.0f64..50.0,
+            ax in -50.0f64..50.0, ay in -50.0f64..50.0, bx in -50.0f64..50.0, by in -50.0f64..50.0,
+            r in 0.0f64..60.0,
+        ) {
+            let o = Opening { a: Vec2::new(ax, ay), b: Vec2::new(bx, by) };
+            if let Some(s) = opening_sigma_theta(Vec2::new(px, py), &o, r, &POSE, &C2_ONLY) {
+                proptest::prop_assert!(s.is_finite() && s >= 0.0);
+            }
+        }
+    }
+
     #[test]
     fn finite_differences_agree_with_eq_3_41() {
         let robot = Vec2::new(3.0, 4.0);

@@ -206,6 +206,24 @@ mod tests {
     }
 
     proptest! {
+        /// No input gives NaN or an infinite direction, target or utility.
+        #[test]
+        fn never_nan(
+            px in -1e3f64..1e3, py in -1e3f64..1e3, cx in -1e3f64..1e3, cy in -1e3f64..1e3,
+            r in prop_oneof![Just(0.0), Just(f64::INFINITY), Just(f64::NAN), 0.0f64..1e4],
+            left in any::<bool>(), on_robot in any::<bool>(),
+        ) {
+            let robot = Vec2::new(px, py);
+            let position = if on_robot { robot } else { Vec2::new(cx, cy) };
+            let c = Corner { position, wall: Some(if left { WallSide::Left } else { WallSide::Right }) };
+            if let Some(v) = corner_viewpoint(robot, &c, r) {
+                prop_assert!(v.direction_rad.is_finite() && v.utility.is_finite() && v.target.is_finite());
+            }
+            if let Some(o) = dummy_opening(robot, &c, 1.0) {
+                prop_assert!(o.a.is_finite() && o.b.is_finite());
+            }
+        }
+
         /// Eq 3.1 is the maximum of s·ψ over θ (checked against the numerical maximiser).
         #[test]
         fn closed_form_is_the_numeric_maximum(

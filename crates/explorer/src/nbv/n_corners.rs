@@ -9,15 +9,18 @@
 //! and, as in §3.5.3 (moves 13–14 "use the second and third corners with views around both
 //! corners") and Fig 3.11 (the summed curve of two corners), single corners add their own
 //! `J1 = tan(s·ψ)`. The sum has no closed-form maximum and may have several local maxima (Figs
-//! 3.17–3.19), so it is maximised numerically ([`numeric`](super::numeric)). Each term is
+//! 3.17–3.19), so it is maximised numerically ([`numeric`](super::numeric)): a 128-point grid
+//! plus a refinement from each term's own optimum (which catches a term's sharp peak when `r` is
+//! close to a corner's range, and halves the grid cost). Each term is
 //! saturated ([`saturated_tan`](super::saturated_tan)) so a corner almost within reach cannot make
 //! the sum infinite.
 
-use super::numeric::maximise_periodic;
+use super::numeric::{DEFAULT_TOLERANCE_RAD, SEEDED_SAMPLES, maximise_periodic_seeded};
 use super::one_corner::CornerGeometry;
 use super::opening::OpeningGeometry;
 use super::{
-    Corner, Method, Opening, Viewpoint, corner_angle_psi_unit as psi, saturated_tan, valid_move,
+    Corner, Method, Opening, Viewpoint, corner_angle_psi_unit as psi, corner_viewpoint,
+    opening_viewpoint, saturated_tan, valid_move,
 };
 use std::f64::consts::TAU;
 use vantage_geometry::Vec2;
@@ -73,6 +76,18 @@ fn sum(terms: &[Term], theta_rad: f64, r_m: f64) -> f64 {
     terms.iter().map(|t| t.utility(direction, r_m)).sum()
 }
 
+/// Each target's own optimum (eq 3.1, eq 3.32 or its fallbacks): where the sum's maxima start.
+fn seeds(robot: Vec2, targets: &[ViewTarget], r_m: f64) -> Vec<f64> {
+    targets
+        .iter()
+        .filter_map(|t| match t {
+            ViewTarget::Corner(c) => corner_viewpoint(robot, c, r_m),
+            ViewTarget::Opening(o) => opening_viewpoint(robot, o, r_m),
+        })
+        .map(|v| v.direction_rad)
+        .collect()
+}
+
 fn terms(robot: Vec2, targets: &[ViewTarget]) -> Option<Vec<Term>> {
     targets
         .iter()
@@ -116,7 +131,13 @@ pub fn targets_viewpoint(robot: Vec2, targets: &[ViewTarget], r_m: f64) -> Optio
         return None;
     }
     let terms = terms(robot, targets)?;
-    let m = maximise_periodic(|t| sum(&terms, t, r_m))?;
+    let seeds = seeds(robot, targets, r_m);
+    let m = maximise_periodic_seeded(
+        |t| sum(&terms, t, r_m),
+        SEEDED_SAMPLES,
+        DEFAULT_TOLERANCE_RAD,
+        &seeds,
+    )?;
     Some(Viewpoint::new(
         robot,
         m.arg_rad,
@@ -214,6 +235,29 @@ mod tests {
     }
 
     proptest! {
+        /// The seeded coarse grid finds the global maximum: never below a dense brute-force scan.
+        #[test]
+        fn matches_dense_scan(
+            pts in proptest::collection::vec((-20.0f64..20.0, -20.0f64..20.0), 4..7),
+            frac in 0.05f64..0.99,
+        ) {
+            let robot = Vec2::ZERO;
+            let openings: Vec<Opening> = pts
+                .chunks_exact(2)
+                .map(|c| Opening { a: Vec2::new(c[0].0, c[0].1), b: Vec2::new(c[1].0, c[1].1) })
+                .collect();
+            let min_range = pts.iter().map(|p| p.0.hypot(p.1)).fold(f64::INFINITY, f64::min);
+            prop_assume!(min_range > 0.5);
+            let r = frac * min_range;
+            let targets: Vec<ViewTarget> = openings.iter().copied().map(ViewTarget::Opening).collect();
+            let v = openings_viewpoint(robot, &openings, r).unwrap();
+            let dense = utility_curve(robot, &targets, r, 20_000)
+                .into_iter()
+                .map(|(_, j)| j)
+                .fold(f64::NEG_INFINITY, f64::max);
+            prop_assert!(v.utility >= dense - 1e-9, "found {} < dense {}", v.utility, dense);
+        }
+
         #[test]
         fn never_nan(
             pts in proptest::collection::vec((-50.0f64..50.0, -50.0f64..50.0), 2..9),

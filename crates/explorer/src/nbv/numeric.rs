@@ -18,6 +18,10 @@ use std::f64::consts::TAU;
 /// Default number of grid samples on the circle.
 pub const DEFAULT_SAMPLES: usize = 256;
 
+/// Grid samples for a sum of terms when each term's own optimum is passed as a seed
+/// ([`maximise_periodic_seeded`]): the seeds catch the sharp peaks, the grid the rest.
+pub const SEEDED_SAMPLES: usize = 128;
+
 /// Default refinement tolerance on θ, radians.
 pub const DEFAULT_TOLERANCE_RAD: f64 = 1e-9;
 
@@ -48,6 +52,18 @@ pub fn maximise_periodic_with(
     samples: usize,
     tolerance_rad: f64,
 ) -> Option<Maximum> {
+    maximise_periodic_seeded(f, samples, tolerance_rad, &[])
+}
+
+/// [`maximise_periodic_with`], plus a refinement started at each of `seeds_rad` (directions
+/// where a maximum is expected, e.g. each term's own optimum in a sum), bracketed by one grid
+/// step either side. Seeds let a coarser grid find peaks narrower than its spacing.
+pub fn maximise_periodic_seeded(
+    f: impl Fn(f64) -> f64,
+    samples: usize,
+    tolerance_rad: f64,
+    seeds_rad: &[f64],
+) -> Option<Maximum> {
     let n = samples.max(8);
     let step = TAU / n as f64;
     let values: Vec<f64> = (0..n)
@@ -73,11 +89,17 @@ pub fn maximise_periodic_with(
         }
         let centre = i as f64 * step;
         let refined = brent_maximum(&f, centre - step, centre + step, centre, v, tol);
-        let better = match best {
-            None => true,
-            Some(b) => refined.value > b.value,
-        };
-        if better {
+        if best.is_none_or(|b| refined.value > b.value) {
+            best = Some(refined);
+        }
+    }
+    for &seed in seeds_rad.iter().filter(|s| s.is_finite()) {
+        let v = finite_or_neg_inf(f(seed));
+        if v == f64::NEG_INFINITY {
+            continue;
+        }
+        let refined = brent_maximum(&f, seed - step, seed + step, seed, v, tol);
+        if best.is_none_or(|b| refined.value > b.value) {
             best = Some(refined);
         }
     }
@@ -214,6 +236,19 @@ mod tests {
     fn constant_function_has_a_maximum() {
         let m = maximise_periodic(|_| 2.0).unwrap();
         assert!((m.value - 2.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_seed_finds_a_peak_between_grid_samples() {
+        // A broad hump at 0 and a peak 0.002 rad wide at 1, between two samples of a 16-point grid.
+        let f = |t: f64| 0.1 * t.cos() + (-((t - 1.0) / 0.002).powi(2)).exp();
+        let without = maximise_periodic_with(f, 16, 1e-9).unwrap();
+        let with = maximise_periodic_seeded(f, 16, 1e-9, &[1.0005]).unwrap();
+        assert!(without.value < 0.5);
+        assert!(
+            (with.arg_rad - 1.0).abs() < 1e-5 && with.value > 1.0,
+            "{with:?}"
+        );
     }
 
     #[test]

@@ -13,14 +13,16 @@
 //! plus a refinement from each term's own optimum (which catches a term's sharp peak when `r` is
 //! close to a corner's range, and halves the grid cost). Each term is
 //! saturated ([`saturated_tan`](super::saturated_tan)) so a corner almost within reach cannot make
-//! the sum infinite.
+//! the sum infinite. A saturated term is a plateau with kinks at its edges; where two such kinks
+//! fall within one grid step (3°) the maximiser may return either — both are views at the
+//! saturation, i.e. well past what the utility can rank.
 
 use super::numeric::{DEFAULT_TOLERANCE_RAD, SEEDED_SAMPLES, maximise_periodic_seeded};
 use super::one_corner::CornerGeometry;
 use super::opening::OpeningGeometry;
 use super::{
-    Corner, Method, Opening, Viewpoint, corner_angle_psi_unit as psi, corner_viewpoint,
-    opening_viewpoint, saturated_tan, valid_move,
+    Corner, MAX_GAIN_RAD, Method, Opening, Viewpoint, corner_angle_psi_unit as psi,
+    corner_viewpoint, opening_viewpoint, saturated_tan, valid_move,
 };
 use std::f64::consts::TAU;
 use vantage_geometry::Vec2;
@@ -51,8 +53,57 @@ enum Term {
     },
 }
 
+/// `tan ψ` of eq 3.3 without trigonometry, `r sin φ / (R − r cos φ)`, when `R − r cos φ > 0`
+/// (then `ψ ∈ (−π/2, π/2)` and this equals `tan` of [`psi`]); `None` otherwise.
+fn tan_psi(direction: Vec2, unit: Vec2, range_m: f64, r_m: f64) -> Option<f64> {
+    let den = range_m - r_m * direction.dot(unit);
+    (den > 0.0).then(|| r_m * direction.perp_dot(unit) / den)
+}
+
 impl Term {
+    /// The saturated utility of the term. Fast path: eq 3.3 and `tan(ψ1 − ψ2) = (t1 − t2)/(1 +
+    /// t1 t2)` in plain arithmetic, used when every angle is inside (−π/2, π/2) and below the
+    /// saturation, where it equals the slow path up to rounding; otherwise `atan2` and
+    /// [`saturated_tan`] (the definition).
     fn utility(&self, direction: Vec2, r_m: f64) -> f64 {
+        let limit = MAX_GAIN_RAD.tan();
+        match *self {
+            Term::Corner {
+                unit,
+                range_m,
+                sign,
+            } => match tan_psi(direction, unit, range_m, r_m) {
+                Some(t) if t.abs() < limit => sign * t,
+                _ => saturated_tan(sign * psi(direction, unit, range_m, r_m)),
+            },
+            Term::Opening {
+                unit1,
+                range1_m,
+                unit2,
+                range2_m,
+            } => {
+                let fast = match (
+                    tan_psi(direction, unit1, range1_m, r_m),
+                    tan_psi(direction, unit2, range2_m, r_m),
+                ) {
+                    (Some(t1), Some(t2)) => {
+                        let (num, den) = (t1 - t2, 1.0 + t1 * t2);
+                        (den > 0.0 && num.abs() < limit * den).then(|| num / den)
+                    }
+                    _ => None,
+                };
+                fast.unwrap_or_else(|| {
+                    saturated_tan(
+                        psi(direction, unit1, range1_m, r_m) - psi(direction, unit2, range2_m, r_m),
+                    )
+                })
+            }
+        }
+    }
+
+    /// The definition, always through `atan2` (for the test of the fast path).
+    #[cfg(test)]
+    fn utility_slow(&self, direction: Vec2, r_m: f64) -> f64 {
         match *self {
             Term::Corner {
                 unit,
@@ -235,7 +286,30 @@ mod tests {
     }
 
     proptest! {
+        /// The arithmetic fast path equals the atan2 definition.
+        #[test]
+        fn fast_utility_is_the_definition(
+            g1 in -4.0f64..4.0, w in 0.0f64..3.1, r1 in 0.1f64..30.0, r2 in 0.1f64..30.0,
+            r in 0.0f64..40.0, theta in -4.0f64..4.0, sign in prop_oneof![Just(1.0), Just(-1.0)],
+        ) {
+            let d = Vec2::from_angle(theta);
+            let opening = Term::Opening {
+                unit1: Vec2::from_angle(g1 + w),
+                range1_m: r1,
+                unit2: Vec2::from_angle(g1),
+                range2_m: r2,
+            };
+            let corner = Term::Corner { unit: Vec2::from_angle(g1), range_m: r1, sign };
+            for t in [opening, corner] {
+                let (fast, slow) = (t.utility(d, r), t.utility_slow(d, r));
+                prop_assert!((fast - slow).abs() <= 1e-9 * (1.0 + slow.abs()), "{fast} vs {slow}");
+            }
+        }
+
         /// The seeded coarse grid finds the global maximum: never below a dense brute-force scan.
+        /// Only where no term saturates: a saturated term is a plateau with kinks at its edges,
+        /// and there the maximiser may return the other of two kinked peaks one grid step apart
+        /// (both "saturated" views; see the module doc).
         #[test]
         fn matches_dense_scan(
             pts in proptest::collection::vec((-20.0f64..20.0, -20.0f64..20.0), 4..7),
@@ -250,6 +324,12 @@ mod tests {
             prop_assume!(min_range > 0.5);
             let r = frac * min_range;
             let targets: Vec<ViewTarget> = openings.iter().copied().map(ViewTarget::Opening).collect();
+            let saturates = targets.iter().any(|t| {
+                utility_curve(robot, std::slice::from_ref(t), r, 20_000)
+                    .iter()
+                    .any(|&(_, j)| j >= 0.999 * MAX_GAIN_RAD.tan())
+            });
+            prop_assume!(!saturates);
             let v = openings_viewpoint(robot, &openings, r).unwrap();
             let dense = utility_curve(robot, &targets, r, 20_000)
                 .into_iter()

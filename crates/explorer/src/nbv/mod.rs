@@ -60,7 +60,7 @@
 //! A.1 (the two fractions swapped). **Eq 3.31 is right.** It follows from dividing eq 3.28 by
 //! `r(R1² − R2²)` (we redid the algebra), and the test
 //! `opening::tests::e2_closed_form_matches_numeric_maximum` compares both with a numerical
-//! maximisation of `J2` over 10 000 random configurations: eq 3.31 agrees to 5·10⁻⁸ rad (the
+//! maximisation of `J2` over 10 000 random configurations: eq 3.31 agrees to 4·10⁻⁸ rad (the
 //! numeric tolerance), eq 3.34 is off by more than 1° in 98.6 % of them, by up to 163° (docs/nbv.md).
 //! The printed minus sign of eq 3.32 picks the maximum only when `R1 < R2`; we evaluate both roots. The appendix's σθ derivatives are built
 //! on the swapped definition, so [`error_analysis`] differentiates the optimum itself instead.
@@ -222,6 +222,14 @@ pub fn corner_angle_psi(phi_rad: f64, range_m: f64, r_m: f64) -> f64 {
 /// Saves the `sin_cos` per corner when one direction is tried against many corners.
 pub fn corner_angle_psi_unit(direction: Vec2, unit: Vec2, range_m: f64, r_m: f64) -> f64 {
     (r_m * direction.perp_dot(unit)).atan2(range_m - r_m * direction.dot(unit))
+}
+
+/// `tan ψ` of eq 3.3 without trigonometry, `r sin φ / (R − r cos φ)` from unit vectors as in
+/// [`corner_angle_psi_unit`], when `R − r cos φ > 0` (then `ψ ∈ (−π/2, π/2)` and this is exactly
+/// `tan` of it); `None` otherwise.
+pub fn corner_tan_psi_unit(direction: Vec2, unit: Vec2, range_m: f64, r_m: f64) -> Option<f64> {
+    let den = range_m - r_m * direction.dot(unit);
+    (den > 0.0).then(|| r_m * direction.perp_dot(unit) / den)
 }
 
 /// `dψ/dφ` (eq 3.6): `(R r cos φ − r²)/(R² + r² − 2 R r cos φ)`.

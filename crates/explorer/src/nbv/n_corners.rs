@@ -22,7 +22,7 @@ use super::one_corner::CornerGeometry;
 use super::opening::OpeningGeometry;
 use super::{
     Corner, MAX_GAIN_RAD, Method, Opening, Viewpoint, corner_angle_psi_unit as psi,
-    corner_viewpoint, opening_viewpoint, saturated_tan, valid_move,
+    corner_tan_psi_unit as tan_psi, corner_viewpoint, opening_viewpoint, saturated_tan, valid_move,
 };
 use std::f64::consts::TAU;
 use vantage_geometry::Vec2;
@@ -51,13 +51,6 @@ enum Term {
         unit2: Vec2,
         range2_m: f64,
     },
-}
-
-/// `tan ψ` of eq 3.3 without trigonometry, `r sin φ / (R − r cos φ)`, when `R − r cos φ > 0`
-/// (then `ψ ∈ (−π/2, π/2)` and this equals `tan` of [`psi`]); `None` otherwise.
-fn tan_psi(direction: Vec2, unit: Vec2, range_m: f64, r_m: f64) -> Option<f64> {
-    let den = range_m - r_m * direction.dot(unit);
-    (den > 0.0).then(|| r_m * direction.perp_dot(unit) / den)
 }
 
 impl Term {

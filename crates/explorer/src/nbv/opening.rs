@@ -36,7 +36,7 @@
 use super::numeric::{Maximum, maximise_periodic};
 use super::{
     Method, Opening, Viewpoint, corner_angle_psi, corner_angle_psi_derivative,
-    corner_angle_psi_unit, range_bearing, saturated_tan, valid_move,
+    corner_angle_psi_unit, corner_tan_psi_unit, range_bearing, saturated_tan, valid_move,
 };
 use std::f64::consts::PI;
 use vantage_geometry::{Vec2, wrap_angle_positive};
@@ -222,9 +222,17 @@ impl OpeningGeometry {
         let u1 = Vec2::from_angle(self.gamma1_rad);
         let u2 = Vec2::from_angle(self.gamma2_rad);
         let (r1, r2) = (self.range1_m, self.range2_m);
+        // With both ψ in (−π/2, π/2), ψ1 − ψ2 = atan2(t1 − t2, 1 + t1 t2) exactly (ti = tan ψi,
+        // and dividing sin and cos of the difference by cos ψ1 cos ψ2 > 0): one atan2, not two.
         maximise_periodic(|t| {
             let d = Vec2::from_angle(t);
-            corner_angle_psi_unit(d, u1, r1, r_m) - corner_angle_psi_unit(d, u2, r2, r_m)
+            match (
+                corner_tan_psi_unit(d, u1, r1, r_m),
+                corner_tan_psi_unit(d, u2, r2, r_m),
+            ) {
+                (Some(t1), Some(t2)) => (t1 - t2).atan2(1.0 + t1 * t2),
+                _ => corner_angle_psi_unit(d, u1, r1, r_m) - corner_angle_psi_unit(d, u2, r2, r_m),
+            }
         })
     }
 

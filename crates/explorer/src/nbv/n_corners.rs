@@ -12,7 +12,7 @@
 //! 3.17–3.19), so it is maximised numerically ([`numeric`](super::numeric)): a 128-point grid
 //! plus a refinement from each term's own optimum (which catches a term's sharp peak when `r` is
 //! close to a corner's range, and halves the grid cost). Each term is
-//! saturated ([`saturated_tan`](super::saturated_tan)) so a corner almost within reach cannot make
+//! saturated ([`saturated_tan`]) so a corner almost within reach cannot make
 //! the sum infinite. A saturated term is a plateau with kinks at its edges; where two such kinks
 //! fall within one grid step (3°) the maximiser may return either — both are views at the
 //! saturation, i.e. well past what the utility can rank.
@@ -168,8 +168,8 @@ pub fn summed_utility(
 ///
 /// `None` for no targets, `r_m ≤ 0` or not finite, a non-finite robot, or an unusable target
 /// (a single corner without a wall side, or any corner on the robot). With one target it
-/// agrees with [`corner_viewpoint`](super::corner_viewpoint) /
-/// [`opening_viewpoint`](super::opening_viewpoint) to the numeric tolerance.
+/// agrees with [`corner_viewpoint`] /
+/// [`opening_viewpoint`] to the numeric tolerance.
 pub fn targets_viewpoint(robot: Vec2, targets: &[ViewTarget], r_m: f64) -> Option<Viewpoint> {
     if targets.is_empty() || !valid_move(r_m) || !robot.is_finite() {
         return None;

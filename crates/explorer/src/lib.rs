@@ -8,6 +8,7 @@
 //! | [`observation`] | §1.4, §4.4 | what a sensor hands the explorer: vertical edges seen from a pose |
 //! | [`robot`] | §2.2, §3.1 | the robot's own geometry (radius, camera offset, field of view, range) and its moves |
 //! | [`region`] | §4.1 | the explorable region, the mission's one restriction |
+//! | [`vision`] | Ch 2 | map building from camera images: edges, camera model, accumulator, features, pose |
 //! | [`world_map`] | §4.2, eq 2.13, eq 4.1 | world features, the triangulated mesh, construction lines and Co |
 //! | [`free_space`] | — (ours) | floor proven free by the fans of lines of sight, for safe paths |
 //! | [`view_memory`] | §4.3.1, §4.3.2 | obstacle histograms and the seen-area histogram |
@@ -25,6 +26,7 @@ pub mod observation;
 pub mod region;
 pub mod robot;
 pub mod view_memory;
+pub mod vision;
 pub mod world_map;
 
 pub use vantage_geometry as geometry;

@@ -1,0 +1,301 @@
+//! The frame-by-frame map builder (thesis §2.3–§2.7 put together).
+//!
+//! For each new image with its odometry reading:
+//!
+//! 1. detect the vertical edges on the central scan lines ([`super::edges`]);
+//! 2. predict the camera pose: the last pose used for mapping moved by the odometry increment
+//!    since the last frame;
+//! 3. optionally correct it (§2.7): match confident map features to the edges and solve for
+//!    the pose from all triples ([`super::pose_estimation`]); the corrected pose is used from
+//!    here on, and the next prediction starts from it, so odometry drift does not accumulate;
+//! 4. back-project the edges (eq 2.8–2.11) and add the evidence of every pair of lines from this
+//!    view and the previous one to the accumulator (eq 2.12–2.15);
+//! 5. extract the accumulator's peaks, keep those with `Cf > 0` (eq 2.13) and merge them into the
+//!    feature list by the Bhattacharyya distance (eq 2.16), fusing the Gaussians;
+//! 6. refresh every feature's `S`, `V` and `Cf`, and report which features this image saw.
+//!
+//! The output of each frame ([`FrameOutput`]) is what the world map needs: the camera pose used,
+//! the current features, and the ids seen in this image (the visibility lines of eq 4.1).
+
+use super::accumulator::{Accumulator, AccumulatorConfig, ViewCone, feature_confidence};
+use super::backprojection::{BackProjectedLine, LineErrorModel, match_confidence};
+use super::camera::CameraIntrinsics;
+use super::edges::{EdgeConfig, ImageEdge, ScanLines, detect_vertical_edges};
+use super::features::{MappedFeature, bhattacharyya_distance, floor_covariance, fuse_gaussians};
+use super::pose_estimation::{PoseEstimate, PoseEstimationConfig, estimate_pose, match_features};
+use crate::geometry::{Pose, wrap_angle};
+use serde::{Deserialize, Serialize};
+
+/// Everything the map builder can be told.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct MapperConfig {
+    /// The camera's intrinsics (from [`super::calibration`]).
+    pub intrinsics: CameraIntrinsics,
+    /// Edge detection.
+    pub edges: EdgeConfig,
+    /// The accumulator.
+    pub accumulator: AccumulatorConfig,
+    /// σP of eq 2.14: camera position uncertainty, metres. Default 0.02.
+    pub sigma_position_m: f64,
+    /// Camera heading uncertainty added to σβ (one pixel's angle), radians. Default 0.
+    pub sigma_heading_rad: f64,
+    /// Peaks merge into a feature whose Bhattacharyya distance is below this. Default 3.
+    pub merge_threshold: f64,
+    /// Correct the camera pose from map features (§2.7). Default true.
+    pub correct_pose: bool,
+    /// Pose estimation.
+    pub pose: PoseEstimationConfig,
+    /// Features are reported as seen when matched within this many pixels. Default 4.
+    pub seen_gate_px: f64,
+}
+
+impl Default for MapperConfig {
+    fn default() -> Self {
+        Self {
+            intrinsics: CameraIntrinsics::default(),
+            edges: EdgeConfig::default(),
+            accumulator: AccumulatorConfig::default(),
+            sigma_position_m: 0.02,
+            sigma_heading_rad: 0.0,
+            merge_threshold: 3.0,
+            correct_pose: true,
+            pose: PoseEstimationConfig::default(),
+            seen_gate_px: 4.0,
+        }
+    }
+}
+
+/// What one frame produced.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FrameOutput {
+    /// Frame number, from 0.
+    pub frame: usize,
+    /// The odometry reading given for this frame (camera pose in the odometry frame).
+    pub odometry_camera_in_world: Pose,
+    /// The prediction from the last mapped pose plus the odometry increment.
+    pub predicted_camera_in_world: Pose,
+    /// The camera pose used for mapping (corrected when the correction succeeded).
+    pub camera_in_world: Pose,
+    /// The pose measured from map features, when there was one.
+    pub pose_estimate: Option<PoseEstimate>,
+    /// The edges detected.
+    pub edges: Vec<ImageEdge>,
+    /// Peaks extracted from the accumulator this frame.
+    pub peaks: usize,
+    /// Features matched to an edge of this image, or updated from it (sorted ids).
+    pub seen_feature_ids: Vec<u32>,
+    /// Features created this frame (sorted ids).
+    pub new_feature_ids: Vec<u32>,
+    /// Every feature of the map after this frame, by id.
+    pub features: Vec<MappedFeature>,
+}
+
+/// The incremental map builder.
+#[derive(Debug, Clone)]
+pub struct Mapper {
+    config: MapperConfig,
+    accumulator: Accumulator,
+    features: Vec<MappedFeature>,
+    next_id: u32,
+    previous: Option<(Pose, Vec<BackProjectedLine>, LineErrorModel)>,
+    last_odometry: Option<Pose>,
+    frames: usize,
+}
+
+/// `a⁻¹ ∘ b`: the pose `b` seen from `a`.
+fn relative(a: &Pose, b: &Pose) -> Pose {
+    Pose {
+        position: a.inverse_transform_point(b.position),
+        heading_rad: wrap_angle(b.heading_rad - a.heading_rad),
+    }
+}
+
+impl Mapper {
+    /// An empty map.
+    pub fn new(config: MapperConfig) -> Self {
+        Self {
+            config,
+            accumulator: Accumulator::new(config.accumulator),
+            features: Vec::new(),
+            next_id: 0,
+            previous: None,
+            last_odometry: None,
+            frames: 0,
+        }
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &MapperConfig {
+        &self.config
+    }
+
+    /// The accumulator (for pictures).
+    pub fn accumulator(&self) -> &Accumulator {
+        &self.accumulator
+    }
+
+    /// The current features, by id.
+    pub fn features(&self) -> &[MappedFeature] {
+        &self.features
+    }
+
+    fn cone(&self, camera: Pose) -> ViewCone {
+        ViewCone {
+            camera_in_world: camera,
+            half_fov_rad: self.config.intrinsics.half_fov_rad(self.config.edges.border_px),
+            range_m: self.config.accumulator.range_m,
+        }
+    }
+
+    /// Processes one image: `odometry_camera_in_world` is the camera pose the odometry reports
+    /// (only its change since the previous frame is used after the first frame).
+    pub fn process_frame(&mut self, lines: &ScanLines, odometry_camera_in_world: Pose) -> FrameOutput {
+        let cfg = self.config;
+        let edges = detect_vertical_edges(lines, &cfg.edges);
+        let predicted = match (&self.previous, &self.last_odometry) {
+            (Some((last_camera, _, _)), Some(last_odo)) => {
+                last_camera.compose(&relative(last_odo, &odometry_camera_in_world))
+            }
+            _ => odometry_camera_in_world,
+        };
+        self.last_odometry = Some(odometry_camera_in_world);
+
+        let mut pose_estimate = None;
+        let mut camera = predicted;
+        if cfg.correct_pose {
+            let matches = match_features(
+                &cfg.intrinsics,
+                &predicted,
+                &self.features,
+                &edges,
+                &cfg.pose,
+                cfg.accumulator.range_m,
+            );
+            pose_estimate = estimate_pose(&cfg.intrinsics, &predicted, &matches, &cfg.pose);
+            if let Some(est) = pose_estimate {
+                camera = est.camera_in_world;
+            }
+        }
+
+        let model = LineErrorModel {
+            sigma_beta_rad: cfg.intrinsics.pixel_angle_rad() + cfg.sigma_heading_rad,
+            sigma_position_m: cfg.sigma_position_m,
+        };
+        let lines_now: Vec<BackProjectedLine> = edges
+            .iter()
+            .map(|e| BackProjectedLine::new(&cfg.intrinsics, &camera, e))
+            .collect();
+
+        let mut peaks = 0;
+        let mut seen: std::collections::BTreeSet<u32> = std::collections::BTreeSet::new();
+        let mut new_ids = Vec::new();
+        if let Some((prev_camera, prev_lines, prev_model)) = self.previous.take() {
+            let (cone_a, cone_b) = (self.cone(prev_camera), self.cone(camera));
+            self.accumulator.begin_update(cone_a, cone_b);
+            for a in &prev_lines {
+                for b in &lines_now {
+                    let cm = match_confidence(&a.gradient, &b.gradient);
+                    self.accumulator.add_pair(a, &prev_model, b, &model, cm);
+                }
+            }
+            let found = self.accumulator.extract_peaks();
+            peaks = found.len();
+            for peak in found.iter().filter(|p| p.cf() > 0.0) {
+                let best = self
+                    .features
+                    .iter()
+                    .enumerate()
+                    .map(|(i, f)| {
+                        (i, bhattacharyya_distance(f.position, &f.covariance, peak.mean, &peak.covariance))
+                    })
+                    .filter(|(_, d)| d.is_finite())
+                    .min_by(|a, b| a.1.total_cmp(&b.1));
+                let floor = cfg.accumulator.cell_m.powi(2) / 12.0;
+                match best {
+                    Some((i, d)) if d < cfg.merge_threshold => {
+                        let f = &mut self.features[i];
+                        if let Some((m, c)) =
+                            fuse_gaussians(f.position, &f.covariance, peak.mean, &peak.covariance)
+                        {
+                            f.position = m;
+                            f.covariance = floor_covariance(&c, floor);
+                        }
+                        f.cell = peak.cell;
+                        seen.insert(f.id);
+                    }
+                    _ => {
+                        // The gradient of the current edge whose line passes closest to the peak.
+                        let gradient = lines_now
+                            .iter()
+                            .map(|l| (l.offsets(peak.mean), l.gradient))
+                            .filter(|((_, d2), _)| *d2 > 0.0)
+                            .min_by(|a, b| a.0.0.total_cmp(&b.0.0))
+                            .map_or([0.0; 3], |(_, g)| g);
+                        let id = self.next_id;
+                        self.next_id += 1;
+                        self.features.push(MappedFeature {
+                            id,
+                            position: peak.mean,
+                            covariance: floor_covariance(&peak.covariance, floor),
+                            cf: peak.cf(),
+                            votes: peak.votes,
+                            seen: peak.seen,
+                            gradient,
+                            cell: peak.cell,
+                        });
+                        new_ids.push(id);
+                        seen.insert(id);
+                    }
+                }
+            }
+        }
+        // Refresh S, V, Cf of every feature from its accumulator cell.
+        for f in &mut self.features {
+            f.votes = self.accumulator.votes(f.cell);
+            f.seen = self.accumulator.seen(f.cell);
+            f.cf = feature_confidence(f.seen, f.votes);
+        }
+        // Features this image shows: matched tightly from the pose used; their gradients follow.
+        let seen_cfg = PoseEstimationConfig {
+            min_cf: 0.0,
+            gate_px: cfg.seen_gate_px,
+            ..cfg.pose
+        };
+        let matched = match_features(
+            &cfg.intrinsics,
+            &camera,
+            &self.features,
+            &edges,
+            &seen_cfg,
+            cfg.accumulator.range_m,
+        );
+        for m in &matched {
+            seen.insert(m.feature_id);
+            if let (Some(f), Some(e)) = (
+                self.features.iter_mut().find(|f| f.id == m.feature_id),
+                edges.iter().find(|e| e.pixel_x == m.pixel_x),
+            ) {
+                for ch in 0..3 {
+                    f.gradient[ch] = 0.8 * f.gradient[ch] + 0.2 * e.gradient[ch];
+                }
+            }
+        }
+
+        self.previous = Some((camera, lines_now, model));
+        let frame = self.frames;
+        self.frames += 1;
+        FrameOutput {
+            frame,
+            odometry_camera_in_world,
+            predicted_camera_in_world: predicted,
+            camera_in_world: camera,
+            pose_estimate,
+            edges,
+            peaks,
+            seen_feature_ids: seen.into_iter().collect(),
+            new_feature_ids: new_ids,
+            features: self.features.clone(),
+        }
+    }
+}

@@ -1,0 +1,371 @@
+//! Camera pose from world–image matches (thesis §2.7, eq 2.17–2.40), and odometry noise.
+//!
+//! Odometry drifts: its error grows with the distance driven and the angle turned. Once the map
+//! holds confident features, the camera pose can be measured instead: project the features into
+//! the image from the odometry pose, match them to detected edges (by pixel distance and edge
+//! gradient), and solve for the pose.
+//!
+//! **Heading from three matches.** With `k_i = (X'_i − U0)/Ku·f` (eq 2.26) and
+//! `Δx_j = x_j − x_1`, `Δy_j = y_j − y_1`, subtracting the first projection from the other two
+//! removes the translation (eq 2.20–2.30) and leaves
+//!
+//! ```text
+//! w1 [k1 − k2, k1 − k3]ᵀ = [[k2Δy2 − Δx2, k2Δx2 + Δy2], [k3Δy3 − Δx3, k3Δx3 + Δy3]] [sin α, cos α]ᵀ   (eq 2.31)
+//! α = atan((Q12 − H·Q22) / (H·Q21 − Q11)),   H = S1/S2                                       (eq 2.33)
+//! ```
+//!
+//! We evaluate eq 2.33 multiplied through by `S2` — `α = atan2(S1·Q22 − S2·Q12, S2·Q11 − S1·Q21)`
+//! — so `S2 = 0` is not a division by zero, and pick between `α` and `α + π` (the arctangent
+//! cannot tell them apart) the one that puts the first point in front of the camera (`w1 > 0`).
+//!
+//! **Position from two matches.** With `α` known, each match gives one linear equation in the
+//! camera position `(tx, ty)` (eq 2.36–2.38); two give the 2×2 system whose solution eq 2.40
+//! writes out. Of the three pairs in a triple we use the pair with the largest `|k_i − k_j|`
+//! (the determinant of eq 2.40's `[[k1, 1], [k2, 1]]`), the best conditioned.
+//!
+//! **Robust estimate.** `N ≥ 3` matches give `NC3` poses, some from wrong matches; their robust
+//! mean is found by mean shift ([`super::mean_shift`]) over `(tx, ty, α)`, each axis divided by
+//! its bandwidth so one unit window serves all three.
+
+use super::camera::{CameraIntrinsics, project};
+use super::features::MappedFeature;
+use super::edges::ImageEdge;
+use super::mean_shift::robust_mode;
+use crate::geometry::{Pose, Vec2, wrap_angle};
+use serde::{Deserialize, Serialize};
+
+/// One world–image match: a map feature and the pixel of the edge it was matched to.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct WorldImageMatch {
+    /// The feature's world position.
+    pub point_in_world: Vec2,
+    /// The matched edge's pixel coordinate.
+    pub pixel_x: f64,
+    /// The feature's id.
+    pub feature_id: u32,
+}
+
+/// Eq 2.31–2.33: the camera heading from three matches; `None` when degenerate.
+pub fn heading_from_three(k: [f64; 3], p: [Vec2; 3]) -> Option<f64> {
+    let (d2, d3) = (p[1] - p[0], p[2] - p[0]);
+    let s1 = k[0] - k[1];
+    let s2 = k[0] - k[2];
+    let q11 = k[1] * d2.y - d2.x;
+    let q12 = k[1] * d2.x + d2.y;
+    let q21 = k[2] * d3.y - d3.x;
+    let q22 = k[2] * d3.x + d3.y;
+    let y = s1 * q22 - s2 * q12;
+    let x = s2 * q11 - s1 * q21;
+    if x.hypot(y) < 1e-12 {
+        return None;
+    }
+    let alpha = y.atan2(x);
+    // w1 from the better-conditioned row of eq 2.32.
+    let (s, c) = alpha.sin_cos();
+    let w1 = if s1.abs() >= s2.abs() {
+        (q11 * s + q12 * c) / s1
+    } else {
+        (q21 * s + q22 * c) / s2
+    };
+    if !w1.is_finite() || (s1.abs() < 1e-12 && s2.abs() < 1e-12) {
+        return None;
+    }
+    Some(if w1 > 0.0 {
+        alpha
+    } else {
+        wrap_angle(alpha + std::f64::consts::PI)
+    })
+}
+
+/// Eq 2.38/2.40: the camera position from two matches given the heading; `None` when singular.
+pub fn position_from_two(alpha: f64, k: [f64; 2], p: [Vec2; 2]) -> Option<Vec2> {
+    let (s, c) = alpha.sin_cos();
+    // Row i of eq 2.38: (k_i c − s) tx + (k_i s + c) ty = k_i (x_i c + y_i s) − x_i s + y_i c.
+    let row = |ki: f64, pi: Vec2| {
+        (
+            ki * c - s,
+            ki * s + c,
+            ki * (pi.x * c + pi.y * s) - pi.x * s + pi.y * c,
+        )
+    };
+    let (a11, a12, b1) = row(k[0], p[0]);
+    let (a21, a22, b2) = row(k[1], p[1]);
+    let d = a11 * a22 - a12 * a21;
+    if d.abs() < 1e-9 {
+        return None;
+    }
+    let t = Vec2::new((b1 * a22 - a12 * b2) / d, (a11 * b2 - a21 * b1) / d);
+    t.is_finite().then_some(t)
+}
+
+/// The camera pose from three matches: heading by eq 2.33, position by eq 2.40.
+pub fn pose_from_three(intrinsics: &CameraIntrinsics, m: [&WorldImageMatch; 3]) -> Option<Pose> {
+    let k = m.map(|x| intrinsics.normalised(x.pixel_x));
+    let p = m.map(|x| x.point_in_world);
+    let alpha = heading_from_three(k, p)?;
+    let pairs = [(0, 1), (0, 2), (1, 2)];
+    let &(i, j) = pairs
+        .iter()
+        .max_by(|a, b| (k[a.0] - k[a.1]).abs().total_cmp(&(k[b.0] - k[b.1]).abs()))?;
+    let t = position_from_two(alpha, [k[i], k[j]], [p[i], p[j]])?;
+    Some(Pose {
+        position: t,
+        heading_rad: alpha,
+    })
+}
+
+/// Settings of the pose estimate.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct PoseEstimationConfig {
+    /// Only features at least this confident are matched. Default 0.5.
+    pub min_cf: f64,
+    /// A feature matches an edge within this many pixels of its predicted pixel. Default 12.
+    pub gate_px: f64,
+    /// … and with gradients closer than this, grey levels. Default 40.
+    pub gradient_gate: f64,
+    /// At most this many matches are used (the closest); `NC3` grows fast. Default 12.
+    pub max_matches: usize,
+    /// Mean-shift bandwidth for the position, metres. Default 0.05.
+    pub bandwidth_m: f64,
+    /// Mean-shift bandwidth for the heading, radians. Default 0.02.
+    pub bandwidth_rad: f64,
+    /// Solutions in the winning window needed to accept the estimate. Default 3.
+    pub min_support: usize,
+    /// Estimates farther than this from the odometry prediction are rejected, metres.
+    pub max_correction_m: f64,
+    /// … or turned more than this from it, radians.
+    pub max_correction_rad: f64,
+}
+
+impl Default for PoseEstimationConfig {
+    fn default() -> Self {
+        Self {
+            min_cf: 0.5,
+            gate_px: 12.0,
+            gradient_gate: 40.0,
+            max_matches: 12,
+            bandwidth_m: 0.05,
+            bandwidth_rad: 0.02,
+            min_support: 3,
+            max_correction_m: 0.5,
+            max_correction_rad: 0.2,
+        }
+    }
+}
+
+/// A measured camera pose.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct PoseEstimate {
+    /// The robust pose.
+    pub camera_in_world: Pose,
+    /// Matches used.
+    pub matches: usize,
+    /// Triples solved.
+    pub solutions: usize,
+    /// Solutions inside the winning mean-shift window.
+    pub support: usize,
+}
+
+/// Matches map features to detected edges, seen from `predicted` (unique both ways, greedy by
+/// pixel distance; ties by feature id then edge order). Only features with `Cf ≥ min_cf`, in
+/// front of the camera and inside the image are considered.
+pub fn match_features(
+    intrinsics: &CameraIntrinsics,
+    predicted: &Pose,
+    features: &[MappedFeature],
+    edges: &[ImageEdge],
+    config: &PoseEstimationConfig,
+    range_m: f64,
+) -> Vec<WorldImageMatch> {
+    let mut candidates: Vec<(f64, u32, usize, Vec2, f64)> = Vec::new();
+    for f in features.iter().filter(|f| f.cf >= config.min_cf) {
+        if (f.position - predicted.position).length() > range_m {
+            continue;
+        }
+        let Some(px) = project(intrinsics, predicted, f.position, 0.05) else {
+            continue;
+        };
+        for (ei, e) in edges.iter().enumerate() {
+            let dpx = (e.pixel_x - px).abs();
+            let dg: f64 = f
+                .gradient
+                .iter()
+                .zip(&e.gradient)
+                .map(|(a, b)| (a - b) * (a - b))
+                .sum::<f64>()
+                .sqrt();
+            if dpx <= config.gate_px && dg <= config.gradient_gate {
+                candidates.push((dpx, f.id, ei, f.position, e.pixel_x));
+            }
+        }
+    }
+    candidates.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)).then(a.2.cmp(&b.2)));
+    let mut used_f = std::collections::BTreeSet::new();
+    let mut used_e = std::collections::BTreeSet::new();
+    let mut out = Vec::new();
+    for (_, id, ei, pos, px) in candidates {
+        if used_f.contains(&id) || used_e.contains(&ei) {
+            continue;
+        }
+        used_f.insert(id);
+        used_e.insert(ei);
+        out.push(WorldImageMatch {
+            point_in_world: pos,
+            pixel_x: px,
+            feature_id: id,
+        });
+    }
+    out.sort_by_key(|m| m.feature_id);
+    out
+}
+
+/// The robust camera pose from `matches` (all `NC3` triples, mean shift), or `None` when there
+/// are fewer than three matches, too little support, or the result strays too far from
+/// `predicted`.
+pub fn estimate_pose(
+    intrinsics: &CameraIntrinsics,
+    predicted: &Pose,
+    matches: &[WorldImageMatch],
+    config: &PoseEstimationConfig,
+) -> Option<PoseEstimate> {
+    let m: Vec<&WorldImageMatch> = matches.iter().take(config.max_matches).collect();
+    if m.len() < 3 {
+        return None;
+    }
+    let mut solutions: Vec<[f64; 3]> = Vec::new();
+    for a in 0..m.len() {
+        for b in (a + 1)..m.len() {
+            for c in (b + 1)..m.len() {
+                if let Some(p) = pose_from_three(intrinsics, [m[a], m[b], m[c]]) {
+                    // Heading relative to the prediction, so wrapping never splits a cluster.
+                    let dh = wrap_angle(p.heading_rad - predicted.heading_rad);
+                    solutions.push([
+                        p.position.x / config.bandwidth_m,
+                        p.position.y / config.bandwidth_m,
+                        dh / config.bandwidth_rad,
+                    ]);
+                }
+            }
+        }
+    }
+    let mode = robust_mode(&solutions, 1.0, 200)?;
+    if mode.support < config.min_support {
+        return None;
+    }
+    let pose = Pose {
+        position: Vec2::new(mode.mean[0], mode.mean[1]) * config.bandwidth_m,
+        heading_rad: wrap_angle(predicted.heading_rad + mode.mean[2] * config.bandwidth_rad),
+    };
+    let moved = (pose.position - predicted.position).length();
+    let turned = wrap_angle(pose.heading_rad - predicted.heading_rad).abs();
+    if !pose.is_finite() || moved > config.max_correction_m || turned > config.max_correction_rad {
+        return None;
+    }
+    Some(PoseEstimate {
+        camera_in_world: pose,
+        matches: m.len(),
+        solutions: solutions.len(),
+        support: mode.support,
+    })
+}
+
+/// Odometry error model: each move's drive and rotations get Gaussian errors whose standard
+/// deviations grow with their size (thesis §2.1, §2.7: "proportional to the distance that the
+/// robot moves and rotates").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(default, deny_unknown_fields)]
+pub struct OdometryNoise {
+    /// σ of the distance error as a fraction of the distance driven (0.02 = 2 %).
+    pub distance_fraction: f64,
+    /// σ of the rotation error per radian turned (1°/rad = 0.01745).
+    pub rotation_rad_per_rad: f64,
+    /// σ of the heading error per metre driven (wheel slip on straight drives), rad/m.
+    pub heading_rad_per_m: f64,
+}
+
+impl OdometryNoise {
+    /// No error at all.
+    pub fn none() -> Self {
+        Self::default()
+    }
+
+    /// The move actually executed when `commanded` is asked for (what odometry reports is
+    /// `commanded`; the truth differs by the drawn errors).
+    pub fn perturb<R: rand::Rng>(&self, commanded: &crate::robot::Move, rng: &mut R) -> crate::robot::Move {
+        use rand_distr::{Distribution, StandardNormal};
+        let mut n = || -> f64 { StandardNormal.sample(rng) };
+        let d = commanded.drive_m;
+        crate::robot::Move {
+            rotate_rad: commanded.rotate_rad
+                + n() * self.rotation_rad_per_rad * commanded.rotate_rad.abs(),
+            drive_m: (d + n() * self.distance_fraction * d).max(0.0),
+            turn_rad: commanded.turn_rad
+                + n() * self.rotation_rad_per_rad * commanded.turn_rad.abs()
+                + n() * self.heading_rad_per_m * d,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn matches_for(cam: &Pose, pts: &[Vec2]) -> Vec<WorldImageMatch> {
+        let k = CameraIntrinsics::default();
+        pts.iter()
+            .enumerate()
+            .map(|(i, p)| WorldImageMatch {
+                point_in_world: *p,
+                pixel_x: project(&k, cam, *p, 0.01).unwrap(),
+                feature_id: i as u32,
+            })
+            .collect()
+    }
+
+    proptest! {
+        #[test]
+        fn three_matches_recover_the_pose(x in -3.0f64..3.0, y in -3.0f64..3.0, h in -3.1f64..3.1,
+                                          b in prop::array::uniform3(-0.45f64..0.45),
+                                          r in prop::array::uniform3(1.0f64..5.0)) {
+            prop_assume!((b[0] - b[1]).abs() > 0.05 && (b[0] - b[2]).abs() > 0.05 && (b[1] - b[2]).abs() > 0.05);
+            let cam = Pose::new(x, y, h);
+            let pts: Vec<Vec2> = (0..3).map(|i| cam.transform_point(Vec2::from_angle(b[i]) * r[i])).collect();
+            let m = matches_for(&cam, &pts);
+            let k = CameraIntrinsics::default();
+            if let Some(p) = pose_from_three(&k, [&m[0], &m[1], &m[2]]) {
+                prop_assert!((p.position - cam.position).length() < 1e-6, "{p:?} vs {cam:?}");
+                prop_assert!(wrap_angle(p.heading_rad - cam.heading_rad).abs() < 1e-6);
+            } else {
+                // Only a degenerate configuration (the three points on a circle through the
+                // camera) may fail; it must not be the common case.
+                prop_assume!(false);
+            }
+        }
+    }
+
+    #[test]
+    fn robust_estimate_ignores_a_wrong_match() {
+        let cam = Pose::new(1.0, 2.0, 0.4);
+        let pts: Vec<Vec2> = [(-0.4, 2.0), (-0.2, 3.5), (0.0, 2.5), (0.15, 4.0), (0.3, 3.0), (0.42, 2.2)]
+            .iter()
+            .map(|(b, r)| cam.transform_point(Vec2::from_angle(*b) * *r))
+            .collect();
+        let mut m = matches_for(&cam, &pts);
+        m[2].pixel_x += 25.0; // a wrong match
+        let predicted = Pose::new(1.1, 1.95, 0.45);
+        let est = estimate_pose(&CameraIntrinsics::default(), &predicted, &m, &PoseEstimationConfig::default()).unwrap();
+        assert!((est.camera_in_world.position - cam.position).length() < 0.01, "{est:?}");
+        assert!(wrap_angle(est.camera_in_world.heading_rad - cam.heading_rad).abs() < 0.005);
+        assert_eq!(est.solutions, 20);
+    }
+
+    #[test]
+    fn zero_noise_changes_nothing() {
+        use rand::SeedableRng;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
+        let m = crate::robot::Move { rotate_rad: 0.3, drive_m: 0.1, turn_rad: -0.2 };
+        assert_eq!(OdometryNoise::none().perturb(&m, &mut rng), m);
+    }
+}

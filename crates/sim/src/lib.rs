@@ -3,6 +3,8 @@
 //! | module | thesis | what |
 //! |---|---|---|
 //! | [`import`] | — | importers of real maps (ROS/nav2, HouseExpo, bare images) and a generator of office plans |
+//! | [`camera_run`] | Ch 2 | a simulated camera run through the vision map builder, and its ground-truth scores |
+//! | [`render`] | §2.2–2.3 | what the camera sees: central scan lines or full RGB frames, seeded noise |
 //! | [`scene`] | §4.1, §4.4, §5.4, §5.5, §3.5.4 | scenes: walls, explorable region, start pose; file format and built-ins |
 //! | [`sensor`] | §1.4, §4.4 | the corner look-up-table sensor, line of sight |
 //! | [`robot`] | §2.2, §3.1 | the simulated robot: moves, bumper, odometry noise |
@@ -11,9 +13,11 @@
 //! The explorer (`vantage_explorer`) does not depend on this crate; it is handed observations
 //! made here. Metrics read ground truth from here too, separately from the explorer.
 
+pub mod camera_run;
 pub mod import;
 pub mod index;
 pub mod metrics;
+pub mod render;
 pub mod robot;
 pub mod scene;
 pub mod sensor;

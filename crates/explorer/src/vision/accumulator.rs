@@ -20,9 +20,16 @@
 //! only at the cells the current update touched: elsewhere nothing changed. Outputs are sorted by
 //! cell index, never in hash order.
 //!
-//! Near-parallel lines (small baselines, distant features) meet in a long thin region; we clip it
-//! to `max_half_extent_m` around the intersection (the thesis does not say how far "around the
-//! intersection" reaches) so one pair cannot paint a metre of the grid.
+//! Where exactly is "around the intersection"? The thesis adds the evidence "at the intersection
+//! of each pair of back-projected lines ... and to an area of 2.5σ around the intersection". Two
+//! near-parallel lines (a 100 mm baseline, a feature metres away) overlap within 2.5σ along a
+//! ridge tens of centimetres long, nearly constant along its length; a star of such ridges from
+//! successive views has a flat top several centimetres deep, and its peak lands wherever small
+//! biases push it (we measured 5–10 cm depth errors at 4.5 m that way). We read the thesis
+//! literally instead: a disc of radius 2.5·max(σ1, σ2) around the intersection point
+//! ([`AccumulatorConfig::full_ridge`] = false). Each pair then votes for its own intersection,
+//! and the noisy but unbiased intersections of many pairs average into a sharp peak. The ridge
+//! is kept as an option, clipped to `max_half_extent_m` so one pair cannot paint a metre of grid.
 
 use super::backprojection::{BackProjectedLine, LineErrorModel, gaussian_density, intersect};
 use crate::geometry::{Pose, Vec2};
@@ -39,16 +46,34 @@ pub struct AccumulatorConfig {
     pub spread_sigmas: f64,
     /// The region painted by one pair is clipped to this half-size around the intersection, m.
     pub max_half_extent_m: f64,
+    /// Paint the whole 2.5σ ridge where both lines' bands overlap (true), or only the disc of
+    /// radius 2.5·max(σ1, σ2) around the intersection (false, default). See the module doc.
+    pub full_ridge: bool,
     /// Pairs of lines closer to parallel than this (sine of their angle) are skipped.
     pub min_sin_angle: f64,
     /// Intersections farther than this from either camera are skipped (sensor range), metres.
     pub range_m: f64,
-    /// Smallest evidence of a peak.
+    /// Cells nearer than this to either camera get no evidence, metres. Default 0.5. Our
+    /// addition: so close to the robot (radius 0.25 m) a pixel's angle spans centimetres and
+    /// wide-angle crossings of wrong matches pile up in front of the lens.
+    pub min_range_m: f64,
+    /// Smallest evidence of a peak. Default 10 (with `normalise_pair_mass`).
     pub peak_threshold: f64,
-    /// Half-size of the window (cells) over which a peak's mean and covariance are taken.
+    /// Multiply each pair's evidence by `sin θ`, θ the angle between the two lines. Default true.
+    ///
+    /// Our addition: the product of the two Gaussians of eq 2.15 integrates to `1 / sin θ` over
+    /// the plane, so without this a near-parallel pair (short baseline, distant feature) pours
+    /// the most evidence into the grid, as a long ridge, exactly where it says the least about
+    /// the feature's depth. With it every pair adds the same total mass `Cm`, concentrated where
+    /// the geometry pins the feature down.
+    pub normalise_pair_mass: bool,
+    /// Half-size of the window (cells) over which a peak's covariance is taken.
     pub peak_window_cells: i32,
+    /// Half-size of the window (cells) over which a peak's mean is taken. Default 1 (3×3):
+    /// the ridges of near-parallel line pairs make the wide window's centroid lean along them.
+    pub peak_mean_cells: i32,
     /// A peak must be the largest value within this many cells (non-maxima suppression radius).
-    /// Default 4 (10 cm): a thin ridge sampled on the grid otherwise shows a staircase of
+    /// Default 6 (15 cm): a thin ridge sampled on the grid otherwise shows a staircase of
     /// 3×3 maxima along its length.
     pub nms_radius_cells: i32,
     /// Cells below this fraction of the peak's evidence are left out of its covariance.
@@ -61,11 +86,15 @@ impl Default for AccumulatorConfig {
             cell_m: 0.025,
             spread_sigmas: 2.5,
             max_half_extent_m: 0.3,
+            full_ridge: false,
             min_sin_angle: 0.004,
             range_m: 5.0,
-            peak_threshold: 300.0,
+            min_range_m: 0.5,
+            peak_threshold: 10.0,
+            normalise_pair_mass: true,
             peak_window_cells: 4,
-            nms_radius_cells: 4,
+            peak_mean_cells: 1,
+            nms_radius_cells: 6,
             peak_floor_fraction: 0.1,
         }
     }
@@ -231,26 +260,39 @@ impl Accumulator {
         // The parallelogram {|d1a| ≤ wa, |d1b| ≤ wb}: x + u·da + v·db, |u| ≤ wb/sin, |v| ≤ wa/sin.
         let (u, v) = (wb / sin, wa / sin);
         let (da, db) = (a.direction_in_world, b.direction_in_world);
-        let half = Vec2::new(
-            da.x.abs() * u + db.x.abs() * v,
-            da.y.abs() * u + db.y.abs() * v,
-        )
+        let disc_m = wa.max(wb);
+        let half = if cfg.full_ridge {
+            Vec2::new(
+                da.x.abs() * u + db.x.abs() * v,
+                da.y.abs() * u + db.y.abs() * v,
+            )
+        } else {
+            Vec2::splat(disc_m)
+        }
         .min(Vec2::splat(cfg.max_half_extent_m));
         let (lo, hi) = (self.cell_of(x - half), self.cell_of(x + half));
+        let weight = if cfg.normalise_pair_mass {
+            match_confidence * sin
+        } else {
+            match_confidence
+        };
         let mut added = false;
         for i in lo.0..=hi.0 {
             for j in lo.1..=hi.1 {
                 let p = self.cell_centre((i, j));
+                if !cfg.full_ridge && (p - x).length() > disc_m {
+                    continue;
+                }
                 let (d1a, d2a) = a.offsets(p);
                 let (d1b, d2b) = b.offsets(p);
-                if d2a <= 0.0 || d2b <= 0.0 {
+                if d2a <= cfg.min_range_m || d2b <= cfg.min_range_m {
                     continue;
                 }
                 let (sa, sb) = (model_a.sigma_m(d2a), model_b.sigma_m(d2b));
                 if d1a > cfg.spread_sigmas * sa || d1b > cfg.spread_sigmas * sb {
                     continue;
                 }
-                let e = match_confidence * gaussian_density(d1a, sa) * gaussian_density(d1b, sb);
+                let e = weight * gaussian_density(d1a, sa) * gaussian_density(d1b, sb);
                 let cell = self.cells.entry((i, j)).or_default();
                 cell.evidence += e;
                 if cell.last_update != stamp {
@@ -264,7 +306,9 @@ impl Accumulator {
         added.then_some(x)
     }
 
-    /// `S` for a cell: the updates whose two views both contain its centre (counted lazily).
+    /// `S` for a cell: the updates whose two views both contain its centre (counted lazily),
+    /// and never less than `V` (a cell at the very edge of the image can receive evidence while
+    /// its centre falls just outside the usable field of view; the thesis has `S ≥ V`).
     pub fn seen(&mut self, key: (i32, i32)) -> u32 {
         let p = self.cell_centre(key);
         let total = self.updates.len() as u32;
@@ -279,7 +323,7 @@ impl Accumulator {
                 let extra = count_from(cell.seen_counted_to, &self.updates);
                 cell.seen += extra;
                 cell.seen_counted_to = total;
-                cell.seen
+                cell.seen.max(cell.votes)
             }
             None => count_from(0, &self.updates),
         }
@@ -336,7 +380,7 @@ impl Accumulator {
         let w = self.config.peak_window_cells.max(1);
         let e0 = self.evidence(key);
         let floor = e0 * self.config.peak_floor_fraction;
-        let (mut sw, mut sx, mut sy) = (0.0, 0.0, 0.0);
+        let mut sw = 0.0;
         let mut samples = Vec::with_capacity(((2 * w + 1) * (2 * w + 1)) as usize);
         for i in -w..=w {
             for j in -w..=w {
@@ -345,20 +389,28 @@ impl Accumulator {
                 if e > 0.0 {
                     let p = self.cell_centre(k);
                     sw += e;
-                    sx += e * p.x;
-                    sy += e * p.y;
                     samples.push((p, e));
                 }
             }
         }
-        let mean = if sw > 0.0 {
-            Vec2::new(sx / sw, sy / sw)
+        let m = self.config.peak_mean_cells.clamp(0, w);
+        let (mut mw, mut mean_sum) = (0.0, Vec2::ZERO);
+        for (p, e) in &samples {
+            let c = self.cell_of(*p);
+            if (c.0 - key.0).abs() <= m && (c.1 - key.1).abs() <= m {
+                mw += e;
+                mean_sum += *p * *e;
+            }
+        }
+        let mean = if mw > 0.0 {
+            mean_sum / mw
         } else {
             self.cell_centre(key)
         };
         let cell_var = self.config.cell_m.powi(2) / 12.0;
         let mut cov = [[cell_var, 0.0], [0.0, cell_var]];
         if sw > 0.0 {
+            // Spread about the peak's mean, over the wide window.
             for (p, e) in &samples {
                 let d = *p - mean;
                 cov[0][0] += e * d.x * d.x / sw;

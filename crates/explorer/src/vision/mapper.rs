@@ -40,6 +40,11 @@ pub struct MapperConfig {
     pub sigma_position_m: f64,
     /// Camera heading uncertainty added to σβ (one pixel's angle), radians. Default 0.
     pub sigma_heading_rad: f64,
+    /// The unit of `g` in eq 2.12, grey levels: `Cm = 1 / (1 + |g_i − g_{i−1}| / unit)`.
+    /// Default 10. The thesis does not give the scale of `g`; in raw grey levels the same edge
+    /// seen twice differs by a few levels (noise, a 3 % light change), which would already
+    /// weigh a correct match down to ~0.2, while different edges differ by ~100 levels.
+    pub gradient_unit: f64,
     /// Peaks merge into a feature whose Bhattacharyya distance is below this. Default 3.
     pub merge_threshold: f64,
     /// Correct the camera pose from map features (§2.7). Default true.
@@ -56,8 +61,9 @@ impl Default for MapperConfig {
             intrinsics: CameraIntrinsics::default(),
             edges: EdgeConfig::default(),
             accumulator: AccumulatorConfig::default(),
-            sigma_position_m: 0.02,
+            sigma_position_m: 0.01,
             sigma_heading_rad: 0.0,
+            gradient_unit: 4.0,
             merge_threshold: 3.0,
             correct_pose: true,
             pose: PoseEstimationConfig::default(),
@@ -195,7 +201,11 @@ impl Mapper {
             self.accumulator.begin_update(cone_a, cone_b);
             for a in &prev_lines {
                 for b in &lines_now {
-                    let cm = match_confidence(&a.gradient, &b.gradient);
+                    let unit = cfg.gradient_unit.max(1e-9);
+                    let cm = match_confidence(
+                        &a.gradient.map(|v| v / unit),
+                        &b.gradient.map(|v| v / unit),
+                    );
                     self.accumulator.add_pair(a, &prev_model, b, &model, cm);
                 }
             }

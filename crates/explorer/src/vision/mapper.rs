@@ -7,7 +7,14 @@
 //!    since the last frame;
 //! 3. optionally correct it (§2.7): match confident map features to the edges and solve for
 //!    the pose from all triples ([`super::pose_estimation`]); the corrected pose is used from
-//!    here on, and the next prediction starts from it, so odometry drift does not accumulate;
+//!    here on, and the next prediction starts from it, so odometry drift does not accumulate.
+//!    Deviation: the thesis replaces the odometry pose by the measured one. Measured from the
+//!    features of one wall, the distance to that wall is poorly determined (centimetre errors
+//!    in the mapped corners move it by many centimetres), and replacing made our runs *worse*
+//!    than odometry. We fuse instead: the prediction carries a covariance grown by the odometry
+//!    noise model ([`MapperConfig::odometry_noise`]) and enters the pose refinement as a prior
+//!    (the maximum a posteriori pose, one iterated Kalman-style update; no filter state beyond
+//!    the pose and its covariance);
 //! 4. back-project the edges (eq 2.8–2.11) and add the evidence of every pair of lines from this
 //!    view and the previous one to the accumulator (eq 2.12–2.15);
 //! 5. extract the accumulator's peaks, keep those with `Cf > 0` (eq 2.13) and merge them into the
@@ -22,8 +29,10 @@ use super::backprojection::{BackProjectedLine, LineErrorModel, match_confidence}
 use super::camera::CameraIntrinsics;
 use super::edges::{EdgeConfig, ImageEdge, ScanLines, detect_vertical_edges};
 use super::features::{MappedFeature, bhattacharyya_distance, floor_covariance, fuse_gaussians};
-use super::pose_estimation::{PoseEstimate, PoseEstimationConfig, estimate_pose, match_features};
-use crate::geometry::{Pose, wrap_angle};
+use super::pose_estimation::{
+    OdometryNoise, PoseEstimate, PoseEstimationConfig, estimate_pose, match_features,
+};
+use crate::geometry::{Pose, Vec2, wrap_angle};
 use serde::{Deserialize, Serialize};
 
 /// Everything the map builder can be told.
@@ -51,6 +60,12 @@ pub struct MapperConfig {
     pub correct_pose: bool,
     /// Pose estimation.
     pub pose: PoseEstimationConfig,
+    /// The odometry error model, for the prediction's covariance. Default: 2 % of distance,
+    /// 1° per radian of rotation.
+    pub odometry_noise: OdometryNoise,
+    /// Fuse the measured pose with the prediction (true) or replace the prediction (false, the
+    /// thesis). Default true.
+    pub fuse_pose: bool,
     /// Features are reported as seen when matched within this many pixels. Default 4.
     pub seen_gate_px: f64,
 }
@@ -67,6 +82,12 @@ impl Default for MapperConfig {
             merge_threshold: 3.0,
             correct_pose: true,
             pose: PoseEstimationConfig::default(),
+            odometry_noise: OdometryNoise {
+                distance_fraction: 0.02,
+                rotation_rad_per_rad: 1f64.to_radians(),
+                ..OdometryNoise::none()
+            },
+            fuse_pose: true,
             seen_gate_px: 4.0,
         }
     }
@@ -106,6 +127,7 @@ pub struct Mapper {
     next_id: u32,
     previous: Option<(Pose, Vec<BackProjectedLine>, LineErrorModel)>,
     last_odometry: Option<Pose>,
+    pose_covariance: [[f64; 3]; 3],
     frames: usize,
 }
 
@@ -127,6 +149,7 @@ impl Mapper {
             next_id: 0,
             previous: None,
             last_odometry: None,
+            pose_covariance: [[0.0; 3]; 3],
             frames: 0,
         }
     }
@@ -154,6 +177,38 @@ impl Mapper {
         }
     }
 
+    /// Grows the pose covariance by one odometry step (`step` in the camera frame at heading
+    /// `heading_rad`): σ along the motion `distance_fraction · d`, σ of the heading
+    /// `rotation_rad_per_rad · |Δα| + heading_rad_per_m · d`, and the heading's own uncertainty
+    /// swept sideways over the distance.
+    fn grow_covariance(&mut self, heading_rad: f64, step: &Pose) {
+        let n = self.config.odometry_noise;
+        let d = step.position.length();
+        let dir = Vec2::from_angle(heading_rad).rotate(step.position.normalize_or_zero());
+        let var_along = ((n.distance_fraction + n.distance_bias_fraction.abs()) * d).powi(2);
+        let var_heading = ((n.rotation_rad_per_rad + n.rotation_bias_rad_per_rad.abs())
+            * step.heading_rad.abs()
+            + n.heading_rad_per_m * d)
+            .powi(2);
+        let var_side = d * d * self.pose_covariance[2][2];
+        let side = dir.perp();
+        let c = &mut self.pose_covariance;
+        c[0][0] += var_along * dir.x * dir.x + var_side * side.x * side.x;
+        c[0][1] += var_along * dir.x * dir.y + var_side * side.x * side.y;
+        c[1][0] = c[0][1];
+        c[1][1] += var_along * dir.y * dir.y + var_side * side.y * side.y;
+        c[2][2] += var_heading;
+    }
+
+    /// The pose covariance with a small floor so it stays invertible (1 mm, 0.01°).
+    fn pose_covariance_floored(&self) -> [[f64; 3]; 3] {
+        let mut c = self.pose_covariance;
+        c[0][0] += 1e-6;
+        c[1][1] += 1e-6;
+        c[2][2] += (0.01f64.to_radians()).powi(2);
+        c
+    }
+
     /// Processes one image: `odometry_camera_in_world` is the camera pose the odometry reports
     /// (only its change since the previous frame is used after the first frame).
     pub fn process_frame(&mut self, lines: &ScanLines, odometry_camera_in_world: Pose) -> FrameOutput {
@@ -161,7 +216,10 @@ impl Mapper {
         let edges = detect_vertical_edges(lines, &cfg.edges);
         let predicted = match (&self.previous, &self.last_odometry) {
             (Some((last_camera, _, _)), Some(last_odo)) => {
-                last_camera.compose(&relative(last_odo, &odometry_camera_in_world))
+                let (last_camera, step) =
+                    (*last_camera, relative(last_odo, &odometry_camera_in_world));
+                self.grow_covariance(last_camera.heading_rad, &step);
+                last_camera.compose(&step)
             }
             _ => odometry_camera_in_world,
         };
@@ -170,17 +228,35 @@ impl Mapper {
         let mut pose_estimate = None;
         let mut camera = predicted;
         if cfg.correct_pose {
+            // The matching gate grows with the prediction's uncertainty: 3σ of the heading,
+            // and 3σ of the position seen at 2 m, in pixels (capped at 60 px).
+            let c = self.pose_covariance;
+            let widen_px = 3.0
+                * cfg.intrinsics.ku_f_px
+                * (c[2][2].max(0.0).sqrt() + c[0][0].max(c[1][1]).max(0.0).sqrt() / 2.0);
+            let pose_cfg = PoseEstimationConfig {
+                gate_px: (cfg.pose.gate_px + widen_px).min(60.0),
+                ..cfg.pose
+            };
             let matches = match_features(
                 &cfg.intrinsics,
                 &predicted,
                 &self.features,
                 &edges,
-                &cfg.pose,
+                &pose_cfg,
                 cfg.accumulator.range_m,
             );
-            pose_estimate = estimate_pose(&cfg.intrinsics, &predicted, &matches, &cfg.pose);
+            let prior = self.pose_covariance_floored();
+            pose_estimate = estimate_pose(
+                &cfg.intrinsics,
+                &predicted,
+                &matches,
+                &pose_cfg,
+                cfg.fuse_pose.then_some(&prior),
+            );
             if let Some(est) = pose_estimate {
                 camera = est.camera_in_world;
+                self.pose_covariance = est.covariance;
             }
         }
 

@@ -26,6 +26,21 @@
 //! **Robust estimate.** `N ≥ 3` matches give `NC3` poses, some from wrong matches; their robust
 //! mean is found by mean shift ([`super::mean_shift`]) over `(tx, ty, α)`, each axis divided by
 //! its bandwidth so one unit window serves all three.
+//!
+//! **Refinement (our addition).** A triple of neighbouring features spans a small angle, so its
+//! pose is sensitive to centimetre errors in the mapped features (the distance to a wall is set
+//! by how far apart its corners look). From the mean-shift mode we therefore take the matches
+//! that it explains (reprojection residual below `inlier_px`) and refine the pose by
+//! Gauss–Newton on the pixel residuals of all of them at once (eq 2.6 as the model), which uses
+//! the whole angular span of the image. The estimate is accepted only with at least
+//! `min_inliers` inliers and an RMS residual below `max_rms_px`.
+//!
+//! **Prior (our addition).** Features on one wall lie at similar depths, and then turning the
+//! camera by δ and sliding it sideways by `d·δ` leaves every bearing almost unchanged: in our
+//! runs a triple with sub-pixel residuals was off by 10–15 cm and 2–3°. Given the odometry
+//! prediction and its covariance, the refinement becomes the maximum a posteriori pose: pixel
+//! residuals plus the prediction as a Gaussian prior (one iterated Kalman-style update). The
+//! images fix what they see well, odometry the rest.
 
 use super::camera::{CameraIntrinsics, project};
 use super::features::MappedFeature;
@@ -132,6 +147,15 @@ pub struct PoseEstimationConfig {
     pub bandwidth_rad: f64,
     /// Solutions in the winning window needed to accept the estimate. Default 3.
     pub min_support: usize,
+    /// A match is an inlier of the mode when it reprojects within this many pixels. Default 3.
+    pub inlier_px: f64,
+    /// Inliers needed to accept the refined pose. Default 4.
+    pub min_inliers: usize,
+    /// Largest RMS reprojection residual of the inliers to accept the pose, pixels. Default 1.5.
+    pub max_rms_px: f64,
+    /// Pixel σ of a match in the refinement (the mapped features' own errors show up as pixels
+    /// too). Default 1.
+    pub pixel_sigma_px: f64,
     /// Estimates farther than this from the odometry prediction are rejected, metres.
     pub max_correction_m: f64,
     /// … or turned more than this from it, radians.
@@ -148,6 +172,10 @@ impl Default for PoseEstimationConfig {
             bandwidth_m: 0.05,
             bandwidth_rad: 0.02,
             min_support: 3,
+            inlier_px: 3.0,
+            min_inliers: 4,
+            max_rms_px: 1.5,
+            pixel_sigma_px: 1.0,
             max_correction_m: 0.5,
             max_correction_rad: 0.2,
         }
@@ -165,6 +193,179 @@ pub struct PoseEstimate {
     pub solutions: usize,
     /// Solutions inside the winning mean-shift window.
     pub support: usize,
+    /// Matches used in the refinement.
+    pub inliers: usize,
+    /// RMS reprojection residual of the inliers, pixels.
+    pub rms_residual_px: f64,
+    /// Covariance of `(x, y, α)`: `(JᵀJ/σ² + P⁻¹)⁻¹`, σ = `pixel_sigma_px`, `P` the prior's
+    /// covariance when one was given (otherwise that term is absent).
+    pub covariance: [[f64; 3]; 3],
+}
+
+/// Reprojection residuals (pixels) of matches seen from `pose`; `None` for a point behind.
+fn residuals(
+    intrinsics: &CameraIntrinsics,
+    pose: &Pose,
+    matches: &[&WorldImageMatch],
+) -> Option<Vec<f64>> {
+    matches
+        .iter()
+        .map(|m| project(intrinsics, pose, m.point_in_world, 0.05).map(|px| px - m.pixel_x))
+        .collect()
+}
+
+/// Gauss–Newton on the pixel residuals over `(x, y, α)`, from `start`; a few iterations with
+/// a numerical Jacobian are plenty for three parameters.
+pub fn refine_pose(
+    intrinsics: &CameraIntrinsics,
+    start: &Pose,
+    matches: &[&WorldImageMatch],
+) -> Option<(Pose, [[f64; 3]; 3])> {
+    refine_pose_with_prior(intrinsics, start, matches, None, 1.0)
+}
+
+/// Gauss–Newton on the pixel residuals (σ `sigma_px`) plus, when given, a Gaussian prior on
+/// `(x, y, α)` (the odometry prediction and its covariance): the maximum a posteriori pose.
+/// Returns the pose and the information matrix `JᵀJ/σ² + P⁻¹` (its inverse is the covariance).
+pub fn refine_pose_with_prior(
+    intrinsics: &CameraIntrinsics,
+    start: &Pose,
+    matches: &[&WorldImageMatch],
+    prior: Option<(&Pose, &[[f64; 3]; 3])>,
+    sigma_px: f64,
+) -> Option<(Pose, [[f64; 3]; 3])> {
+    let prior = match prior {
+        Some((p, c)) => Some((*p, inverse3(*c)?)),
+        None => None,
+    };
+    let w = 1.0 / (sigma_px * sigma_px).max(1e-12);
+    let mut pose = *start;
+    let mut normal = [[0.0; 3]; 3];
+    let steps = [1e-5, 1e-5, 1e-6];
+    for _ in 0..10 {
+        let r0 = residuals(intrinsics, &pose, matches)?;
+        let mut jac = vec![[0.0; 3]; r0.len()];
+        for (k, h) in steps.iter().enumerate() {
+            let mut p = pose;
+            match k {
+                0 => p.position.x += h,
+                1 => p.position.y += h,
+                _ => p.heading_rad += h,
+            }
+            let r = residuals(intrinsics, &p, matches)?;
+            for (row, (a, b)) in jac.iter_mut().zip(r.iter().zip(&r0)) {
+                row[k] = (a - b) / h;
+            }
+        }
+        // Normal equations (JᵀJ/σ² + P⁻¹) δ = −(Jᵀr/σ² + P⁻¹ (x − x_prior)).
+        let mut a = [[0.0; 3]; 3];
+        let mut g = [0.0; 3];
+        for (row, r) in jac.iter().zip(&r0) {
+            for i in 0..3 {
+                g[i] -= w * row[i] * r;
+                for j in 0..3 {
+                    a[i][j] += w * row[i] * row[j];
+                }
+            }
+        }
+        if let Some((p0, info)) = &prior {
+            let e = [
+                pose.position.x - p0.position.x,
+                pose.position.y - p0.position.y,
+                wrap_angle(pose.heading_rad - p0.heading_rad),
+            ];
+            for i in 0..3 {
+                for j in 0..3 {
+                    a[i][j] += info[i][j];
+                    g[i] -= info[i][j] * e[j];
+                }
+            }
+        }
+        normal = a;
+        let delta = solve3(a, g)?;
+        pose.position.x += delta[0];
+        pose.position.y += delta[1];
+        pose.heading_rad = wrap_angle(pose.heading_rad + delta[2]);
+        if delta[0].hypot(delta[1]) < 1e-7 && delta[2].abs() < 1e-8 {
+            break;
+        }
+    }
+    pose.is_finite().then_some((pose, normal))
+}
+
+/// The inverse of a 3×3 matrix; `None` when singular.
+pub fn inverse3(a: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
+    let mut out = [[0.0; 3]; 3];
+    for k in 0..3 {
+        let mut e = [0.0; 3];
+        e[k] = 1.0;
+        let col = solve3(a, e)?;
+        for i in 0..3 {
+            out[i][k] = col[i];
+        }
+    }
+    Some(out)
+}
+
+/// Fuses two estimates of `(x, y, α)` by their information (the product of the Gaussians):
+/// `Σ = (Σa⁻¹ + Σb⁻¹)⁻¹`, `μ = Σ (Σa⁻¹ μa + Σb⁻¹ μb)`, headings compared relative to `a`.
+pub fn fuse_poses(
+    a: &Pose,
+    cov_a: &[[f64; 3]; 3],
+    b: &Pose,
+    cov_b: &[[f64; 3]; 3],
+) -> Option<(Pose, [[f64; 3]; 3])> {
+    let ia = inverse3(*cov_a)?;
+    let ib = inverse3(*cov_b)?;
+    let mut info = [[0.0; 3]; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            info[i][j] = ia[i][j] + ib[i][j];
+        }
+    }
+    let cov = inverse3(info)?;
+    let va = [a.position.x, a.position.y, 0.0];
+    let vb = [b.position.x, b.position.y, wrap_angle(b.heading_rad - a.heading_rad)];
+    let mut rhs = [0.0; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            rhs[i] += ia[i][j] * va[j] + ib[i][j] * vb[j];
+        }
+    }
+    let mut x = [0.0; 3];
+    for i in 0..3 {
+        for j in 0..3 {
+            x[i] += cov[i][j] * rhs[j];
+        }
+    }
+    let pose = Pose {
+        position: Vec2::new(x[0], x[1]),
+        heading_rad: wrap_angle(a.heading_rad + x[2]),
+    };
+    pose.is_finite().then_some((pose, cov))
+}
+
+/// Solves a 3×3 system by Cramer's rule; `None` when (nearly) singular.
+fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
+    let det = |m: &[[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let d = det(&a);
+    let scale = a.iter().flatten().map(|v| v.abs()).fold(0.0, f64::max).powi(3);
+    if !(d.abs() > 1e-12 * scale.max(1e-300)) {
+        return None;
+    }
+    let mut x = [0.0; 3];
+    for (k, xk) in x.iter_mut().enumerate() {
+        let mut m = a;
+        for i in 0..3 {
+            m[i][k] = b[i];
+        }
+        *xk = det(&m) / d;
+    }
+    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 /// Matches map features to detected edges, seen from `predicted` (unique both ways, greedy by
@@ -223,11 +424,16 @@ pub fn match_features(
 /// The robust camera pose from `matches` (all `NC3` triples, mean shift), or `None` when there
 /// are fewer than three matches, too little support, or the result strays too far from
 /// `predicted`.
+///
+/// With `prior_covariance` the refinement is the maximum a posteriori pose given the
+/// prediction as a Gaussian prior (see the module doc), and a mean-shift mode with too little
+/// support falls back to refining all matches from the prediction.
 pub fn estimate_pose(
     intrinsics: &CameraIntrinsics,
     predicted: &Pose,
     matches: &[WorldImageMatch],
     config: &PoseEstimationConfig,
+    prior_covariance: Option<&[[f64; 3]; 3]>,
 ) -> Option<PoseEstimate> {
     let m: Vec<&WorldImageMatch> = matches.iter().take(config.max_matches).collect();
     if m.len() < 3 {
@@ -249,14 +455,45 @@ pub fn estimate_pose(
             }
         }
     }
-    let mode = robust_mode(&solutions, 1.0, 200)?;
-    if mode.support < config.min_support {
+    let mode = robust_mode(&solutions, 1.0, 200).filter(|m| m.support >= config.min_support);
+    let (start, inliers): (Pose, Vec<&WorldImageMatch>) = match (mode, prior_covariance) {
+        (Some(mode), _) => {
+            let mode_pose = Pose {
+                position: Vec2::new(mode.mean[0], mode.mean[1]) * config.bandwidth_m,
+                heading_rad: wrap_angle(
+                    predicted.heading_rad + mode.mean[2] * config.bandwidth_rad,
+                ),
+            };
+            let inliers = m
+                .iter()
+                .copied()
+                .filter(|x| {
+                    project(intrinsics, &mode_pose, x.point_in_world, 0.05)
+                        .is_some_and(|px| (px - x.pixel_x).abs() <= config.inlier_px)
+                })
+                .collect();
+            (mode_pose, inliers)
+        }
+        (None, Some(_)) => (*predicted, m.clone()),
+        (None, None) => return None,
+    };
+    let needed = if prior_covariance.is_some() {
+        3
+    } else {
+        config.min_inliers.max(3)
+    };
+    if inliers.len() < needed {
         return None;
     }
-    let pose = Pose {
-        position: Vec2::new(mode.mean[0], mode.mean[1]) * config.bandwidth_m,
-        heading_rad: wrap_angle(predicted.heading_rad + mode.mean[2] * config.bandwidth_rad),
-    };
+    let sigma_px = config.pixel_sigma_px.max(1e-3);
+    let prior = prior_covariance.map(|c| (predicted, c));
+    let (pose, info) = refine_pose_with_prior(intrinsics, &start, &inliers, prior, sigma_px)?;
+    let r = residuals(intrinsics, &pose, &inliers)?;
+    let rms = (r.iter().map(|v| v * v).sum::<f64>() / r.len() as f64).sqrt();
+    if !(rms <= config.max_rms_px) {
+        return None;
+    }
+    let covariance = inverse3(info)?;
     let moved = (pose.position - predicted.position).length();
     let turned = wrap_angle(pose.heading_rad - predicted.heading_rad).abs();
     if !pose.is_finite() || moved > config.max_correction_m || turned > config.max_correction_rad {
@@ -266,16 +503,27 @@ pub fn estimate_pose(
         camera_in_world: pose,
         matches: m.len(),
         solutions: solutions.len(),
-        support: mode.support,
+        support: mode.map_or(0, |m| m.support),
+        inliers: inliers.len(),
+        rms_residual_px: rms,
+        covariance,
     })
 }
 
-/// Odometry error model: each move's drive and rotations get Gaussian errors whose standard
-/// deviations grow with their size (thesis §2.1, §2.7: "proportional to the distance that the
-/// robot moves and rotates").
+/// Odometry error model (thesis §2.1, §2.7: an error "proportional to the distance that the
+/// robot moves and rotates", hence a drift). Two parts, both proportional to the move:
+/// - a systematic one (a miscalibrated wheel radius or wheel base): the robot really drives
+///   `(1 + distance_bias_fraction)` times and turns `(1 + rotation_bias_rad_per_rad)` times
+///   what odometry reports, so the error grows linearly with the path;
+/// - a random one: Gaussian errors with σ proportional to each move's distance and rotation,
+///   so that part grows like a random walk.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
 #[serde(default, deny_unknown_fields)]
 pub struct OdometryNoise {
+    /// Systematic distance error as a fraction of the distance driven (0.02 = 2 % farther).
+    pub distance_bias_fraction: f64,
+    /// Systematic rotation error per radian turned (1°/rad = 0.01745).
+    pub rotation_bias_rad_per_rad: f64,
     /// σ of the distance error as a fraction of the distance driven (0.02 = 2 %).
     pub distance_fraction: f64,
     /// σ of the rotation error per radian turned (1°/rad = 0.01745).
@@ -296,11 +544,13 @@ impl OdometryNoise {
         use rand_distr::{Distribution, StandardNormal};
         let mut n = || -> f64 { StandardNormal.sample(rng) };
         let d = commanded.drive_m;
+        let bias_d = 1.0 + self.distance_bias_fraction;
+        let bias_r = 1.0 + self.rotation_bias_rad_per_rad;
         crate::robot::Move {
-            rotate_rad: commanded.rotate_rad
+            rotate_rad: commanded.rotate_rad * bias_r
                 + n() * self.rotation_rad_per_rad * commanded.rotate_rad.abs(),
-            drive_m: (d + n() * self.distance_fraction * d).max(0.0),
-            turn_rad: commanded.turn_rad
+            drive_m: (d * bias_d + n() * self.distance_fraction * d).max(0.0),
+            turn_rad: commanded.turn_rad * bias_r
                 + n() * self.rotation_rad_per_rad * commanded.turn_rad.abs()
                 + n() * self.heading_rad_per_m * d,
         }
@@ -355,7 +605,7 @@ mod tests {
         let mut m = matches_for(&cam, &pts);
         m[2].pixel_x += 25.0; // a wrong match
         let predicted = Pose::new(1.1, 1.95, 0.45);
-        let est = estimate_pose(&CameraIntrinsics::default(), &predicted, &m, &PoseEstimationConfig::default()).unwrap();
+        let est = estimate_pose(&CameraIntrinsics::default(), &predicted, &m, &PoseEstimationConfig::default(), None).unwrap();
         assert!((est.camera_in_world.position - cam.position).length() < 0.01, "{est:?}");
         assert!(wrap_angle(est.camera_in_world.heading_rad - cam.heading_rad).abs() < 0.005);
         assert_eq!(est.solutions, 20);

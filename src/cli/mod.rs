@@ -1,6 +1,9 @@
 //! Command-line interface: one file per subcommand, parsed by clap.
 
+mod calibrate;
 mod explore;
+mod mapbuild;
+mod render;
 mod scenes;
 
 use clap::{Parser, Subcommand};
@@ -22,6 +25,12 @@ enum Command {
     Scenes,
     /// Inspect a scene: draw it, or export it as TOML.
     Scene(scenes::SceneArgs),
+    /// Render what the camera sees from a pose in a scene (thesis §2.3).
+    Render(render::RenderArgs),
+    /// Calibrate Ku·f and U0 from chart observations, or write a synthetic chart file (§2.4.1).
+    Calibrate(calibrate::CalibrateArgs),
+    /// Build a feature map from camera images: simulated traverse or recorded frames (Ch 2).
+    Mapbuild(mapbuild::MapbuildArgs),
 }
 
 /// Parses the arguments, runs the command, and turns errors into a message and exit code 1.
@@ -31,6 +40,9 @@ pub fn run() -> ExitCode {
         Command::Explore(args) => explore::explore(args),
         Command::Scenes => scenes::list(),
         Command::Scene(args) => scenes::scene(args),
+        Command::Render(args) => render::render(args),
+        Command::Calibrate(args) => calibrate::calibrate(args),
+        Command::Mapbuild(args) => mapbuild::mapbuild(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

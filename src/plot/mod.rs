@@ -6,6 +6,7 @@ pub mod coverage;
 pub mod map;
 pub mod scene;
 pub mod style;
+pub mod vision;
 
 use std::path::Path;
 

@@ -12,7 +12,11 @@ use vantage_explorer::vision::{CameraIntrinsics, Mapper, MapperConfig, ScanLines
 
 /// Stripe boundaries on the wall y = 3 m, x from −3 to 3 m; colour of stripe i.
 fn colour(i: usize) -> [u8; 3] {
-    [(37 * i % 200 + 40) as u8, (91 * i % 200 + 30) as u8, (53 * i % 200 + 50) as u8]
+    [
+        (37 * i % 200 + 40) as u8,
+        (91 * i % 200 + 30) as u8,
+        (53 * i % 200 + 50) as u8,
+    ]
 }
 
 fn render(k: &CameraIntrinsics, camera: &Pose, frame: u64) -> ScanLines {

@@ -81,8 +81,8 @@ pub struct RgbFrame {
 /// The base colour of wall piece `index` (0–255 per channel).
 pub fn wall_colour(index: usize) -> [f64; 3] {
     let hue = (index as f64 * 0.618_033_988_75 + 0.1).fract();
-    let saturation = if index % 2 == 0 { 0.65 } else { 0.45 };
-    let value = if index % 3 == 0 { 0.85 } else { 0.7 };
+    let saturation = if index.is_multiple_of(2) { 0.65 } else { 0.45 };
+    let value = if index.is_multiple_of(3) { 0.85 } else { 0.7 };
     hsv_to_rgb(hue, saturation, value).map(|c| c * 255.0)
 }
 
@@ -129,7 +129,11 @@ fn cast(scene: &Scene, origin: Vec2, direction: Vec2) -> Option<Hit> {
     let incidence = normal.dot(direction).abs();
     // Faint texture along the wall; shading by incidence (and which face is seen).
     let texture = 1.0 + 0.03 * (along_m * std::f64::consts::TAU / 0.7).sin();
-    let face = if normal.dot(direction) < 0.0 { 1.0 } else { 0.9 };
+    let face = if normal.dot(direction) < 0.0 {
+        1.0
+    } else {
+        0.9
+    };
     let shade = (0.7 + 0.3 * incidence) * face * texture;
     Some(Hit {
         distance_m: t,
@@ -172,13 +176,16 @@ fn shade_row(
     let v0 = (config.height_px as f64 - 1.0) / 2.0;
     // Elevation of the row's ray per unit horizontal distance (up positive).
     let slope = (v0 - row as f64) / config.intrinsics.ku_f_px;
+    // A pinhole maps height over *depth along the optical axis*, not over distance along the
+    // ray: `cos_off` turns one into the other.
+    let cos_off = dir.dot(camera_in_world.direction()).max(1e-6);
     let floor_at = |slope: f64| {
-        let d = config.camera_height_m / (-slope);
-        floor_colour(camera_in_world.position + dir * d)
+        let depth = config.camera_height_m / (-slope);
+        floor_colour(camera_in_world.position + dir * (depth / cos_off))
     };
     match hit {
         Some(h) => {
-            let z = config.camera_height_m + h.distance_m * slope;
+            let z = config.camera_height_m + h.distance_m * cos_off * slope;
             if z < 0.0 {
                 floor_at(slope)
             } else if z > config.wall_height_m {
@@ -207,8 +214,7 @@ fn render_rows(
 ) -> Vec<u8> {
     let mut rng = frame_rng(config, frame);
     let gain = 1.0
-        + Normal::new(0.0, config.lighting_variation.max(0.0))
-            .map_or(0.0, |n| n.sample(&mut rng));
+        + Normal::new(0.0, config.lighting_variation.max(0.0)).map_or(0.0, |n| n.sample(&mut rng));
     let noise = Normal::new(0.0, config.noise_sigma.max(0.0)).ok();
     let w = config.intrinsics.width_px;
     let columns: Vec<Vec<(Vec2, Option<Hit>)>> = (0..w)
@@ -301,7 +307,10 @@ mod tests {
                 .iter()
                 .map(|e| (e.pixel_x - px).abs())
                 .fold(f64::INFINITY, f64::min);
-            assert!(nearest < 0.5, "vertex at x={x}: pixel {px}, edges {edges:?}");
+            assert!(
+                nearest < 0.5,
+                "vertex at x={x}: pixel {px}, edges {edges:?}"
+            );
         }
     }
 }

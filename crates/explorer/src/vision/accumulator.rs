@@ -127,8 +127,7 @@ impl ViewCone {
     /// True when `p` is within range and inside the field of view.
     pub fn contains(&self, p: Vec2) -> bool {
         let d = p - self.camera_in_world.position;
-        d.length() <= self.range_m
-            && self.camera_in_world.bearing_to(p).abs() <= self.half_fov_rad
+        d.length() <= self.range_m && self.camera_in_world.bearing_to(p).abs() <= self.half_fov_rad
     }
 }
 
@@ -250,7 +249,11 @@ impl Accumulator {
     ) -> Option<Vec2> {
         let cfg = self.config;
         let (x, ta, tb) = intersect(a, b, cfg.min_sin_angle)?;
-        if ta > cfg.range_m || tb > cfg.range_m || !(match_confidence > 0.0) {
+        if ta > cfg.range_m
+            || tb > cfg.range_m
+            || match_confidence.is_nan()
+            || match_confidence <= 0.0
+        {
             return None;
         }
         let stamp = self.updates.len() as u32;
@@ -348,7 +351,7 @@ impl Accumulator {
                 }
                 let n = (key.0 + di, key.1 + dj);
                 let en = self.evidence(n);
-                if en > e || (en == e && n < key) {
+                if en > e || (en >= e && n < key) {
                     return false;
                 }
             }
@@ -469,7 +472,10 @@ mod tests {
             let a = Pose::new(0.0, 0.1 * f64::from(i), 0.3);
             let b = Pose::new(0.0, 0.1 * f64::from(i + 1), 0.3);
             acc.begin_update(cone(a), cone(b));
-            assert!(acc.add_pair(&line(&a, p), &model, &line(&b, p), &model, 1.0).is_some());
+            assert!(
+                acc.add_pair(&line(&a, p), &model, &line(&b, p), &model, 1.0)
+                    .is_some()
+            );
             peaks = acc.extract_peaks();
         }
         assert_eq!(peaks.len(), 1, "{peaks:?}");

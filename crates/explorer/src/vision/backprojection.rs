@@ -76,8 +76,7 @@ pub struct LineErrorModel {
 impl LineErrorModel {
     /// Eq 2.14: `σ² = (d2 tan σβ)² + σP²` at distance `d2` along the line.
     pub fn sigma_m(&self, d2_m: f64) -> f64 {
-        ((d2_m.max(0.0) * self.sigma_beta_rad.tan()).powi(2) + self.sigma_position_m.powi(2))
-            .sqrt()
+        ((d2_m.max(0.0) * self.sigma_beta_rad.tan()).powi(2) + self.sigma_position_m.powi(2)).sqrt()
     }
 }
 

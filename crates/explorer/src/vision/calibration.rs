@@ -102,9 +102,7 @@ fn ratio(m: &ChartMatch) -> Option<f64> {
 /// Least squares `X' = U0 + K·A` over `(A, X')` rows; `None` when degenerate.
 fn least_squares(rows: &[(f64, f64)]) -> Option<(f64, f64)> {
     let n = rows.len() as f64;
-    let (sa, sx) = rows
-        .iter()
-        .fold((0.0, 0.0), |(a, x), r| (a + r.0, x + r.1));
+    let (sa, sx) = rows.iter().fold((0.0, 0.0), |(a, x), r| (a + r.0, x + r.1));
     let (ma, mx) = (sa / n, sx / n);
     let (saa, sax) = rows.iter().fold((0.0, 0.0), |(aa, ax), r| {
         (aa + (r.0 - ma).powi(2), ax + (r.0 - ma) * (r.1 - mx))
@@ -143,7 +141,8 @@ pub fn calibrate(
             solutions.push([u0 / scale, k / scale]);
         }
     }
-    let mode = robust_mode(&solutions, config.bandwidth, 400).ok_or(CalibrationError::Degenerate)?;
+    let mode =
+        robust_mode(&solutions, config.bandwidth, 400).ok_or(CalibrationError::Degenerate)?;
     let (mut u0, mut k) = (mode.mean[0] * scale, mode.mean[1] * scale);
     // Polish on the inliers (twice: the inlier set can change once).
     let mut inliers: Vec<(f64, f64)> = Vec::new();

@@ -91,7 +91,10 @@ impl CameraIntrinsics {
 
     /// True when both parameters are finite and `Ku·f` positive.
     pub fn is_valid(&self) -> bool {
-        self.ku_f_px.is_finite() && self.ku_f_px > 0.0 && self.u0_px.is_finite() && self.width_px > 0
+        self.ku_f_px.is_finite()
+            && self.ku_f_px > 0.0
+            && self.u0_px.is_finite()
+            && self.width_px > 0
     }
 }
 

@@ -108,7 +108,9 @@ pub fn fuse_gaussians(
 /// Eigenvalues of a symmetric 2×2 matrix, larger first.
 pub fn eigenvalues(m: &Covariance) -> (f64, f64) {
     let tr = m[0][0] + m[1][1];
-    let d = ((m[0][0] - m[1][1]).powi(2) / 4.0 + m[0][1] * m[1][0]).max(0.0).sqrt();
+    let d = ((m[0][0] - m[1][1]).powi(2) / 4.0 + m[0][1] * m[1][0])
+        .max(0.0)
+        .sqrt();
     (tr / 2.0 + d, tr / 2.0 - d)
 }
 
@@ -168,7 +170,7 @@ mod tests {
 
     proptest! {
         #[test]
-        fn floor_keeps_matrix_and_raises_small_axis(a in 1e-6f64..1e-2, b in 1e-6f64..1e-2, t in 0.0f64..3.14) {
+        fn floor_keeps_matrix_and_raises_small_axis(a in 1e-6f64..1e-2, b in 1e-6f64..1e-2, t in 0.0f64..3.1) {
             let (s, c) = t.sin_cos();
             let m = [[a * c * c + b * s * s, (a - b) * c * s], [(a - b) * c * s, a * s * s + b * c * c]];
             let f = floor_covariance(&m, 5e-5);

@@ -172,7 +172,10 @@ impl Mapper {
     fn cone(&self, camera: Pose) -> ViewCone {
         ViewCone {
             camera_in_world: camera,
-            half_fov_rad: self.config.intrinsics.half_fov_rad(self.config.edges.border_px),
+            half_fov_rad: self
+                .config
+                .intrinsics
+                .half_fov_rad(self.config.edges.border_px),
             range_m: self.config.accumulator.range_m,
         }
     }
@@ -211,7 +214,11 @@ impl Mapper {
 
     /// Processes one image: `odometry_camera_in_world` is the camera pose the odometry reports
     /// (only its change since the previous frame is used after the first frame).
-    pub fn process_frame(&mut self, lines: &ScanLines, odometry_camera_in_world: Pose) -> FrameOutput {
+    pub fn process_frame(
+        &mut self,
+        lines: &ScanLines,
+        odometry_camera_in_world: Pose,
+    ) -> FrameOutput {
         let cfg = self.config;
         let edges = detect_vertical_edges(lines, &cfg.edges);
         let predicted = match (&self.previous, &self.last_odometry) {
@@ -293,7 +300,15 @@ impl Mapper {
                     .iter()
                     .enumerate()
                     .map(|(i, f)| {
-                        (i, bhattacharyya_distance(f.position, &f.covariance, peak.mean, &peak.covariance))
+                        (
+                            i,
+                            bhattacharyya_distance(
+                                f.position,
+                                &f.covariance,
+                                peak.mean,
+                                &peak.covariance,
+                            ),
+                        )
                     })
                     .filter(|(_, d)| d.is_finite())
                     .min_by(|a, b| a.1.total_cmp(&b.1));
@@ -360,7 +375,7 @@ impl Mapper {
             seen.insert(m.feature_id);
             if let (Some(f), Some(e)) = (
                 self.features.iter_mut().find(|f| f.id == m.feature_id),
-                edges.iter().find(|e| e.pixel_x == m.pixel_x),
+                edges.get(m.edge_index),
             ) {
                 for ch in 0..3 {
                     f.gradient[ch] = 0.8 * f.gradient[ch] + 0.2 * e.gradient[ch];

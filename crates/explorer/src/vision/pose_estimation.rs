@@ -43,8 +43,8 @@
 //! images fix what they see well, odometry the rest.
 
 use super::camera::{CameraIntrinsics, project};
-use super::features::MappedFeature;
 use super::edges::ImageEdge;
+use super::features::MappedFeature;
 use super::mean_shift::robust_mode;
 use crate::geometry::{Pose, Vec2, wrap_angle};
 use serde::{Deserialize, Serialize};
@@ -58,6 +58,8 @@ pub struct WorldImageMatch {
     pub pixel_x: f64,
     /// The feature's id.
     pub feature_id: u32,
+    /// Index of the matched edge in the frame's edge list.
+    pub edge_index: usize,
 }
 
 /// Eq 2.31–2.33: the camera heading from three matches; `None` when degenerate.
@@ -325,7 +327,11 @@ pub fn fuse_poses(
     }
     let cov = inverse3(info)?;
     let va = [a.position.x, a.position.y, 0.0];
-    let vb = [b.position.x, b.position.y, wrap_angle(b.heading_rad - a.heading_rad)];
+    let vb = [
+        b.position.x,
+        b.position.y,
+        wrap_angle(b.heading_rad - a.heading_rad),
+    ];
     let mut rhs = [0.0; 3];
     for i in 0..3 {
         for j in 0..3 {
@@ -353,8 +359,13 @@ fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
             + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
     };
     let d = det(&a);
-    let scale = a.iter().flatten().map(|v| v.abs()).fold(0.0, f64::max).powi(3);
-    if !(d.abs() > 1e-12 * scale.max(1e-300)) {
+    let scale = a
+        .iter()
+        .flatten()
+        .map(|v| v.abs())
+        .fold(0.0, f64::max)
+        .powi(3);
+    if d.is_nan() || d.abs() <= 1e-12 * scale.max(1e-300) {
         return None;
     }
     let mut x = [0.0; 3];
@@ -415,6 +426,7 @@ pub fn match_features(
             point_in_world: pos,
             pixel_x: px,
             feature_id: id,
+            edge_index: ei,
         });
     }
     out.sort_by_key(|m| m.feature_id);
@@ -490,7 +502,7 @@ pub fn estimate_pose(
     let (pose, info) = refine_pose_with_prior(intrinsics, &start, &inliers, prior, sigma_px)?;
     let r = residuals(intrinsics, &pose, &inliers)?;
     let rms = (r.iter().map(|v| v * v).sum::<f64>() / r.len() as f64).sqrt();
-    if !(rms <= config.max_rms_px) {
+    if rms.is_nan() || rms > config.max_rms_px {
         return None;
     }
     let covariance = inverse3(info)?;
@@ -540,7 +552,11 @@ impl OdometryNoise {
 
     /// The move actually executed when `commanded` is asked for (what odometry reports is
     /// `commanded`; the truth differs by the drawn errors).
-    pub fn perturb<R: rand::Rng>(&self, commanded: &crate::robot::Move, rng: &mut R) -> crate::robot::Move {
+    pub fn perturb<R: rand::Rng>(
+        &self,
+        commanded: &crate::robot::Move,
+        rng: &mut R,
+    ) -> crate::robot::Move {
         use rand_distr::{Distribution, StandardNormal};
         let mut n = || -> f64 { StandardNormal.sample(rng) };
         let d = commanded.drive_m;
@@ -570,6 +586,7 @@ mod tests {
                 point_in_world: *p,
                 pixel_x: project(&k, cam, *p, 0.01).unwrap(),
                 feature_id: i as u32,
+                edge_index: i,
             })
             .collect()
     }
@@ -598,15 +615,32 @@ mod tests {
     #[test]
     fn robust_estimate_ignores_a_wrong_match() {
         let cam = Pose::new(1.0, 2.0, 0.4);
-        let pts: Vec<Vec2> = [(-0.4, 2.0), (-0.2, 3.5), (0.0, 2.5), (0.15, 4.0), (0.3, 3.0), (0.42, 2.2)]
-            .iter()
-            .map(|(b, r)| cam.transform_point(Vec2::from_angle(*b) * *r))
-            .collect();
+        let pts: Vec<Vec2> = [
+            (-0.4, 2.0),
+            (-0.2, 3.5),
+            (0.0, 2.5),
+            (0.15, 4.0),
+            (0.3, 3.0),
+            (0.42, 2.2),
+        ]
+        .iter()
+        .map(|(b, r)| cam.transform_point(Vec2::from_angle(*b) * *r))
+        .collect();
         let mut m = matches_for(&cam, &pts);
         m[2].pixel_x += 25.0; // a wrong match
         let predicted = Pose::new(1.1, 1.95, 0.45);
-        let est = estimate_pose(&CameraIntrinsics::default(), &predicted, &m, &PoseEstimationConfig::default(), None).unwrap();
-        assert!((est.camera_in_world.position - cam.position).length() < 0.01, "{est:?}");
+        let est = estimate_pose(
+            &CameraIntrinsics::default(),
+            &predicted,
+            &m,
+            &PoseEstimationConfig::default(),
+            None,
+        )
+        .unwrap();
+        assert!(
+            (est.camera_in_world.position - cam.position).length() < 0.01,
+            "{est:?}"
+        );
         assert!(wrap_angle(est.camera_in_world.heading_rad - cam.heading_rad).abs() < 0.005);
         assert_eq!(est.solutions, 20);
     }
@@ -615,7 +649,11 @@ mod tests {
     fn zero_noise_changes_nothing() {
         use rand::SeedableRng;
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-        let m = crate::robot::Move { rotate_rad: 0.3, drive_m: 0.1, turn_rad: -0.2 };
+        let m = crate::robot::Move {
+            rotate_rad: 0.3,
+            drive_m: 0.1,
+            turn_rad: -0.2,
+        };
         assert_eq!(OdometryNoise::none().perturb(&m, &mut rng), m);
     }
 }

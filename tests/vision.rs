@@ -135,35 +135,53 @@ fn noisy_gallery_run(seed: u64) -> ((f64, f64), (f64, f64), usize) {
     (odo, cor, corrected)
 }
 
-/// KNOWN FAILURE (ignored so CI stays green; run with `--ignored`): on this run the
-/// correction fixes the heading (mean final error 0.69° → 0.37°) but not the position
-/// (8.4 cm → 8.0 cm). The drift here is mostly along the track, which a camera looking at one
-/// wall sees only through the heading/sideways-shift ambiguity, and features mapped after the
-/// drift began move with it. See the vision report for what to try next.
-#[test]
-#[ignore = "pose correction does not yet halve the position error (heading only)"]
-fn pose_correction_halves_the_final_pose_error() {
-    let seeds = 1..=4u64;
-    let n = seeds.clone().count() as f64;
-    let (mut odo_sum, mut cor_sum) = (0.0, 0.0);
-    for seed in seeds {
+/// Final errors summed over four seeds: (odometry m, corrected m, odometry rad, corrected rad).
+fn gallery_error_sums() -> (f64, f64, f64, f64) {
+    let mut sums = (0.0, 0.0, 0.0, 0.0);
+    for seed in 1..=4u64 {
         let ((odo_m, odo_rad), (cor_m, cor_rad), corrected) = noisy_gallery_run(seed);
         println!(
             "seed {seed}: final error odometry {odo_m:.3} m {:.2}°, corrected {cor_m:.3} m {:.2}° ({corrected}/41 frames corrected)",
             odo_rad.to_degrees(),
             cor_rad.to_degrees()
         );
-        odo_sum += odo_m;
-        cor_sum += cor_m;
+        sums.0 += odo_m;
+        sums.1 += cor_m;
+        sums.2 += odo_rad;
+        sums.3 += cor_rad;
     }
     println!(
-        "mean final position error: odometry {:.3} m, corrected {:.3} m",
-        odo_sum / n,
-        cor_sum / n
+        "mean final error: odometry {:.3} m {:.2}°, corrected {:.3} m {:.2}°",
+        sums.0 / 4.0,
+        sums.2.to_degrees() / 4.0,
+        sums.1 / 4.0,
+        sums.3.to_degrees() / 4.0
     );
+    sums
+}
+
+/// What pose correction achieves today on the 40-move noisy run: the final heading error at
+/// least halves (measured: mean 0.69° → 0.24°).
+#[test]
+fn pose_correction_halves_the_final_heading_error() {
+    let (_, _, odo_rad, cor_rad) = gallery_error_sums();
     assert!(
-        cor_sum <= 0.5 * odo_sum,
-        "corrected {cor_sum} vs odometry {odo_sum}"
+        cor_rad <= 0.5 * odo_rad,
+        "corrected {cor_rad} rad vs odometry {odo_rad} rad"
+    );
+}
+
+/// KNOWN FAILURE (ignored so CI stays green; run with `--ignored`): the brief asks for the
+/// final *position* error to halve; measured mean 8.4 cm → 8.3 cm. The drift here is mostly
+/// along the track, which a camera looking at one wall sees only through the heading/sideways
+/// ambiguity, and features mapped after the drift began move with it (no loop closure).
+#[test]
+#[ignore = "pose correction does not yet halve the position error (it halves the heading error)"]
+fn pose_correction_halves_the_final_pose_error() {
+    let (odo_m, cor_m, _, _) = gallery_error_sums();
+    assert!(
+        cor_m <= 0.5 * odo_m,
+        "corrected {cor_m} vs odometry {odo_m}"
     );
 }
 

@@ -26,8 +26,8 @@
 //! ridge tens of centimetres long, nearly constant along its length; a star of such ridges from
 //! successive views has a flat top several centimetres deep, and its peak lands wherever small
 //! biases push it (we measured 5–10 cm depth errors at 4.5 m that way). We read the thesis
-//! literally instead: a disc of radius 2.5·max(σ1, σ2) around the intersection point
-//! ([`AccumulatorConfig::full_ridge`] = false). Each pair then votes for its own intersection,
+//! closer to the letter instead: a disc of a few σ around the intersection point
+//! ([`AccumulatorConfig::full_ridge`] = false, radius [`AccumulatorConfig::disc_radius_sigmas`]). Each pair then votes for its own intersection,
 //! and the noisy but unbiased intersections of many pairs average into a sharp peak. The ridge
 //! is kept as an option, clipped to `max_half_extent_m` so one pair cannot paint a metre of grid.
 
@@ -47,8 +47,15 @@ pub struct AccumulatorConfig {
     /// The region painted by one pair is clipped to this half-size around the intersection, m.
     pub max_half_extent_m: f64,
     /// Paint the whole 2.5σ ridge where both lines' bands overlap (true), or only the disc of
-    /// radius 2.5·max(σ1, σ2) around the intersection (false, default). See the module doc.
+    /// radius `disc_radius_sigmas`·max(σ1, σ2) around the intersection (false, default). See
+    /// the module doc.
     pub full_ridge: bool,
+    /// Radius of the disc around each intersection, in σ. Default 5 (twice the thesis' 2.5σ
+    /// band): the intersection itself scatters in depth by σ/sin θ, and a disc of 2.5σ let
+    /// too few pairs vote for the same cell, so `V` (and `Cf`) grew too slowly on walls 3 m
+    /// away. Within the disc the evidence is still only added where both lines are within
+    /// 2.5σ (eq 2.15).
+    pub disc_radius_sigmas: f64,
     /// Pairs of lines closer to parallel than this (sine of their angle) are skipped.
     pub min_sin_angle: f64,
     /// Intersections farther than this from either camera are skipped (sensor range), metres.
@@ -87,6 +94,7 @@ impl Default for AccumulatorConfig {
             spread_sigmas: 2.5,
             max_half_extent_m: 0.3,
             full_ridge: false,
+            disc_radius_sigmas: 5.0,
             min_sin_angle: 0.004,
             range_m: 5.0,
             min_range_m: 0.5,
@@ -263,7 +271,7 @@ impl Accumulator {
         // The parallelogram {|d1a| ≤ wa, |d1b| ≤ wb}: x + u·da + v·db, |u| ≤ wb/sin, |v| ≤ wa/sin.
         let (u, v) = (wb / sin, wa / sin);
         let (da, db) = (a.direction_in_world, b.direction_in_world);
-        let disc_m = wa.max(wb);
+        let disc_m = cfg.disc_radius_sigmas * model_a.sigma_m(ta).max(model_b.sigma_m(tb));
         let half = if cfg.full_ridge {
             Vec2::new(
                 da.x.abs() * u + db.x.abs() * v,

@@ -71,7 +71,11 @@ pub fn draw_snapshot(
         }
         for f in features.iter().filter(|f| f.cf > 0.0) {
             let g = grey_of_cf(f.cf);
-            canvas.polygon(&ellipse_points(f, 2.5, 32), g.mix(0.6))?;
+            let pts = ellipse_points(f, 2.5, 32);
+            canvas.polygon(&pts, g.mix(0.6))?;
+            for (i, a) in pts.iter().enumerate() {
+                canvas.line(*a, pts[(i + 1) % pts.len()], g, 1)?;
+            }
             canvas.circle(f.position, 0.02, style::FEATURE, true)?;
         }
         for pair in path.windows(2) {

@@ -1,8 +1,11 @@
 //! Command-line interface: one file per subcommand, parsed by clap.
 
+mod calibrate;
 mod explore;
+mod mapbuild;
 mod nbv;
 mod nbv_figures;
+mod render;
 mod scenes;
 
 use clap::{Parser, Subcommand};
@@ -28,6 +31,12 @@ enum Command {
     Nbv(nbv::NbvArgs),
     /// Draw the Ch 3 figures (Fig 3.7, 3.22, 3.23) and the σθ Monte Carlo check.
     NbvFigures(nbv_figures::NbvFiguresArgs),
+    /// Render what the camera sees from a pose in a scene (thesis §2.3).
+    Render(render::RenderArgs),
+    /// Calibrate Ku·f and U0 from chart observations, or write a synthetic chart file (§2.4.1).
+    Calibrate(calibrate::CalibrateArgs),
+    /// Build a feature map from camera images: simulated traverse or recorded frames (Ch 2).
+    Mapbuild(mapbuild::MapbuildArgs),
 }
 
 /// Parses the arguments, runs the command, and turns errors into a message and exit code 1.
@@ -39,6 +48,9 @@ pub fn run() -> ExitCode {
         Command::Scene(args) => scenes::scene(args),
         Command::Nbv(args) => nbv::nbv(args),
         Command::NbvFigures(args) => nbv_figures::nbv_figures(args),
+        Command::Render(args) => render::render(args),
+        Command::Calibrate(args) => calibrate::calibrate(args),
+        Command::Mapbuild(args) => mapbuild::mapbuild(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

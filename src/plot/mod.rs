@@ -7,6 +7,7 @@ pub mod map;
 pub mod nbv;
 pub mod scene;
 pub mod style;
+pub mod vision;
 
 use std::path::Path;
 

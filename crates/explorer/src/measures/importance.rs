@@ -80,6 +80,7 @@ pub fn surprise_factor(surprise_m2: f64) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "these tests pin exact values")]
 mod tests {
     use super::*;
     use crate::view_memory::Side;

@@ -31,6 +31,7 @@ pub fn obstacle_view_improvement(histogram: &ObstacleHistogram, visible: &[(usiz
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "these tests pin exact values")]
 mod tests {
     use super::*;
 

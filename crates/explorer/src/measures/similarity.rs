@@ -33,6 +33,7 @@ pub fn position_similarity(candidate: &Pose, previous: &[Pose], radius_m: f64) -
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "these tests pin exact values")]
 mod tests {
     use super::*;
 

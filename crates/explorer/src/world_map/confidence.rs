@@ -61,6 +61,7 @@ pub fn violates(
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "these tests pin exact values")]
 mod tests {
     use super::*;
     use proptest::prelude::*;

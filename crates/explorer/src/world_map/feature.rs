@@ -99,6 +99,7 @@ fn mul(c: &Covariance, v: Vec2) -> Vec2 {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "these tests pin exact values")]
 mod tests {
     use super::*;
     use proptest::prelude::*;

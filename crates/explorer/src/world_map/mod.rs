@@ -286,8 +286,8 @@ impl WorldMap {
         // 2. S: every feature whose place was in view (observed, or in the field of view,
         //    in range and not hidden behind a known obstacle) was "seen" once more.
         let half = (fov_rad / 2.0 - self.config.seen_fov_margin_rad).max(0.0);
-        for id in 0..self.features.len() {
-            let in_view = observed_now[id] || {
+        for (id, &observed) in observed_now.iter().enumerate() {
+            let in_view = observed || {
                 let p = self.features[id].position;
                 let d = (p - camera.position).length();
                 d <= range_m
@@ -582,4 +582,5 @@ impl WorldMap {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp, reason = "these tests pin exact values")]
 mod tests;

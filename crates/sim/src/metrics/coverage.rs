@@ -162,7 +162,7 @@ impl CoverageGrid {
         self.samples = reachable
             .iter()
             .copied()
-            .filter(|&i| (i % self.nx) % k == 0 && (i / self.nx) % k == 0)
+            .filter(|&i| (i % self.nx).is_multiple_of(k) && (i / self.nx).is_multiple_of(k))
             .map(|i| self.centre(i))
             .collect();
         if self.samples.is_empty() {

@@ -178,7 +178,7 @@ pub fn to_toml(scene: &Scene) -> String {
 
 fn fmt_num(v: f64) -> String {
     let r = (v * 1e6).round() / 1e6;
-    if r == r.trunc() {
+    if r.fract().abs() < 1e-12 {
         format!("{r:.1}")
     } else {
         format!("{r}")
@@ -308,13 +308,10 @@ fn location(text: &str, e: &toml::de::Error) -> String {
 
 fn field_from_toml_error(e: &toml::de::Error) -> String {
     let msg = e.message();
-    if let Some(rest) = msg.strip_prefix("unknown field `") {
-        if let Some(end) = rest.find('`') {
-            return rest[..end].to_string();
-        }
-    }
-    if let Some(rest) = msg.strip_prefix("missing field `") {
-        if let Some(end) = rest.find('`') {
+    for prefix in ["unknown field `", "missing field `"] {
+        if let Some(rest) = msg.strip_prefix(prefix)
+            && let Some(end) = rest.find('`')
+        {
             return rest[..end].to_string();
         }
     }

@@ -187,7 +187,7 @@ impl ViewImprovement {
             }
         }
         // New sides get the initial importance times the surprise; moved lines are amplified.
-        for (key, _) in memory.obstacles() {
+        for key in memory.obstacles().keys() {
             let Some(line) = ctx.map.obstacles().find(|l| (l.a, l.b) == (key.0, key.1)) else {
                 continue;
             };

@@ -29,6 +29,9 @@ pub struct ExploreArgs {
     /// Stop once this distance has been driven, metres.
     #[arg(long)]
     max_distance: Option<f64>,
+    /// Move length of the `corners` strategy, metres (§3.5.4 uses 2).
+    #[arg(long)]
+    r: Option<f64>,
     /// Output directory (default: runs/SCENE-STRATEGY-sSEED).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -55,7 +58,19 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     {
         bail!("--max-distance must be a non-negative number of metres, got {d}");
     }
+    let mut explorer = explorer;
     let mut strategy = strategy_by_name(&args.strategy)?;
+    if args.strategy == "corners" {
+        let r = args.r.unwrap_or(strategies::DEFAULT_CORNER_R_M);
+        if !(r.is_finite() && r > 0.0) {
+            bail!("--r must be a positive number of metres, got {r}");
+        }
+        strategy = Box::new(strategies::corners::CornersStrategy::new(r));
+        // §3.5.4: "the robot's field-of-view constraint is ignored in this example".
+        explorer.robot.fov_rad = std::f64::consts::TAU - 1e-6;
+    } else if args.r.is_some() {
+        bail!("--r applies to --strategy corners only");
+    }
     let out = args.out.unwrap_or_else(|| {
         PathBuf::from(format!(
             "runs/{}-{}-s{}",

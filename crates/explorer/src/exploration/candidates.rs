@@ -225,7 +225,7 @@ pub fn view_orientations(target: Vec2, line: &ConstructionLine, fov_rad: f64) ->
     out
 }
 
-fn path_is_safe(
+pub(crate) fn path_is_safe(
     ctx: &StrategyContext<'_>,
     memory: &ViewMemory,
     config: &CandidateConfig,

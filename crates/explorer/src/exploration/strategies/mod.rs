@@ -6,13 +6,18 @@
 //! | `area-view` | §4.4.2 | the largest area-view improvement Ia |
 //! | `similarity` | §4.4.3 | the smallest position similarity Ip |
 //! | `joint` | Ch 5 | the largest joint improvement IJ, with obstacle importance |
+//! | `corners` | §3.5.4 | openings and corners of Chapter 3, utilities summed, fixed `r` |
 //! | `scan-only` | §4.4 | nothing: stops after the initial scan |
 
+pub mod corners;
 pub mod view_improvement;
 
 pub use view_improvement::{Measure, StoppingRule, ViewImprovement};
 
 use super::strategy::{ScanOnly, Strategy};
+
+/// Move length of the `corners` strategy when none is given (Fig 3.16 uses 2 m).
+pub const DEFAULT_CORNER_R_M: f64 = 2.0;
 
 /// Names accepted by [`by_name`].
 pub const NAMES: [&str; 5] = [
@@ -31,6 +36,7 @@ pub fn by_name(name: &str) -> Option<Box<dyn Strategy>> {
         "area-view" => Measure::AreaView,
         "similarity" => Measure::Similarity,
         "scan-only" => return Some(Box::new(ScanOnly)),
+        "corners" => return Some(Box::new(corners::CornersStrategy::new(DEFAULT_CORNER_R_M))),
         _ => return None,
     };
     Some(Box::new(ViewImprovement::new(measure)))

@@ -58,10 +58,10 @@ pub struct StoppingRule {
     /// Joint strategy: stop when the best IJ has stayed below this for `patience` moves.
     /// Default 0.05 (a fully explored obstacle has Oi ≤ 0.01 after four ÷10 decays).
     pub joint_epsilon: f64,
-    /// Moves the best IJ must stay below ε. Default 10.
+    /// Moves the best IJ must stay below ε. Default 25.
     pub patience: usize,
     /// Every strategy: stop when `stale_moves` moves in a row found no new feature and did not
-    /// grow the area the explorer believes it has seen. Default 40.
+    /// grow the area the explorer believes it has seen. Default 100.
     pub stale_moves: usize,
 }
 
@@ -70,7 +70,7 @@ impl Default for StoppingRule {
         Self {
             joint_epsilon: 0.05,
             patience: 25,
-            stale_moves: 1000,
+            stale_moves: 100,
         }
     }
 }

@@ -29,6 +29,13 @@ pub struct ExploreArgs {
     /// Stop once this distance has been driven, metres.
     #[arg(long)]
     max_distance: Option<f64>,
+    /// Move distances r of the view-improvement strategies, metres, comma separated
+    /// (default: the thesis. 0,0.4,1.2).
+    #[arg(long, value_delimiter = ',')]
+    moves: Option<Vec<f64>>,
+    /// Stop after this many moves that found no feature and no new area (default 100).
+    #[arg(long)]
+    stale_moves: Option<usize>,
     /// Move length of the `corners` strategy, metres (§3.5.4 uses 2).
     #[arg(long)]
     r: Option<f64>,
@@ -37,8 +44,11 @@ pub struct ExploreArgs {
     out: Option<PathBuf>,
 }
 
-fn strategy_by_name(name: &str) -> Result<Box<dyn Strategy>> {
-    match strategies::by_name(name) {
+fn strategy_by_name(
+    name: &str,
+    options: &strategies::StrategyOptions,
+) -> Result<Box<dyn Strategy>> {
+    match strategies::by_name_with(name, options) {
         Some(s) => Ok(s),
         None => bail!(
             "unknown strategy {name:?} (available: {})",
@@ -59,17 +69,31 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         bail!("--max-distance must be a non-negative number of metres, got {d}");
     }
     let mut explorer = explorer;
-    let mut strategy = strategy_by_name(&args.strategy)?;
+    let options = strategies::StrategyOptions {
+        moves_m: match args.moves {
+            Some(m) if m.iter().any(|r| !(r.is_finite() && *r >= 0.0)) || m.is_empty() => {
+                bail!("--moves takes non-negative distances in metres, e.g. 0,0.4,1.2")
+            }
+            m => m,
+        },
+        stopping: args.stale_moves.map(|n| strategies::StoppingRule {
+            stale_moves: n,
+            ..Default::default()
+        }),
+        corner_r_m: args.r,
+    };
+    if let Some(r) = args.r
+        && !(r.is_finite() && r > 0.0)
+    {
+        bail!("--r must be a positive number of metres, got {r}");
+    }
+    if args.r.is_some() && args.strategy != "corners" {
+        bail!("--r applies to --strategy corners only");
+    }
+    let mut strategy = strategy_by_name(&args.strategy, &options)?;
     if args.strategy == "corners" {
-        let r = args.r.unwrap_or(strategies::DEFAULT_CORNER_R_M);
-        if !(r.is_finite() && r > 0.0) {
-            bail!("--r must be a positive number of metres, got {r}");
-        }
-        strategy = Box::new(strategies::corners::CornersStrategy::new(r));
         // §3.5.4: "the robot's field-of-view constraint is ignored in this example".
         explorer.robot.fov_rad = std::f64::consts::TAU - 1e-6;
-    } else if args.r.is_some() {
-        bail!("--r applies to --strategy corners only");
     }
     let out = args.out.unwrap_or_else(|| {
         PathBuf::from(format!(

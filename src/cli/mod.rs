@@ -1,6 +1,7 @@
 //! Command-line interface: one file per subcommand, parsed by clap.
 
 mod calibrate;
+mod compare;
 mod explore;
 mod mapbuild;
 mod nbv;
@@ -23,6 +24,8 @@ struct Cli {
 enum Command {
     /// Explore a scene: the initial scan, then moves chosen by a strategy.
     Explore(explore::ExploreArgs),
+    /// Draw the coverage curves of several runs in one figure.
+    Compare(compare::CompareArgs),
     /// List the built-in scenes.
     Scenes,
     /// Inspect a scene: draw it, or export it as TOML.
@@ -44,6 +47,7 @@ pub fn run() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Explore(args) => explore::explore(args),
+        Command::Compare(args) => compare::compare(args),
         Command::Scenes => scenes::list(),
         Command::Scene(args) => scenes::scene(args),
         Command::Nbv(args) => nbv::nbv(args),

@@ -135,3 +135,17 @@ where
         .map_err(|e| anyhow!("{e}"))?;
     Ok(())
 }
+
+/// Draws several runs' coverage curves in one figure.
+pub fn draw_comparison(title: &str, series: &[CoverageSeries<'_>], out: &Path) -> Result<()> {
+    ensure_font();
+    let (w, h) = (1000u32, 560u32);
+    let mut buf = vec![255u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
+        draw_coverage_panel(&root, title, series, true)?;
+        root.present().map_err(|e| anyhow!("{e}"))?;
+    }
+    super::canvas::save_png(out, buf, w, h)
+}

@@ -38,7 +38,7 @@ pub struct CandidateConfig {
 impl Default for CandidateConfig {
     fn default() -> Self {
         Self {
-            moves_m: vec![0.0, 0.4, 1.2, 2.5],
+            moves_m: vec![0.0, 0.4, 1.2],
             safety_margin_m: 0.05,
             require_seen_path: true,
             require_free_path: true,

@@ -30,14 +30,44 @@ pub const NAMES: [&str; 5] = [
 
 /// A strategy by its command-line name.
 pub fn by_name(name: &str) -> Option<Box<dyn Strategy>> {
+    by_name_with(name, &StrategyOptions::default())
+}
+
+/// Settings a user may change from the command line; `None` keeps a strategy's default.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct StrategyOptions {
+    /// Move distances r of the view-improvement strategies, metres.
+    pub moves_m: Option<Vec<f64>>,
+    /// The stopping rule of the view-improvement strategies.
+    pub stopping: Option<StoppingRule>,
+    /// Move length of the corner strategy, metres.
+    pub corner_r_m: Option<f64>,
+}
+
+/// A strategy by its command-line name, with options.
+pub fn by_name_with(name: &str, options: &StrategyOptions) -> Option<Box<dyn Strategy>> {
     let measure = match name {
         "joint" => Measure::Joint,
         "obstacle-view" => Measure::ObstacleView,
         "area-view" => Measure::AreaView,
         "similarity" => Measure::Similarity,
         "scan-only" => return Some(Box::new(ScanOnly)),
-        "corners" => return Some(Box::new(corners::CornersStrategy::new(DEFAULT_CORNER_R_M))),
+        "corners" => {
+            return Some(Box::new(corners::CornersStrategy::new(
+                options.corner_r_m.unwrap_or(DEFAULT_CORNER_R_M),
+            )));
+        }
         _ => return None,
     };
-    Some(Box::new(ViewImprovement::new(measure)))
+    let mut s = ViewImprovement::new(measure);
+    if let Some(rule) = options.stopping {
+        s = s.with_stopping(rule);
+    }
+    if let Some(moves) = &options.moves_m {
+        s = s.with_candidates(super::candidates::CandidateConfig {
+            moves_m: moves.clone(),
+            ..Default::default()
+        });
+    }
+    Some(Box::new(s))
 }

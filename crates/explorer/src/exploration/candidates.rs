@@ -14,6 +14,7 @@ use crate::robot::Move;
 use crate::view_memory::obstacle_histogram::{bin_centres, visible_bins};
 use crate::view_memory::{Side, SideKey, ViewMemory};
 use crate::world_map::ConstructionLine;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2, angle_between};
 
@@ -130,9 +131,9 @@ pub fn generate(
 ) -> Vec<Candidate> {
     let robot_cfg = &ctx.config.robot;
     let bin_m = memory.config().obstacle_bin_m;
-    let mut out = Vec::new();
     let lines: Vec<ConstructionLine> = ctx.map.obstacles().collect();
-    for line in &lines {
+    let per_line = |line: &ConstructionLine| -> Vec<Candidate> {
+        let mut out = Vec::new();
         let centres = bin_centres(line, bin_m);
         for side in [Side::Left, Side::Right] {
             let key = (line.a, line.b, side);
@@ -199,8 +200,10 @@ pub fn generate(
                 }
             }
         }
-    }
-    out
+        out
+    };
+    // Lines are independent: score them on every core, keep the order (deterministic).
+    lines.par_iter().map(per_line).collect::<Vec<_>>().concat()
 }
 
 /// The view orientations at `target` that put the line in the field of view: facing its

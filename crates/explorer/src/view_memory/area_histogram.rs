@@ -81,9 +81,15 @@ impl AreaHistogram {
         let mut cells = Vec::new();
         for r in 0..=rays {
             let a = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
+            // A ray samples each cell several times in a row: keep one of each run, so the
+            // final sort sees a few entries per cell rather than one per sample.
+            let mut last = usize::MAX;
             occlusion.march(camera.position, Vec2::from_angle(a), range_m, |p| {
-                if let Some(i) = self.cell_of(p) {
+                if let Some(i) = self.cell_of(p)
+                    && i != last
+                {
                     cells.push(i);
+                    last = i;
                 }
             });
         }

@@ -39,7 +39,14 @@ pub struct CornersStrategy {
     r_m: f64,
     candidates: CandidateConfig,
     memory: Option<ViewMemory>,
+    stale: usize,
+    best_seen_cells: usize,
+    last_features: usize,
 }
+
+/// Moves without a new feature or new seen area after which the corner strategy stops (the
+/// same rule as the view-improvement strategies' default).
+pub const STALE_MOVES: usize = 100;
 
 impl CornersStrategy {
     /// Moves of `r_m` metres (the thesis uses 2 m in Fig 3.16).
@@ -48,6 +55,9 @@ impl CornersStrategy {
             r_m,
             candidates: CandidateConfig::default(),
             memory: None,
+            stale: 0,
+            best_seen_cells: 0,
+            last_features: 0,
         }
     }
 
@@ -148,6 +158,19 @@ impl Strategy for CornersStrategy {
             .take()
             .unwrap_or_else(|| ViewMemory::new(ViewMemoryConfig::default(), ctx.region));
         memory.update(ctx.region, ctx.map, ctx.views, &ctx.config.robot);
+        let seen = memory.area().seen_cells();
+        let features = ctx.map.features().len();
+        if seen > self.best_seen_cells || features > self.last_features {
+            self.stale = 0;
+        } else {
+            self.stale += 1;
+        }
+        self.best_seen_cells = self.best_seen_cells.max(seen);
+        self.last_features = features;
+        if self.stale >= STALE_MOVES {
+            self.memory = Some(memory);
+            return Err(Termination::Converged);
+        }
         let targets = self.targets(ctx, &memory);
         let robot = ctx.robot.position;
         // The thesis keeps r fixed; where no direction of length r is safe (a wall just

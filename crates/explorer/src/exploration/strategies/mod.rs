@@ -20,11 +20,12 @@ use super::strategy::{ScanOnly, Strategy};
 pub const DEFAULT_CORNER_R_M: f64 = 2.0;
 
 /// Names accepted by [`by_name`].
-pub const NAMES: [&str; 5] = [
+pub const NAMES: [&str; 6] = [
     "joint",
     "obstacle-view",
     "area-view",
     "similarity",
+    "corners",
     "scan-only",
 ];
 

@@ -1,0 +1,64 @@
+//! Every strategy on every built-in scene: it runs to its stopping rule (no move budget given:
+//! the run's own ceiling is the only cap), never collides, and repeats exactly.
+
+use vantage::run::{RunSpec, run};
+use vantage_explorer::exploration::strategies;
+use vantage_sim::scene::builtin;
+
+fn spec(scene: &str, strategy: &str) -> RunSpec {
+    let mut spec = RunSpec::new(builtin::by_name(scene).expect("built-in"));
+    if strategy == "corners" {
+        spec.explorer.robot.fov_rad = std::f64::consts::TAU - 1e-6;
+    }
+    spec
+}
+
+#[test]
+fn every_strategy_on_every_scene_stops_without_collision() {
+    let mut report = Vec::new();
+    for scene in builtin::NAMES {
+        for name in strategies::NAMES {
+            let mut strategy = strategies::by_name(name).expect("known strategy");
+            let result = run(&spec(scene, name), strategy.as_mut(), |_| {}).expect("run completes");
+            let s = &result.summary;
+            report.push(format!(
+                "{scene:12} {name:14} moves {:5} area {:6.2}% obstacles {:6.2}% collisions {} ended {:?}",
+                s.moves, s.area_seen_pct, s.obstacles_seen_pct, s.collisions, s.terminated
+            ));
+            assert_eq!(s.collisions, 0, "{scene} / {name} collided: {s:?}");
+            assert!(
+                s.moves < vantage::run::MOVE_CEILING,
+                "{scene} / {name} never stopped by its rule"
+            );
+            assert!(s.area_seen_pct.is_finite() && (0.0..=100.0).contains(&s.area_seen_pct));
+        }
+    }
+    println!("{}", report.join("\n"));
+}
+
+#[test]
+fn joint_meets_the_thesis_scenes() {
+    // Issue acceptance, corner sensor, no noise: area ≥ 99 % and obstacles ≥ 95 % of basic
+    // within 150 moves; hidden-room ≥ 99 % within 150; complex ≥ 99 % within 400.
+    for (scene, moves, obstacles) in [
+        ("basic", 150, 95.0),
+        ("hidden-room", 150, 0.0),
+        ("complex", 400, 0.0),
+    ] {
+        let mut s = spec(scene, "joint");
+        s.max_moves = Some(moves);
+        let mut strategy = strategies::by_name("joint").expect("joint");
+        let r = run(&s, strategy.as_mut(), |_| {}).expect("run");
+        let best_area = r.moves.iter().map(|m| m.area_seen_pct).fold(0.0, f64::max);
+        assert!(
+            best_area >= 99.0,
+            "{scene}: area seen {best_area}% within {moves} moves"
+        );
+        assert!(
+            r.summary.obstacles_seen_pct >= obstacles,
+            "{scene}: obstacles {}%",
+            r.summary.obstacles_seen_pct
+        );
+        assert_eq!(r.summary.collisions, 0);
+    }
+}

@@ -39,6 +39,18 @@ pub struct ExploreArgs {
     /// Move length of the `corners` strategy, metres (§3.5.4 uses 2).
     #[arg(long)]
     r: Option<f64>,
+    /// Corner-sensor noise: bearing standard deviation (degrees) and range standard deviation
+    /// (metres), e.g. `0.5,0.03`. Default none.
+    #[arg(long, value_delimiter = ',', value_name = "BEARING_DEG,RANGE_M")]
+    corner_noise: Option<Vec<f64>>,
+    /// Odometry noise: distance as a fraction of the distance driven, rotation in radians per
+    /// radian turned, e.g. `0.02,0.017`. Default none.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        value_name = "DISTANCE_FRACTION,RAD_PER_RAD"
+    )]
+    odometry_noise: Option<Vec<f64>>,
     /// Output directory (default: runs/SCENE-STRATEGY-sSEED).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -110,6 +122,24 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     spec.seed = args.seed;
     spec.max_moves = args.max_moves;
     spec.max_distance_m = args.max_distance;
+    if let Some(n) = &args.corner_noise {
+        if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+            bail!("--corner-noise takes two non-negative numbers: BEARING_DEG,RANGE_M");
+        }
+        spec.corner_noise = vantage_sim::sensor::CornerNoise {
+            bearing_sigma_rad: n[0].to_radians(),
+            range_sigma_m: n[1],
+        };
+    }
+    if let Some(n) = &args.odometry_noise {
+        if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
+            bail!("--odometry-noise takes two non-negative numbers: DISTANCE_FRACTION,RAD_PER_RAD");
+        }
+        spec.odometry_noise = vantage_sim::robot::OdometryNoise {
+            distance_fraction: n[0],
+            rotation_rad_per_rad: n[1],
+        };
+    }
     let bar = indicatif::ProgressBar::new(args.max_moves.map_or(0, |m| m as u64 + 15));
     bar.set_style(
         indicatif::ProgressStyle::with_template("{spinner} {pos} moves {wide_msg}")

@@ -23,18 +23,7 @@ impl Region {
 
     /// Even–odd point-in-polygon.
     pub fn contains(&self, p: Vec2) -> bool {
-        let poly = &self.polygon;
-        let n = poly.len();
-        let mut inside = false;
-        let mut j = n.wrapping_sub(1);
-        for i in 0..n {
-            let (a, b) = (poly[i], poly[j]);
-            if (a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x {
-                inside = !inside;
-            }
-            j = i;
-        }
-        inside
+        vantage_geometry::polygon_contains(&self.polygon, p)
     }
 
     /// Distance to the region's boundary, metres.

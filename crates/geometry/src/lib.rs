@@ -11,12 +11,14 @@
 //! - `Vec2` is `glam::DVec2` (f64): the thesis works at millimetre accuracy over tens of metres.
 
 pub mod angle;
+pub mod polygon;
 pub mod pose;
 pub mod segment;
 pub mod sweep;
 
 pub use angle::{angle_between, wrap_angle, wrap_angle_positive};
 pub use glam::DVec2 as Vec2;
+pub use polygon::{polygon_contains, signed_area};
 pub use pose::Pose;
 pub use segment::{
     Segment, SegmentHit, distance_point_segment, ray_segment_hit, segments_intersect_properly,

@@ -8,6 +8,7 @@
 
 pub mod candidates;
 pub mod initial_scan;
+pub mod stopping;
 pub mod strategies;
 pub mod strategy;
 

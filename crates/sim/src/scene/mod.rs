@@ -174,26 +174,9 @@ impl Scene {
     }
 }
 
-/// Signed area of a polygon (positive when anticlockwise), square metres.
-pub fn signed_area(poly: &[Vec2]) -> f64 {
-    let n = poly.len();
-    (0..n)
-        .map(|i| poly[i].perp_dot(poly[(i + 1) % n]))
-        .sum::<f64>()
-        * 0.5
-}
+pub use vantage_geometry::signed_area;
 
-/// Even–odd point-in-polygon test.
+/// Even–odd point-in-polygon test (the geometry crate's, argument order kept for callers).
 pub fn point_in_polygon(p: Vec2, poly: &[Vec2]) -> bool {
-    let n = poly.len();
-    let mut inside = false;
-    let mut j = n.wrapping_sub(1);
-    for i in 0..n {
-        let (a, b) = (poly[i], poly[j]);
-        if (a.y > p.y) != (b.y > p.y) && p.x < (b.x - a.x) * (p.y - a.y) / (b.y - a.y) + a.x {
-            inside = !inside;
-        }
-        j = i;
-    }
-    inside
+    vantage_geometry::polygon_contains(poly, p)
 }

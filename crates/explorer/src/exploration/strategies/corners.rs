@@ -39,9 +39,7 @@ pub struct CornersStrategy {
     r_m: f64,
     candidates: CandidateConfig,
     memory: Option<ViewMemory>,
-    stale: usize,
-    best_seen_cells: usize,
-    last_features: usize,
+    staleness: crate::exploration::stopping::Staleness,
 }
 
 /// Moves without a new feature or new seen area after which the corner strategy stops (the
@@ -55,9 +53,7 @@ impl CornersStrategy {
             r_m,
             candidates: CandidateConfig::default(),
             memory: None,
-            stale: 0,
-            best_seen_cells: 0,
-            last_features: 0,
+            staleness: Default::default(),
         }
     }
 
@@ -158,16 +154,11 @@ impl Strategy for CornersStrategy {
             .take()
             .unwrap_or_else(|| ViewMemory::new(ViewMemoryConfig::default(), ctx.region));
         memory.update(ctx.region, ctx.map, ctx.views, &ctx.config.robot);
-        let seen = memory.area().seen_cells();
-        let features = ctx.map.features().len();
-        if seen > self.best_seen_cells || features > self.last_features {
-            self.stale = 0;
-        } else {
-            self.stale += 1;
-        }
-        self.best_seen_cells = self.best_seen_cells.max(seen);
-        self.last_features = features;
-        if self.stale >= STALE_MOVES {
+        if self.staleness.stalled(
+            memory.area().seen_cells(),
+            ctx.map.features().len(),
+            STALE_MOVES,
+        ) {
             self.memory = Some(memory);
             return Err(Termination::Converged);
         }

@@ -94,9 +94,7 @@ pub struct ViewImprovement {
     geometry: BTreeMap<SideKey, (Vec2, Vec2)>,
     pending: Option<Pending>,
     below_epsilon: usize,
-    stale: usize,
-    best_seen_cells: usize,
-    last_features: usize,
+    staleness: crate::exploration::stopping::Staleness,
     frontier_weight: bool,
 }
 
@@ -113,9 +111,7 @@ impl ViewImprovement {
             geometry: BTreeMap::new(),
             pending: None,
             below_epsilon: 0,
-            stale: 0,
-            best_seen_cells: 0,
-            last_features: 0,
+            staleness: Default::default(),
             frontier_weight: false,
         }
     }
@@ -278,16 +274,12 @@ impl Strategy for ViewImprovement {
         self.feed_back(ctx, &memory);
 
         // Staleness: no new feature and no growth of the believed-seen area.
-        let seen_cells = memory.area().seen_cells();
         let features = ctx.map.features().len();
-        if seen_cells > self.best_seen_cells || features > self.last_features {
-            self.stale = 0;
-        } else {
-            self.stale += 1;
-        }
-        self.best_seen_cells = self.best_seen_cells.max(seen_cells);
-        self.last_features = features;
-        if self.stale >= self.stopping.stale_moves {
+        if self.staleness.stalled(
+            memory.area().seen_cells(),
+            features,
+            self.stopping.stale_moves,
+        ) {
             self.memory = Some(memory);
             return Err(Termination::Converged);
         }

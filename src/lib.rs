@@ -16,6 +16,7 @@
 
 pub mod output;
 pub mod plot;
+pub mod report;
 pub mod run;
 
 pub use vantage_explorer as explorer;

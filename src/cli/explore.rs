@@ -42,6 +42,9 @@ pub struct ExploreArgs {
     /// Output directory (default: runs/SCENE-STRATEGY-sSEED).
     #[arg(long)]
     out: Option<PathBuf>,
+    /// Do not record the per-move replay (no replay.json, no report.html).
+    #[arg(long)]
+    no_replay: bool,
 }
 
 fn strategy_by_name(
@@ -110,6 +113,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     spec.seed = args.seed;
     spec.max_moves = args.max_moves;
     spec.max_distance_m = args.max_distance;
+    spec.record_replay = !args.no_replay;
     let bar = indicatif::ProgressBar::new(args.max_moves.map_or(0, |m| m as u64 + 15));
     bar.set_style(
         indicatif::ProgressStyle::with_template("{spinner} {pos} moves {wide_msg}")
@@ -131,6 +135,16 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     write_json(&out.join("timing.json"), &result.timing)?;
     vantage::plot::map::draw_run_map(&result, &scene, &out.join("map.png"))?;
     vantage::plot::coverage::draw_run_coverage(&result.summary, &out.join("coverage.png"))?;
+    let report = match vantage::run::replay::ReplayFile::from_run(&spec, &result) {
+        Some(replay) => {
+            // Compact JSON: a long run's replay is tens of megabytes pretty-printed.
+            let mut text = serde_json::to_string(&replay)?;
+            text.push('\n');
+            vantage::output::write_atomic(&out.join("replay.json"), text.as_bytes())?;
+            Some(vantage::report::write(&out)?)
+        }
+        None => None,
+    };
     let s = &result.summary;
     println!(
         "{} / {}: {} moves, {} views, {:.2} m driven, {:.1} rad turned\n  area seen {:.1}% of {:.1} m², obstacles seen {:.1}% ({} of {} walls), {} features, {} collisions, ended: {:?}",
@@ -152,5 +166,8 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     println!("{}", out.join("summary.json").display());
     println!("{}", out.join("map.png").display());
     println!("{}", out.join("coverage.png").display());
+    if let Some(report) = report {
+        println!("{}", report.display());
+    }
     Ok(())
 }

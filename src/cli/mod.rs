@@ -7,6 +7,7 @@ mod mapbuild;
 mod nbv;
 mod nbv_figures;
 mod render;
+mod report;
 mod scenes;
 
 use clap::{Parser, Subcommand};
@@ -40,6 +41,8 @@ enum Command {
     Calibrate(calibrate::CalibrateArgs),
     /// Build a feature map from camera images: simulated traverse or recorded frames (Ch 2).
     Mapbuild(mapbuild::MapbuildArgs),
+    /// Rebuild a run directory's report.html (replay of every move) from its files.
+    Report(report::ReportArgs),
 }
 
 /// Parses the arguments, runs the command, and turns errors into a message and exit code 1.
@@ -55,6 +58,7 @@ pub fn run() -> ExitCode {
         Command::Render(args) => render::render(args),
         Command::Calibrate(args) => calibrate::calibrate(args),
         Command::Mapbuild(args) => mapbuild::mapbuild(args),
+        Command::Report(args) => report::report(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

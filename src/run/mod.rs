@@ -9,6 +9,7 @@
 //! ```
 
 pub mod moves_csv;
+pub mod replay;
 pub mod summary;
 
 pub use summary::{MoveRecord, Summary};
@@ -44,6 +45,8 @@ pub struct RunSpec {
     pub coverage: CoverageConfig,
     /// Tolerance for a mapped feature to stand for a true wall end, metres.
     pub obstacle_tolerance_m: f64,
+    /// Record the world map's changes view by view for `replay.json` / `report.html`.
+    pub record_replay: bool,
 }
 
 impl RunSpec {
@@ -59,6 +62,7 @@ impl RunSpec {
             max_distance_m: None,
             coverage: CoverageConfig::default(),
             obstacle_tolerance_m: 0.15,
+            record_replay: false,
         }
     }
 }
@@ -80,6 +84,9 @@ pub struct RunResult {
     pub coverage: CoverageGrid,
     /// Wall-clock planning times (not in the summary: they differ between identical runs).
     pub timing: Timing,
+    /// The world map's changes view by view (step 0 the initial view), when
+    /// [`RunSpec::record_replay`] is set.
+    pub replay: Option<Vec<replay::ReplayStep>>,
 }
 
 /// `timing.json`: how long decisions took, milliseconds.
@@ -172,6 +179,13 @@ pub fn run(
         Ok(update.new_features.len())
     };
     look(&robot, &mut explorer, &mut coverage, &mut true_views)?;
+    let mut recorder = spec.record_replay.then(replay::ReplayRecorder::new);
+    let mut record_step = |explorer: &Explorer, views: &[Pose]| {
+        if let (Some(r), Some(camera)) = (recorder.as_mut(), views.last()) {
+            r.record(explorer.map(), camera);
+        }
+    };
+    record_step(&explorer, &true_views);
 
     let terminated = loop {
         let scanning = explorer.scanning();
@@ -212,6 +226,7 @@ pub fn run(
             strategy_moves += 1;
         }
         let new_features = look(&robot, &mut explorer, &mut coverage, &mut true_views)?;
+        record_step(&explorer, &true_views);
         let obstacles = score_obstacles(
             scene,
             &observable,
@@ -262,5 +277,6 @@ pub fn run(
         true_path,
         coverage,
         timing: Timing::from_samples(&planning_ms),
+        replay: recorder.map(replay::ReplayRecorder::finish),
     })
 }

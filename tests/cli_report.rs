@@ -9,7 +9,9 @@ use common::{assert_clean_failure, vantage};
 fn embedded_data(html: &str) -> serde_json::Value {
     let open = r#"<script id="vantage-data" type="application/json">"#;
     let start = html.find(open).expect("data element") + open.len();
-    let len = html[start..].find("</script>").expect("end of data element");
+    let len = html[start..]
+        .find("</script>")
+        .expect("end of data element");
     serde_json::from_str(&html[start..start + len]).expect("embedded data is JSON")
 }
 
@@ -26,7 +28,14 @@ fn explore_writes_a_self_contained_report_that_report_rebuilds_identically() {
     let html = std::fs::read_to_string(run.join("report.html")).expect("report.html written");
     assert!(html.starts_with("<!DOCTYPE html>"));
     // Self-contained: nothing fetched from the network, no external scripts or styles.
-    for bad in ["http://", "https://", "<link", "<script src", "<img src", "@import"] {
+    for bad in [
+        "http://",
+        "https://",
+        "<link",
+        "<script src",
+        "<img src",
+        "@import",
+    ] {
         assert!(!html.contains(bad), "report.html contains {bad:?}");
     }
     assert!(!html.contains("__VANTAGE_DATA__"), "placeholder left in");

@@ -94,11 +94,8 @@ impl ReplayRecorder {
             let co = milli_co(line.co);
             now.insert((line.a, line.b), co);
             if self.lines.get(&(line.a, line.b)) != Some(&co) {
-                step.lines.push([
-                    f64::from(line.a),
-                    f64::from(line.b),
-                    co as f64 * CO_STEP,
-                ]);
+                step.lines
+                    .push([f64::from(line.a), f64::from(line.b), co as f64 * CO_STEP]);
             }
         }
         step.removed = self

@@ -154,6 +154,8 @@ pub struct ReplayFile {
     pub range_m: f64,
     /// Robot radius, metres.
     pub radius_m: f64,
+    /// Camera centre in the robot frame (x forward, y left), metres.
+    pub camera_offset_m: [f64; 2],
     /// Co at and above which a construction line is an obstacle.
     pub obstacle_co: f64,
     /// One per move, in order (as the rows of `moves.csv`).
@@ -223,6 +225,7 @@ impl ReplayFile {
             fov_rad: robot.fov_rad,
             range_m: robot.range_m,
             radius_m: robot.radius_m,
+            camera_offset_m: robot.camera_offset_m,
             obstacle_co: result.explorer.map().config().obstacle_co,
             moves,
             steps,

@@ -28,6 +28,7 @@ if [ -z "$browser" ]; then
 fi
 
 if [ ! -x "$BIN" ]; then
+  echo "== building $BIN (set CARGO_TARGET_DIR to reuse a build)"
   cargo build --release --bin vantage
 fi
 
@@ -50,15 +51,19 @@ mkdir -p "$TARGET/browser-test"
 cp "$run/report.png" "$TARGET/browser-test/report.png" 2>/dev/null || true
 
 # Expected values from moves.csv (column 'move' and 'area_seen_pct').
-expected_area="$(awk -F, -v m="$MOVE" 'NR==1{for(i=1;i<=NF;i++) if($i=="area_seen_pct") c=i; next} $1==m{print $c}' "$run/moves.csv")"
+column() { awk -F, -v m="$MOVE" -v name="$1" 'NR==1{for(i=1;i<=NF;i++) if($i==name) c=i; next} $1==m{print $c}' "$run/moves.csv"; }
+expected_area="$(column area_seen_pct)"
+expected_obstacles="$(column obstacles_seen_pct)"
 text() { sed -n "s/.*id=\"$1\"[^>]*>\([^<]*\)<.*/\1/p" "$work/dom.html" | head -n1; }
 got_move="$(text move)"
 got_area="$(text area)"
+got_obstacles="$(text obstacles)"
 got_errors="$(text errors)"
 fail=0
 check() { if [ "$2" = "$3" ]; then echo "ok   $1 = $2"; else echo "FAIL $1: got '$2', expected '$3'"; fail=1; fi; }
 check "#move" "$got_move" "$MOVE"
 check "#area" "$got_area" "$expected_area"
+check "#obstacles" "$got_obstacles" "$expected_obstacles"
 check "#errors" "$got_errors" "errors: 0"
 grep -q 'data-ready="1"' "$work/dom.html" && echo "ok   page ready" || { echo "FAIL page did not finish its first frame"; fail=1; }
 if [ "$fail" -ne 0 ]; then

@@ -11,6 +11,11 @@
 //! and answers the planner's questions: which lines are obstacles (Co ≥ 0.7), is a straight
 //! path of the robot feasible (§4.2.1), is a point visible from a position.
 //!
+//! Two extensions, documented where they live: the robot's own swept body is a certain
+//! violation of any line it passes through ([`WorldMap::add_body_path`]), and every feature pair
+//! no line of sight has crossed is kept as a possible wall for path safety ([`pairs`]), since
+//! the mesh holds only a triangulation's worth of the lines between features.
+//!
 //! Each construction line has two sides (left and right of the line from its lower to its
 //! higher feature id), which carry separate view histograms and importance (§4.4, §5.2.1).
 

@@ -62,8 +62,14 @@ pub struct ExploreArgs {
 fn strategy_by_name(
     name: &str,
     options: &strategies::StrategyOptions,
+    seed: u64,
 ) -> Result<Box<dyn Strategy>> {
-    match strategies::by_name_with(name, options) {
+    let found = if name == "random-walk" {
+        strategies::by_name_seeded(name, seed)
+    } else {
+        strategies::by_name_with(name, options)
+    };
+    match found {
         Some(s) => Ok(s),
         None => bail!(
             "unknown strategy {name:?} (available: {})",
@@ -105,7 +111,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     if args.r.is_some() && args.strategy != "corners" {
         bail!("--r applies to --strategy corners only");
     }
-    let mut strategy = strategy_by_name(&args.strategy, &options)?;
+    let mut strategy = strategy_by_name(&args.strategy, &options, args.seed)?;
     if args.strategy == "corners" {
         // §3.5.4: "the robot's field-of-view constraint is ignored in this example".
         explorer.robot.fov_rad = std::f64::consts::TAU - 1e-6;

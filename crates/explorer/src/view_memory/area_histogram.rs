@@ -51,6 +51,11 @@ impl AreaHistogram {
         self.cell_m
     }
 
+    /// Grid size in cells, (columns, rows); cell `i` is at column `i % nx`, row `i / nx`.
+    pub fn dims(&self) -> (usize, usize) {
+        (self.nx, self.ny)
+    }
+
     /// Centre of cell `i`.
     pub fn centre(&self, i: usize) -> Vec2 {
         self.origin + (Vec2::new((i % self.nx) as f64, (i / self.nx) as f64) + 0.5) * self.cell_m

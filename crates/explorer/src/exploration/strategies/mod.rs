@@ -8,8 +8,14 @@
 //! | `joint` | Ch 5 | the largest joint improvement IJ, with obstacle importance |
 //! | `corners` | §3.5.4 | openings and corners of Chapter 3, utilities summed, fixed `r` |
 //! | `scan-only` | §4.4 | nothing: stops after the initial scan |
+//! | `frontier` | peer | explore_lite's frontier cost 3·distance − size (Yamauchi 1997) |
+//! | `nearest-frontier` | peer | the frontier closest along the path (Yamauchi 1997) |
+//! | `random-walk` | peer | a seeded random safe move (a floor) |
 
 pub mod corners;
+pub mod frontier;
+pub mod nearest_frontier;
+pub mod random_walk;
 pub mod view_improvement;
 
 pub use view_improvement::{Measure, StoppingRule, ViewImprovement};
@@ -20,14 +26,31 @@ use super::strategy::{ScanOnly, Strategy};
 pub const DEFAULT_CORNER_R_M: f64 = 2.0;
 
 /// Names accepted by [`by_name`].
-pub const NAMES: [&str; 6] = [
+pub const NAMES: [&str; 9] = [
     "joint",
     "obstacle-view",
     "area-view",
     "similarity",
     "corners",
     "scan-only",
+    "frontier",
+    "nearest-frontier",
+    "random-walk",
 ];
+
+/// The peer strategies (not from the thesis), for benchmarks.
+pub const PEERS: [&str; 3] = ["frontier", "nearest-frontier", "random-walk"];
+
+/// A strategy by name, with `seed` for those that draw random numbers (`random-walk`).
+pub fn by_name_seeded(name: &str, seed: u64) -> Option<Box<dyn Strategy>> {
+    if name == "random-walk" {
+        return Some(Box::new(random_walk::RandomWalk::new(
+            seed,
+            random_walk::DEFAULT_BUDGET,
+        )));
+    }
+    by_name(name)
+}
 
 /// A strategy by its command-line name.
 pub fn by_name(name: &str) -> Option<Box<dyn Strategy>> {
@@ -58,6 +81,13 @@ pub fn by_name_with(name: &str, options: &StrategyOptions) -> Option<Box<dyn Str
                 options.corner_r_m.unwrap_or(DEFAULT_CORNER_R_M),
             )));
         }
+        "frontier" => {
+            return Some(Box::new(frontier::FrontierStrategy::new(
+                frontier::FrontierCost::EXPLORE_LITE,
+            )));
+        }
+        "nearest-frontier" => return Some(Box::new(nearest_frontier::nearest_frontier())),
+        "random-walk" => return Some(Box::new(random_walk::RandomWalk::new(0, random_walk::DEFAULT_BUDGET))),
         _ => return None,
     };
     let mut s = ViewImprovement::new(measure);

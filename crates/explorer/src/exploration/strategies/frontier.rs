@@ -1,0 +1,560 @@
+//! Frontier-based exploration (Yamauchi 1997), the way ROS `explore_lite` does it: a peer to
+//! compare the thesis' view-improvement strategies with, on the same sensor, motion and safety.
+//!
+//! # The idea
+//!
+//! Keep an occupancy grid of what is known; a *frontier* is the boundary between known free
+//! space and unknown space. Driving to a frontier and looking reveals new space beyond it, and
+//! repeating until no frontier is left explores everything reachable.
+//!
+//! # On this robot
+//!
+//! The robot has a camera that reports vertical edges, not a range sensor, so the occupancy
+//! grid is built from what the explorer itself knows (nothing from the simulator):
+//! - the cells of the view memory's area histogram ([`crate::view_memory::AreaHistogram`],
+//!   0.25 m) that some view has seen, or that the free-space certificate holds, are **free**,
+//!   unless they lie on an obstacle line of the world map (Co ≥ 0.7), which makes them
+//!   **occupied**;
+//! - unseen cells are **unknown**; cells outside the explorable region are outside.
+//!
+//! Deviation forced by the sensor: a range sensor sees walls as occupied cells, but this
+//! camera only sees corners, and an unexplored opening is an obstacle line (Co ≥ 0.7) until a
+//! view through it violates it. The unknown space behind any line, wall or opening, therefore
+//! borders the known cells on the line, and those cells count as frontier cells too: the robot
+//! goes to look, and a line that stays an obstacle is blacklisted after the look round.
+//!
+//! A frontier cell is a known cell with an unknown 4-neighbour; frontier cells connected
+//! through their 8-neighbours form a frontier. Frontiers shorter than
+//! [`MIN_FRONTIER_SIZE_M`] are ignored (explore_lite's `min_frontier_size`, 0.75 m).
+//!
+//! # Choosing and reaching a frontier
+//!
+//! The robot plans on *traversable* cells: free cells where a disc of the robot's radius plus
+//! the safety margin clears the map's obstacles and feature pairs and the region boundary, and
+//! covers only free cells. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
+//! 8-connected traversable cells. Each frontier's *goal* is a reachable cell within
+//! [`GOAL_REACH_M`] of the frontier; frontiers with none are unreachable.
+//!
+//! - `frontier` ([`FrontierCost::ExploreLite`]): explore_lite's cost
+//!   `potential_scale · d − gain_scale · size` with its defaults `potential_scale = 3.0`,
+//!   `gain_scale = 1.0`, `d` the straight-line distance from the robot to the frontier's
+//!   nearest cell and `size` the frontier's length (cells × cell size, metres). The goal is
+//!   the reachable cell nearest the frontier's centroid (explore_lite drives to the centroid).
+//!   Deviation: explore_lite multiplies both terms by the costmap resolution once more (its `d`
+//!   is already in metres); here both terms are in metres, which keeps the ratio of its
+//!   defaults meaningful at our cell size.
+//! - `nearest-frontier` ([`FrontierCost::Nearest`]): Yamauchi's original rule, the frontier
+//!   whose goal is closest along the planned path.
+//!
+//! The path is executed as straight moves: each decision drives to the farthest path cell that
+//! the shared safety rule ([`crate::exploration::candidates`]'s `path_is_safe`, the one every
+//! strategy uses) accepts, facing the direction of travel, and the plan is redone after every
+//! move (explore_lite replans too). On arrival the robot looks round on the spot
+//! ([`LOOK_STEPS`] rotations of 60°, a view after each).
+//!
+//! Blacklisting (explore_lite blacklists goals that make no progress): a goal is blacklisted
+//! when no safe first segment towards it exists, when the robot has arrived and looked round
+//! there (a frontier still chosen there cannot be revealed from there), or when
+//! [`PATIENCE`] moves in a row did not shorten the remaining path. Goals within
+//! [`BLACKLIST_RADIUS_M`] of a blacklisted goal are not chosen again; a frontier keeps its
+//! other goal cells (a long frontier along a wall is visited piece by piece). Each look adds
+//! a blacklisted disc, so the run ends. The run ends with
+//! [`Termination::Converged`] when no frontier is left (explore_lite: "all frontiers
+//! traversed/tried out").
+
+use crate::exploration::Termination;
+use crate::exploration::candidates::{CandidateConfig, path_is_safe};
+use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
+use crate::robot::Move;
+use crate::view_memory::{AreaHistogram, ViewMemory, ViewMemoryConfig};
+use vantage_geometry::{Segment, Vec2, distance_point_segment};
+
+/// Frontiers shorter than this are ignored, metres (explore_lite `min_frontier_size` 0.75).
+pub const MIN_FRONTIER_SIZE_M: f64 = 0.75;
+/// A frontier's goal must lie within this distance of one of its cells, metres (our choice:
+/// the camera sees 8 m, but the robot should stand at the frontier to look past it).
+pub const GOAL_REACH_M: f64 = 1.0;
+/// Goals closer than this to a blacklisted goal are skipped, metres.
+pub const BLACKLIST_RADIUS_M: f64 = 0.5;
+/// Rotations of the look round on arrival (each 360° / LOOK_STEPS).
+pub const LOOK_STEPS: usize = 6;
+/// Moves without shortening the remaining path before the goal is blacklisted.
+pub const PATIENCE: usize = 3;
+/// Shortening of the remaining path that counts as progress, metres.
+const PROGRESS_M: f64 = 0.05;
+/// A cell within this share of a cell size of an obstacle line is occupied.
+const OCCUPIED_BAND_CELLS: f64 = 0.75;
+/// Straight segments longer than this are not tried (bounds the safety checks), metres.
+const MAX_SEGMENT_M: f64 = 5.0;
+
+/// How frontiers are ranked.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FrontierCost {
+    /// explore_lite: `potential_scale · distance − gain_scale · size`, lowest first.
+    ExploreLite {
+        /// Weight of the distance to the frontier (explore_lite default 3.0).
+        potential_scale: f64,
+        /// Weight of the frontier's size (explore_lite default 1.0).
+        gain_scale: f64,
+    },
+    /// Yamauchi 1997: the frontier closest along the planned path.
+    Nearest,
+}
+
+impl FrontierCost {
+    /// explore_lite's defaults.
+    pub const EXPLORE_LITE: Self = Self::ExploreLite {
+        potential_scale: 3.0,
+        gain_scale: 1.0,
+    };
+}
+
+/// State of one occupancy cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum CellState {
+    /// Outside the region.
+    Outside,
+    /// Not seen yet.
+    Unknown,
+    /// Seen (or certified free) and not on an obstacle line.
+    Free,
+    /// On an obstacle line.
+    Occupied,
+}
+
+/// The occupancy grid over the area histogram's cells.
+#[derive(Debug, Clone)]
+pub struct OccupancyGrid {
+    /// Columns.
+    pub nx: usize,
+    /// Rows.
+    pub ny: usize,
+    /// Per cell, row-major.
+    pub cells: Vec<CellState>,
+}
+
+impl OccupancyGrid {
+    /// Builds the grid from the view memory, the world map's obstacles and the free-space
+    /// certificate.
+    pub fn build(ctx: &StrategyContext<'_>, area: &AreaHistogram) -> Self {
+        let (nx, ny) = area.dims();
+        let obstacles: Vec<Segment> = ctx.map.obstacles().map(|l| l.segment).collect();
+        let band = OCCUPIED_BAND_CELLS * area.cell_m();
+        let cells = (0..nx * ny)
+            .map(|i| {
+                let c = area.centre(i);
+                if area.cell_of(c) != Some(i) {
+                    CellState::Outside
+                } else if !(area.is_seen(i) || ctx.free.is_free(c)) {
+                    CellState::Unknown
+                } else if obstacles
+                    .iter()
+                    .any(|s| distance_point_segment(c, s) < band)
+                {
+                    CellState::Occupied
+                } else {
+                    CellState::Free
+                }
+            })
+            .collect();
+        Self { nx, ny, cells }
+    }
+
+    /// The 8 (or 4) neighbours of cell `i` inside the grid.
+    pub fn neighbours(&self, i: usize, diagonal: bool) -> impl Iterator<Item = usize> + '_ {
+        let (x, y) = ((i % self.nx) as i64, (i / self.nx) as i64);
+        const D8: [(i64, i64); 8] = [
+            (1, 0),
+            (-1, 0),
+            (0, 1),
+            (0, -1),
+            (1, 1),
+            (1, -1),
+            (-1, 1),
+            (-1, -1),
+        ];
+        let n = if diagonal { 8 } else { 4 };
+        D8[..n].iter().filter_map(move |(dx, dy)| {
+            let (u, v) = (x + dx, y + dy);
+            (u >= 0 && v >= 0 && (u as usize) < self.nx && (v as usize) < self.ny)
+                .then(|| v as usize * self.nx + u as usize)
+        })
+    }
+
+    /// Frontier cells (known cells, free or on an obstacle line, with an unknown 4-neighbour)
+    /// grouped into frontiers (8-connected), each in index order, the groups
+    /// ordered by their first cell.
+    pub fn frontiers(&self) -> Vec<Vec<usize>> {
+        let is_frontier = |i: usize| {
+            matches!(self.cells[i], CellState::Free | CellState::Occupied)
+                && self
+                    .neighbours(i, false)
+                    .any(|j| self.cells[j] == CellState::Unknown)
+        };
+        let mut done = vec![false; self.cells.len()];
+        let mut groups = Vec::new();
+        for start in 0..self.cells.len() {
+            if done[start] || !is_frontier(start) {
+                continue;
+            }
+            done[start] = true;
+            let mut group = vec![start];
+            let mut k = 0;
+            while k < group.len() {
+                let i = group[k];
+                k += 1;
+                for j in self.neighbours(i, true) {
+                    if !done[j] && is_frontier(j) {
+                        done[j] = true;
+                        group.push(j);
+                    }
+                }
+            }
+            group.sort_unstable();
+            groups.push(group);
+        }
+        groups
+    }
+}
+
+/// A frontier with its goal, as ranked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RankedFrontier {
+    /// Frontier cells.
+    pub cells: Vec<usize>,
+    /// Centroid of the cells, metres.
+    pub centroid: Vec2,
+    /// The goal cell.
+    pub goal: usize,
+    /// Cost (lower is better).
+    pub cost: f64,
+}
+
+/// The frontier strategies `frontier` and `nearest-frontier`.
+#[derive(Debug, Clone)]
+pub struct FrontierStrategy {
+    cost: FrontierCost,
+    candidates: CandidateConfig,
+    memory: Option<ViewMemory>,
+    blacklist: Vec<Vec2>,
+    look_remaining: usize,
+    goal: Option<(Vec2, f64, usize)>,
+}
+
+impl FrontierStrategy {
+    /// A frontier strategy ranking frontiers by `cost`.
+    pub fn new(cost: FrontierCost) -> Self {
+        Self {
+            cost,
+            candidates: CandidateConfig::default(),
+            memory: None,
+            blacklist: Vec::new(),
+            look_remaining: 0,
+            goal: None,
+        }
+    }
+
+    /// Goals blacklisted so far.
+    pub fn blacklist(&self) -> &[Vec2] {
+        &self.blacklist
+    }
+
+    fn blacklisted(&self, p: Vec2) -> bool {
+        self.blacklist
+            .iter()
+            .any(|b| (*b - p).length() < BLACKLIST_RADIUS_M)
+    }
+
+    fn look(&mut self, frontiers: usize) -> Decision {
+        self.look_remaining = self.look_remaining.saturating_sub(1);
+        Decision {
+            mv: Move::rotate(std::f64::consts::TAU / LOOK_STEPS as f64),
+            label: format!("{}-look", self.name()),
+            candidates: frontiers,
+            ..Decision::default()
+        }
+    }
+}
+
+/// Cell cost units per metre (Dijkstra needs integer costs).
+const COST_PER_M: f64 = 1000.0;
+
+/// True when a disc of `radius_m` at `p` clears the region boundary and the map, and covers
+/// only free cells.
+fn traversable(
+    ctx: &StrategyContext<'_>,
+    area: &AreaHistogram,
+    grid: &OccupancyGrid,
+    p: Vec2,
+    radius_m: f64,
+) -> bool {
+    if !ctx.region.contains(p) || ctx.region.boundary_distance(p) < radius_m {
+        return false;
+    }
+    let free = |q: Vec2| {
+        area.cell_of(q)
+            .is_some_and(|i| grid.cells[i] == CellState::Free)
+    };
+    let r = ctx.config.robot.radius_m;
+    if ![
+        p,
+        p + Vec2::X * r,
+        p - Vec2::X * r,
+        p + Vec2::Y * r,
+        p - Vec2::Y * r,
+    ]
+    .into_iter()
+    .all(free)
+    {
+        return false;
+    }
+    ctx.map.path_is_safe(p, p + Vec2::X * 1e-6, radius_m)
+}
+
+impl Strategy for FrontierStrategy {
+    fn name(&self) -> &str {
+        match self.cost {
+            FrontierCost::ExploreLite { .. } => "frontier",
+            FrontierCost::Nearest => "nearest-frontier",
+        }
+    }
+
+    fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
+        let mut memory = self
+            .memory
+            .take()
+            .unwrap_or_else(|| ViewMemory::new(ViewMemoryConfig::default(), ctx.region));
+        memory.update(ctx.region, ctx.map, ctx.views, &ctx.config.robot);
+        let result = self.decide_with(ctx, &memory);
+        self.memory = Some(memory);
+        result
+    }
+}
+
+impl FrontierStrategy {
+    fn decide_with(
+        &mut self,
+        ctx: &StrategyContext<'_>,
+        memory: &ViewMemory,
+    ) -> Result<Decision, Termination> {
+        if self.look_remaining > 0 {
+            return Ok(self.look(0));
+        }
+        let area = memory.area();
+        let grid = OccupancyGrid::build(ctx, area);
+        let robot = ctx.robot.position;
+        let radius = ctx.config.robot.radius_m + self.candidates.safety_margin_m;
+        let trav: Vec<bool> = (0..grid.cells.len())
+            .map(|i| {
+                grid.cells[i] == CellState::Free
+                    && traversable(ctx, area, &grid, area.centre(i), radius)
+            })
+            .collect();
+        let Some(start) = area.cell_of(robot) else {
+            return Err(Termination::NoCandidate);
+        };
+        let cell_m = area.cell_m();
+        let step = |a: usize, b: usize| {
+            let d = area.centre(a) - area.centre(b);
+            (d.length() * COST_PER_M).round() as u64
+        };
+        let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
+            grid.neighbours(i, true)
+                .filter(|&j| {
+                    trav[j]
+                        && (j % grid.nx == i % grid.nx
+                            || j / grid.nx == i / grid.nx
+                            || (trav[(i / grid.nx) * grid.nx + j % grid.nx]
+                                && trav[(j / grid.nx) * grid.nx + i % grid.nx]))
+                })
+                .map(|j| (j, step(i, j)))
+                .collect::<Vec<_>>()
+        });
+        let cost_to = |i: usize| -> Option<u64> {
+            if i == start {
+                Some(0)
+            } else {
+                reached.get(&i).map(|(_, c)| *c)
+            }
+        };
+        let mut reachable: Vec<usize> = reached.keys().copied().collect();
+        reachable.push(start);
+        reachable.sort_unstable();
+        reachable.dedup();
+
+        let all = grid.frontiers();
+        let mut ranked: Vec<RankedFrontier> = Vec::new();
+        for cells in all {
+            let size_m = cells.len() as f64 * cell_m;
+            if size_m < MIN_FRONTIER_SIZE_M {
+                continue;
+            }
+            let centres: Vec<Vec2> = cells.iter().map(|&i| area.centre(i)).collect();
+            let centroid = centres.iter().copied().sum::<Vec2>() / centres.len() as f64;
+            let near = |g: Vec2| centres.iter().map(|c| (*c - g).length()).fold(f64::INFINITY, f64::min);
+            let goals = reachable.iter().copied().filter(|&g| {
+                let p = area.centre(g);
+                near(p) <= GOAL_REACH_M && !self.blacklisted(p)
+            });
+            let goal = match self.cost {
+                FrontierCost::ExploreLite { .. } => goals.min_by(|&a, &b| {
+                    (area.centre(a) - centroid)
+                        .length()
+                        .total_cmp(&(area.centre(b) - centroid).length())
+                        .then(a.cmp(&b))
+                }),
+                FrontierCost::Nearest => goals.min_by_key(|&g| (cost_to(g).unwrap_or(u64::MAX), g)),
+            };
+            let Some(goal) = goal else { continue };
+            let cost = match self.cost {
+                FrontierCost::ExploreLite {
+                    potential_scale,
+                    gain_scale,
+                } => potential_scale * near(robot) - gain_scale * size_m,
+                FrontierCost::Nearest => cost_to(goal).unwrap_or(u64::MAX) as f64 / COST_PER_M,
+            };
+            ranked.push(RankedFrontier {
+                cells,
+                centroid,
+                goal,
+                cost,
+            });
+        }
+        ranked.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.goal.cmp(&b.goal)));
+        let frontier_count = ranked.len();
+        if std::env::var_os("FRONTIER_DEBUG").is_some() {
+            let count = |st: CellState| grid.cells.iter().filter(|c| **c == st).count();
+            eprintln!(
+                "free {} unknown {} occ {} outside {} trav {} reachable {} frontiers {} ranked {} start_trav {}",
+                count(CellState::Free),
+                count(CellState::Unknown),
+                count(CellState::Occupied),
+                count(CellState::Outside),
+                trav.iter().filter(|t| **t).count(),
+                reachable.len(),
+                grid.frontiers().len(),
+                ranked.len(),
+                trav[start]
+            );
+        }
+
+        for f in &ranked {
+            let goal_p = area.centre(f.goal);
+            // The path, goal first, back to the start.
+            let mut path = vec![f.goal];
+            while let Some(&(parent, _)) = reached.get(path.last().unwrap_or(&start)) {
+                if parent == start {
+                    break;
+                }
+                path.push(parent);
+                if path.len() > grid.cells.len() {
+                    break;
+                }
+            }
+            path.reverse();
+            let remaining_m = cost_to(f.goal).unwrap_or(0) as f64 / COST_PER_M;
+            if f.goal == start || (goal_p - robot).length() < 0.5 * cell_m {
+                // Arrived: look round here, and never come back for this goal.
+                self.blacklist.push(goal_p);
+                self.goal = None;
+                self.look_remaining = LOOK_STEPS;
+                return Ok(self.look(frontier_count));
+            }
+            // No progress on the same goal for PATIENCE moves: blacklist it.
+            if let Some((g, best, stuck)) = self.goal
+                && (g - goal_p).length() < BLACKLIST_RADIUS_M
+            {
+                let stuck = if remaining_m < best - PROGRESS_M {
+                    0
+                } else {
+                    stuck + 1
+                };
+                if stuck >= PATIENCE {
+                    self.blacklist.push(goal_p);
+                    self.goal = None;
+                    continue;
+                }
+                self.goal = Some((g, best.min(remaining_m), stuck));
+            } else {
+                self.goal = Some((goal_p, remaining_m, 0));
+            }
+            let waypoint = path.iter().enumerate().rev().find_map(|(k, &c)| {
+                let w = area.centre(c);
+                let d = (w - robot).length();
+                (d > 1e-3
+                    && d <= MAX_SEGMENT_M
+                    && path_is_safe(ctx, memory, &self.candidates, robot, w))
+                .then_some((k, w))
+            });
+            let Some((k, w)) = waypoint else {
+                self.blacklist.push(goal_p);
+                self.goal = None;
+                continue;
+            };
+            if k + 1 == path.len() {
+                // This move reaches the goal: look round after it.
+                self.blacklist.push(goal_p);
+                self.goal = None;
+                self.look_remaining = LOOK_STEPS;
+            }
+            let d = w - robot;
+            let heading = d.y.atan2(d.x);
+            return Ok(Decision {
+                mv: Move::towards(&ctx.robot, heading, d.length(), heading),
+                label: self.name().to_string(),
+                obstacle: None,
+                target: Some(w),
+                score: -f.cost,
+                parts: vec![
+                    ("cost".into(), f.cost),
+                    ("frontier_m".into(), f.cells.len() as f64 * cell_m),
+                    ("goal_x".into(), goal_p.x),
+                    ("goal_y".into(), goal_p.y),
+                ],
+                candidates: frontier_count,
+            });
+        }
+        Err(Termination::Converged)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn grid(rows: &[&str]) -> OccupancyGrid {
+        let ny = rows.len();
+        let nx = rows[0].len();
+        let mut cells = Vec::new();
+        // Row 0 of the grid is the last string (y up).
+        for r in rows.iter().rev() {
+            for ch in r.chars() {
+                cells.push(match ch {
+                    '.' => CellState::Free,
+                    '?' => CellState::Unknown,
+                    '#' => CellState::Occupied,
+                    _ => CellState::Outside,
+                });
+            }
+        }
+        OccupancyGrid { nx, ny, cells }
+    }
+
+    #[test]
+    fn frontiers_are_free_cells_next_to_unknown_grouped() {
+        let g = grid(&["..??", "..#?", "....", "?..."]);
+        let f = g.frontiers();
+        // (0,1)+(1,0) touch the bottom-left '?' and each other diagonally; (1,3), the known
+        // line cell (2,2) and (3,1) touch the top-right block and connect through (2,2).
+        assert_eq!(f.len(), 2, "{f:?}");
+        assert_eq!(f[1].len(), 3, "{f:?}");
+        assert_eq!(f[0].len(), 2, "{f:?}");
+        assert!(f.iter().all(|c| c.iter().all(|&i| g.cells[i] != CellState::Unknown)));
+    }
+
+    #[test]
+    fn no_unknown_no_frontier() {
+        let g = grid(&["....", ".##.", "...."]);
+        assert!(g.frontiers().is_empty());
+    }
+}

@@ -14,6 +14,7 @@
 //! The explorer crate does not depend on the simulator, so nothing that plans can read ground
 //! truth.
 
+pub mod bench;
 pub mod output;
 pub mod plot;
 pub mod report;

@@ -1,5 +1,6 @@
 //! Command-line interface: one file per subcommand, parsed by clap.
 
+mod bench;
 mod calibrate;
 mod compare;
 mod explore;
@@ -43,6 +44,8 @@ enum Command {
     Mapbuild(mapbuild::MapbuildArgs),
     /// Rebuild a run directory's report.html (replay of every move) from its files.
     Report(report::ReportArgs),
+    /// Benchmark strategies: suite × strategies × seeds in parallel, results and a report.
+    Bench(bench::BenchArgs),
 }
 
 /// Parses the arguments, runs the command, and turns errors into a message and exit code 1.
@@ -59,6 +62,7 @@ pub fn run() -> ExitCode {
         Command::Calibrate(args) => calibrate::calibrate(args),
         Command::Mapbuild(args) => mapbuild::mapbuild(args),
         Command::Report(args) => report::report(args),
+        Command::Bench(args) => bench::bench(args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -391,7 +391,12 @@ impl FrontierStrategy {
             }
             let centres: Vec<Vec2> = cells.iter().map(|&i| area.centre(i)).collect();
             let centroid = centres.iter().copied().sum::<Vec2>() / centres.len() as f64;
-            let near = |g: Vec2| centres.iter().map(|c| (*c - g).length()).fold(f64::INFINITY, f64::min);
+            let near = |g: Vec2| {
+                centres
+                    .iter()
+                    .map(|c| (*c - g).length())
+                    .fold(f64::INFINITY, f64::min)
+            };
             let goals = reachable.iter().copied().filter(|&g| {
                 let p = area.centre(g);
                 near(p) <= GOAL_REACH_M && !self.blacklisted(p)
@@ -549,7 +554,10 @@ mod tests {
         assert_eq!(f.len(), 2, "{f:?}");
         assert_eq!(f[1].len(), 3, "{f:?}");
         assert_eq!(f[0].len(), 2, "{f:?}");
-        assert!(f.iter().all(|c| c.iter().all(|&i| g.cells[i] != CellState::Unknown)));
+        assert!(
+            f.iter()
+                .all(|c| c.iter().all(|&i| g.cells[i] != CellState::Unknown))
+        );
     }
 
     #[test]

@@ -87,7 +87,12 @@ pub fn by_name_with(name: &str, options: &StrategyOptions) -> Option<Box<dyn Str
             )));
         }
         "nearest-frontier" => return Some(Box::new(nearest_frontier::nearest_frontier())),
-        "random-walk" => return Some(Box::new(random_walk::RandomWalk::new(0, random_walk::DEFAULT_BUDGET))),
+        "random-walk" => {
+            return Some(Box::new(random_walk::RandomWalk::new(
+                0,
+                random_walk::DEFAULT_BUDGET,
+            )));
+        }
         _ => return None,
     };
     let mut s = ViewImprovement::new(measure);

@@ -1,0 +1,390 @@
+//! `vantage bench`: many explorations — suite × strategies × seeds — run in parallel, one JSON
+//! line per run, and the per-strategy statistics that compare them.
+//!
+//! A bench directory holds:
+//! - `results.jsonl`: one [`BenchRecord`] per finished run, appended as runs finish (a rerun
+//!   with the same directory skips the runs already there, so an interrupted bench resumes);
+//! - `summary.md`: per strategy, the median and quartiles of the distance driven until 90, 95
+//!   and 99 % of the area was seen, of the moves, decision times, collisions and failures;
+//! - `coverage.png`: each strategy's median area-seen curve against distance.
+//!
+//! `--shard I/N` keeps every N-th run of the (deterministic) run list, starting at the I-th,
+//! so N machines can share a bench; [`merge`] joins their directories.
+
+pub mod report;
+
+use crate::run::{RunSpec, run};
+use anyhow::{Context, Result, anyhow, bail};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeSet;
+use std::io::Write;
+use std::path::Path;
+use std::sync::Mutex;
+use vantage_explorer::exploration::{ExplorerConfig, strategies};
+use vantage_sim::scene::format;
+
+/// Built-in scenes of the `thesis` suite.
+pub const THESIS_SCENES: [&str; 3] = ["basic", "hidden-room", "complex"];
+
+/// The scene names of a suite: `thesis`, or `generated:N` (N generated office plans,
+/// `generated:1` … `generated:N`).
+pub fn suite_scenes(suite: &str) -> Result<Vec<String>> {
+    if suite == "thesis" {
+        return Ok(THESIS_SCENES.iter().map(|s| s.to_string()).collect());
+    }
+    if let Some(n) = suite.strip_prefix("generated:") {
+        let n: u64 = n
+            .parse()
+            .with_context(|| format!("suite {suite:?}: N must be a whole number"))?;
+        if n == 0 {
+            bail!("suite {suite:?}: N must be at least 1");
+        }
+        return Ok((1..=n).map(|k| format!("generated:{k}")).collect());
+    }
+    bail!("unknown suite {suite:?} (available: thesis, generated:N)")
+}
+
+/// A shard: the `index`-th (1-based) of `count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// 1-based index.
+    pub index: usize,
+    /// Number of shards.
+    pub count: usize,
+}
+
+impl std::str::FromStr for Shard {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        let (i, n) = s
+            .split_once('/')
+            .ok_or_else(|| format!("shard {s:?}: expected I/N"))?;
+        let index: usize = i.parse().map_err(|_| format!("shard {s:?}: bad I"))?;
+        let count: usize = n.parse().map_err(|_| format!("shard {s:?}: bad N"))?;
+        if count == 0 || index == 0 || index > count {
+            return Err(format!("shard {s:?}: need 1 ≤ I ≤ N"));
+        }
+        Ok(Self { index, count })
+    }
+}
+
+/// One run of a bench.
+#[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+pub struct RunKey {
+    /// Scene name.
+    pub scene: String,
+    /// Strategy name.
+    pub strategy: String,
+    /// Seed.
+    pub seed: u64,
+}
+
+/// The run list: scenes × strategies × seeds 1..=K, in that nesting order, then the shard's
+/// share of it.
+pub fn run_list(
+    scenes: &[String],
+    strategies: &[String],
+    seeds: u64,
+    shard: Option<Shard>,
+) -> Vec<RunKey> {
+    let mut keys = Vec::new();
+    for scene in scenes {
+        for strategy in strategies {
+            for seed in 1..=seeds {
+                keys.push(RunKey {
+                    scene: scene.clone(),
+                    strategy: strategy.clone(),
+                    seed,
+                });
+            }
+        }
+    }
+    match shard {
+        Some(s) => keys
+            .into_iter()
+            .enumerate()
+            .filter(|(k, _)| k % s.count == s.index - 1)
+            .map(|(_, key)| key)
+            .collect(),
+        None => keys,
+    }
+}
+
+/// One line of `results.jsonl`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BenchRecord {
+    /// Scene name.
+    pub scene: String,
+    /// Strategy name.
+    pub strategy: String,
+    /// Seed.
+    pub seed: u64,
+    /// The run's error, if it failed (the numbers below are then zero).
+    #[serde(default)]
+    pub error: Option<String>,
+    /// Why the run ended (Debug form of the termination).
+    pub terminated: String,
+    /// Strategy moves.
+    pub moves: usize,
+    /// Distance driven, metres.
+    pub distance_m: f64,
+    /// Area seen at the end, %.
+    pub area_seen_pct: f64,
+    /// Obstacles seen at the end, %.
+    pub obstacles_seen_pct: f64,
+    /// Collisions (must be zero).
+    pub collisions: usize,
+    /// Distance to 90 % area, metres.
+    pub distance_to_90: Option<f64>,
+    /// Distance to 95 % area, metres.
+    pub distance_to_95: Option<f64>,
+    /// Distance to 99 % area, metres.
+    pub distance_to_99: Option<f64>,
+    /// Decisions timed.
+    pub decisions: usize,
+    /// Median decision time, ms (wall clock: varies between identical runs).
+    pub planning_ms_median: f64,
+    /// 99th percentile decision time, ms.
+    pub planning_ms_p99: f64,
+    /// Wall-clock time of the whole run, s.
+    pub wall_s: f64,
+    /// (distance m, area seen %) after every strategy move, starting after the initial scan.
+    pub curve: Vec<[f64; 2]>,
+}
+
+impl BenchRecord {
+    /// The run this record is of.
+    pub fn key(&self) -> RunKey {
+        RunKey {
+            scene: self.scene.clone(),
+            strategy: self.strategy.clone(),
+            seed: self.seed,
+        }
+    }
+
+    /// True when the run failed (an error) or collided.
+    pub fn failed(&self) -> bool {
+        self.error.is_some() || self.collisions > 0
+    }
+}
+
+/// Runs one bench run; errors become a record with `error` set.
+pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
+    let started = std::time::Instant::now();
+    let mut record = BenchRecord {
+        scene: key.scene.clone(),
+        strategy: key.strategy.clone(),
+        seed: key.seed,
+        error: None,
+        terminated: String::new(),
+        moves: 0,
+        distance_m: 0.0,
+        area_seen_pct: 0.0,
+        obstacles_seen_pct: 0.0,
+        collisions: 0,
+        distance_to_90: None,
+        distance_to_95: None,
+        distance_to_99: None,
+        decisions: 0,
+        planning_ms_median: 0.0,
+        planning_ms_p99: 0.0,
+        wall_s: 0.0,
+        curve: Vec::new(),
+    };
+    let outcome = (|| -> Result<_> {
+        let explorer = ExplorerConfig::default();
+        let scene = format::load(&key.scene, explorer.robot.radius_m)?;
+        let mut strategy = strategies::by_name_seeded(&key.strategy, key.seed)
+            .ok_or_else(|| anyhow!("unknown strategy {:?}", key.strategy))?;
+        let mut spec = RunSpec::new(scene);
+        spec.explorer = explorer;
+        spec.seed = key.seed;
+        spec.max_moves = Some(max_moves);
+        run(&spec, strategy.as_mut(), |_| {})
+    })();
+    match outcome {
+        Ok(result) => {
+            let s = &result.summary;
+            record.terminated = format!("{:?}", s.terminated);
+            record.moves = s.moves;
+            record.distance_m = s.distance_m;
+            record.area_seen_pct = s.area_seen_pct;
+            record.obstacles_seen_pct = s.obstacles_seen_pct;
+            record.collisions = s.collisions;
+            record.distance_to_90 = s.distance_to_pct.p90;
+            record.distance_to_95 = s.distance_to_pct.p95;
+            record.distance_to_99 = s.distance_to_pct.p99;
+            record.decisions = result.timing.decisions;
+            record.planning_ms_median = result.timing.planning_ms_median;
+            record.planning_ms_p99 = result.timing.planning_ms_p99;
+            // The initial scan's coverage (distance 0) first, then every strategy move.
+            let scan_end = result
+                .moves
+                .iter()
+                .take_while(|m| m.scan)
+                .last()
+                .map_or(0.0, |m| m.area_seen_pct);
+            record.curve.push([0.0, scan_end]);
+            record.curve.extend(s.curve.iter().map(|c| [c[0], c[1]]));
+        }
+        Err(e) => {
+            record.error = Some(format!("{e:#}"));
+            record.terminated = "Error".into();
+        }
+    }
+    record.wall_s = started.elapsed().as_secs_f64();
+    record
+}
+
+/// Reads `results.jsonl` (missing file: no records). Lines that do not parse are an error.
+pub fn read_results(path: &Path) -> Result<Vec<BenchRecord>> {
+    let text = match std::fs::read_to_string(path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(Vec::new()),
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+    };
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(n, l)| {
+            serde_json::from_str(l)
+                .with_context(|| format!("{}:{}: not a bench record", path.display(), n + 1))
+        })
+        .collect()
+}
+
+/// What to bench.
+#[derive(Debug, Clone)]
+pub struct BenchSpec {
+    /// Scene names.
+    pub scenes: Vec<String>,
+    /// Strategy names, in report order.
+    pub strategies: Vec<String>,
+    /// Seeds 1..=seeds.
+    pub seeds: u64,
+    /// Parallel runs.
+    pub jobs: usize,
+    /// Move cap per run.
+    pub max_moves: usize,
+    /// This machine's share.
+    pub shard: Option<Shard>,
+}
+
+/// Runs the bench into `dir` (resuming), then writes the report. `on_done(done, total)` is
+/// called after each run.
+pub fn run_bench(
+    spec: &BenchSpec,
+    dir: &Path,
+    on_start: impl Fn(usize),
+    on_done: impl Fn(&BenchRecord) + Sync,
+) -> Result<Vec<BenchRecord>> {
+    for s in &spec.strategies {
+        if strategies::by_name_seeded(s, 1).is_none() {
+            bail!(
+                "unknown strategy {s:?} (available: {})",
+                strategies::NAMES.join(", ")
+            );
+        }
+    }
+    std::fs::create_dir_all(dir)
+        .with_context(|| format!("cannot create output directory {}", dir.display()))?;
+    let results = dir.join("results.jsonl");
+    let existing = read_results(&results)?;
+    let done: BTreeSet<RunKey> = existing.iter().map(BenchRecord::key).collect();
+    let todo: Vec<RunKey> = run_list(&spec.scenes, &spec.strategies, spec.seeds, spec.shard)
+        .into_iter()
+        .filter(|k| !done.contains(k))
+        .collect();
+    on_start(todo.len());
+    let file = std::fs::OpenOptions::new()
+        .create(true)
+        .append(true)
+        .open(&results)
+        .with_context(|| format!("cannot open {}", results.display()))?;
+    let file = Mutex::new(file);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(spec.jobs.max(1))
+        .build()?;
+    let written: Result<Vec<()>> = pool.install(|| {
+        todo.par_iter()
+            .map(|key| {
+                let record = run_one(key, spec.max_moves);
+                let mut line = serde_json::to_string(&record)?;
+                line.push('\n');
+                {
+                    let mut f = file.lock().map_err(|_| anyhow!("results file lock"))?;
+                    f.write_all(line.as_bytes())?;
+                    f.flush()?;
+                }
+                on_done(&record);
+                Ok(())
+            })
+            .collect()
+    });
+    written?;
+    let all = read_results(&results)?;
+    report::write_report(dir, &all, &spec.strategies)?;
+    Ok(all)
+}
+
+/// Merges bench directories into `out`: records deduplicated by run (the first directory
+/// wins), then the report.
+pub fn merge(dirs: &[&Path], out: &Path) -> Result<Vec<BenchRecord>> {
+    let mut seen = BTreeSet::new();
+    let mut records = Vec::new();
+    let mut order: Vec<String> = Vec::new();
+    for d in dirs {
+        let rs = read_results(&d.join("results.jsonl"))?;
+        if rs.is_empty() {
+            bail!("{}: no results.jsonl records", d.display());
+        }
+        for r in rs {
+            if seen.insert(r.key()) {
+                if !order.contains(&r.strategy) {
+                    order.push(r.strategy.clone());
+                }
+                records.push(r);
+            }
+        }
+    }
+    records.sort_by_key(BenchRecord::key);
+    let mut text = String::new();
+    for r in &records {
+        text.push_str(&serde_json::to_string(r)?);
+        text.push('\n');
+    }
+    crate::output::write_atomic(&out.join("results.jsonl"), text.as_bytes())?;
+    report::write_report(out, &records, &order)?;
+    Ok(records)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_partition_the_run_list() {
+        let scenes = suite_scenes("generated:3").unwrap();
+        let strategies = vec!["a".to_string(), "b".to_string()];
+        let all = run_list(&scenes, &strategies, 2, None);
+        assert_eq!(all.len(), 12);
+        let mut union: Vec<RunKey> = (1..=5)
+            .flat_map(|i| run_list(&scenes, &strategies, 2, Some(Shard { index: i, count: 5 })))
+            .collect();
+        union.sort();
+        let mut sorted = all.clone();
+        sorted.sort();
+        assert_eq!(union, sorted);
+    }
+
+    #[test]
+    fn shard_and_suite_parsing() {
+        assert_eq!("2/3".parse::<Shard>(), Ok(Shard { index: 2, count: 3 }));
+        assert!("0/3".parse::<Shard>().is_err());
+        assert!("4/3".parse::<Shard>().is_err());
+        assert!(suite_scenes("nope").is_err());
+        assert!(suite_scenes("generated:0").is_err());
+        assert_eq!(suite_scenes("thesis").unwrap().len(), 3);
+    }
+}

@@ -1,0 +1,240 @@
+//! The bench report: `summary.md` (per-strategy quartiles) and `coverage.png` (median curves).
+//!
+//! Quartiles are of the runs that reached a threshold; the table says how many did. A run that
+//! never reached 95 % is not given a made-up distance (the count shows it instead).
+
+use super::BenchRecord;
+use crate::plot::coverage::{CoverageSeries, draw_coverage_panel};
+use crate::plot::ensure_font;
+use anyhow::{Result, anyhow};
+use plotters::prelude::*;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Quartiles (q1, median, q3) by linear interpolation; None for no values.
+pub fn quartiles(values: &[f64]) -> Option<(f64, f64, f64)> {
+    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
+    if v.is_empty() {
+        return None;
+    }
+    v.sort_by(f64::total_cmp);
+    let q = |p: f64| {
+        let x = (v.len() - 1) as f64 * p;
+        let (lo, hi) = (x.floor() as usize, x.ceil() as usize);
+        v[lo] + (v[hi] - v[lo]) * (x - lo as f64)
+    };
+    Some((q(0.25), q(0.5), q(0.75)))
+}
+
+fn cell(values: &[f64], total: usize, digits: usize) -> String {
+    match quartiles(values) {
+        None => format!("— (0/{total})"),
+        Some((a, m, b)) if values.len() == total => {
+            format!("{m:.digits$} [{a:.digits$}–{b:.digits$}]")
+        }
+        Some((a, m, b)) => {
+            format!(
+                "{m:.digits$} [{a:.digits$}–{b:.digits$}] ({}/{total})",
+                values.len()
+            )
+        }
+    }
+}
+
+/// Per-strategy statistics of the records, one Markdown table.
+pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> String {
+    let mut out = String::new();
+    let scenes: std::collections::BTreeSet<&str> =
+        records.iter().map(|r| r.scene.as_str()).collect();
+    let _ = writeln!(out, "# Bench summary\n");
+    let _ = writeln!(
+        out,
+        "{} runs; scenes: {}.\n\nMedian [q1–q3] over runs; `(k/n)`: only k of n runs reached the \
+         threshold. Distances in metres, decision time in ms (median of each run's median). \
+         Failures: runs that errored or collided.\n",
+        records.len(),
+        scenes.iter().copied().collect::<Vec<_>>().join(", ")
+    );
+    let _ = writeln!(
+        out,
+        "| strategy | runs | d→90 % | d→95 % | d→99 % | final area % | moves | decision ms | collisions | failures |"
+    );
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|");
+    for s in strategies {
+        let rs: Vec<&BenchRecord> = records.iter().filter(|r| &r.strategy == s).collect();
+        if rs.is_empty() {
+            continue;
+        }
+        let n = rs.len();
+        let pick = |f: fn(&BenchRecord) -> Option<f64>| -> Vec<f64> {
+            rs.iter().filter_map(|r| f(r)).collect()
+        };
+        let _ = writeln!(
+            out,
+            "| {s} | {n} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            cell(&pick(|r| r.distance_to_90), n, 1),
+            cell(&pick(|r| r.distance_to_95), n, 1),
+            cell(&pick(|r| r.distance_to_99), n, 1),
+            cell(&pick(|r| Some(r.area_seen_pct)), n, 1),
+            cell(&pick(|r| Some(r.moves as f64)), n, 0),
+            cell(&pick(|r| Some(r.planning_ms_median)), n, 2),
+            rs.iter().map(|r| r.collisions).sum::<usize>(),
+            rs.iter().filter(|r| r.failed()).count(),
+        );
+    }
+    let _ = writeln!(out, "\n## Median distance to 95 % per scene\n");
+    let mut header = "| scene |".to_string();
+    let mut rule = "|---|".to_string();
+    for s in strategies {
+        header.push_str(&format!(" {s} |"));
+        rule.push_str("---|");
+    }
+    let _ = writeln!(out, "{header}\n{rule}");
+    for scene in &scenes {
+        let mut row = format!("| {scene} |");
+        for s in strategies {
+            let rs: Vec<&BenchRecord> = records
+                .iter()
+                .filter(|r| &r.strategy == s && r.scene == *scene)
+                .collect();
+            let d: Vec<f64> = rs.iter().filter_map(|r| r.distance_to_95).collect();
+            row.push_str(&format!(" {} |", cell(&d, rs.len(), 1)));
+        }
+        let _ = writeln!(out, "{row}");
+    }
+    let errors: Vec<&BenchRecord> = records.iter().filter(|r| r.error.is_some()).collect();
+    if !errors.is_empty() {
+        let _ = writeln!(out, "\n## Errors\n");
+        for r in errors {
+            let _ = writeln!(
+                out,
+                "- {} / {} / seed {}: {}",
+                r.scene,
+                r.strategy,
+                r.seed,
+                r.error.as_deref().unwrap_or("")
+            );
+        }
+    }
+    out
+}
+
+/// Area seen (%) of a run after driving `d` metres: the last point at or before `d` (a run
+/// that ended earlier keeps its final value).
+pub fn area_at(curve: &[[f64; 2]], d: f64) -> f64 {
+    curve
+        .iter()
+        .take_while(|p| p[0] <= d)
+        .last()
+        .map_or(0.0, |p| p[1])
+}
+
+/// A strategy's median curve on `samples` distances from 0 to `max_d`.
+pub fn median_curve(records: &[&BenchRecord], max_d: f64, samples: usize) -> Vec<(f64, f64)> {
+    (0..=samples)
+        .map(|k| {
+            let d = max_d * k as f64 / samples.max(1) as f64;
+            let values: Vec<f64> = records.iter().map(|r| area_at(&r.curve, d)).collect();
+            (d, quartiles(&values).map_or(0.0, |q| q.1))
+        })
+        .collect()
+}
+
+/// Writes `summary.md` and `coverage.png` into `dir`.
+pub fn write_report(dir: &Path, records: &[BenchRecord], strategies: &[String]) -> Result<()> {
+    crate::output::write_atomic(
+        &dir.join("summary.md"),
+        summary_markdown(records, strategies).as_bytes(),
+    )?;
+    draw_median_coverage(records, strategies, &dir.join("coverage.png"))
+}
+
+/// `coverage.png`: one panel per scene (all scenes pooled when there are more than four),
+/// each strategy's median area curve.
+pub fn draw_median_coverage(
+    records: &[BenchRecord],
+    strategies: &[String],
+    out: &Path,
+) -> Result<()> {
+    ensure_font();
+    let scenes: Vec<String> = {
+        let set: std::collections::BTreeSet<&str> =
+            records.iter().map(|r| r.scene.as_str()).collect();
+        set.into_iter().map(String::from).collect()
+    };
+    let panels: Vec<(String, Vec<&BenchRecord>)> = if scenes.len() <= 4 {
+        scenes
+            .iter()
+            .map(|s| {
+                (
+                    s.clone(),
+                    records.iter().filter(|r| &r.scene == s).collect(),
+                )
+            })
+            .collect()
+    } else {
+        vec![(
+            format!("{} scenes pooled", scenes.len()),
+            records.iter().collect(),
+        )]
+    };
+    let (w, ph) = (1000u32, 440u32);
+    let h = ph * panels.len().max(1) as u32;
+    let mut buf = vec![255u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
+        let areas = root.split_evenly((panels.len().max(1), 1));
+        for ((title, rs), area) in panels.iter().zip(areas.iter()) {
+            let max_d = rs
+                .iter()
+                .flat_map(|r| r.curve.last().map(|p| p[0]))
+                .fold(1.0, f64::max);
+            let series: Vec<CoverageSeries<'_>> = strategies
+                .iter()
+                .filter_map(|s| {
+                    let of: Vec<&BenchRecord> = rs
+                        .iter()
+                        .copied()
+                        .filter(|r| &r.strategy == s && r.error.is_none())
+                        .collect();
+                    (!of.is_empty()).then(|| CoverageSeries {
+                        label: s.as_str(),
+                        points: median_curve(&of, max_d, 200)
+                            .into_iter()
+                            .map(|(d, a)| (d, a, 0.0))
+                            .collect(),
+                    })
+                })
+                .collect();
+            draw_coverage_panel(
+                area,
+                &format!("{title}: median area seen against distance"),
+                &series,
+                false,
+            )?;
+        }
+        root.present().map_err(|e| anyhow!("{e}"))?;
+    }
+    crate::plot::canvas::save_png(out, buf, w, h)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quartiles_interpolate() {
+        assert_eq!(quartiles(&[]), None);
+        assert_eq!(quartiles(&[2.0]), Some((2.0, 2.0, 2.0)));
+        assert_eq!(quartiles(&[4.0, 1.0, 3.0, 2.0, 5.0]), Some((2.0, 3.0, 4.0)));
+    }
+
+    #[test]
+    fn area_at_holds_the_last_value() {
+        let c = [[0.0, 50.0], [1.0, 70.0], [3.0, 90.0]];
+        assert_eq!(area_at(&c, 0.5), 50.0);
+        assert_eq!(area_at(&c, 2.9), 70.0);
+        assert_eq!(area_at(&c, 10.0), 90.0);
+    }
+}

@@ -1,0 +1,115 @@
+//! `vantage bench`: suite × strategies × seeds in parallel, with a resumable results file and
+//! a report (see [`vantage::bench`]).
+
+use anyhow::{Result, bail};
+use clap::{Args, Subcommand};
+use std::path::PathBuf;
+use vantage::bench::{self, BenchSpec, Shard};
+
+#[derive(Debug, Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct BenchArgs {
+    #[command(subcommand)]
+    command: Option<BenchCommand>,
+    #[command(flatten)]
+    run: RunArgs,
+}
+
+#[derive(Debug, Subcommand)]
+enum BenchCommand {
+    /// Merge bench directories (e.g. shards) into one, and write its report.
+    Merge {
+        /// Bench directories to merge.
+        #[arg(required = true)]
+        dirs: Vec<PathBuf>,
+        /// Output directory.
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+#[derive(Debug, Args)]
+struct RunArgs {
+    /// `thesis` (basic, hidden-room, complex) or `generated:N` (N generated office plans).
+    #[arg(long, default_value = "thesis")]
+    suite: String,
+    /// Comma-separated strategy names.
+    #[arg(long, default_value = "joint,frontier,nearest-frontier,random-walk")]
+    strategies: String,
+    /// Seeds 1..=K per scene and strategy.
+    #[arg(long, default_value_t = 1)]
+    seeds: u64,
+    /// Parallel runs.
+    #[arg(long, default_value_t = 1)]
+    jobs: usize,
+    /// Move cap per run (after the initial scan), so every run ends.
+    #[arg(long, default_value_t = 400)]
+    max_moves: usize,
+    /// Output directory (results.jsonl, summary.md, coverage.png).
+    #[arg(long, default_value = "runs/bench")]
+    out: PathBuf,
+    /// Run only this share of the run list: I/N (1-based).
+    #[arg(long)]
+    shard: Option<Shard>,
+}
+
+pub fn bench(args: BenchArgs) -> Result<()> {
+    if let Some(BenchCommand::Merge { dirs, out }) = args.command {
+        let dirs: Vec<&std::path::Path> = dirs.iter().map(PathBuf::as_path).collect();
+        let records = bench::merge(&dirs, &out)?;
+        println!("{} runs merged", records.len());
+        println!("{}", out.join("summary.md").display());
+        return Ok(());
+    }
+    let a = args.run;
+    if a.seeds == 0 {
+        bail!("--seeds must be at least 1");
+    }
+    if a.jobs == 0 {
+        bail!("--jobs must be at least 1");
+    }
+    let strategies: Vec<String> = a
+        .strategies
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .filter(|s| !s.is_empty())
+        .collect();
+    if strategies.is_empty() {
+        bail!("--strategies is empty");
+    }
+    let spec = BenchSpec {
+        scenes: bench::suite_scenes(&a.suite)?,
+        strategies,
+        seeds: a.seeds,
+        jobs: a.jobs,
+        max_moves: a.max_moves,
+        shard: a.shard,
+    };
+    let bar = indicatif::ProgressBar::new(0);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:30} {pos}/{len} runs, {elapsed} elapsed, ~{eta} left {wide_msg}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let started = std::time::Instant::now();
+    let records = bench::run_bench(
+        &spec,
+        &a.out,
+        |n| bar.set_length(n as u64),
+        |r| {
+            bar.inc(1);
+            bar.set_message(format!("{} / {} / s{}", r.scene, r.strategy, r.seed));
+        },
+    )?;
+    bar.finish_and_clear();
+    println!(
+        "{} runs in {} ({:.1} s this call)",
+        records.len(),
+        a.out.display(),
+        started.elapsed().as_secs_f64()
+    );
+    println!("{}", a.out.join("summary.md").display());
+    println!("{}", a.out.join("coverage.png").display());
+    Ok(())
+}

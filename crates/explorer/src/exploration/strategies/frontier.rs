@@ -31,7 +31,7 @@
 //!
 //! The robot plans on *traversable* cells: free cells where a disc of the robot's radius plus
 //! the safety margin clears the map's obstacles and feature pairs and the region boundary, and
-//! covers only free cells. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
+//! covers only known cells. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
 //! 8-connected traversable cells. Each frontier's *goal* is a reachable cell within
 //! [`GOAL_REACH_M`] of the frontier; frontiers with none are unreachable.
 //!
@@ -49,7 +49,9 @@
 //! The path is executed as straight moves: each decision drives to the farthest path cell that
 //! the shared safety rule ([`crate::exploration::candidates`]'s `path_is_safe`, the one every
 //! strategy uses) accepts, facing the direction of travel, and the plan is redone after every
-//! move (explore_lite replans too). On arrival the robot looks round on the spot
+//! move (explore_lite replans too), but the robot stays committed to its goal while that goal
+//! still borders a frontier (without this, two frontiers of similar cost take turns and the
+//! robot oscillates between them — a known explore_lite behaviour). On arrival the robot looks round on the spot
 //! ([`LOOK_STEPS`] rotations of 60°, a view after each).
 //!
 //! Blacklisting (explore_lite blacklists goals that make no progress): a goal is blacklisted
@@ -75,7 +77,7 @@ pub const MIN_FRONTIER_SIZE_M: f64 = 0.75;
 /// the camera sees 8 m, but the robot should stand at the frontier to look past it).
 pub const GOAL_REACH_M: f64 = 1.0;
 /// Goals closer than this to a blacklisted goal are skipped, metres.
-pub const BLACKLIST_RADIUS_M: f64 = 0.5;
+pub const BLACKLIST_RADIUS_M: f64 = 1.0;
 /// Rotations of the look round on arrival (each 360° / LOOK_STEPS).
 pub const LOOK_STEPS: usize = 6;
 /// Moves without shortening the remaining path before the goal is blacklisted.
@@ -280,7 +282,7 @@ impl FrontierStrategy {
 const COST_PER_M: f64 = 1000.0;
 
 /// True when a disc of `radius_m` at `p` clears the region boundary and the map, and covers
-/// only free cells.
+/// only known cells.
 fn traversable(
     ctx: &StrategyContext<'_>,
     area: &AreaHistogram,
@@ -291,9 +293,11 @@ fn traversable(
     if !ctx.region.contains(p) || ctx.region.boundary_distance(p) < radius_m {
         return false;
     }
-    let free = |q: Vec2| {
-        area.cell_of(q)
-            .is_some_and(|i| grid.cells[i] == CellState::Free)
+    // Known, not necessarily free: clearance from obstacle lines is the map's test below.
+    let known = |q: Vec2| {
+        area.cell_of(q).is_some_and(|i| {
+            matches!(grid.cells[i], CellState::Free | CellState::Occupied)
+        })
     };
     let r = ctx.config.robot.radius_m;
     if ![
@@ -304,7 +308,7 @@ fn traversable(
         p - Vec2::Y * r,
     ]
     .into_iter()
-    .all(free)
+    .all(known)
     {
         return false;
     }
@@ -427,20 +431,24 @@ impl FrontierStrategy {
         }
         ranked.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.goal.cmp(&b.goal)));
         let frontier_count = ranked.len();
-        if std::env::var_os("FRONTIER_DEBUG").is_some() {
-            let count = |st: CellState| grid.cells.iter().filter(|c| **c == st).count();
-            eprintln!(
-                "free {} unknown {} occ {} outside {} trav {} reachable {} frontiers {} ranked {} start_trav {}",
-                count(CellState::Free),
-                count(CellState::Unknown),
-                count(CellState::Occupied),
-                count(CellState::Outside),
-                trav.iter().filter(|t| **t).count(),
-                reachable.len(),
-                grid.frontiers().len(),
-                ranked.len(),
-                trav[start]
-            );
+        // Commitment: keep driving to the current goal while it still borders a frontier
+        // (replanning every move otherwise lets two frontiers of similar cost take turns, and
+        // the robot oscillates between them).
+        if let Some((g, _, _)) = self.goal
+            && let Some(gi) = area.cell_of(g)
+            && cost_to(gi).is_some()
+            && !self.blacklisted(g)
+            && let Some(f) = ranked.iter().find(|f| {
+                f.cells
+                    .iter()
+                    .any(|&c| (area.centre(c) - g).length() <= GOAL_REACH_M)
+            })
+        {
+            let committed = RankedFrontier {
+                goal: gi,
+                ..f.clone()
+            };
+            ranked.insert(0, committed);
         }
 
         for f in &ranked {

@@ -72,7 +72,10 @@ fn random_walk_is_deterministic_per_seed() {
     spec.max_moves = Some(30);
     let go = |seed| {
         let mut s = strategies::by_name_seeded("random-walk", seed).expect("registered");
-        run(&spec, s.as_mut(), |_| {}).expect("run").summary.distance_m
+        run(&spec, s.as_mut(), |_| {})
+            .expect("run")
+            .summary
+            .distance_m
     };
     assert_eq!(go(3).to_bits(), go(3).to_bits());
     assert_ne!(go(3).to_bits(), go(4).to_bits());

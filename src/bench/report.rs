@@ -220,6 +220,7 @@ pub fn draw_median_coverage(
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // the expected values are inputs picked out exactly
 mod tests {
     use super::*;
 

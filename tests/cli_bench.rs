@@ -1,0 +1,109 @@
+//! End-to-end `vantage bench`: results file, resume, shards and merge, report files.
+
+mod common;
+
+use common::{assert_clean_failure, vantage};
+
+fn lines(path: &std::path::Path) -> Vec<serde_json::Value> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+const SMALL: [&str; 8] = [
+    "bench",
+    "--suite",
+    "thesis",
+    "--strategies",
+    "random-walk,nearest-frontier",
+    "--max-moves",
+    "4",
+    "--jobs",
+];
+
+#[test]
+fn bench_writes_results_resumes_and_merges_shards() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut args = SMALL.to_vec();
+    args.extend(["2", "--seeds", "2", "--out", "all"]);
+    let out = vantage(&args, dir.path());
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let all = lines(&dir.path().join("all/results.jsonl"));
+    assert_eq!(all.len(), 3 * 2 * 2);
+    for r in &all {
+        assert_eq!(r["collisions"], 0, "{r}");
+        assert!(r["moves"].as_u64().unwrap() <= 4, "{r}");
+        assert!(r["error"].is_null(), "{r}");
+    }
+    let summary = std::fs::read_to_string(dir.path().join("all/summary.md")).unwrap();
+    assert!(summary.contains("| random-walk |"), "{summary}");
+    assert!(summary.contains("| nearest-frontier |"), "{summary}");
+    assert!(dir.path().join("all/coverage.png").exists());
+
+    // Resume: a second call finds every run done and appends nothing.
+    let again = vantage(&args, dir.path());
+    assert!(again.status.success());
+    assert_eq!(
+        lines(&dir.path().join("all/results.jsonl")).len(),
+        all.len()
+    );
+
+    // Two shards cover the same runs; merged they give the same records (bar wall time).
+    for (i, name) in [(1, "s1"), (2, "s2")] {
+        let shard = format!("{i}/2");
+        let mut a = SMALL.to_vec();
+        a.extend(["1", "--seeds", "2", "--out", name, "--shard", &shard]);
+        let o = vantage(&a, dir.path());
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert_eq!(lines(&dir.path().join(name).join("results.jsonl")).len(), 6);
+    }
+    let merged = vantage(
+        &["bench", "merge", "s1", "s2", "--out", "merged"],
+        dir.path(),
+    );
+    assert!(
+        merged.status.success(),
+        "{}",
+        String::from_utf8_lossy(&merged.stderr)
+    );
+    let key = |r: &serde_json::Value| {
+        (
+            r["scene"].to_string(),
+            r["strategy"].to_string(),
+            r["seed"].as_u64(),
+            r["distance_m"].to_string(),
+        )
+    };
+    let mut a: Vec<_> = all.iter().map(key).collect();
+    let mut b: Vec<_> = lines(&dir.path().join("merged/results.jsonl"))
+        .iter()
+        .map(key)
+        .collect();
+    a.sort();
+    b.sort();
+    assert_eq!(a, b);
+    assert!(dir.path().join("merged/summary.md").exists());
+}
+
+#[test]
+fn bench_rejects_bad_arguments() {
+    let dir = tempfile::tempdir().unwrap();
+    assert_clean_failure(
+        &vantage(&["bench", "--suite", "nope"], dir.path()),
+        &["unknown suite"],
+    );
+    assert_clean_failure(
+        &vantage(&["bench", "--strategies", "nope"], dir.path()),
+        &["unknown strategy"],
+    );
+    assert_clean_failure(
+        &vantage(&["bench", "--shard", "3/2"], dir.path()),
+        &["I ≤ N"],
+    );
+}

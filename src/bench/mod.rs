@@ -324,7 +324,14 @@ pub fn run_bench(
     });
     written?;
     let all = read_results(&results)?;
-    report::write_report(dir, &all, &spec.strategies)?;
+    // The asked strategies first, then any others already in the file (an earlier call's).
+    let mut order = spec.strategies.clone();
+    for r in &all {
+        if !order.contains(&r.strategy) {
+            order.push(r.strategy.clone());
+        }
+    }
+    report::write_report(dir, &all, &order)?;
     Ok(all)
 }
 

@@ -17,7 +17,11 @@ fn spec(scene: &str, strategy: &str) -> RunSpec {
 fn every_strategy_on_every_scene_stops_without_collision() {
     let mut report = Vec::new();
     for scene in builtin::NAMES {
-        for name in strategies::NAMES {
+        // The peer strategies have their own test (tests/peers.rs), kept apart for time.
+        for name in strategies::NAMES
+            .into_iter()
+            .filter(|n| !strategies::PEERS.contains(n))
+        {
             let mut strategy = strategies::by_name(name).expect("known strategy");
             let result = run(&spec(scene, name), strategy.as_mut(), |_| {}).expect("run completes");
             let s = &result.summary;

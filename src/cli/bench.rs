@@ -57,8 +57,8 @@ pub fn bench(args: BenchArgs) -> Result<()> {
     if let Some(BenchCommand::Merge { dirs, out }) = args.command {
         let dirs: Vec<&std::path::Path> = dirs.iter().map(PathBuf::as_path).collect();
         let records = bench::merge(&dirs, &out)?;
-        println!("{} runs merged", records.len());
-        println!("{}", out.join("summary.md").display());
+        outln!("{} runs merged", records.len());
+        outln!("{}", out.join("summary.md").display());
         return Ok(());
     }
     let a = args.run;
@@ -103,13 +103,13 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         },
     )?;
     bar.finish_and_clear();
-    println!(
+    outln!(
         "{} runs in {} ({:.1} s this call)",
         records.len(),
         a.out.display(),
         started.elapsed().as_secs_f64()
     );
-    println!("{}", a.out.join("summary.md").display());
-    println!("{}", a.out.join("coverage.png").display());
+    outln!("{}", a.out.join("summary.md").display());
+    outln!("{}", a.out.join("coverage.png").display());
     Ok(())
 }

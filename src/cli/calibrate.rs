@@ -112,7 +112,7 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(args.seed);
         let matches = synthetic_chart(&truth, args.count, args.noise_px, args.outliers, &mut rng);
         vantage::output::write_atomic(path, chart_csv(&matches).as_bytes())?;
-        println!(
+        outln!(
             "{}: {} matches, true Ku·f {:.3} px, U0 {:.3} px",
             path.display(),
             matches.len(),
@@ -132,7 +132,7 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
         ..CalibrationConfig::default()
     };
     let cal = run_calibration(&matches, &config)?;
-    println!(
+    outln!(
         "Ku·f = {:.3} px, U0 = {:.3} px ({} of {} matches inliers, RMS residual {:.3} px)",
         cal.ku_f_px,
         cal.u0_px,
@@ -142,7 +142,7 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     );
     if let Some(out) = &args.out {
         vantage::output::write_json(out, &cal.intrinsics(args.width))?;
-        println!("{}", out.display());
+        outln!("{}", out.display());
     }
     Ok(())
 }

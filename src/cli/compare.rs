@@ -67,6 +67,6 @@ pub fn compare(args: CompareArgs) -> Result<()> {
         })
         .collect();
     draw_comparison(&args.title, &series, &args.out)?;
-    println!("{}", args.out.display());
+    outln!("{}", args.out.display());
     Ok(())
 }

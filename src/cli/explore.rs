@@ -182,7 +182,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         None => None,
     };
     let s = &result.summary;
-    println!(
+    outln!(
         "{} / {}: {} moves, {} views, {:.2} m driven, {:.1} rad turned\n  area seen {:.1}% of {:.1} m², obstacles seen {:.1}% ({} of {} walls), {} features, {} collisions, ended: {:?}",
         s.scene,
         s.strategy,
@@ -199,11 +199,11 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         s.collisions,
         s.terminated
     );
-    println!("{}", out.join("summary.json").display());
-    println!("{}", out.join("map.png").display());
-    println!("{}", out.join("coverage.png").display());
+    outln!("{}", out.join("summary.json").display());
+    outln!("{}", out.join("map.png").display());
+    outln!("{}", out.join("coverage.png").display());
     if let Some(report) = report {
-        println!("{}", report.display());
+        outln!("{}", report.display());
     }
     Ok(())
 }

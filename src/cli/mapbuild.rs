@@ -340,7 +340,7 @@ pub fn mapbuild(args: MapbuildArgs) -> Result<()> {
         if let Some(dir) = &args.write_sequence {
             vantage::output::write_atomic(&dir.join("odometry.csv"), sequence_csv.as_bytes())?;
             vantage::output::write_atomic(&dir.join("truth.csv"), truth_csv.as_bytes())?;
-            println!("sequence: {}", dir.display());
+            outln!("sequence: {}", dir.display());
         }
         for f in log {
             truths.push(Some(f.true_camera_in_world));
@@ -473,23 +473,26 @@ fn write_outputs(
     };
     vantage::output::write_json(&args.out.join("summary.json"), &summary)?;
     let mapped = summary.features.iter().filter(|f| f.cf > 0.0).count();
-    println!(
+    outln!(
         "{source}: {} frames, {mapped} features with Cf > 0, {} accumulator cells",
         outputs.len(),
         mapper.accumulator().len()
     );
     if let Some(s) = &summary.score_cf_above_0 {
-        println!(
+        outln!(
             "error against true corners: RMS {:.3} m, max {:.3} m over {} features",
-            s.rms_error_m, s.max_error_m, s.features
+            s.rms_error_m,
+            s.max_error_m,
+            s.features
         );
     }
     if let Some(e) = &summary.final_position_error_m {
-        println!(
+        outln!(
             "final camera position error: odometry {:.3} m, used for mapping {:.3} m",
-            e.odometry_m, e.corrected_m
+            e.odometry_m,
+            e.corrected_m
         );
     }
-    println!("{}", args.out.display());
+    outln!("{}", args.out.display());
     Ok(())
 }

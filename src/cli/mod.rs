@@ -1,5 +1,13 @@
 //! Command-line interface: one file per subcommand, parsed by clap.
 
+/// `println!` that ignores a closed standard output (`vantage ... | head`) instead of panicking.
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod bench;
 mod calibrate;
 mod compare;

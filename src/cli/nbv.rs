@@ -290,7 +290,7 @@ pub fn nbv(args: NbvArgs) -> Result<()> {
         sigma_theta_deg: sigma.map(f64::to_degrees),
         plot,
     };
-    println!("{}", serde_json::to_string_pretty(&out)?);
+    outln!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())
 }
 

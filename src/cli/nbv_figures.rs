@@ -400,6 +400,6 @@ pub fn nbv_figures(args: NbvFiguresArgs) -> Result<()> {
     let md = out.join("nbv_monte_carlo.md");
     vantage::output::write_atomic(&md, report.as_bytes())?;
     print!("{report}");
-    println!("wrote {}", out.display());
+    outln!("wrote {}", out.display());
     Ok(())
 }

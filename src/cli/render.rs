@@ -115,9 +115,9 @@ pub fn render(args: RenderArgs) -> Result<()> {
                 set(x, y, [255, 0, 0]);
             }
         }
-        println!("{} vertical edges", edges.len());
+        outln!("{} vertical edges", edges.len());
     }
     save_frame(&args.out, &frame)?;
-    println!("{}", args.out.display());
+    outln!("{}", args.out.display());
     Ok(())
 }

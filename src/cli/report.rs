@@ -16,6 +16,6 @@ pub fn report(args: ReportArgs) -> Result<()> {
         bail!("{} is not a directory", args.run_dir.display());
     }
     let path = vantage::report::write(&args.run_dir)?;
-    println!("{}", path.display());
+    outln!("{}", path.display());
     Ok(())
 }

@@ -93,10 +93,10 @@ fn parse_pose(text: &str) -> Result<vantage::geometry::Pose> {
 pub fn list() -> Result<()> {
     for name in builtin::NAMES {
         if let Some(s) = builtin::by_name(name) {
-            println!("{name:12} {}", s.description);
+            outln!("{name:12} {}", s.description);
         }
     }
-    println!(
+    outln!(
         "{:12} a generated office plan ({} rooms unless given); also map files: .yaml (ROS), .json (HouseExpo), .png@RES / .pgm@RES",
         "generated:SEED[:ROOMS]",
         generate::DEFAULT_ROOMS
@@ -110,14 +110,17 @@ pub fn scene(args: SceneArgs) -> Result<()> {
         SceneAction::Show { scene, out } => {
             let s = format::load(&scene, radius)?;
             vantage::plot::scene::draw_scene(&s, &out)?;
-            println!("{}", out.display());
+            outln!("{}", out.display());
         }
         SceneAction::Export { scene, out } => {
             let s = format::load(&scene, radius)?;
             let text = format::to_toml(&s);
             match out {
                 Some(path) => vantage::output::write_atomic(&path, text.as_bytes())?,
-                None => print!("{text}"),
+                None => {
+                    use std::io::Write as _;
+                    let _ = std::io::stdout().write_all(text.as_bytes());
+                }
             }
         }
         SceneAction::Import {
@@ -133,7 +136,7 @@ pub fn scene(args: SceneArgs) -> Result<()> {
             let imported = import::import_path(&file, &opts)?;
             let s = &imported.scene;
             vantage::output::write_atomic(&out, format::to_toml(s).as_bytes())?;
-            println!(
+            outln!(
                 "{}: {} walls, {} segments, region {:.1} m², start ({:.2}, {:.2}) in {:.0} ms",
                 out.display(),
                 s.walls.len(),
@@ -165,9 +168,12 @@ pub fn scene(args: SceneArgs) -> Result<()> {
             match report {
                 Some(path) => {
                     vantage::output::write_atomic(&path, text.as_bytes())?;
-                    println!("{}: {ok} of {} maps import", path.display(), rows.len());
+                    outln!("{}: {ok} of {} maps import", path.display(), rows.len());
                 }
-                None => print!("{text}"),
+                None => {
+                    use std::io::Write as _;
+                    let _ = std::io::stdout().write_all(text.as_bytes());
+                }
             }
         }
         SceneAction::Generate { seed, rooms, out } => {
@@ -176,7 +182,10 @@ pub fn scene(args: SceneArgs) -> Result<()> {
             let text = format::to_toml(&s);
             match out {
                 Some(path) => vantage::output::write_atomic(&path, text.as_bytes())?,
-                None => print!("{text}"),
+                None => {
+                    use std::io::Write as _;
+                    let _ = std::io::stdout().write_all(text.as_bytes());
+                }
             }
         }
     }

@@ -6,7 +6,7 @@ use clap::Args;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 use vantage::explorer::nbv::error_analysis::{
-    FIG_3_21_OPENING, in_regular_region, opening_sigma_theta_as_printed,
+    self, FIG_3_21_OPENING, in_regular_region, opening_sigma_theta_as_printed,
 };
 use vantage::explorer::nbv::opening::OpeningGeometry;
 use vantage::explorer::nbv::{
@@ -38,25 +38,9 @@ pub struct NbvFiguresArgs {
 const AREA_LO: Vec2 = Vec2::new(-8.0, 1.0);
 const AREA_HI: Vec2 = Vec2::new(12.0, 12.0);
 
-const POSE: PoseErrors = PoseErrors {
-    sigma_x_m: 0.03,
-    sigma_y_m: 0.03,
-    sigma_heading_rad: 0.0,
-};
-const NO_CORNER: [CornerErrors; 2] = [CornerErrors {
-    sigma_x_m: 0.0,
-    sigma_y_m: 0.0,
-}; 2];
-const C2_30MM: [CornerErrors; 2] = [
-    CornerErrors {
-        sigma_x_m: 0.0,
-        sigma_y_m: 0.0,
-    },
-    CornerErrors {
-        sigma_x_m: 0.03,
-        sigma_y_m: 0.03,
-    },
-];
+const POSE: PoseErrors = error_analysis::THESIS_POSE_ERRORS;
+const NO_CORNER: [CornerErrors; 2] = error_analysis::NO_CORNER_ERRORS;
+const C2_30MM: [CornerErrors; 2] = error_analysis::THESIS_C2_ERRORS;
 
 fn grid(step: f64) -> (usize, usize) {
     let nx = ((AREA_HI.x - AREA_LO.x) / step).round() as usize + 1;

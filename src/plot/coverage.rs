@@ -15,14 +15,7 @@ pub struct CoverageSeries<'a> {
     pub points: Vec<(f64, f64, f64)>,
 }
 
-const PALETTE: [RGBColor; 6] = [
-    RGBColor(0, 114, 178),
-    RGBColor(213, 94, 0),
-    RGBColor(0, 158, 115),
-    RGBColor(204, 121, 167),
-    RGBColor(230, 159, 0),
-    RGBColor(86, 180, 233),
-];
+use super::style::PALETTE;
 
 /// Draws a run's coverage and joint-improvement curves.
 pub fn draw_run_coverage(summary: &Summary, out: &Path) -> Result<()> {

@@ -17,15 +17,7 @@ pub struct Curve {
     pub marks: Vec<(f64, f64)>,
 }
 
-const PALETTE: [RGBColor; 7] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-];
+use super::style::PALETTE;
 
 fn err(e: impl std::fmt::Display) -> anyhow::Error {
     anyhow!("drawing failed: {e}")

@@ -23,3 +23,14 @@ pub fn by_confidence(base: RGBColor, co: f64) -> RGBColor {
     let mix = |b: u8| (255.0 - (255.0 - f64::from(b)) * c).round() as u8;
     RGBColor(mix(base.0), mix(base.1), mix(base.2))
 }
+
+/// Colours of the series of a chart, in order (colour-blind-safe first).
+pub const PALETTE: [RGBColor; 7] = [
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(140, 86, 75),
+];

@@ -367,31 +367,39 @@ pub fn in_regular_region(robot: Vec2, opening: &Opening, r_m: f64) -> bool {
     r1 > r_m + 0.5 && r2 > r_m + 0.5 && (r1 - r2).abs() > 0.5
 }
 
+/// The robot errors of the stability tests of §3.6.2 and §3.6.4: 30 mm in x and y.
+pub const THESIS_POSE_ERRORS: PoseErrors = PoseErrors {
+    sigma_x_m: 0.03,
+    sigma_y_m: 0.03,
+    sigma_heading_rad: 0.0,
+};
+
+/// No corner errors (§3.6.2).
+pub const NO_CORNER_ERRORS: [CornerErrors; 2] = [CornerErrors {
+    sigma_x_m: 0.0,
+    sigma_y_m: 0.0,
+}; 2];
+
+/// The corner errors of §3.6.4: 30 mm on the second corner only.
+pub const THESIS_C2_ERRORS: [CornerErrors; 2] = [
+    CornerErrors {
+        sigma_x_m: 0.0,
+        sigma_y_m: 0.0,
+    },
+    CornerErrors {
+        sigma_x_m: 0.03,
+        sigma_y_m: 0.03,
+    },
+];
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::nbv::WallSide;
 
-    /// The errors of §3.6.2 (robot 30 mm) and §3.6.4 (plus C2 30 mm).
-    const POSE: PoseErrors = PoseErrors {
-        sigma_x_m: 0.03,
-        sigma_y_m: 0.03,
-        sigma_heading_rad: 0.0,
-    };
-    const NO_CORNER: [CornerErrors; 2] = [CornerErrors {
-        sigma_x_m: 0.0,
-        sigma_y_m: 0.0,
-    }; 2];
-    const C2_ONLY: [CornerErrors; 2] = [
-        CornerErrors {
-            sigma_x_m: 0.0,
-            sigma_y_m: 0.0,
-        },
-        CornerErrors {
-            sigma_x_m: 0.03,
-            sigma_y_m: 0.03,
-        },
-    ];
+    const POSE: PoseErrors = THESIS_POSE_ERRORS;
+    const NO_CORNER: [CornerErrors; 2] = NO_CORNER_ERRORS;
+    const C2_ONLY: [CornerErrors; 2] = THESIS_C2_ERRORS;
 
     #[test]
     fn sensitivities_match_finite_differences() {

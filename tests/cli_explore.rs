@@ -137,3 +137,33 @@ fn bad_arguments_fail_cleanly() {
         &["max-moves"],
     );
 }
+
+#[test]
+fn vision_sensor_runs_from_images() {
+    // The Chapter 2 pipeline in the loop: the summary names the sensor; what it maps after the
+    // initial scan is what the accumulator could triangulate from the offset camera's short
+    // baseline (few features: see the vision module's notes).
+    let dir = tempfile::tempdir().unwrap();
+    let out = vantage(
+        &[
+            "explore",
+            "--sensor",
+            "vision",
+            "--max-moves",
+            "5",
+            "--out",
+            "v",
+        ],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("v/summary.json")).unwrap()).unwrap();
+    assert_eq!(summary["sensor"], "vision");
+    assert_eq!(summary["views"].as_u64().map(|v| v >= 16), Some(true));
+    assert_eq!(summary["collisions"], 0);
+}

@@ -17,7 +17,8 @@ pub struct ExploreArgs {
     /// How to choose moves after the initial scan.
     #[arg(long, default_value = "joint")]
     strategy: String,
-    /// Sensor mode.
+    /// Sensor mode: `corners` (the thesis look-up table) or `vision` (rendered images through
+    /// the Chapter 2 pipeline).
     #[arg(long, default_value = "corners")]
     sensor: String,
     /// Seed of the simulator's noise.
@@ -81,8 +82,11 @@ fn strategy_by_name(
 pub fn explore(args: ExploreArgs) -> Result<()> {
     let explorer = ExplorerConfig::default();
     let scene = format::load(&args.scene, explorer.robot.radius_m)?;
-    if args.sensor != "corners" {
-        bail!("unknown sensor {:?} (available: corners)", args.sensor);
+    if args.sensor != "corners" && args.sensor != "vision" {
+        bail!(
+            "unknown sensor {:?} (available: corners, vision)",
+            args.sensor
+        );
     }
     if let Some(d) = args.max_distance
         && !(d.is_finite() && d >= 0.0)
@@ -150,6 +154,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         };
     }
     spec.record_replay = !args.no_replay;
+    spec.vision = args.sensor == "vision";
     let bar = indicatif::ProgressBar::new(args.max_moves.map_or(0, |m| m as u64 + 15));
     bar.set_style(
         indicatif::ProgressStyle::with_template("{spinner} {pos} moves {wide_msg}")

@@ -45,6 +45,8 @@ pub struct RunSpec {
     pub coverage: CoverageConfig,
     /// Tolerance for a mapped feature to stand for a true wall end, metres.
     pub obstacle_tolerance_m: f64,
+    /// Images and the Chapter 2 pipeline instead of the corner look-up table.
+    pub vision: bool,
     /// Record the world map's changes view by view for `replay.json` / `report.html`.
     pub record_replay: bool,
 }
@@ -62,6 +64,7 @@ impl RunSpec {
             max_distance_m: None,
             coverage: CoverageConfig::default(),
             obstacle_tolerance_m: 0.15,
+            vision: false,
             record_replay: false,
         }
     }
@@ -140,6 +143,9 @@ pub fn run(
         spec.odometry_noise,
         spec.seed ^ 0x0D0_0E7E,
     );
+    let mut vision = spec.vision.then(|| {
+        vantage_sim::sensor::vision::VisionSensor::new(robot_cfg.range_m, spec.seed ^ 0x1A_6E5)
+    });
     let mut sensor = CornerSensor::new(
         robot_cfg.fov_rad,
         robot_cfg.range_m,
@@ -170,7 +176,10 @@ pub fn run(
                     views: &mut Vec<Pose>|
      -> Result<usize> {
         let camera = robot_cfg.camera_pose(&robot.true_pose());
-        let corners = sensor.observe(scene, &camera);
+        let corners = match vision.as_mut() {
+            Some(v) => v.observe(scene, &camera, &explorer.camera_estimate()),
+            None => sensor.observe(scene, &camera),
+        };
         coverage.mark_view(&camera, robot_cfg.fov_rad, robot_cfg.range_m);
         views.push(camera);
         let update = explorer

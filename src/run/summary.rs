@@ -134,7 +134,7 @@ impl Summary {
         Self {
             scene: spec.scene.name.clone(),
             strategy: strategy.to_string(),
-            sensor: "corners".into(),
+            sensor: if spec.vision { "vision" } else { "corners" }.into(),
             seed: spec.seed,
             moves: strategy_moves,
             views: explorer.views().len(),

@@ -4,5 +4,6 @@
 
 pub mod corner;
 pub mod visibility;
+pub mod vision;
 
 pub use corner::{CornerNoise, CornerSensor};

@@ -1,0 +1,81 @@
+//! The vision sensor: the camera of Chapter 2 in the loop of Chapters 4–5.
+//!
+//! Each view renders the central scan lines of the image the true camera sees ([`crate::render`]),
+//! and the explorer's Chapter 2 pipeline ([`vantage_explorer::vision::mapper::Mapper`]) turns
+//! them into world features: vertical edges, back-projection, evidence accumulation, Cf. The
+//! features this frame saw, with Cf > 0 and within the camera's range, are handed to the explorer
+//! as corner observations relative to the camera pose it believes in — so the world map of
+//! Chapter 4 is built from images, with nothing of the scene but pixels crossing over.
+//!
+//! Pose correction (§2.7) is off here: the explorer keeps its own odometry estimate, and the
+//! mapper is given that estimate (with noise-free odometry they agree).
+
+use crate::Scene;
+use crate::render::{RenderConfig, render_scan_lines};
+use vantage_explorer::observation::CornerObservation;
+use vantage_explorer::vision::mapper::{Mapper, MapperConfig};
+use vantage_geometry::Pose;
+
+/// A camera and the Chapter 2 mapper.
+#[derive(Debug, Clone)]
+pub struct VisionSensor {
+    render: RenderConfig,
+    mapper: Mapper,
+    range_m: f64,
+    frame: u64,
+}
+
+impl VisionSensor {
+    /// A camera with the default 320-pixel, 60° intrinsics, the given range and noise seed.
+    pub fn new(range_m: f64, seed: u64) -> Self {
+        let render = RenderConfig {
+            seed,
+            ..RenderConfig::default()
+        };
+        let mapper = Mapper::new(MapperConfig {
+            correct_pose: false,
+            intrinsics: render.intrinsics,
+            ..MapperConfig::default()
+        });
+        Self {
+            render,
+            mapper,
+            range_m,
+            frame: 0,
+        }
+    }
+
+    /// Takes one image at the true camera pose and reports, relative to the believed camera
+    /// pose, the mapped features this frame saw.
+    pub fn observe(
+        &mut self,
+        scene: &Scene,
+        true_camera: &Pose,
+        believed_camera: &Pose,
+    ) -> Vec<CornerObservation> {
+        let lines = render_scan_lines(scene, true_camera, &self.render, self.frame);
+        self.frame += 1;
+        let out = self.mapper.process_frame(&lines, *believed_camera);
+        let mut seen: Vec<CornerObservation> = out
+            .features
+            .iter()
+            .filter(|f| {
+                f.cf > 0.0 && out.seen_feature_ids.contains(&f.id) && f.position.is_finite()
+            })
+            .filter_map(|f| {
+                let local = believed_camera.inverse_transform_point(f.position);
+                let range_m = local.length();
+                (range_m > 1e-6 && range_m <= self.range_m).then(|| CornerObservation {
+                    bearing_in_camera_rad: local.y.atan2(local.x),
+                    range_m,
+                })
+            })
+            .collect();
+        seen.sort_by(|a, b| {
+            a.range_m
+                .total_cmp(&b.range_m)
+                .then(a.bearing_in_camera_rad.total_cmp(&b.bearing_in_camera_rad))
+        });
+        seen
+    }
+}

@@ -9,13 +9,7 @@ pub fn moves_csv(moves: &[MoveRecord]) -> String {
         "move,scan,true_x,true_y,true_heading_deg,est_x,est_y,est_heading_deg,r_m,theta_deg,view_deg,obstacle_a,obstacle_b,oi,score,ij,io,ia,ip,candidates,new_features,collided,distance_m,area_seen_pct,obstacles_seen_pct\n",
     );
     for m in moves {
-        let part = |name: &str| {
-            m.decision
-                .parts
-                .iter()
-                .find(|(n, _)| n == name)
-                .map(|(_, v)| *v)
-        };
+        let part = |name: &str| m.decision.part(name);
         let opt = |v: Option<f64>| v.map(|v| format!("{v:.6}")).unwrap_or_default();
         let (a, b) = m
             .decision

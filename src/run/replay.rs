@@ -179,13 +179,7 @@ impl ReplayFile {
             .moves
             .iter()
             .map(|m| {
-                let part = |name: &str| {
-                    m.decision
-                        .parts
-                        .iter()
-                        .find(|(n, _)| n == name)
-                        .map(|(_, v)| *v)
-                };
+                let part = |name: &str| m.decision.part(name);
                 MoveBrief {
                     scan: m.scan,
                     label: m.decision.label.clone(),

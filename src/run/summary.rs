@@ -173,13 +173,7 @@ impl Summary {
                 .iter()
                 .filter(|m| !m.scan)
                 .map(|m| {
-                    let part = |name: &str| {
-                        m.decision
-                            .parts
-                            .iter()
-                            .find(|(n, _)| n == name)
-                            .map_or(0.0, |(_, v)| *v)
-                    };
+                    let part = |name: &str| m.decision.part(name).unwrap_or(0.0);
                     [
                         round(m.distance_m, 4),
                         round(m.area_seen_pct, 3),

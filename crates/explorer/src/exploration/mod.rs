@@ -214,9 +214,4 @@ impl Explorer {
         };
         strategy.decide(&ctx)
     }
-
-    /// Distance between two estimated positions (for callers' budgets).
-    pub fn distance(a: Vec2, b: Vec2) -> f64 {
-        (a - b).length()
-    }
 }

@@ -45,6 +45,13 @@ pub struct Decision {
     pub candidates: usize,
 }
 
+impl Decision {
+    /// The named part of the score, if the strategy reported it.
+    pub fn part(&self, name: &str) -> Option<f64> {
+        self.parts.iter().find(|(n, _)| n == name).map(|(_, v)| *v)
+    }
+}
+
 /// A way of choosing the next move after the initial scan.
 pub trait Strategy {
     /// The name used on the command line and in outputs.

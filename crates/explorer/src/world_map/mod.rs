@@ -31,7 +31,7 @@ pub use mesh::{Mesh, MeshError, Quad, edge_key};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vantage_geometry::{
-    Pose, Segment, Vec2, angle_between, segment_capsule_clearance, segments_intersect_properly,
+    Pose, Segment, Vec2, segment_capsule_clearance, segments_intersect_properly,
 };
 
 /// Settings of the world map. Defaults are documented per field.
@@ -569,20 +569,6 @@ impl WorldMap {
         let path = Segment::new(from, to);
         self.obstacles()
             .all(|l| segment_capsule_clearance(&path, &l.segment) >= radius_m)
-    }
-
-    /// The direction from a feature pair's line to a viewer, as a side: `true` for the left of
-    /// the line from `a` (lower id) to `b`.
-    pub fn side_of(line: &ConstructionLine, viewer: Vec2) -> bool {
-        line.segment.side_of(viewer) > 0.0
-    }
-
-    /// The bearing change to face `p` from `camera` (for callers' field-of-view tests).
-    pub fn bearing(camera: &Pose, p: Vec2) -> f64 {
-        angle_between(
-            camera.heading_rad,
-            (p - camera.position).y.atan2((p - camera.position).x),
-        )
     }
 }
 

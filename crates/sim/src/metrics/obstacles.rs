@@ -1,6 +1,5 @@
 //! Obstacles seen: which ground-truth walls the world map represents correctly.
 
-use crate::index::SegmentIndex;
 use crate::scene::Scene;
 use crate::sensor::visibility::line_of_sight;
 use serde::Serialize;
@@ -21,7 +20,6 @@ pub struct ObstacleScore {
 /// Which wall segments are observable: both end vertices visible (within `range_m`) from one of
 /// the reachable `samples`. Computed once per scene.
 pub fn observable_walls(scene: &Scene, samples: &[Vec2], range_m: f64) -> Vec<bool> {
-    let _index = SegmentIndex::new(scene.segments(), 1.0);
     let visible_vertex = |v: Vec2| {
         samples
             .iter()

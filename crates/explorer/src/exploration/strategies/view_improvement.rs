@@ -20,10 +20,10 @@ use crate::measures::importance::Importance;
 use crate::measures::joint::{Normalisation, joint_improvement};
 use crate::measures::obstacle_view::obstacle_view_improvement;
 use crate::view_memory::obstacle_histogram::{bin_centres, visible_bins};
-use crate::view_memory::{ObstacleHistogram, SideKey, ViewMemory, ViewMemoryConfig};
+use crate::view_memory::{ObstacleHistogram, Side, SideKey, ViewMemory, ViewMemoryConfig};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use vantage_geometry::{Pose, Vec2};
+use vantage_geometry::Vec2;
 
 /// Which measure a strategy maximises.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -183,19 +183,20 @@ impl ViewImprovement {
             }
         }
         // New sides get the initial importance times the surprise; moved lines are amplified.
-        for key in memory.obstacles().keys() {
-            let Some(line) = ctx.map.obstacles().find(|l| (l.a, l.b) == (key.0, key.1)) else {
-                continue;
-            };
-            let geom = (line.segment.a, line.segment.b);
-            if !self.importance.knows(key) {
-                self.importance.discover(*key, surprise_m2);
-            } else if let Some(old) = self.geometry.get(key)
-                && ((old.0 - geom.0).length() > 0.05 || (old.1 - geom.1).length() > 0.05)
-            {
-                self.importance.amplify(*key, surprise_m2);
+        // (The memory holds exactly the sides of the current obstacles, in this order.)
+        for line in ctx.map.obstacles() {
+            for key in [Side::Left, Side::Right].map(|side| (line.a, line.b, side)) {
+                let key = &key;
+                let geom = (line.segment.a, line.segment.b);
+                if !self.importance.knows(key) {
+                    self.importance.discover(*key, surprise_m2);
+                } else if let Some(old) = self.geometry.get(key)
+                    && ((old.0 - geom.0).length() > 0.05 || (old.1 - geom.1).length() > 0.05)
+                {
+                    self.importance.amplify(*key, surprise_m2);
+                }
+                self.geometry.insert(*key, geom);
             }
-            self.geometry.insert(*key, geom);
         }
     }
 
@@ -345,9 +346,4 @@ impl Strategy for ViewImprovement {
         self.memory = Some(memory);
         Ok(decision)
     }
-}
-
-/// The camera pose a candidate reaches (re-exported for tests and pictures).
-pub fn candidate_camera(c: &Candidate) -> Pose {
-    c.camera
 }

@@ -78,8 +78,14 @@ pub struct Candidate {
 }
 
 /// The drive direction that maximises the angle the line subtends from the end of a move of
-/// `r_m` (the opening case of Chapter 3, J2), with the end on `side`. `None` when no direction
-/// ends on that side.
+/// `r_m` (the opening case of Chapter 3, J2 = tan(ψ1 − ψ2), eq 3.12), with the end on `side`.
+/// `None` when no direction ends on that side.
+///
+/// Why not [`crate::nbv::opening_viewpoint`]: Chapter 3 has no side to end on (the far side of
+/// an obstacle is a candidate of its own here, §4.4), and it maximises the tangent, which the
+/// nbv module saturates past 90° so that every position close to a short obstacle ties. Using
+/// it where its target fell on the right side was tried: `complex` then stopped at 83 % area
+/// instead of 99.5 % (`scripts/thesis-table.sh`), so the angle itself is maximised here.
 pub fn line_viewpoint_direction(
     robot: Vec2,
     line: &ConstructionLine,

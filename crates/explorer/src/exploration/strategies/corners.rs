@@ -149,11 +149,14 @@ impl Strategy for CornersStrategy {
     }
 
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
-        let mut memory = self
-            .memory
-            .take()
-            .unwrap_or_else(|| ViewMemory::new(ViewMemoryConfig::default(), ctx.region));
-        memory.update(ctx.region, ctx.map, ctx.views, &ctx.config.robot);
+        let memory = ViewMemory::refreshed(
+            self.memory.take(),
+            ViewMemoryConfig::default(),
+            ctx.region,
+            ctx.map,
+            ctx.views,
+            &ctx.config.robot,
+        );
         if self.staleness.stalled(
             memory.area().seen_cells(),
             ctx.map.features().len(),

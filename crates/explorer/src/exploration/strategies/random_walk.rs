@@ -55,11 +55,14 @@ impl Strategy for RandomWalk {
         if self.moves >= self.budget {
             return Err(Termination::MaxMoves);
         }
-        let mut memory = self
-            .memory
-            .take()
-            .unwrap_or_else(|| ViewMemory::new(ViewMemoryConfig::default(), ctx.region));
-        memory.update(ctx.region, ctx.map, ctx.views, &ctx.config.robot);
+        let memory = ViewMemory::refreshed(
+            self.memory.take(),
+            ViewMemoryConfig::default(),
+            ctx.region,
+            ctx.map,
+            ctx.views,
+            &ctx.config.robot,
+        );
         let robot = ctx.robot.position;
         let mut chosen = None;
         for _ in 0..TRIES {

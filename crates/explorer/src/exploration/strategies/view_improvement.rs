@@ -267,11 +267,14 @@ impl Strategy for ViewImprovement {
 
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
         let robot = ctx.config.robot;
-        let mut memory = self
-            .memory
-            .take()
-            .unwrap_or_else(|| ViewMemory::new(self.memory_config, ctx.region));
-        memory.update(ctx.region, ctx.map, ctx.views, &robot);
+        let memory = ViewMemory::refreshed(
+            self.memory.take(),
+            self.memory_config,
+            ctx.region,
+            ctx.map,
+            ctx.views,
+            &robot,
+        );
         self.feed_back(ctx, &memory);
 
         // Staleness: no new feature and no growth of the believed-seen area.

@@ -3,12 +3,22 @@
 # #move=N, and checks the page's readouts (move number, area seen) against moves.csv and that
 # no JavaScript error was caught. Also saves a screenshot (report.png) in the run directory.
 #
+# The page is driven through the DevTools protocol by scripts/browser-test.mjs (Node, no
+# packages): it moves the slider, toggles every layer, reads the readouts and the candidate
+# list, and collects console errors.
+#
 # Usage: scripts/browser-test.sh [VANTAGE_BINARY]   (default: cargo's release build)
+# Environment: BROWSER_TEST_MOVE (default 20), BROWSER_TEST_SCENE (default basic),
+#   BROWSER_TEST_MAX_MOVES (default 20), BROWSER_TEST_SCREENSHOT (also save the screenshot
+#   there, e.g. docs/figures/replay.png), BROWSER_TEST_REPORT (test this report.html instead of
+#   a fresh run; checks only what needs no moves.csv), BROWSER_TEST_BENCH=1 (time seeking).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 TARGET="${CARGO_TARGET_DIR:-target}"
 BIN="${1:-$TARGET/release/vantage}"
 MOVE="${BROWSER_TEST_MOVE:-20}"
+SCENE="${BROWSER_TEST_SCENE:-basic}"
+MAX_MOVES="${BROWSER_TEST_MAX_MOVES:-20}"
 
 browser=""
 for b in chromium chromium-browser google-chrome; do
@@ -27,48 +37,50 @@ if [ -z "$browser" ]; then
   browser=chromium
 fi
 
-if [ ! -x "$BIN" ]; then
-  echo "== building $BIN (set CARGO_TARGET_DIR to reuse a build)"
-  cargo build --release --bin vantage
+if ! command -v node >/dev/null 2>&1; then
+  if [ "$(id -u)" -ne 0 ]; then
+    echo "SKIP browser test: node is not installed and we are not root to install it" >&2
+    exit 0
+  fi
+  echo "== installing nodejs (apt-get)"
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs >/dev/null \
+    || { echo "error: cannot install nodejs with apt-get (needed for the browser test)" >&2; exit 1; }
 fi
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-run="$work/run"
-"$BIN" explore --max-moves 20 --out "$run" >/dev/null
-test -s "$run/report.html" || { echo "error: no report.html written" >&2; exit 1; }
-
-chrome() {
-  timeout 90 "$browser" --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-    --disable-background-networking --disable-component-update --disable-sync \
-    --disable-dev-shm-usage --hide-scrollbars --user-data-dir="$work/profile" "$@" 2>>"$work/chrome.log"
-}
-
-url="file://$run/report.html#move=$MOVE"
-chrome --dump-dom "$url" >"$work/dom.html" || { cat "$work/chrome.log" >&2; echo "error: chromium failed" >&2; exit 1; }
-chrome --window-size=1400,850 --screenshot="$run/report.png" "$url" >/dev/null || true
 mkdir -p "$TARGET/browser-test"
-cp "$run/report.png" "$TARGET/browser-test/report.png" 2>/dev/null || true
+shot="$TARGET/browser-test/report.png"
+bench=false
+if [ -n "${BROWSER_TEST_BENCH:-}" ]; then bench=true; fi
 
-# Expected values from moves.csv (column 'move' and 'area_seen_pct').
-column() { awk -F, -v m="$MOVE" -v name="$1" 'NR==1{for(i=1;i<=NF;i++) if($i==name) c=i; next} $1==m{print $c}' "$run/moves.csv"; }
-expected_area="$(column area_seen_pct)"
-expected_obstacles="$(column obstacles_seen_pct)"
-text() { sed -n "s/.*id=\"$1\"[^>]*>\([^<]*\)<.*/\1/p" "$work/dom.html" | head -n1; }
-got_move="$(text move)"
-got_area="$(text area)"
-got_obstacles="$(text obstacles)"
-got_errors="$(text errors)"
-fail=0
-check() { if [ "$2" = "$3" ]; then echo "ok   $1 = $2"; else echo "FAIL $1: got '$2', expected '$3'"; fail=1; fi; }
-check "#move" "$got_move" "$MOVE"
-check "#area" "$got_area" "$expected_area"
-check "#obstacles" "$got_obstacles" "$expected_obstacles"
-check "#errors" "$got_errors" "errors: 0"
-grep -q 'data-ready="1"' "$work/dom.html" && echo "ok   page ready" || { echo "FAIL page did not finish its first frame"; fail=1; }
-if [ "$fail" -ne 0 ]; then
-  echo "--- dumped DOM (readouts)"; grep -o 'id="[a-z]*"[^>]*>[^<]*<' "$work/dom.html" | head -40
+if [ -n "${BROWSER_TEST_REPORT:-}" ]; then
+  report="$(cd "$(dirname "$BROWSER_TEST_REPORT")" && pwd)/$(basename "$BROWSER_TEST_REPORT")"
+  opts="{\"move\": $MOVE, \"profile\": \"$work/profile\", \"screenshot\": \"$shot\", \"bench\": $bench}"
+else
+  if [ ! -x "$BIN" ]; then
+    echo "== building $BIN (set CARGO_TARGET_DIR to reuse a build)"
+    cargo build --release --bin vantage
+  fi
+  run="$work/run"
+  "$BIN" explore --scene "$SCENE" --max-moves "$MAX_MOVES" --out "$run" >/dev/null
+  report="$run/report.html"
+  test -s "$report" || { echo "error: no report.html written" >&2; exit 1; }
+  # Expected values from moves.csv.
+  column() { awk -F, -v m="$MOVE" -v name="$1" 'NR==1{for(i=1;i<=NF;i++) if($i==name) c=i; next} $1==m{print $c}' "$run/moves.csv"; }
+  area="$(column area_seen_pct)"; obstacles="$(column obstacles_seen_pct)"; score="$(column score)"
+  [ -n "$area" ] || { echo "error: move $MOVE is not in moves.csv" >&2; exit 1; }
+  opts="{\"move\": $MOVE, \"expect\": {\"area\": \"$area\", \"obstacles\": \"$obstacles\", \"score\": $score}, \"profile\": \"$work/profile\", \"screenshot\": \"$shot\", \"bench\": $bench}"
+fi
+
+if node scripts/browser-test.mjs "$browser" "$report" "$opts"; then
+  if [ -n "${BROWSER_TEST_SCREENSHOT:-}" ]; then
+    mkdir -p "$(dirname "$BROWSER_TEST_SCREENSHOT")"
+    cp "$shot" "$BROWSER_TEST_SCREENSHOT"
+    echo "screenshot copied to $BROWSER_TEST_SCREENSHOT"
+  fi
+  echo "browser-test: 1 passed, 0 failed"
+else
   echo "browser-test: 0 passed, 1 failed"
   exit 1
 fi
-echo "browser-test: 1 passed, 0 failed"

@@ -11,6 +11,7 @@
 //! `--shard I/N` keeps every N-th run of the (deterministic) run list, starting at the I-th,
 //! so N machines can share a bench; [`merge`] joins their directories.
 
+pub mod html;
 pub mod report;
 
 use crate::run::{RunSpec, run};
@@ -171,6 +172,12 @@ impl BenchRecord {
 
 /// Runs one bench run; errors become a record with `error` set.
 pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
+    run_one_replayed(key, max_moves, None)
+}
+
+/// [`run_one`], also writing the run's replay into `bench_dir/runs/NAME/` when `bench_dir` is
+/// given (see [`html`]); a replay that cannot be written makes the run an error.
+pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>) -> BenchRecord {
     let started = std::time::Instant::now();
     let mut record = BenchRecord {
         scene: key.scene.clone(),
@@ -201,7 +208,12 @@ pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
         spec.explorer = explorer;
         spec.seed = key.seed;
         spec.max_moves = Some(max_moves);
-        run(&spec, strategy.as_mut(), |_| {})
+        spec.record_replay = bench_dir.is_some();
+        let result = run(&spec, strategy.as_mut(), |_| {})?;
+        if let Some(dir) = bench_dir {
+            html::write_run_replay(dir, &spec, &result)?;
+        }
+        Ok(result)
     })();
     match outcome {
         Ok(result) => {
@@ -269,6 +281,8 @@ pub struct BenchSpec {
     pub max_moves: usize,
     /// This machine's share.
     pub shard: Option<Shard>,
+    /// Write every run's replay (`runs/NAME/report.html`, linked from `report.html`).
+    pub replays: bool,
 }
 
 /// Runs the bench into `dir` (resuming), then writes the report. `on_done(done, total)` is
@@ -309,7 +323,7 @@ pub fn run_bench(
     let written: Result<Vec<()>> = pool.install(|| {
         todo.par_iter()
             .map(|key| {
-                let record = run_one(key, spec.max_moves);
+                let record = run_one_replayed(key, spec.max_moves, spec.replays.then_some(dir));
                 let mut line = serde_json::to_string(&record)?;
                 line.push('\n');
                 {

@@ -51,6 +51,9 @@ struct RunArgs {
     /// Run only this share of the run list: I/N (1-based).
     #[arg(long)]
     shard: Option<Shard>,
+    /// Do not write each run's replay (runs/NAME/report.html, linked from report.html).
+    #[arg(long)]
+    no_replays: bool,
 }
 
 pub fn bench(args: BenchArgs) -> Result<()> {
@@ -84,6 +87,7 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         jobs: a.jobs,
         max_moves: a.max_moves,
         shard: a.shard,
+        replays: !a.no_replays,
     };
     let bar = indicatif::ProgressBar::new(0);
     bar.set_style(
@@ -111,5 +115,6 @@ pub fn bench(args: BenchArgs) -> Result<()> {
     );
     outln!("{}", a.out.join("summary.md").display());
     outln!("{}", a.out.join("coverage.png").display());
+    outln!("{}", a.out.join(bench::html::BENCH_REPORT_FILE).display());
     Ok(())
 }

@@ -192,6 +192,7 @@ pub fn run(
     let mut record_step = |explorer: &Explorer, views: &[Pose]| {
         if let (Some(r), Some(camera)) = (recorder.as_mut(), views.last()) {
             r.record(explorer.map(), camera);
+            r.record_layers(explorer);
         }
     };
     record_step(&explorer, &true_views);

@@ -16,9 +16,31 @@
 //! steps `0..=k` in order; the report's JavaScript keeps checkpoints to seek backwards quickly.
 //!
 //! Step 0 is the initial view (before any move); step `k ≥ 1` is the view after move `k − 1`.
+//!
+//! # The view-memory layers
+//!
+//! Besides the map, each step carries the changes of the explorer's view memory (§4.3), the
+//! memory the view-improvement strategies score candidates against, kept here by the recorder
+//! itself from the explorer's map and views so that every strategy's run shows it:
+//!
+//! - the **seen-area histogram** (§4.3.2, Fig 4.6): each 0.25 m cell's count of views, stored
+//!   as a level `0` (unseen) or `1 + ⌊log₂ count⌋` (1, 2–3, 4–7, … views, at most
+//!   [`AREA_LEVELS`]). A cell's level changes a handful of times in a run, not at every view,
+//!   so the deltas stay small: step `k`'s `a` is the flat list `cell, level, cell, level, …`
+//!   of the cells whose level changed (level 0: a cell that turned out to be occluded when an
+//!   obstacle appeared, §5.2.1).
+//! - the **obstacle-view histograms** (§4.3.1, Fig 4.5): for each side of each obstacle and
+//!   each 0.25 m bin along it, which of [`VIEW_SECTORS`] equal sectors of the view angle
+//!   ξ ∈ (−90°, 90°) it was seen from, as a bit mask. Step `k`'s `h` lists the sides whose
+//!   masks changed as `[a, b, side, mask₀, mask₁, …]` (side 0 left, 1 right of a → b);
+//!   `hr` lists the sides gone, `[a, b, side]`.
+//!
+//! The grid of the area cells is in the file's header ([`AreaGrid`]).
 
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
+use vantage_explorer::exploration::Explorer;
+use vantage_explorer::view_memory::{Side, ViewMemory, ViewMemoryConfig};
 use vantage_explorer::world_map::WorldMap;
 use vantage_geometry::Pose;
 
@@ -49,6 +71,157 @@ pub struct ReplayStep {
     /// Construction lines gone since the previous step: `[a, b]`.
     #[serde(rename = "r", default, skip_serializing_if = "Vec::is_empty")]
     pub removed: Vec<[u32; 2]>,
+    /// Area cells whose histogram level changed: flat `cell, level, cell, level, …` (see the
+    /// module docs).
+    #[serde(rename = "a", default, skip_serializing_if = "Vec::is_empty")]
+    pub area: Vec<u32>,
+    /// Obstacle sides whose view-sector masks changed: `[a, b, side, mask per bin…]`.
+    #[serde(rename = "h", default, skip_serializing_if = "Vec::is_empty")]
+    pub sides: Vec<Vec<u32>>,
+    /// Obstacle sides gone since the previous step: `[a, b, side]`.
+    #[serde(rename = "hr", default, skip_serializing_if = "Vec::is_empty")]
+    pub sides_removed: Vec<[u32; 3]>,
+}
+
+/// Number of levels of the seen-area raster above "unseen": 1, 2–3, 4–7, …, ≥ 128 views.
+pub const AREA_LEVELS: u32 = 8;
+/// Number of equal sectors of the view angle ξ ∈ (−π/2, π/2) in an obstacle bin's mask.
+pub const VIEW_SECTORS: u32 = 6;
+
+/// The level of an area cell seen `count` times (see the module docs).
+pub fn area_level(count: usize) -> u32 {
+    if count == 0 {
+        0
+    } else {
+        (count.ilog2() + 1).min(AREA_LEVELS)
+    }
+}
+
+/// The sector of view angle `xi_rad` (ξ of §4.3.1), `0..VIEW_SECTORS`, from −π/2 upwards.
+pub fn view_sector(xi_rad: f64) -> u32 {
+    let t = (xi_rad + std::f64::consts::FRAC_PI_2) / std::f64::consts::PI;
+    if !t.is_finite() {
+        return 0;
+    }
+    ((t * f64::from(VIEW_SECTORS)).floor() as i64).clamp(0, i64::from(VIEW_SECTORS) - 1) as u32
+}
+
+/// An obstacle side in the replay: feature ids and `0` for left, `1` for right.
+pub type SideId = (u32, u32, u32);
+
+/// The view-memory layers at one step, in the replay's resolution.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct LayerState {
+    /// Area cell index → level (only cells with a level above 0).
+    pub area: BTreeMap<u32, u32>,
+    /// Obstacle side → sector mask per bin.
+    pub sides: BTreeMap<SideId, Vec<u32>>,
+}
+
+impl LayerState {
+    /// The layers of a view memory.
+    pub fn of(memory: &ViewMemory) -> Self {
+        let hist = memory.area();
+        let (nx, ny) = hist.dims();
+        let area = (0..nx * ny)
+            .filter_map(|i| {
+                let level = area_level(hist.directions(i).len());
+                (level > 0).then_some((i as u32, level))
+            })
+            .collect();
+        let sides = memory
+            .obstacles()
+            .iter()
+            .map(|(&(a, b, side), h)| {
+                let masks = h
+                    .bins
+                    .iter()
+                    .map(|xis| xis.iter().fold(0u32, |m, &xi| m | (1 << view_sector(xi))))
+                    .collect();
+                ((a, b, u32::from(side == Side::Right)), masks)
+            })
+            .collect();
+        Self { area, sides }
+    }
+
+    /// What changed from `self` to `now`, written into `step`.
+    fn diff_into(&self, now: &Self, step: &mut ReplayStep) {
+        for (&cell, &level) in &now.area {
+            if self.area.get(&cell) != Some(&level) {
+                step.area.extend([cell, level]);
+            }
+        }
+        for &cell in self.area.keys() {
+            if !now.area.contains_key(&cell) {
+                step.area.extend([cell, 0]);
+            }
+        }
+        for (&(a, b, side), masks) in &now.sides {
+            if self.sides.get(&(a, b, side)) != Some(masks) {
+                let mut entry = vec![a, b, side];
+                entry.extend(masks);
+                step.sides.push(entry);
+            }
+        }
+        step.sides_removed = self
+            .sides
+            .keys()
+            .filter(|k| !now.sides.contains_key(k))
+            .map(|&(a, b, side)| [a, b, side])
+            .collect();
+    }
+
+    /// Applies one step's layer changes (what the report's JavaScript does).
+    pub fn apply(&mut self, step: &ReplayStep) {
+        for pair in step.area.chunks_exact(2) {
+            if pair[1] == 0 {
+                self.area.remove(&pair[0]);
+            } else {
+                self.area.insert(pair[0], pair[1]);
+            }
+        }
+        for entry in &step.sides {
+            if let [a, b, side, masks @ ..] = entry.as_slice() {
+                self.sides.insert((*a, *b, *side), masks.to_vec());
+            }
+        }
+        for [a, b, side] in &step.sides_removed {
+            self.sides.remove(&(*a, *b, *side));
+        }
+    }
+}
+
+/// The grid of the seen-area raster: cell `i` has its lower-left corner at
+/// `origin + cell_m · (i mod nx, ⌊i / nx⌋)`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct AreaGrid {
+    /// Lower-left corner of cell 0, metres.
+    pub origin: [f64; 2],
+    /// Cell side, metres.
+    pub cell_m: f64,
+    /// Columns.
+    pub nx: usize,
+    /// Rows.
+    pub ny: usize,
+}
+
+impl AreaGrid {
+    /// The grid of a view memory's area histogram.
+    pub fn of(memory: &ViewMemory) -> Self {
+        let hist = memory.area();
+        let (nx, ny) = hist.dims();
+        let cell_m = hist.cell_m();
+        let c0 = hist.centre(0);
+        Self {
+            origin: [
+                round_to(c0.x - cell_m / 2.0, 4),
+                round_to(c0.y - cell_m / 2.0, 4),
+            ],
+            cell_m,
+            nx,
+            ny,
+        }
+    }
 }
 
 /// Records the world map's changes view by view.
@@ -57,6 +230,9 @@ pub struct ReplayRecorder {
     features: BTreeMap<u32, (i64, i64)>,
     lines: BTreeMap<(u32, u32), i64>,
     steps: Vec<ReplayStep>,
+    memory: Option<ViewMemory>,
+    layers: LayerState,
+    grid: Option<AreaGrid>,
 }
 
 impl ReplayRecorder {
@@ -77,6 +253,9 @@ impl ReplayRecorder {
             features: Vec::new(),
             lines: Vec::new(),
             removed: Vec::new(),
+            area: Vec::new(),
+            sides: Vec::new(),
+            sides_removed: Vec::new(),
         };
         for f in map.features() {
             let p = map.anchor(f.id);
@@ -108,6 +287,37 @@ impl ReplayRecorder {
         self.steps.push(step);
     }
 
+    /// Records the view-memory layers after the latest view into the step [`Self::record`]
+    /// wrote last (call it right after). The memory is the explorer's own: its map, its
+    /// estimated camera poses, default [`ViewMemoryConfig`] (as the strategies use).
+    pub fn record_layers(&mut self, explorer: &Explorer) {
+        let memory = ViewMemory::refreshed(
+            self.memory.take(),
+            ViewMemoryConfig::default(),
+            explorer.region(),
+            explorer.map(),
+            explorer.views(),
+            &explorer.config().robot,
+        );
+        let now = LayerState::of(&memory);
+        if let Some(step) = self.steps.last_mut() {
+            self.layers.diff_into(&now, step);
+        }
+        self.grid.get_or_insert_with(|| AreaGrid::of(&memory));
+        self.layers = now;
+        self.memory = Some(memory);
+    }
+
+    /// The layers as of the last [`Self::record_layers`].
+    pub fn layers(&self) -> &LayerState {
+        &self.layers
+    }
+
+    /// The grid of the seen-area layer, once layers were recorded.
+    pub fn area_grid(&self) -> Option<AreaGrid> {
+        self.grid
+    }
+
     /// The steps recorded so far.
     pub fn finish(self) -> Vec<ReplayStep> {
         self.steps
@@ -135,6 +345,29 @@ pub struct MoveBrief {
     pub ij: Option<f64>,
     /// The score the strategy maximised.
     pub score: f64,
+    /// The parts of IJ (eq 5.1), where the strategy has them: `[Io, Ia, Ip]` as computed
+    /// (eqs 4.2–4.4) and `[Ĩo, Ĩa, Ĩp]` normalised to [0, 1] (E5), 10⁻⁴.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub parts: Option<[f64; 6]>,
+    /// The best candidates considered, best first (at most [`REPLAY_CANDIDATES`]):
+    /// `[x_m, y_m, heading_rad, score, a, b]` with the obstacle's feature ids (−1 for none);
+    /// positions to the centimetre, headings to 10⁻² rad, scores to four significant digits.
+    #[serde(rename = "c", default, skip_serializing_if = "Vec::is_empty")]
+    pub considered: Vec<[f64; 6]>,
+}
+
+/// Candidates kept per move in the replay (of the strategy's up to
+/// [`vantage_explorer::exploration::strategy::MAX_CONSIDERED`]): enough to see the choice,
+/// few enough that a 10,000-move replay stays a few megabytes.
+pub const REPLAY_CANDIDATES: usize = 16;
+
+/// `v` to `digits` significant digits (0 stays 0; non-finite becomes 0).
+fn significant(v: f64, digits: i32) -> f64 {
+    if !v.is_finite() || v == 0.0 {
+        return 0.0;
+    }
+    let e = v.abs().log10().floor() as i32;
+    round_to(v, digits - 1 - e)
 }
 
 /// The contents of `replay.json`.
@@ -162,6 +395,12 @@ pub struct ReplayFile {
     pub moves: Vec<MoveBrief>,
     /// One per view: step 0 is the initial view, step `k + 1` follows move `k`.
     pub steps: Vec<ReplayStep>,
+    /// The grid of the seen-area layer (absent in replays of format 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub area_grid: Option<AreaGrid>,
+    /// Sectors of an obstacle bin's view mask ([`VIEW_SECTORS`]; 0 in replays of format 1).
+    #[serde(default)]
+    pub view_sectors: u32,
 }
 
 fn round_to(v: f64, digits: i32) -> f64 {
@@ -197,11 +436,37 @@ impl ReplayFile {
                     } else {
                         0.0
                     },
+                    parts: {
+                        let p = ["Io", "Ia", "Ip", "Io_n", "Ia_n", "Ip_n"]
+                            .map(|name| part(name).filter(|v| v.is_finite()));
+                        p.iter()
+                            .all(Option::is_some)
+                            .then(|| p.map(|v| round_to(v.unwrap_or(0.0), 4)))
+                    },
+                    considered: m
+                        .decision
+                        .considered
+                        .iter()
+                        .take(REPLAY_CANDIDATES)
+                        .map(|c| {
+                            let (a, b) = c
+                                .obstacle
+                                .map_or((-1.0, -1.0), |(a, b)| (f64::from(a), f64::from(b)));
+                            [
+                                round_to(c.target.x, 2),
+                                round_to(c.target.y, 2),
+                                round_to(c.heading_rad, 2),
+                                significant(c.score, 4),
+                                a,
+                                b,
+                            ]
+                        })
+                        .collect(),
                 }
             })
             .collect();
         Some(Self {
-            format: 1,
+            format: 2,
             scene: scene.name.clone(),
             walls: scene
                 .segments()
@@ -223,6 +488,177 @@ impl ReplayFile {
             obstacle_co: result.explorer.map().config().obstacle_co,
             moves,
             steps,
+            area_grid: Some(AreaGrid::of(&ViewMemory::new(
+                ViewMemoryConfig::default(),
+                result.explorer.region(),
+            ))),
+            view_sectors: VIEW_SECTORS,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+    use vantage_explorer::exploration::ExplorerConfig;
+    use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
+    use vantage_explorer::region::Region;
+    use vantage_sim::robot::{OdometryNoise, SimRobot};
+    use vantage_sim::scene::builtin;
+    use vantage_sim::sensor::{CornerNoise, CornerSensor};
+
+    /// The map part of a replay state: features (mm) and lines (Co in 10⁻³).
+    type MapState = (BTreeMap<u32, (i64, i64)>, BTreeMap<(u32, u32), i64>);
+
+    fn apply_map(state: &mut MapState, step: &ReplayStep) {
+        for [id, x, y] in &step.features {
+            state.0.insert(*id as u32, (mm(*x), mm(*y)));
+        }
+        for [a, b, co] in &step.lines {
+            state.1.insert((*a as u32, *b as u32), milli_co(*co));
+        }
+        for [a, b] in &step.removed {
+            state.1.remove(&(*a, *b));
+        }
+    }
+
+    fn map_state(map: &WorldMap) -> MapState {
+        let features = map
+            .features()
+            .iter()
+            .map(|f| {
+                let p = map.anchor(f.id);
+                (f.id, (mm(p.x), mm(p.y)))
+            })
+            .collect();
+        let lines = map
+            .lines()
+            .map(|l| ((l.a, l.b), milli_co(l.co)))
+            .collect();
+        (features, lines)
+    }
+
+    fn empty_step() -> ReplayStep {
+        ReplayStep {
+            view: [0.0; 3],
+            features: Vec::new(),
+            lines: Vec::new(),
+            removed: Vec::new(),
+            area: Vec::new(),
+            sides: Vec::new(),
+            sides_removed: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn levels_and_sectors() {
+        assert_eq!(
+            [0, 1, 2, 3, 4, 7, 8, 1000].map(area_level),
+            [0, 1, 2, 2, 3, 3, 4, AREA_LEVELS]
+        );
+        let half = std::f64::consts::FRAC_PI_2;
+        assert_eq!(view_sector(-half), 0);
+        assert_eq!(view_sector(-half + 1e-9), 0);
+        assert_eq!(view_sector(0.01), VIEW_SECTORS / 2);
+        assert_eq!(view_sector(half), VIEW_SECTORS - 1);
+        assert_eq!(view_sector(f64::NAN), 0);
+    }
+
+    /// Random layer states in sequence: applying each diff to the previous state gives the next.
+    #[test]
+    fn layer_deltas_rebuild_random_states() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let random_state = |rng: &mut ChaCha8Rng| {
+            let mut s = LayerState::default();
+            for _ in 0..rng.random_range(0..60) {
+                s.area
+                    .insert(rng.random_range(0..80), rng.random_range(1..=AREA_LEVELS));
+            }
+            for _ in 0..rng.random_range(0..8) {
+                let bins = rng.random_range(1..5);
+                let side = (rng.random_range(0..5), rng.random_range(5..9), rng.random_range(0..2));
+                s.sides
+                    .insert(side, (0..bins).map(|_| rng.random_range(0..64)).collect());
+            }
+            s
+        };
+        let (mut prev, mut rebuilt) = (LayerState::default(), LayerState::default());
+        for _ in 0..200 {
+            let now = random_state(&mut rng);
+            let mut step = empty_step();
+            prev.diff_into(&now, &mut step);
+            rebuilt.apply(&step);
+            assert_eq!(rebuilt, now);
+            prev = now;
+        }
+    }
+
+    /// A real exploration with sensor and odometry noise (so lines move, appear and vanish):
+    /// after every view, the state rebuilt from the deltas equals the full state computed from
+    /// scratch — the map from the explorer's map, the layers from a fresh view memory.
+    #[test]
+    fn deltas_rebuild_every_step_of_a_noisy_run() {
+        let scene = builtin::by_name("basic").expect("built-in scene");
+        let config = ExplorerConfig::default();
+        let mut robot = SimRobot::new(
+            scene.start,
+            config.robot.radius_m,
+            OdometryNoise {
+                distance_fraction: 0.03,
+                rotation_rad_per_rad: 0.02,
+            },
+            3,
+        );
+        let mut sensor = CornerSensor::new(
+            config.robot.fov_rad,
+            config.robot.range_m,
+            CornerNoise {
+                bearing_sigma_rad: 0.01,
+                range_sigma_m: 0.04,
+            },
+            3,
+        );
+        let mut explorer = Explorer::new(config, Region::new(scene.region.clone()), scene.start);
+        let mut strategy = ViewImprovement::new(Measure::Joint);
+        let mut recorder = ReplayRecorder::new();
+        let (mut map, mut layers) = (MapState::default(), LayerState::default());
+        let (mut removed_lines, mut cleared_cells, mut side_changes) = (0, 0, 0);
+        for k in 0..(config.scan_views + 25) {
+            if k > 0 {
+                let Ok(d) = explorer.next_move(&mut strategy) else {
+                    break;
+                };
+                let out = robot.execute(&scene, &d.mv);
+                explorer.apply_odometry(&out.odometry);
+            }
+            let camera = config.robot.camera_pose(&robot.true_pose());
+            explorer
+                .observe(&sensor.observe(&scene, &camera))
+                .expect("finite observations");
+            recorder.record(explorer.map(), &camera);
+            recorder.record_layers(&explorer);
+            let step = recorder.steps.last().expect("a step per view").clone();
+            removed_lines += step.removed.len();
+            cleared_cells += step.area.chunks(2).filter(|p| p[1] == 0).count();
+            side_changes += step.sides.len();
+            apply_map(&mut map, &step);
+            layers.apply(&step);
+            assert_eq!(map, map_state(explorer.map()), "map after view {k}");
+            let fresh = ViewMemory::refreshed(
+                None,
+                ViewMemoryConfig::default(),
+                explorer.region(),
+                explorer.map(),
+                explorer.views(),
+                &config.robot,
+            );
+            assert_eq!(layers, LayerState::of(&fresh), "layers after view {k}");
+            assert_eq!(&layers, recorder.layers());
+        }
+        assert!(!layers.area.is_empty() && !layers.sides.is_empty());
+        assert!(side_changes > 0);
+        println!("removed lines {removed_lines}, cleared cells {cleared_cells}");
     }
 }

@@ -43,6 +43,37 @@ pub struct Decision {
     pub parts: Vec<(String, f64)>,
     /// Candidates considered.
     pub candidates: usize,
+    /// The best candidates considered (at most [`MAX_CONSIDERED`], best first), for pictures of
+    /// the decision (report.html, thesis Figs 4.9 and 5.3). Empty for strategies without
+    /// scored candidates.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub considered: Vec<Considered>,
+}
+
+/// How many candidates a decision keeps in [`Decision::considered`].
+pub const MAX_CONSIDERED: usize = 32;
+
+/// One candidate a strategy considered: where it would have gone and how it scored.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
+pub struct Considered {
+    /// Robot position after the candidate's move, metres (world frame).
+    pub target: Vec2,
+    /// World view heading after the move, radians.
+    pub heading_rad: f64,
+    /// The score the strategy maximises (finite).
+    pub score: f64,
+    /// The obstacle (construction line) the candidate views, if any.
+    pub obstacle: Option<(FeatureId, FeatureId)>,
+}
+
+/// The best `MAX_CONSIDERED` of `scored`, best first. Non-finite scores are dropped; equal
+/// scores keep their order in `scored` (generation order), so the list is deterministic.
+pub fn top_considered(mut scored: Vec<Considered>) -> Vec<Considered> {
+    scored.retain(|c| c.score.is_finite());
+    // Stable: ties stay in generation order.
+    scored.sort_by(|p, q| q.score.total_cmp(&p.score));
+    scored.truncate(MAX_CONSIDERED);
+    scored
 }
 
 impl Decision {
@@ -59,6 +90,33 @@ pub trait Strategy {
 
     /// The next move, or why the exploration should end.
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination>;
+}
+
+#[cfg(test)]
+mod considered_tests {
+    use super::*;
+
+    fn c(score: f64, x: f64) -> Considered {
+        Considered {
+            target: Vec2::new(x, 0.0),
+            score,
+            ..Considered::default()
+        }
+    }
+
+    #[test]
+    fn top_considered_is_best_first_stable_and_bounded() {
+        let mut list: Vec<Considered> = (0..100).map(|i| c(f64::from(i % 10), f64::from(i))).collect();
+        list.push(c(f64::NAN, -1.0));
+        list.push(c(f64::INFINITY, -2.0));
+        let top = top_considered(list);
+        assert_eq!(top.len(), MAX_CONSIDERED);
+        assert!(top.iter().all(|c| c.score.is_finite()));
+        assert!(top.windows(2).all(|w| w[0].score >= w[1].score));
+        // The ten candidates scoring 9 come first, in generation order.
+        let xs: Vec<f64> = top[..10].iter().map(|c| c.target.x).collect();
+        assert_eq!(xs, (0..10).map(|k| f64::from(9 + 10 * k)).collect::<Vec<_>>());
+    }
 }
 
 /// The strategy of the first runnable job: stop after the initial scan.

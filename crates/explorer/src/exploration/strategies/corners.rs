@@ -211,6 +211,7 @@ impl Strategy for CornersStrategy {
                 ("targets".into(), targets.len() as f64),
             ],
             candidates: targets.len(),
+            considered: Vec::new(),
         })
     }
 }

@@ -527,6 +527,7 @@ impl FrontierStrategy {
                     ("goal_y".into(), goal_p.y),
                 ],
                 candidates: frontier_count,
+                considered: Vec::new(),
             });
         }
         Err(Termination::Converged)

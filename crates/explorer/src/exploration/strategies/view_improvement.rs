@@ -15,6 +15,7 @@
 use crate::exploration::Termination;
 use crate::exploration::candidates::{self, Candidate, CandidateConfig};
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
+use crate::exploration::strategy::{Considered, top_considered};
 use crate::measures::area_view::area_view_improvement;
 use crate::measures::importance::Importance;
 use crate::measures::joint::{Normalisation, joint_improvement};
@@ -296,11 +297,18 @@ impl Strategy for ViewImprovement {
             memory.config().area_cell_m,
         );
         let mut best: Option<(usize, Scored)> = None;
+        let mut considered = Vec::with_capacity(candidates.len());
         for (i, c) in candidates.iter().enumerate() {
             let s = self.score(c, &memory, &norm);
             if !s.score.is_finite() {
                 continue;
             }
+            considered.push(Considered {
+                target: c.target,
+                heading_rad: c.view_rad,
+                score: s.score,
+                obstacle: Some((c.side.0, c.side.1)),
+            });
             if best.is_none_or(|(_, b)| s.score > b.score) {
                 best = Some((i, s));
             }
@@ -345,6 +353,7 @@ impl Strategy for ViewImprovement {
                 ("r".into(), c.r_m),
             ],
             candidates: candidates.len(),
+            considered: top_considered(considered),
         };
         self.memory = Some(memory);
         Ok(decision)

@@ -60,9 +60,12 @@ function check(name, ok, detail) {
 }
 function finish(code) {
   clearTimeout(killer);
-  try { chrome.kill(); } catch (e) { /* already gone */ }
   if (code && chromeLog) console.error(chromeLog.split("\n").slice(-20).join("\n"));
-  process.exit(code);
+  // Wait for Chromium to exit, so that its profile directory can be removed after us.
+  if (chrome.exitCode !== null || chrome.signalCode !== null) process.exit(code);
+  chrome.on("exit", () => process.exit(code));
+  setTimeout(() => process.exit(code), 5000);
+  try { chrome.kill(); } catch (e) { process.exit(code); }
 }
 
 const consoleErrors = [];
@@ -120,7 +123,7 @@ async function main() {
   }
   const rows = await evaluate(`Array.from(document.querySelectorAll("#cands-body tr.cand")).map((tr) => Array.from(tr.children).map((td) => td.textContent))`);
   if (opt.expect && opt.expect.score !== undefined) {
-    check("candidate list shown", rows.length >= 1 && rows.length <= 16, `${rows.length} rows`);
+    check("candidate list shown", rows.length >= 1 && rows.length <= 12, `${rows.length} rows`);
     const best = rows.length ? parseFloat(rows[0][1]) : NaN;
     const want = opt.expect.score;
     check("best candidate's score = the move's score (moves.csv)",
@@ -155,8 +158,23 @@ async function main() {
   await evaluate(`(() => { const s = document.getElementById("slider"); s.value = String(${Number(opt.move) | 0}); s.dispatchEvent(new Event("input")); })()`);
   await frame();
   if (opt.bench) {
+    // Timings at load (before the background checkpoints) and again once they are built.
     for (const k of ["benchEndMs", "benchStepMs", "benchMeanMs", "benchMaxMs", "parseMs", "firstFrameMs"]) {
       measured[k] = Number(await evaluate(`document.body.dataset.${k}`));
+    }
+    for (let i = 0; i < 600 && !(await evaluate("document.body.dataset.checkpointsReady === '1'")); i++) {
+      await new Promise((r) => setTimeout(r, 50));
+    }
+    measured.checkpointsMs = Number(await evaluate("document.body.dataset.checkpointsMs"));
+    await evaluate(`(() => { const s = document.getElementById("slider"); s.value = "0"; s.dispatchEvent(new Event("input")); })()`);
+    await frame();
+    const after = await evaluate("window.vantageBench()");
+    for (const [k, v] of Object.entries(after)) measured["afterCheckpoints_" + k] = Number(v.toFixed(1));
+    // Seeking as a person does it, through the slider: to the end, then one step back.
+    for (const [name, to] of [["sliderToEndMs", "slider.max"], ["sliderStepMs", "String(slider.max - 1)"]]) {
+      measured[name] = Number((await evaluate(`(() => { const slider = document.getElementById("slider"), t = performance.now();
+        slider.value = ${to}; slider.dispatchEvent(new Event("input"));
+        return new Promise((r) => requestAnimationFrame(() => r(performance.now() - t))); })()`)).toFixed(1));
     }
   }
   const pageErrors = await text("errors");

@@ -353,13 +353,17 @@ pub struct MoveBrief {
     /// `[x_m, y_m, heading_rad, score, a, b]` with the obstacle's feature ids (−1 for none);
     /// positions to the centimetre, headings to 10⁻² rad, scores to four significant digits.
     #[serde(rename = "c", default, skip_serializing_if = "Vec::is_empty")]
-    pub considered: Vec<[f64; 6]>,
+    pub considered: Vec<ReplayCandidate>,
 }
 
 /// Candidates kept per move in the replay (of the strategy's up to
 /// [`vantage_explorer::exploration::strategy::MAX_CONSIDERED`]): enough to see the choice,
 /// few enough that a 10,000-move replay stays a few megabytes.
-pub const REPLAY_CANDIDATES: usize = 16;
+pub const REPLAY_CANDIDATES: usize = 12;
+
+/// A candidate in the replay: `(x_m, y_m, heading_rad, score, a, b)`, serialised as a JSON
+/// array (ids as integers, −1 for no obstacle).
+pub type ReplayCandidate = (f64, f64, f64, f64, i64, i64);
 
 /// `v` to `digits` significant digits (0 stays 0; non-finite becomes 0).
 fn significant(v: f64, digits: i32) -> f64 {
@@ -451,15 +455,15 @@ impl ReplayFile {
                         .map(|c| {
                             let (a, b) = c
                                 .obstacle
-                                .map_or((-1.0, -1.0), |(a, b)| (f64::from(a), f64::from(b)));
-                            [
+                                .map_or((-1, -1), |(a, b)| (i64::from(a), i64::from(b)));
+                            (
                                 round_to(c.target.x, 2),
                                 round_to(c.target.y, 2),
                                 round_to(c.heading_rad, 2),
                                 significant(c.score, 4),
                                 a,
                                 b,
-                            ]
+                            )
                         })
                         .collect(),
                 }

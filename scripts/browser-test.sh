@@ -10,7 +10,8 @@
 # Usage: scripts/browser-test.sh [VANTAGE_BINARY]   (default: cargo's release build)
 # Environment: BROWSER_TEST_MOVE (default 20), BROWSER_TEST_SCENE (default basic),
 #   BROWSER_TEST_MAX_MOVES (default 20), BROWSER_TEST_SCREENSHOT (also save the screenshot
-#   there, e.g. docs/figures/replay.png), BROWSER_TEST_REPORT (test this report.html instead of
+#   there, e.g. docs/figures/replay.png), BROWSER_TEST_WINDOW (default 1400x850),
+#   BROWSER_TEST_REPORT (test this report.html instead of
 #   a fresh run; checks only what needs no moves.csv), BROWSER_TEST_BENCH=1 (time seeking).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -52,11 +53,13 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$TARGET/browser-test"
 shot="$TARGET/browser-test/report.png"
 bench=false
+window="${BROWSER_TEST_WINDOW:-1400x850}"
+size="\"width\": ${window%x*}, \"height\": ${window#*x}"
 if [ -n "${BROWSER_TEST_BENCH:-}" ]; then bench=true; fi
 
 if [ -n "${BROWSER_TEST_REPORT:-}" ]; then
   report="$(cd "$(dirname "$BROWSER_TEST_REPORT")" && pwd)/$(basename "$BROWSER_TEST_REPORT")"
-  opts="{\"move\": $MOVE, \"profile\": \"$work/profile\", \"screenshot\": \"$shot\", \"bench\": $bench}"
+  opts="{\"move\": $MOVE, \"profile\": \"$work/profile\", \"screenshot\": \"$shot\", \"bench\": $bench, $size}"
 else
   if [ ! -x "$BIN" ]; then
     echo "== building $BIN (set CARGO_TARGET_DIR to reuse a build)"
@@ -70,7 +73,7 @@ else
   column() { awk -F, -v m="$MOVE" -v name="$1" 'NR==1{for(i=1;i<=NF;i++) if($i==name) c=i; next} $1==m{print $c}' "$run/moves.csv"; }
   area="$(column area_seen_pct)"; obstacles="$(column obstacles_seen_pct)"; score="$(column score)"
   [ -n "$area" ] || { echo "error: move $MOVE is not in moves.csv" >&2; exit 1; }
-  opts="{\"move\": $MOVE, \"expect\": {\"area\": \"$area\", \"obstacles\": \"$obstacles\", \"score\": $score}, \"profile\": \"$work/profile\", \"screenshot\": \"$shot\", \"bench\": $bench}"
+  opts="{\"move\": $MOVE, \"expect\": {\"area\": \"$area\", \"obstacles\": \"$obstacles\", \"score\": $score}, \"profile\": \"$work/profile\", \"screenshot\": \"$shot\", \"bench\": $bench, $size}"
 fi
 
 if node scripts/browser-test.mjs "$browser" "$report" "$opts"; then

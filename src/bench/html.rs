@@ -73,7 +73,10 @@ fn markdown_to_html(markdown: &str) -> String {
         let t = line.trim();
         if t.starts_with('|') {
             let cells: Vec<&str> = t.trim_matches('|').split('|').map(str::trim).collect();
-            if cells.iter().all(|c| c.chars().all(|ch| ch == '-' || ch == ':')) {
+            if cells
+                .iter()
+                .all(|c| c.chars().all(|ch| ch == '-' || ch == ':'))
+            {
                 continue;
             }
             let tag = if in_table { "td" } else { "th" };
@@ -271,7 +274,11 @@ svg.curves .median { stroke-width: 2.2; }
 ";
 
 /// Writes `report.html` into the bench directory; returns its path.
-pub fn write(dir: &Path, records: &[BenchRecord], strategies: &[String]) -> Result<std::path::PathBuf> {
+pub fn write(
+    dir: &Path,
+    records: &[BenchRecord],
+    strategies: &[String],
+) -> Result<std::path::PathBuf> {
     let path = dir.join(BENCH_REPORT_FILE);
     crate::output::write_atomic(&path, render(dir, records, strategies).as_bytes())?;
     Ok(path)
@@ -330,7 +337,10 @@ mod tests {
 
     #[test]
     fn run_names_are_safe_paths() {
-        assert_eq!(run_dir_name("generated:3", "joint", 2), "generated_3-joint-s2");
+        assert_eq!(
+            run_dir_name("generated:3", "joint", 2),
+            "generated_3-joint-s2"
+        );
         assert_eq!(run_dir_name("../x", "a b", 1), ".._x-a_b-s1");
         assert!(!run_dir_name("a/b\\c", "s", 1).contains(['/', '\\']));
     }
@@ -363,7 +373,8 @@ mod tests {
 
     #[test]
     fn markdown_escapes_and_tables() {
-        let html = markdown_to_html("# T <x>\n\ntext `code`\n\n| a | b |\n|---|---|\n| 1 | <2> |\n");
+        let html =
+            markdown_to_html("# T <x>\n\ntext `code`\n\n| a | b |\n|---|---|\n| 1 | <2> |\n");
         assert!(html.contains("<h2>T &lt;x&gt;</h2>"));
         assert!(html.contains("<code>code</code>"));
         assert!(html.contains("<tr><th>a</th><th>b</th></tr>"));

@@ -537,10 +537,7 @@ mod tests {
                 (f.id, (mm(p.x), mm(p.y)))
             })
             .collect();
-        let lines = map
-            .lines()
-            .map(|l| ((l.a, l.b), milli_co(l.co)))
-            .collect();
+        let lines = map.lines().map(|l| ((l.a, l.b), milli_co(l.co))).collect();
         (features, lines)
     }
 
@@ -582,7 +579,11 @@ mod tests {
             }
             for _ in 0..rng.random_range(0..8) {
                 let bins = rng.random_range(1..5);
-                let side = (rng.random_range(0..5), rng.random_range(5..9), rng.random_range(0..2));
+                let side = (
+                    rng.random_range(0..5),
+                    rng.random_range(5..9),
+                    rng.random_range(0..2),
+                );
                 s.sides
                     .insert(side, (0..bins).map(|_| rng.random_range(0..64)).collect());
             }

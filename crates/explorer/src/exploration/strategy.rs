@@ -106,7 +106,9 @@ mod considered_tests {
 
     #[test]
     fn top_considered_is_best_first_stable_and_bounded() {
-        let mut list: Vec<Considered> = (0..100).map(|i| c(f64::from(i % 10), f64::from(i))).collect();
+        let mut list: Vec<Considered> = (0..100)
+            .map(|i| c(f64::from(i % 10), f64::from(i)))
+            .collect();
         list.push(c(f64::NAN, -1.0));
         list.push(c(f64::INFINITY, -2.0));
         let top = top_considered(list);
@@ -115,7 +117,10 @@ mod considered_tests {
         assert!(top.windows(2).all(|w| w[0].score >= w[1].score));
         // The ten candidates scoring 9 come first, in generation order.
         let xs: Vec<f64> = top[..10].iter().map(|c| c.target.x).collect();
-        assert_eq!(xs, (0..10).map(|k| f64::from(9 + 10 * k)).collect::<Vec<_>>());
+        assert_eq!(
+            xs,
+            (0..10).map(|k| f64::from(9 + 10 * k)).collect::<Vec<_>>()
+        );
     }
 }
 

@@ -14,8 +14,8 @@
 
 use crate::exploration::Termination;
 use crate::exploration::candidates::{self, Candidate, CandidateConfig};
-use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::exploration::strategy::{Considered, top_considered};
+use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::measures::area_view::area_view_improvement;
 use crate::measures::importance::Importance;
 use crate::measures::joint::{Normalisation, joint_improvement};

@@ -50,7 +50,7 @@ pub fn escape(text: &str) -> String {
     out
 }
 
-/// Markdown of `summary.md` to HTML: `#` headings, `|` tables (the `|---|` rule dropped, the
+/// Markdown of `summary.md` to HTML: `#`, `##`, … headings (one level down: `#` is `<h2>`), `|` tables (the `|---|` rule dropped, the
 /// first row as the header), backquoted code, other lines as paragraphs.
 fn markdown_to_html(markdown: &str) -> String {
     let mut out = String::new();
@@ -95,8 +95,10 @@ fn markdown_to_html(markdown: &str) -> String {
             out.push_str("</table>\n");
             in_table = false;
         }
-        if let Some(h) = t.strip_prefix("# ") {
-            let _ = writeln!(out, "<h2>{}</h2>", inline(h));
+        let hashes = t.chars().take_while(|&c| c == '#').count();
+        if hashes > 0 && t[hashes..].starts_with(' ') {
+            let level = (hashes + 1).min(4);
+            let _ = writeln!(out, "<h{level}>{}</h{level}>", inline(t[hashes..].trim()));
         } else if !t.is_empty() {
             let _ = writeln!(out, "<p>{}</p>", inline(t));
         }
@@ -284,8 +286,9 @@ pub fn write(
     Ok(path)
 }
 
-/// Writes one run's replay into `bench_dir/runs/NAME/`: `summary.json`, `replay.json` and
-/// `report.html` (so `vantage report` can rebuild it).
+/// Writes one run's replay into `bench_dir/runs/NAME/`: `summary.json` and `report.html`.
+/// Not `replay.json`: the page embeds the same data, and a bench of hundreds of runs would
+/// store it twice (rerun the one run with `vantage explore` to get its files).
 pub fn write_run_replay(
     bench_dir: &Path,
     spec: &crate::run::RunSpec,
@@ -300,11 +303,9 @@ pub fn write_run_replay(
         .join(run_dir_name(&s.scene, &s.strategy, spec.seed));
     std::fs::create_dir_all(&dir)?;
     crate::output::write_json(&dir.join("summary.json"), &result.summary)?;
-    crate::output::write_atomic(
-        &dir.join("replay.json"),
-        serde_json::to_string(&replay)?.as_bytes(),
-    )?;
-    crate::report::write(&dir)?;
+    let summary = serde_json::to_value(&result.summary)?;
+    let html = crate::report::render(&summary, &replay)?;
+    crate::output::write_atomic(&dir.join(crate::report::REPORT_FILE), html.as_bytes())?;
     Ok(())
 }
 
@@ -373,9 +374,11 @@ mod tests {
 
     #[test]
     fn markdown_escapes_and_tables() {
-        let html =
-            markdown_to_html("# T <x>\n\ntext `code`\n\n| a | b |\n|---|---|\n| 1 | <2> |\n");
+        let html = markdown_to_html(
+            "# T <x>\n\n## Sub\n\ntext `code`\n\n| a | b |\n|---|---|\n| 1 | <2> |\n",
+        );
         assert!(html.contains("<h2>T &lt;x&gt;</h2>"));
+        assert!(html.contains("<h3>Sub</h3>"));
         assert!(html.contains("<code>code</code>"));
         assert!(html.contains("<tr><th>a</th><th>b</th></tr>"));
         assert!(html.contains("<tr><td>1</td><td>&lt;2&gt;</td></tr>"));

@@ -663,7 +663,8 @@ mod tests {
             assert_eq!(&layers, recorder.layers());
         }
         assert!(!layers.area.is_empty() && !layers.sides.is_empty());
-        assert!(side_changes > 0);
+        // The noise must have exercised the removals too (63 lines and 519 cells here).
+        assert!(side_changes > 0 && removed_lines > 0 && cleared_cells > 0);
         println!("removed lines {removed_lines}, cleared cells {cleared_cells}");
     }
 }

@@ -126,12 +126,12 @@ pub fn calibrate(args: CalibrateArgs) -> Result<()> {
     };
     let text = std::fs::read_to_string(chart)
         .with_context(|| format!("cannot read {}", chart.display()))?;
-    let matches = parse_chart(&text)?;
+    let matches = parse_chart(&text).with_context(|| chart.display().to_string())?;
     let config = CalibrationConfig {
         width_px: args.width,
         ..CalibrationConfig::default()
     };
-    let cal = run_calibration(&matches, &config)?;
+    let cal = run_calibration(&matches, &config).with_context(|| chart.display().to_string())?;
     outln!(
         "Ku·f = {:.3} px, U0 = {:.3} px ({} of {} matches inliers, RMS residual {:.3} px)",
         cal.ku_f_px,

@@ -25,7 +25,7 @@ pub struct ExploreArgs {
     #[arg(long, default_value_t = 1)]
     seed: u64,
     /// Stop after this many moves (after the initial scan).
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     max_moves: Option<usize>,
     /// Stop once this distance has been driven, metres.
     #[arg(long)]

@@ -260,9 +260,16 @@ pub fn mapbuild(args: MapbuildArgs) -> Result<()> {
         let scene = scene.as_ref().context("a scene is needed")?;
         source = format!("simulated straight traverse in scene {}", scene.name);
         let start = match &args.start {
-            Some(s) => parse_pose(s)?,
+            Some(s) => parse_pose(s).context("--start")?,
             None => Pose::new(4.5, 3.5, 90f64.to_radians()),
         };
+        if let Some(p) = &args.camera {
+            // Silently ignoring it would let a typo in a recorded-data command go unnoticed.
+            bail!(
+                "--camera {} applies to --frames-dir only (the simulated traverse uses --fov-deg)",
+                p.display()
+            );
+        }
         if !(args.step.is_finite() && args.step >= 0.0) || args.frames == 0 {
             bail!("--frames must be ≥ 1 and --step a distance ≥ 0");
         }

@@ -22,6 +22,7 @@
 
 pub mod exploration;
 pub mod free_space;
+pub mod fuzzing;
 pub mod measures;
 pub mod nbv;
 pub mod observation;

@@ -14,6 +14,7 @@
 //! made here. Metrics read ground truth from here too, separately from the explorer.
 
 pub mod camera_run;
+pub mod fuzzing;
 pub mod import;
 pub mod index;
 pub mod metrics;

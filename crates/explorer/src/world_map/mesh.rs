@@ -80,14 +80,24 @@ impl Mesh {
 
     /// Inserts feature `id` at `position`.
     pub fn insert(&mut self, id: FeatureId, position: Vec2) -> Result<(), MeshError> {
-        if !position.is_finite() || position.abs().max_element() > 1e9 {
+        if !position.is_finite() || position.abs().max_element() > Self::MAX_COORDINATE_M {
             return Err(MeshError::OutOfRange(id, position.x, position.y));
         }
+        // spade refuses non-zero coordinates smaller than about 1e-43 (its exact predicates
+        // would underflow); a feature a femtometre from an axis is on it (found by the
+        // `world_map` fuzz target: a subnormal coordinate left a feature out of the mesh).
+        let snap = |v: f64| {
+            if v.abs() < Self::MIN_COORDINATE_M {
+                0.0
+            } else {
+                v
+            }
+        };
         let before = self.cdt.num_vertices();
         let handle = self
             .cdt
             .insert(MeshVertex {
-                position: Point2::new(position.x, position.y),
+                position: Point2::new(snap(position.x), snap(position.y)),
                 id,
             })
             .map_err(|_| MeshError::OutOfRange(id, position.x, position.y))?;
@@ -112,10 +122,29 @@ impl Mesh {
     }
 
     /// Moves feature `id` to `position` (remove and re-insert; constraints at it are dropped).
+    ///
+    /// When the new position cannot be triangulated (out of range, or exactly on another
+    /// vertex) the vertex goes back where it was and the error is returned, so a failed move
+    /// never drops a feature from the mesh (found by the `world_map` fuzz target).
     pub fn move_vertex(&mut self, id: FeatureId, position: Vec2) -> Result<(), MeshError> {
+        let old = self.handle(id).map(|h| self.cdt.vertex(h).position());
         self.remove(id);
-        self.insert(id, position)
+        let result = self.insert(id, position);
+        if result.is_err()
+            && let Some(old) = old
+        {
+            let _ = self.insert(id, Vec2::new(old.x, old.y));
+        }
+        result
     }
+
+    /// Coordinates smaller in magnitude than this are stored as 0, metres (see
+    /// [`Mesh::insert`]).
+    pub const MIN_COORDINATE_M: f64 = 1e-30;
+
+    /// Largest coordinate magnitude the mesh accepts, metres (spade's exact predicates need
+    /// coordinates far inside the range of `f64`; no map is a million kilometres wide).
+    pub const MAX_COORDINATE_M: f64 = 1e9;
 
     fn remove(&mut self, id: FeatureId) {
         let Some(handle) = self.handles.get(id as usize).copied().flatten() else {
@@ -142,6 +171,13 @@ impl Mesh {
             .collect();
         out.sort_unstable();
         out
+    }
+
+    /// True when feature `id` is a vertex of the mesh.
+    pub fn contains(&self, id: FeatureId) -> bool {
+        self.handle(id).is_some_and(|h| {
+            h.index() < self.cdt.num_vertices() && self.cdt.vertex(h).data().id == id
+        })
     }
 
     /// True when `a–b` is an edge of the mesh.

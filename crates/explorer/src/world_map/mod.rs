@@ -153,6 +153,28 @@ pub enum MapError {
     /// An observation or pose was not finite.
     #[error("non-finite {0} given to the world map")]
     NonFinite(&'static str),
+    /// An observation lay farther from the origin than the mesh can hold
+    /// ([`Mesh::MAX_COORDINATE_M`]).
+    #[error(
+        "an observation lies beyond {} m from the origin",
+        Mesh::MAX_COORDINATE_M
+    )]
+    OutOfRange,
+    /// An observation's covariance was not symmetric positive semi-definite.
+    #[error("observation covariance {0:?} is not symmetric positive semi-definite")]
+    NotCovariance(Covariance),
+}
+
+/// True when `c` is a covariance: symmetric and positive semi-definite (within a relative
+/// tolerance of 1e-9 for rounding). Fusing with anything else (a negative variance) can throw
+/// the fused estimate arbitrarily far, which the `world_map` fuzz target found.
+pub fn is_covariance(c: &Covariance) -> bool {
+    let scale = c[0][0].abs().max(c[1][1].abs()).max(f64::MIN_POSITIVE);
+    let tol = 1e-9 * scale;
+    (c[0][1] - c[1][0]).abs() <= tol
+        && c[0][0] >= 0.0
+        && c[1][1] >= 0.0
+        && c[0][0] * c[1][1] - c[0][1] * c[1][0] >= -tol * scale
 }
 
 impl WorldMap {
@@ -238,6 +260,18 @@ impl WorldMap {
         }) {
             return Err(MapError::NonFinite("observation"));
         }
+        // Everything that can make the view fail is checked before the map changes, so a
+        // rejected view leaves the map as it was (found by the `world_map` fuzz target: a
+        // finite but huge position used to be added as a feature the mesh then refused).
+        if observations
+            .iter()
+            .any(|o| o.position.abs().max_element() > Mesh::MAX_COORDINATE_M)
+        {
+            return Err(MapError::OutOfRange);
+        }
+        if let Some(o) = observations.iter().find(|o| !is_covariance(&o.covariance)) {
+            return Err(MapError::NotCovariance(o.covariance));
+        }
         let view_index = self.views.len() as u32;
         self.views.push(MapView { camera });
         let mut update = MapUpdate::default();
@@ -312,9 +346,12 @@ impl WorldMap {
                 if let Err(MeshError::OutOfRange(..)) = self.mesh.insert(id as FeatureId, p) {
                     return Err(MapError::NonFinite("feature position"));
                 }
-            } else if (p - self.anchors[id]).length() > self.config.anchor_move_m {
+            } else if (p - self.anchors[id]).length() > self.config.anchor_move_m
+                && self.mesh.move_vertex(id as FeatureId, p).is_ok()
+            {
+                // A move the mesh refuses (the estimate landed exactly on another feature)
+                // keeps the old anchor; the next view that moves the estimate tries again.
                 self.anchors[id] = p;
-                let _ = self.mesh.move_vertex(id as FeatureId, p);
                 update.moved.push(id as FeatureId);
             }
         }
@@ -355,8 +392,8 @@ impl WorldMap {
 
     /// Data association: each observation becomes a known feature (nearest within the merge
     /// radius, each feature taking at most one observation per view, nearest pairs first), a
-    /// new feature, or — when two observations of one view lie closer than the merge radius —
-    /// a duplicate to drop.
+    /// new feature, or — when it lies within the merge radius of a feature that took another
+    /// observation, or of an earlier new one of the same view — a duplicate to drop.
     fn associate(&self, observations: &[FeatureObservation]) -> Vec<Association> {
         let r = self.config.merge_radius_m;
         let mut pairs: Vec<(f64, usize, FeatureId)> = Vec::new();
@@ -377,10 +414,18 @@ impl WorldMap {
                 taken.insert(id);
             }
         }
+        // An observation left over within the merge radius of a known feature (which took a
+        // nearer observation of this view) is a second sighting of it, not a new feature: made
+        // new, it would sit on top of the known one — exactly on it for a repeated detection,
+        // which the mesh cannot hold (found by the `world_map` fuzz target).
         let mut fresh: Vec<Vec2> = Vec::new();
         for (i, o) in observations.iter().enumerate() {
             if out[i] == Association::New {
-                if fresh.iter().any(|p| (*p - o.position).length() < r) {
+                let near_known = self
+                    .features
+                    .iter()
+                    .any(|f| (f.position - o.position).length() < r);
+                if near_known || fresh.iter().any(|p| (*p - o.position).length() < r) {
                     out[i] = Association::Duplicate;
                 } else {
                     fresh.push(o.position);

@@ -270,8 +270,28 @@ pub fn read_grid(params: &MapYaml, source: &str) -> Result<OccupancyGrid, SceneE
     if !path.is_file() {
         return Err(err(format!("{} not found", path.display())));
     }
-    let img = image::ImageReader::open(path)
-        .and_then(|r| r.with_guessed_format())
+    let bytes =
+        std::fs::read(path).map_err(|e| err(format!("cannot read {}: {e}", path.display())))?;
+    decode_grid(&bytes, params, source)
+}
+
+/// Decodes image bytes (PGM or PNG, format guessed from the content) into a grid with the
+/// pixel semantics of `params` (its `image` path is used only to name the image in errors);
+/// `source` names the YAML in errors. The path-free core of [`read_grid`], also what the fuzz
+/// targets call.
+pub fn decode_grid(
+    bytes: &[u8],
+    params: &MapYaml,
+    source: &str,
+) -> Result<OccupancyGrid, SceneError> {
+    let path = &params.image;
+    let err = |reason: String| SceneError::new(source, "image", reason);
+    let mut reader = image::ImageReader::new(std::io::Cursor::new(bytes));
+    if let Ok(format) = image::ImageFormat::from_path(path) {
+        reader.set_format(format); // the extension, unless the content says otherwise
+    }
+    let img = reader
+        .with_guessed_format()
         .map_err(|e| err(format!("cannot read {}: {e}", path.display())))?
         .decode()
         .map_err(|e| err(format!("cannot decode {}: {e}", path.display())))?;

@@ -98,7 +98,7 @@ pub fn parse_str(
     robot_radius_m: f64,
 ) -> Result<Scene, SceneError> {
     let file: SceneFile = toml::from_str(text).map_err(|e| {
-        let field = field_from_toml_error(&e);
+        let field = field_from_toml_error(&e, text);
         SceneError::new(origin, field, e.message().to_string() + &location(text, &e))
     })?;
     let region_raw = file.region.ok_or_else(|| {
@@ -306,7 +306,7 @@ fn location(text: &str, e: &toml::de::Error) -> String {
     }
 }
 
-fn field_from_toml_error(e: &toml::de::Error) -> String {
+fn field_from_toml_error(e: &toml::de::Error, text: &str) -> String {
     let msg = e.message();
     for prefix in ["unknown field `", "missing field `"] {
         if let Some(rest) = msg.strip_prefix(prefix)
@@ -315,7 +315,43 @@ fn field_from_toml_error(e: &toml::de::Error) -> String {
             return rest[..end].to_string();
         }
     }
-    "file".into()
+    e.span()
+        .and_then(|span| key_at(text, span.start))
+        .unwrap_or_else(|| "file".into())
+}
+
+/// The dotted key whose value starts at byte `offset` of a scene file — `start.position`,
+/// `wall[2].points` — read off the line's `key =` and the table header above it (`[start]`,
+/// the n-th `[[wall]]`), so that a type error names its field. `None` when the offset is not
+/// in a `key = value` line (a syntax error, a header).
+fn key_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let line_start = text.get(..offset)?.rfind('\n').map_or(0, |i| i + 1);
+    let (key, _) = text.get(line_start..offset)?.split_once('=')?;
+    let key = key.trim();
+    if key.is_empty() || !key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
+        return None;
+    }
+    let mut table: Option<String> = None;
+    let mut walls = 0usize;
+    for line in text.get(..line_start)?.lines() {
+        let line = line.trim();
+        if let Some(name) = line.strip_prefix("[[").and_then(|l| l.strip_suffix("]]")) {
+            let name = name.trim();
+            if name == "wall" {
+                table = Some(format!("wall[{walls}]"));
+                walls += 1;
+            } else {
+                table = Some(name.to_string());
+            }
+        } else if let Some(name) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
+            table = Some(name.trim().to_string());
+        }
+    }
+    Some(match table {
+        Some(t) => format!("{t}.{key}"),
+        None => key.to_string(),
+    })
 }
 
 /// Loads a scene by built-in name or file path. Map files (`.yaml`, `.json`, `.png@RES`,
@@ -453,6 +489,25 @@ points = [[3, 0], [3, 2.5]]
             ),
             "region",
             "self-intersecting",
+        );
+    }
+
+    #[test]
+    fn type_error_names_the_field() {
+        expect_err(
+            &GOOD.replace("position = [1.0, 1.0]", "position = \"here\""),
+            "start.position",
+            "invalid type",
+        );
+        expect_err(
+            &GOOD.replace("[[3, 0], [3, 2.5]]", "[[3, 0], [3, \"x\"]]"),
+            "wall[1].points",
+            "invalid type",
+        );
+        expect_err(
+            &GOOD.replace("region = [[0, 0],", "region = 5 #"),
+            "region",
+            "",
         );
     }
 

@@ -184,8 +184,11 @@ pub fn check_scene(scene: &Scene, what: &str) {
     );
 }
 
+/// A fuzz entry point: arbitrary bytes in, a panic only on a broken invariant.
+pub type Target = fn(&[u8]);
+
 /// The fuzz targets of this crate by name, for the corpus replay test.
-pub const TARGETS: [(&str, fn(&[u8])); 4] = [
+pub const TARGETS: [(&str, Target); 4] = [
     ("scene_toml", scene_toml),
     ("ros_map", ros_map),
     ("houseexpo", houseexpo),

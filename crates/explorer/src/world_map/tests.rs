@@ -128,3 +128,58 @@ proptest! {
         }
     }
 }
+
+/// Regression (fuzz target `world_map`): a feature detected twice in one view, once at its
+/// known place, used to become a second feature exactly on top of the first, which the mesh
+/// could not hold.
+#[test]
+fn a_repeated_detection_in_one_view_is_one_feature() {
+    let mut map = WorldMap::new(WorldMapConfig::default());
+    let cam = Pose::new(0.0, 0.0, 0.0);
+    map.integrate(cam, FOV, RANGE, &[obs(3.0, 0.0), obs(0.0, 3.0)])
+        .unwrap();
+    map.integrate(
+        cam,
+        FOV,
+        RANGE,
+        &[obs(3.0, 0.0), obs(3.0, 0.0), obs(3.05, 0.0)],
+    )
+    .unwrap();
+    assert_eq!(map.features().len(), 2);
+    crate::fuzzing::check_map(&map);
+}
+
+/// Regression (fuzz target `world_map`): a view the map rejects leaves it as it was; a
+/// subnormal coordinate is accepted (stored as 0 in the mesh).
+#[test]
+fn a_rejected_view_leaves_the_map_unchanged() {
+    let mut map = WorldMap::new(WorldMapConfig::default());
+    let cam = Pose::new(0.0, 0.0, 0.0);
+    map.integrate(cam, FOV, RANGE, &[obs(3.0, 0.0)]).unwrap();
+    let huge = [obs(1.0, 0.0), obs(2e9, 1.0)];
+    assert_eq!(
+        map.integrate(cam, FOV, RANGE, &huge),
+        Err(MapError::OutOfRange)
+    );
+    let mut negative = obs(1.0, 1.0);
+    negative.covariance = [[-1e-4, 0.0], [0.0, 1e-4]];
+    assert!(matches!(
+        map.integrate(cam, FOV, RANGE, &[negative]),
+        Err(MapError::NotCovariance(_))
+    ));
+    assert_eq!((map.features().len(), map.views().len()), (1, 1));
+    map.integrate(cam, FOV, RANGE, &[obs(1e-310, 2.0), obs(-2.0, 1e-300)])
+        .unwrap();
+    assert_eq!(map.features().len(), 3);
+    crate::fuzzing::check_map(&map);
+}
+
+#[test]
+fn covariances_must_be_symmetric_positive_semi_definite() {
+    assert!(is_covariance(&[[1e-4, 0.0], [0.0, 1e-4]]));
+    assert!(is_covariance(&[[0.0, 0.0], [0.0, 0.0]]));
+    assert!(is_covariance(&[[1.0, -1.0], [-1.0, 1.0]])); // singular, still PSD
+    assert!(!is_covariance(&[[1.0, 2.0], [2.0, 1.0]])); // negative eigenvalue
+    assert!(!is_covariance(&[[-1.0, 0.0], [0.0, 1.0]]));
+    assert!(!is_covariance(&[[1.0, 0.5], [0.0, 1.0]])); // not symmetric
+}

@@ -30,6 +30,9 @@ pub const BBOX_TOLERANCE_M: f64 = 0.01;
 /// Raster cell for choosing the start, metres (coarser for very large plans).
 pub const START_RASTER_M: f64 = 0.05;
 
+/// Most cells of the start raster (the cell grows until the raster fits).
+pub const START_RASTER_MAX_CELLS: f64 = 4.0e6;
+
 /// Reads and imports a HouseExpo JSON file.
 pub fn load_json(path: &Path, opts: &ImportOptions) -> Result<Scene, SceneError> {
     let source = path.display().to_string();
@@ -155,9 +158,23 @@ pub fn widest_point(poly: &[Vec2]) -> Option<Pose> {
     if !(size.x > 0.0 && size.y > 0.0) {
         return None;
     }
-    let res = START_RASTER_M.max((size.x * size.y / 4.0e6).sqrt());
-    let w = (size.x / res).ceil() as usize + 1;
-    let h = (size.y / res).ceil() as usize + 1;
+    // The cap holds for the padded raster, not just the area: for a long thin plan the "+ 1"
+    // columns dominate, and a 6 m × 95 000 km plan used to get a 16-million-cell raster and
+    // take seconds (found by the `houseexpo` fuzz target).
+    let dims = |res: f64| {
+        (
+            (size.x / res).ceil() as usize + 1,
+            (size.y / res).ceil() as usize + 1,
+        )
+    };
+    let mut res = START_RASTER_M.max((size.x * size.y / START_RASTER_MAX_CELLS).sqrt());
+    while {
+        let (w, h) = dims(res);
+        w.saturating_mul(h) as f64 > START_RASTER_MAX_CELLS
+    } {
+        res *= 1.25;
+    }
+    let (w, h) = dims(res);
     let centre =
         |c: usize, r: usize| lo + Vec2::new((c as f64 + 0.5) * res, (r as f64 + 0.5) * res);
     let mut mask = vec![false; w * h];

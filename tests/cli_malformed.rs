@@ -376,6 +376,20 @@ fn table() -> Vec<Row> {
             vec!["room.pgm", "resolution"],
         ),
         (
+            "raw image at 1e300 m per pixel",
+            vec![("room.pgm", pgm.clone())],
+            vec![
+                "scene",
+                "import",
+                "room.pgm",
+                "--resolution",
+                "1e300",
+                "--out",
+                "o.toml",
+            ],
+            vec!["room.pgm", "check the units"],
+        ),
+        (
             "truncated PGM",
             vec![("room.pgm", pgm[..30].to_vec())],
             vec![

@@ -185,9 +185,34 @@ fn fmt_num(v: f64) -> String {
     }
 }
 
+/// Largest coordinate magnitude a scene may use, metres (1000 km: far beyond any floor plan,
+/// far inside the range where areas and distances stay finite).
+pub const MAX_COORDINATE_M: f64 = 1e6;
+
 /// Checks a scene's geometry; errors name `origin` and the field.
 pub fn validate(scene: &Scene, origin: &str, robot_radius_m: f64) -> Result<(), SceneError> {
     let err = |field: String, reason: String| SceneError::new(origin, field, reason);
+    // Coordinates first: beyond this range areas and distances overflow to ∞ and NaN, which
+    // every later check would wave through (found by the `raw_image` fuzz target: an image at
+    // 1e300 m per pixel became a scene whose region area was NaN).
+    let far = |p: &Vec2| !(p.is_finite() && p.abs().max_element() <= MAX_COORDINATE_M);
+    let too_far = |p: &Vec2| {
+        format!(
+            "({}, {}) is not within {MAX_COORDINATE_M} m of the origin (check the units)",
+            p.x, p.y
+        )
+    };
+    if let Some((i, p)) = scene.region.iter().enumerate().find(|(_, p)| far(p)) {
+        return Err(err(format!("region[{i}]"), too_far(p)));
+    }
+    for (i, w) in scene.walls.iter().enumerate() {
+        if let Some((k, p)) = w.points.iter().enumerate().find(|(_, p)| far(p)) {
+            return Err(err(format!("wall[{i}].points[{k}]"), too_far(p)));
+        }
+    }
+    if far(&scene.start.position) || !scene.start.heading_rad.is_finite() {
+        return Err(err("start.position".into(), too_far(&scene.start.position)));
+    }
     if scene.region.len() < 3 {
         return Err(err(
             "region".into(),
@@ -509,6 +534,17 @@ points = [[3, 0], [3, 2.5]]
             "region",
             "",
         );
+    }
+
+    #[test]
+    fn coordinates_beyond_range_are_rejected() {
+        expect_err(
+            &GOOD.replace("[3, 2.5]", "[3, 1e300]"),
+            "wall[1].points[1]",
+            "within",
+        );
+        let huge = GOOD.replace("[6, 0], [6, 4]", "[6e300, 0], [6e300, 4]");
+        expect_err(&huge, "region[1]", "check the units");
     }
 
     #[test]

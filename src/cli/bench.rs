@@ -30,7 +30,9 @@ enum BenchCommand {
 
 #[derive(Debug, Args)]
 struct RunArgs {
-    /// `thesis` (basic, hidden-room, complex) or `generated:N` (N generated office plans).
+    /// `thesis` (basic, hidden-room, complex), `generated:N` (N generated office plans),
+    /// `shared` (every map in ../shared/data that imports) or a directory (every scene file
+    /// and importable map in it).
     #[arg(long, default_value = "thesis")]
     suite: String,
     /// Comma-separated strategy names.
@@ -80,8 +82,17 @@ pub fn bench(args: BenchArgs) -> Result<()> {
     if strategies.is_empty() {
         bail!("--strategies is empty");
     }
+    let suite = bench::resolve_suite(
+        &a.suite,
+        vantage_explorer::exploration::ExplorerConfig::default()
+            .robot
+            .radius_m,
+    )?;
+    for (file, why) in &suite.skipped {
+        eprintln!("skipped (does not import): {file}: {why}");
+    }
     let spec = BenchSpec {
-        scenes: bench::suite_scenes(&a.suite)?,
+        scenes: suite.scenes,
         strategies,
         seeds: a.seeds,
         jobs: a.jobs,

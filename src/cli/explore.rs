@@ -115,7 +115,17 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     if args.r.is_some() && args.strategy != "corners" {
         bail!("--r applies to --strategy corners only");
     }
-    let mut strategy = strategy_by_name(&args.strategy, &options, args.seed)?;
+    let mut strategy: Box<dyn Strategy> = if args.strategy == vantage_sim::oracle::NAME {
+        // The known-map bound: handed the ground truth (see vantage_sim::oracle).
+        Box::new(vantage_sim::oracle::Oracle::new(
+            scene.clone(),
+            explorer.robot,
+            vantage_sim::metrics::CoverageConfig::default(),
+            vantage_sim::oracle::OracleConfig::default(),
+        ))
+    } else {
+        strategy_by_name(&args.strategy, &options, args.seed)?
+    };
     if args.strategy == "corners" {
         // §3.5.4: "the robot's field-of-view constraint is ignored in this example".
         explorer.robot.fov_rad = std::f64::consts::TAU - 1e-6;

@@ -9,6 +9,7 @@
 //! | [`sensor`] | §1.4, §4.4 | the corner look-up-table sensor, line of sight |
 //! | [`robot`] | §2.2, §3.1 | the simulated robot: moves, bumper, odometry noise |
 //! | [`metrics`] | DESIGN.md §5 | available area, area seen, obstacles seen |
+//! | [`oracle`] | — | the known-map bound of the benchmark (sees the whole map) |
 //!
 //! The explorer (`vantage_explorer`) does not depend on this crate; it is handed observations
 //! made here. Metrics read ground truth from here too, separately from the explorer.
@@ -17,6 +18,7 @@ pub mod camera_run;
 pub mod import;
 pub mod index;
 pub mod metrics;
+pub mod oracle;
 pub mod render;
 pub mod robot;
 pub mod scene;

@@ -208,14 +208,8 @@ impl CoverageGrid {
     /// Marks what the camera at `camera` (true pose) sees with a field of view `fov_rad` and
     /// range `range_m`. Returns the number of available cells seen for the first time.
     pub fn mark_view(&mut self, camera: &Pose, fov_rad: f64, range_m: f64) -> usize {
-        let rays = ((fov_rad * range_m / (self.cell_m * 0.5)).ceil() as usize).clamp(8, 4096);
         let mut newly = Vec::new();
-        for r in 0..=rays {
-            let angle = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
-            self.march(camera.position, Vec2::from_angle(angle), range_m, |i| {
-                newly.push(i)
-            });
-        }
+        self.view_rays(camera, fov_rad, range_m, |i| newly.push(i));
         let mut count = 0;
         for i in newly {
             if !self.seen[i] {
@@ -227,6 +221,41 @@ impl CoverageGrid {
             }
         }
         count
+    }
+
+    /// The rays of one view, as [`Self::mark_view`] casts them: every cell each ray enters
+    /// before a wall or the range (cells may repeat across rays).
+    fn view_rays(&self, camera: &Pose, fov_rad: f64, range_m: f64, mut visit: impl FnMut(usize)) {
+        let rays = ((fov_rad * range_m / (self.cell_m * 0.5)).ceil() as usize).clamp(8, 4096);
+        for r in 0..=rays {
+            let angle = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
+            self.march(camera.position, Vec2::from_angle(angle), range_m, &mut visit);
+        }
+    }
+
+    /// The available cells (sorted indices) a camera at `camera` would see — exactly those
+    /// [`Self::mark_view`] would count — without marking them. For planners that know the
+    /// ground truth (the oracle bound, [`crate::oracle`]).
+    pub fn view_cells(&self, camera: &Pose, fov_rad: f64, range_m: f64) -> Vec<u32> {
+        let mut cells = Vec::new();
+        self.view_rays(camera, fov_rad, range_m, |i| {
+            if self.available[i] {
+                cells.push(i as u32);
+            }
+        });
+        cells.sort_unstable();
+        cells.dedup();
+        cells
+    }
+
+    /// Number of grid cells (the range of the indices [`Self::view_cells`] returns).
+    pub fn cell_count(&self) -> usize {
+        self.available.len()
+    }
+
+    /// Number of available cells.
+    pub fn available_count(&self) -> usize {
+        self.available_count
     }
 
     /// Area seen, percent of the available area.

@@ -14,14 +14,14 @@
 pub mod html;
 pub mod report;
 
-use crate::run::{RunSpec, run};
+use crate::run::{RunSpec, SceneTruth, run_with_truth};
 use anyhow::{Context, Result, anyhow, bail};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::io::Write;
 use std::path::Path;
-use std::sync::Mutex;
+use std::sync::{Arc, Mutex, OnceLock};
 use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
 use vantage_sim::oracle;
 use vantage_sim::scene::format;
@@ -268,24 +268,92 @@ pub fn strategy_names() -> Vec<&'static str> {
 }
 
 /// A strategy by name for a run of `scene`: the explorer's strategies see only what the robot
-/// observes; `oracle` ([`vantage_sim::oracle`]) is handed the ground-truth scene — it is the
-/// known-map bound, not an explorer.
+/// observes; `oracle` ([`vantage_sim::oracle`]) is handed the ground-truth scene (and the
+/// run's coverage grid) — it is the known-map bound, not an explorer.
 pub fn strategy_for(
     name: &str,
     seed: u64,
     scene: &vantage_sim::Scene,
     explorer: &ExplorerConfig,
-    spec: &RunSpec,
+    truth: &SceneTruth,
 ) -> Option<Box<dyn Strategy>> {
     if name == oracle::NAME {
-        return Some(Box::new(oracle::Oracle::new(
-            scene.clone(),
-            explorer.robot,
-            spec.coverage,
-            oracle::OracleConfig::default(),
-        )));
+        return Some(Box::new(
+            oracle::Oracle::new(
+                scene.clone(),
+                explorer.robot,
+                vantage_sim::metrics::CoverageConfig::default(),
+                oracle::OracleConfig::default(),
+            )
+            .with_coverage_grid(truth.coverage.clone()),
+        ));
     }
     strategies::by_name_seeded(name, seed)
+}
+
+/// A loaded scene and its truth ([`SceneTruth`]), shared by the runs of one scene.
+#[derive(Debug)]
+struct Prepared {
+    scene: vantage_sim::Scene,
+    truth: SceneTruth,
+}
+
+type Slot = Arc<OnceLock<std::result::Result<Arc<Prepared>, String>>>;
+
+/// Scenes loaded and measured once for all their runs (import, coverage grid, observable
+/// walls: most of a run's cost on a large map). A scene is dropped when its last run is done.
+#[derive(Debug, Default)]
+pub struct SceneCache {
+    slots: Mutex<BTreeMap<String, (Slot, usize)>>,
+}
+
+impl SceneCache {
+    /// A cache expecting these runs (each scene is kept until its runs are done).
+    pub fn for_runs(keys: &[RunKey]) -> Self {
+        let mut slots = BTreeMap::new();
+        for k in keys {
+            slots
+                .entry(k.scene.clone())
+                .or_insert_with(|| (Slot::default(), 0))
+                .1 += 1;
+        }
+        Self {
+            slots: Mutex::new(slots),
+        }
+    }
+
+    fn get(&self, scene: &str, explorer: &ExplorerConfig) -> Result<Arc<Prepared>> {
+        let slot = {
+            let mut slots = self.slots.lock().map_err(|_| anyhow!("scene cache lock"))?;
+            slots
+                .entry(scene.to_string())
+                .or_insert_with(|| (Slot::default(), 1))
+                .0
+                .clone()
+        };
+        slot.get_or_init(|| {
+            let loaded = format::load(scene, explorer.robot.radius_m).map_err(|e| e.to_string())?;
+            let mut spec = RunSpec::new(loaded.clone());
+            spec.explorer = *explorer;
+            Ok(Arc::new(Prepared {
+                truth: SceneTruth::new(&spec),
+                scene: loaded,
+            }))
+        })
+        .clone()
+        .map_err(|e| anyhow!(e))
+    }
+
+    fn done(&self, scene: &str) {
+        if let Ok(mut slots) = self.slots.lock()
+            && let Some((_, left)) = slots.get_mut(scene)
+        {
+            *left = left.saturating_sub(1);
+            if *left == 0 {
+                slots.remove(scene);
+            }
+        }
+    }
 }
 
 /// Runs one bench run; errors become a record with `error` set.
@@ -296,6 +364,16 @@ pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
 /// [`run_one`], also writing the run's replay into `bench_dir/runs/NAME/` when `bench_dir` is
 /// given (see [`html`]); a replay that cannot be written makes the run an error.
 pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>) -> BenchRecord {
+    run_one_cached(key, max_moves, &SceneCache::default(), bench_dir)
+}
+
+/// [`run_one_replayed`] with scenes shared through `cache`.
+pub fn run_one_cached(
+    key: &RunKey,
+    max_moves: usize,
+    cache: &SceneCache,
+    bench_dir: Option<&Path>,
+) -> BenchRecord {
     let started = std::time::Instant::now();
     let mut record = BenchRecord {
         scene: key.scene.clone(),
@@ -319,20 +397,27 @@ pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>
     };
     let outcome = (|| -> Result<_> {
         let explorer = ExplorerConfig::default();
-        let scene = format::load(&key.scene, explorer.robot.radius_m)?;
-        let mut spec = RunSpec::new(scene.clone());
-        let mut strategy = strategy_for(&key.strategy, key.seed, &scene, &explorer, &spec)
-            .ok_or_else(|| anyhow!("unknown strategy {:?}", key.strategy))?;
+        let prepared = cache.get(&key.scene, &explorer)?;
+        let mut strategy = strategy_for(
+            &key.strategy,
+            key.seed,
+            &prepared.scene,
+            &explorer,
+            &prepared.truth,
+        )
+        .ok_or_else(|| anyhow!("unknown strategy {:?}", key.strategy))?;
+        let mut spec = RunSpec::new(prepared.scene.clone());
         spec.explorer = explorer;
         spec.seed = key.seed;
         spec.max_moves = Some(max_moves);
         spec.record_replay = bench_dir.is_some();
-        let result = run(&spec, strategy.as_mut(), |_| {})?;
+        let result = run_with_truth(&spec, &prepared.truth, strategy.as_mut(), |_| {})?;
         if let Some(dir) = bench_dir {
             html::write_run_replay(dir, &spec, &result)?;
         }
         Ok(result)
     })();
+    cache.done(&key.scene);
     match outcome {
         Ok(result) => {
             let s = &result.summary;
@@ -429,6 +514,7 @@ pub fn run_bench(
         .filter(|k| !done.contains(k))
         .collect();
     on_start(todo.len());
+    let cache = SceneCache::for_runs(&todo);
     let file = std::fs::OpenOptions::new()
         .create(true)
         .append(true)
@@ -441,7 +527,8 @@ pub fn run_bench(
     let written: Result<Vec<()>> = pool.install(|| {
         todo.par_iter()
             .map(|key| {
-                let record = run_one_replayed(key, spec.max_moves, spec.replays.then_some(dir));
+                let record =
+                    run_one_cached(key, spec.max_moves, &cache, spec.replays.then_some(dir));
                 let mut line = serde_json::to_string(&record)?;
                 line.push('\n');
                 {

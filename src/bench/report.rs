@@ -102,6 +102,7 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
         }
         let _ = writeln!(out, "{row}");
     }
+    out.push_str(&ratios_markdown(records, strategies));
     let errors: Vec<&BenchRecord> = records.iter().filter(|r| r.error.is_some()).collect();
     if !errors.is_empty() {
         let _ = writeln!(out, "\n## Errors\n");
@@ -115,6 +116,92 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
                 r.error.as_deref().unwrap_or("")
             );
         }
+    }
+    out
+}
+
+/// The reference strategies of the ratio table: the known-map bound and the classic peer.
+pub const RATIO_REFERENCES: [&str; 2] = ["oracle", "frontier"];
+
+/// Median distance to 95 % of a strategy's runs that reached it, and how many did of how many.
+pub fn median_d95(records: &[BenchRecord], strategy: &str) -> (Option<f64>, usize, usize) {
+    let rs: Vec<&BenchRecord> = records.iter().filter(|r| r.strategy == strategy).collect();
+    let d: Vec<f64> = rs.iter().filter_map(|r| r.distance_to_95).collect();
+    (quartiles(&d).map(|q| q.1), d.len(), rs.len())
+}
+
+/// Per-scene ratios of `strategy`'s median distance to 95 % over `reference`'s, on the scenes
+/// where both reached 95 %.
+pub fn scene_ratios(records: &[BenchRecord], strategy: &str, reference: &str) -> Vec<f64> {
+    let scenes: std::collections::BTreeSet<&str> =
+        records.iter().map(|r| r.scene.as_str()).collect();
+    let med = |s: &str, scene: &str| {
+        let d: Vec<f64> = records
+            .iter()
+            .filter(|r| r.strategy == s && r.scene == scene)
+            .filter_map(|r| r.distance_to_95)
+            .collect();
+        quartiles(&d).map(|q| q.1)
+    };
+    scenes
+        .into_iter()
+        .filter_map(|scene| match (med(strategy, scene), med(reference, scene)) {
+            (Some(a), Some(b)) if b > 1e-9 => Some(a / b),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The ratio table: each strategy's median distance to 95 % over the oracle's and over
+/// frontier's — as a ratio of the pooled medians, and as the median of per-scene ratios (scenes
+/// where both reached 95 %, counted). Empty when neither reference is in the records.
+pub fn ratios_markdown(records: &[BenchRecord], strategies: &[String]) -> String {
+    let refs: Vec<&str> = RATIO_REFERENCES
+        .iter()
+        .copied()
+        .filter(|r| records.iter().any(|x| x.strategy == *r))
+        .collect();
+    if refs.is_empty() {
+        return String::new();
+    }
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "\n## Distance to 95 % relative to the references\n\n`pooled`: the strategy's median \
+         d→95 % (its runs that reached 95 %) over the reference's; `per scene`: the median over \
+         scenes of the per-scene ratio, on the n scenes where both reached 95 %. Below 1: \
+         shorter than the reference.\n"
+    );
+    let mut header = "| strategy | reached 95 % | median d→95 % |".to_string();
+    let mut rule = "|---|---|---|".to_string();
+    for r in &refs {
+        header.push_str(&format!(" ÷ {r} pooled | ÷ {r} per scene (n) |"));
+        rule.push_str("---|---|");
+    }
+    let _ = writeln!(out, "{header}\n{rule}");
+    for s in strategies {
+        let (m, k, n) = median_d95(records, s);
+        if n == 0 {
+            continue;
+        }
+        let mut row = format!(
+            "| {s} | {k}/{n} | {} |",
+            m.map_or("—".to_string(), |m| format!("{m:.1}"))
+        );
+        for r in &refs {
+            let (rm, _, _) = median_d95(records, r);
+            let pooled = match (m, rm) {
+                (Some(a), Some(b)) if b > 1e-9 => format!("{:.2}", a / b),
+                _ => "—".into(),
+            };
+            let per = scene_ratios(records, s, r);
+            let per_scene = match quartiles(&per) {
+                Some((_, med, _)) => format!("{med:.2} ({})", per.len()),
+                None => "— (0)".into(),
+            };
+            row.push_str(&format!(" {pooled} | {per_scene} |"));
+        }
+        let _ = writeln!(out, "{row}");
     }
     out
 }
@@ -239,5 +326,48 @@ mod tests {
         assert_eq!(area_at(&c, 0.5), 50.0);
         assert_eq!(area_at(&c, 2.9), 70.0);
         assert_eq!(area_at(&c, 10.0), 90.0);
+    }
+
+    fn rec(scene: &str, strategy: &str, d95: Option<f64>) -> BenchRecord {
+        BenchRecord {
+            scene: scene.into(),
+            strategy: strategy.into(),
+            seed: 1,
+            error: None,
+            terminated: "Converged".into(),
+            moves: 1,
+            distance_m: d95.unwrap_or(1.0),
+            area_seen_pct: 99.0,
+            obstacles_seen_pct: 0.0,
+            collisions: 0,
+            distance_to_90: d95,
+            distance_to_95: d95,
+            distance_to_99: None,
+            decisions: 1,
+            planning_ms_median: 0.0,
+            planning_ms_p99: 0.0,
+            wall_s: 0.0,
+            curve: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn ratios_to_the_references() {
+        let records = vec![
+            rec("a", "oracle", Some(10.0)),
+            rec("b", "oracle", Some(20.0)),
+            rec("a", "joint", Some(15.0)),
+            rec("b", "joint", None),
+            rec("a", "frontier", Some(30.0)),
+            rec("b", "frontier", Some(30.0)),
+        ];
+        assert_eq!(median_d95(&records, "joint"), (Some(15.0), 1, 2));
+        assert_eq!(scene_ratios(&records, "joint", "oracle"), vec![1.5]);
+        assert_eq!(scene_ratios(&records, "frontier", "oracle"), vec![3.0, 1.5]);
+        let names: Vec<String> = ["joint", "frontier", "oracle"].map(String::from).to_vec();
+        let md = ratios_markdown(&records, &names);
+        // joint: 15 / median(10, 20) = 1.00 pooled; 1.5 on the one scene both reached.
+        assert!(md.contains("| joint | 1/2 | 15.0 | 1.00 | 1.50 (1) | 0.50 | 0.50 (1) |"), "{md}");
+        assert!(ratios_markdown(&records[2..4], &names).is_empty());
     }
 }

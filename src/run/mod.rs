@@ -128,9 +128,50 @@ impl Timing {
 /// A hard ceiling on moves when the caller gives none, so that no strategy can loop forever.
 pub const MOVE_CEILING: usize = 100_000;
 
+/// The ground truth a run measures against that depends only on the scene, the robot and the
+/// coverage settings: the coverage grid (available area) and which walls are observable.
+/// Computing it is most of a run's cost on a large map, so a bench computes it once per scene
+/// and hands it to [`run_with_truth`].
+#[derive(Debug, Clone)]
+pub struct SceneTruth {
+    /// The coverage grid with nothing seen yet.
+    pub coverage: CoverageGrid,
+    /// Per wall segment: observable from some reachable position.
+    pub observable: Vec<bool>,
+}
+
+impl SceneTruth {
+    /// Computes the truth of `spec`'s scene.
+    pub fn new(spec: &RunSpec) -> Self {
+        let robot_cfg = spec.explorer.robot;
+        let coverage = CoverageGrid::new(
+            &spec.scene,
+            robot_cfg.radius_m,
+            robot_cfg.range_m,
+            spec.coverage,
+        );
+        let observable = observable_walls(&spec.scene, coverage.samples(), robot_cfg.range_m);
+        Self {
+            coverage,
+            observable,
+        }
+    }
+}
+
 /// Runs one exploration. `on_move` is called after every move (progress bars, logs).
 pub fn run(
     spec: &RunSpec,
+    strategy: &mut dyn Strategy,
+    on_move: impl FnMut(&MoveRecord),
+) -> Result<RunResult> {
+    run_with_truth(spec, &SceneTruth::new(spec), strategy, on_move)
+}
+
+/// [`run`] with the scene's truth already computed (it must be of `spec`'s scene, robot and
+/// coverage settings).
+pub fn run_with_truth(
+    spec: &RunSpec,
+    truth: &SceneTruth,
     strategy: &mut dyn Strategy,
     mut on_move: impl FnMut(&MoveRecord),
 ) -> Result<RunResult> {
@@ -152,9 +193,8 @@ pub fn run(
         spec.corner_noise,
         spec.seed ^ 0x5E_4502,
     );
-    let mut coverage =
-        CoverageGrid::new(scene, robot_cfg.radius_m, robot_cfg.range_m, spec.coverage);
-    let observable = observable_walls(scene, coverage.samples(), robot_cfg.range_m);
+    let mut coverage = truth.coverage.clone();
+    let observable = truth.observable.clone();
     let mut explorer = Explorer::new(
         spec.explorer,
         Region::new(scene.region.clone()),

@@ -11,7 +11,9 @@
 
 use super::feature::FeatureId;
 use std::collections::BTreeMap;
-use vantage_geometry::{Segment, Vec2, segment_capsule_clearance, segments_intersect_properly};
+use vantage_geometry::{
+    Segment, Vec2, distance_point_segment, segment_capsule_clearance, segments_intersect_properly,
+};
 
 /// A sight line must come from a feature at least this confident to clear a pair.
 pub const CLEARING_CONFIDENCE: f64 = 0.3;
@@ -82,7 +84,15 @@ impl PairWalls {
     }
 
     /// True when a disc of `radius_m` moving from `from` to `to` keeps `radius_m` from every
-    /// never-crossed pair.
+    /// never-crossed pair — or, for a pair already closer than `radius_m` to `from`, moves away
+    /// from it (as the bumper allows, `vantage_geometry::disc_sweep_time_of_impact`).
+    ///
+    /// Without the second clause a pair passing between the body fraction the robot has
+    /// swept (`add_body`) and `radius_m` from the robot blocks every move, and the robot is
+    /// trapped where it stands (seen on real maps, `vantage bench --suite shared`). The
+    /// distance from a point moving along a line to a segment is convex in the distance
+    /// travelled, so it never drops below its start value exactly when its derivative at the
+    /// start is not negative.
     pub fn path_is_clear(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
         let path = Segment::new(from, to);
         let lo = from.min(to) - Vec2::splat(radius_m);
@@ -94,6 +104,7 @@ impl PairWalls {
                 || slo.x > hi.x
                 || slo.y > hi.y
                 || segment_capsule_clearance(&path, s) >= radius_m
+                || moves_away(s, from, to, radius_m)
         })
     }
 
@@ -105,5 +116,53 @@ impl PairWalls {
     /// True when no pair is tracked.
     pub fn is_empty(&self) -> bool {
         self.open.is_empty()
+    }
+}
+
+/// True when `from` is within `radius_m` of `pair` and the straight move to `to` never gets
+/// closer to it than at `from` (moving away, or along it).
+fn moves_away(pair: &Segment, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+    let start = distance_point_segment(from, pair);
+    if start >= radius_m {
+        return false;
+    }
+    let d = to - from;
+    if d.length_squared() < 1e-18 {
+        return true;
+    }
+    // The closest point of the pair to `from`, and the first-order change of distance.
+    let delta = pair.delta();
+    let len2 = delta.length_squared();
+    let t = if len2 > 0.0 {
+        ((from - pair.a).dot(delta) / len2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let closest = pair.a + delta * t;
+    let away = from - closest;
+    if away.length_squared() < 1e-18 {
+        return false; // on the pair: no direction is away
+    }
+    // Convexity: the minimum over the move is at `from` iff the derivative there is ≥ 0.
+    away.dot(d) >= 0.0 && segment_capsule_clearance(&Segment::new(from, to), pair) >= start - 1e-9
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pair_close_to_the_robot_blocks_moves_towards_it_only() {
+        let mut p = PairWalls::new(10.0);
+        let (a, b): (FeatureId, FeatureId) = (0, 1);
+        p.add_feature(a, Vec2::new(-2.0, 0.27), &[], &[], &[]);
+        p.add_feature(b, Vec2::new(2.0, 0.27), &[(a, Vec2::new(-2.0, 0.27))], &[], &[]);
+        assert_eq!(p.len(), 1);
+        let at = Vec2::ZERO;
+        assert!(p.path_is_clear(at, Vec2::new(0.0, -1.0), 0.3), "away");
+        assert!(p.path_is_clear(at, Vec2::new(1.0, -0.1), 0.3), "away and along");
+        assert!(!p.path_is_clear(at, Vec2::new(0.0, 1.0), 0.3), "through it");
+        assert!(!p.path_is_clear(at, Vec2::new(1.0, 0.05), 0.3), "closer");
+        assert!(!p.path_is_clear(Vec2::new(0.0, -1.0), Vec2::new(0.0, 0.0), 0.3), "arriving");
     }
 }

@@ -14,17 +14,20 @@
 //! 1. **Free space** ([`grid`]): the cells the robot's centre may occupy with a margin, on a
 //!    0.1 m grid, connected to the robot.
 //! 2. **Candidates**: free cells on a stride of [`OracleConfig::stride_m`] (coarser on large
-//!    maps, at most [`OracleConfig::max_positions`]), each with
-//!    [`OracleConfig::headings`] headings. A candidate's view is exactly what the coverage
-//!    metric would count for its camera pose ([`CoverageGrid::view_cells`]: the sim's
-//!    visibility, limited by field of view and range).
-//! 3. **Greedy set cover** ([`cover`]) of the available area, starting from what the initial
-//!    scan saw, until [`OracleConfig::target_pct`] (99 %) is covered or no view adds anything.
+//!    maps, at most about [`OracleConfig::max_positions`]), each with
+//!    [`OracleConfig::headings`] headings. A view is exactly what the coverage metric would
+//!    count for its camera pose ([`CoverageGrid::view_cells`]: the sim's visibility, limited by
+//!    field of view and range). Turning costs no distance, so a position stands for the union
+//!    of its headings' views.
+//! 3. **Greedy set cover** ([`cover`]) of the available area by positions, starting from what
+//!    the initial scan saw, until [`OracleConfig::target_pct`] (99 %) is covered or no position
+//!    adds anything.
 //! 4. **Tour** ([`tour`]): nearest neighbour then 2-opt over the free-space path lengths
-//!    between the chosen poses, starting at the robot.
+//!    between the chosen positions, starting at the robot.
 //! 5. **Driving**: each leg's grid path is pulled into straight drives that keep the robot's
-//!    radius plus [`grid::DRIVE_MARGIN_M`] from every wall; the last drive of a leg ends with
-//!    a turn to the view's heading. One drive is one move. When the tour is done the run ends
+//!    radius plus [`grid::DRIVE_MARGIN_M`] from every wall; on arrival the robot turns, one
+//!    move per heading, to the headings that still add cells (most first), skipping a visit
+//!    that adds none. One drive or turn is one move. When the tour is done the run ends
 //!    ([`Termination::Converged`]).
 //!
 //! A bound, not an optimum: greedy cover and 2-opt are approximations, and the candidates are
@@ -106,6 +109,7 @@ pub struct Oracle {
     config: OracleConfig,
     plan: Option<OraclePlan>,
     drives: VecDeque<Drive>,
+    grid: Option<CoverageGrid>,
 }
 
 impl Oracle {
@@ -119,7 +123,15 @@ impl Oracle {
             config,
             plan: None,
             drives: VecDeque::new(),
+            grid: None,
         }
+    }
+
+    /// Uses `grid` (the run's coverage grid, nothing seen yet) instead of computing it again;
+    /// it must be of the same scene, robot and coverage settings.
+    pub fn with_coverage_grid(mut self, grid: CoverageGrid) -> Self {
+        self.grid = Some(grid);
+        self
     }
 
     /// The plan, once the first decision has made it.
@@ -131,7 +143,10 @@ impl Oracle {
     /// `views`). `None` when the robot has no free space around it.
     fn make_plan(&mut self, robot: Pose, views: &[Pose]) -> Option<()> {
         let r = self.robot;
-        let coverage = CoverageGrid::new(&self.scene, r.radius_m, r.range_m, self.coverage);
+        let coverage = match self.grid.take() {
+            Some(g) => g,
+            None => CoverageGrid::new(&self.scene, r.radius_m, r.range_m, self.coverage),
+        };
         let index = SegmentIndex::new(self.scene.segments(), 1.0);
         let grid = grid::PathGrid::new(
             &self.scene,
@@ -158,17 +173,32 @@ impl Oracle {
             cells.push(grid.start_cell());
         }
         let positions: Vec<Vec2> = cells.iter().map(|&c| grid.centre(c)).collect();
-        let poses = cover::candidate_poses(&positions, self.config.headings);
+        let headings = self.config.headings.max(1);
         let view_of = |p: &Pose| coverage.view_cells(&r.camera_pose(p), r.fov_rad, r.range_m);
-        let candidate_views: Vec<Vec<u32>> = poses.iter().map(view_of).collect();
+        // Rotating costs no distance, so a position covers what all its headings see: the
+        // cover picks positions by their full turn, and each visit then turns only to the
+        // headings that still add cells.
+        let position_views: Vec<Vec<u32>> = positions
+            .iter()
+            .map(|&p| {
+                let mut all: Vec<u32> = cover::candidate_poses(&[p], headings)
+                    .iter()
+                    .flat_map(view_of)
+                    .collect();
+                all.sort_unstable();
+                all.dedup();
+                all
+            })
+            .collect();
         let seen: Vec<Vec<u32>> = views
             .iter()
             .map(|cam| coverage.view_cells(cam, r.fov_rad, r.range_m))
             .collect();
-        let chosen = cover::greedy_cover(&coverage, &candidate_views, &seen, self.config.target_pct);
-        // Tour over node 0 = the robot's cell and the chosen poses.
+        let chosen = cover::greedy_cover(&coverage, &position_views, &seen, self.config.target_pct);
+        drop(position_views);
+        // Tour over node 0 = the robot's cell and the chosen positions.
         let mut node_cells = vec![grid.start_cell()];
-        node_cells.extend(chosen.chosen.iter().map(|&i| cells[i / self.config.headings.max(1)]));
+        node_cells.extend(chosen.chosen.iter().map(|&i| cells[i]));
         let n = node_cells.len();
         let mut d = vec![f64::INFINITY; n * n];
         for (a, &ca) in node_cells.iter().enumerate() {
@@ -187,8 +217,13 @@ impl Oracle {
         }
         let order = tour::tour(&d, n);
         let tour_m = tour::length(&order, &d, n);
+        // What is covered as the tour goes (the scan first), to pick each visit's headings.
+        let mut covered = vec![false; coverage.cell_count()];
+        for c in seen.iter().flatten() {
+            covered[*c as usize] = true;
+        }
         // Drives: to the start cell first (it may be off the robot's exact position), then
-        // leg by leg.
+        // leg by leg, then the turns of each visit.
         let mut drives = VecDeque::new();
         let start_centre = grid.centre(grid.start_cell());
         if (start_centre - robot.position).length() > 1e-9 {
@@ -200,32 +235,67 @@ impl Oracle {
         let mut ordered_poses = Vec::new();
         let mut at_cell = grid.start_cell();
         for &node in order.iter().skip(1) {
-            let pose = poses[chosen.chosen[node - 1]];
-            ordered_poses.push(pose);
             let target = node_cells[node];
-            let from = grid.centre(at_cell);
-            if target == at_cell {
-                drives.push_back(Drive {
-                    to: from,
-                    view_rad: Some(pose.heading_rad),
-                });
-                continue;
+            let position = grid.centre(target);
+            // The visit's headings, most new cells first, while any adds a cell.
+            let mut options: Vec<(Pose, Vec<u32>)> = cover::candidate_poses(&[position], headings)
+                .into_iter()
+                .map(|p| {
+                    let v = view_of(&p);
+                    (p, v)
+                })
+                .collect();
+            let mut turns = Vec::new();
+            loop {
+                let best = options
+                    .iter()
+                    .enumerate()
+                    .map(|(k, (_, v))| (v.iter().filter(|&&c| !covered[c as usize]).count(), k))
+                    .max_by(|a, b| a.0.cmp(&b.0).then(b.1.cmp(&a.1)));
+                let Some((gain, k)) = best.filter(|(g, _)| *g > 0) else {
+                    break;
+                };
+                let _ = gain;
+                let (pose, cells_seen) = options.swap_remove(k);
+                for c in cells_seen {
+                    covered[c as usize] = true;
+                }
+                turns.push(pose);
             }
-            let (_, path) = grid.dijkstra(at_cell, Some(target));
-            let Some(path) = path else { continue };
-            let points: Vec<Vec2> = path.iter().skip(1).map(|&c| grid.centre(c)).collect();
-            let way = grid::pull_string(&index, from, &points, r.radius_m);
-            let last = way.len().saturating_sub(1);
-            for (k, p) in way.into_iter().enumerate() {
+            if turns.is_empty() {
+                continue; // earlier visits already saw everything this one would
+            }
+            if target != at_cell {
+                let (_, path) = grid.dijkstra(at_cell, Some(target));
+                let Some(path) = path else { continue };
+                let from = grid.centre(at_cell);
+                let points: Vec<Vec2> = path.iter().skip(1).map(|&c| grid.centre(c)).collect();
+                let way = grid::pull_string(&index, from, &points, r.radius_m);
+                let last = way.len().saturating_sub(1);
+                for (k, p) in way.into_iter().enumerate() {
+                    drives.push_back(Drive {
+                        to: p,
+                        view_rad: (k == last).then_some(turns[0].heading_rad),
+                    });
+                }
+                at_cell = target;
+            } else {
                 drives.push_back(Drive {
-                    to: p,
-                    view_rad: (k == last).then_some(pose.heading_rad),
+                    to: position,
+                    view_rad: Some(turns[0].heading_rad),
                 });
             }
-            at_cell = target;
+            for t in turns.iter().skip(1) {
+                drives.push_back(Drive {
+                    to: position,
+                    view_rad: Some(t.heading_rad),
+                });
+            }
+            ordered_poses.extend(turns);
         }
+        let candidates = positions.len() * headings;
         self.plan = Some(OraclePlan {
-            candidates: poses.len(),
+            candidates,
             poses: ordered_poses,
             covered_pct: chosen.covered_pct,
             tour_m,

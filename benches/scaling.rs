@@ -1,0 +1,198 @@
+//! How the cost grows with the map: one joint decision against the number of world features
+//! (50, 200, 1000, 5000), and the simulated sensor's visibility queries against the number of
+//! wall segments. Scenes are generated office plans (`vantage_sim::import::generate`).
+//!
+//! World maps are built by feeding the corner observations of views from seeded random
+//! positions of the plan (clear of walls by the robot's radius) into the explorer's parts — the
+//! free space, the world map and the robot's body at each view position — exactly as
+//! `Explorer::observe` and `Explorer::apply_odometry` do, but without driving between the views
+//! (a drive would sweep the body through walls). Views are fed until the map holds the wanted
+//! number of features. The decision is `ViewImprovement::decide` (joint measure) from the last
+//! view's pose, on a clone of the state per iteration.
+
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
+use vantage_explorer::exploration::{BODY_FRACTION, ExplorerConfig, FREE_CELL_M, Strategy, StrategyContext};
+use vantage_explorer::free_space::FreeSpace;
+use vantage_explorer::region::Region;
+use vantage_explorer::world_map::{FeatureObservation, WorldMap};
+use vantage_geometry::{Pose, Vec2};
+use vantage_sim::Scene;
+use vantage_sim::import::generate::generate;
+use vantage_sim::sensor::visibility::line_of_sight;
+use vantage_sim::sensor::{CornerNoise, CornerSensor};
+
+/// The explorer's knowledge after some views.
+#[derive(Clone)]
+struct State {
+    config: ExplorerConfig,
+    region: Region,
+    map: WorldMap,
+    free: FreeSpace,
+    views: Vec<Pose>,
+    path: Vec<Pose>,
+}
+
+/// Rooms of the generated plan for about `features` features (≈ 9 features per room, measured).
+fn rooms_for(features: usize) -> usize {
+    (features / 6).max(4)
+}
+
+fn random_pose(scene: &Scene, rng: &mut ChaCha8Rng, clearance_m: f64) -> Pose {
+    let (lo, hi) = scene.bounds();
+    loop {
+        let p = Vec2::new(rng.random_range(lo.x..hi.x), rng.random_range(lo.y..hi.y));
+        if scene.in_region(p) && scene.clearance(p) >= clearance_m {
+            return Pose {
+                position: p,
+                heading_rad: rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
+            };
+        }
+    }
+}
+
+/// A world map of at least `features` features (or the plan's all, after 20 000 views).
+fn state_with(features: usize) -> (Scene, State) {
+    let scene = generate(7, rooms_for(features)).expect("generated plan");
+    let config = ExplorerConfig::default();
+    let region = Region::new(scene.region.clone());
+    let mut state = State {
+        config,
+        free: FreeSpace::new(&region, FREE_CELL_M, 0.0),
+        region,
+        map: WorldMap::new(config.map),
+        views: Vec::new(),
+        path: Vec::new(),
+    };
+    let mut sensor = CornerSensor::new(
+        config.robot.fov_rad,
+        config.robot.range_m,
+        CornerNoise::default(),
+        1,
+    );
+    let mut rng = ChaCha8Rng::seed_from_u64(features as u64);
+    let sigma2 = config.observation_sigma_m.powi(2);
+    let radius = config.robot.radius_m;
+    for _ in 0..20_000 {
+        if state.map.features().len() >= features {
+            break;
+        }
+        let robot = random_pose(&scene, &mut rng, radius + 0.05);
+        state
+            .map
+            .add_body_path(robot.position, robot.position, radius * BODY_FRACTION);
+        state.free.add_disc_path(robot.position, robot.position, radius);
+        state.path.push(robot);
+        let camera = config.robot.camera_pose(&robot);
+        let in_world: Vec<Vec2> = sensor
+            .observe(&scene, &camera)
+            .iter()
+            .map(|c| camera.transform_point(c.point_in_camera()))
+            .collect();
+        state.free.add_view(camera.position, &in_world);
+        let obs: Vec<FeatureObservation> = in_world
+            .into_iter()
+            .filter(|p| state.region.accepts_feature(*p))
+            .map(|position| FeatureObservation {
+                position,
+                covariance: [[sigma2, 0.0], [0.0, sigma2]],
+                confidence: None,
+            })
+            .collect();
+        state.views.push(camera);
+        state
+            .map
+            .integrate(camera, config.robot.fov_rad, config.robot.range_m, &obs)
+            .expect("finite observations");
+    }
+    (scene, state)
+}
+
+fn decide(state: &State, strategy: &mut ViewImprovement) -> f64 {
+    let ctx = StrategyContext {
+        config: &state.config,
+        region: &state.region,
+        map: &state.map,
+        free: &state.free,
+        robot: *state.path.last().expect("a view"),
+        views: &state.views,
+        path: &state.path,
+    };
+    strategy.decide(&ctx).map(|d| d.score).unwrap_or(0.0)
+}
+
+fn scaling(c: &mut Criterion) {
+    let mut group = c.benchmark_group("joint decision vs world features");
+    group.sample_size(10);
+    let mut scenes = Vec::new();
+    for n in [50usize, 200, 1000, 5000] {
+        let started = std::time::Instant::now();
+        let (scene, state) = state_with(n);
+        eprintln!(
+            "{n}: {} features, {} views, {} pairs, {} wall segments ({:.1} s to build)",
+            state.map.features().len(),
+            state.views.len(),
+            state.map.pair_walls().len(),
+            scene.segments().len(),
+            started.elapsed().as_secs_f64()
+        );
+        group.bench_with_input(BenchmarkId::from_parameter(n), &state, |b, s| {
+            b.iter_batched(
+                || (s.clone(), ViewImprovement::new(Measure::Joint)),
+                |(s, mut strategy)| decide(&s, &mut strategy),
+                BatchSize::LargeInput,
+            )
+        });
+        scenes.push((n, scene));
+    }
+    group.finish();
+
+    let mut group = c.benchmark_group("sensor visibility vs wall segments");
+    group.sample_size(10);
+    for (n, scene) in &scenes {
+        let mut rng = ChaCha8Rng::seed_from_u64(3);
+        let poses: Vec<Pose> = (0..64).map(|_| random_pose(scene, &mut rng, 0.3)).collect();
+        let segments = scene.segments().len();
+        group.bench_function(
+            BenchmarkId::new("line_of_sight ×64", format!("{segments} segments ({n})")),
+            |b| {
+                b.iter(|| {
+                    poses
+                        .windows(2)
+                        .filter(|w| line_of_sight(scene, w[0].position, w[1].position))
+                        .count()
+                })
+            },
+        );
+        let config = ExplorerConfig::default();
+        let mut sensor = CornerSensor::new(
+            config.robot.fov_rad,
+            config.robot.range_m,
+            CornerNoise::default(),
+            1,
+        );
+        group.bench_function(
+            BenchmarkId::new("corner sensor view ×64", format!("{segments} segments ({n})")),
+            |b| {
+                b.iter(|| {
+                    poses
+                        .iter()
+                        .map(|p| sensor.observe(scene, &config.robot.camera_pose(p)).len())
+                        .sum::<usize>()
+                })
+            },
+        );
+    }
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(3));
+    targets = scaling
+}
+criterion_main!(benches);

@@ -8,13 +8,16 @@
 //! `Explorer::observe` and `Explorer::apply_odometry` do, but without driving between the views
 //! (a drive would sweep the body through walls). Views are fed until the map holds the wanted
 //! number of features. The decision is `ViewImprovement::decide` (joint measure) from the last
-//! view's pose, on a clone of the state per iteration.
+//! view's pose, on a clone of the state and of a strategy that has already decided once there
+//! (so its view memory is current, as during a run).
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
-use vantage_explorer::exploration::{BODY_FRACTION, ExplorerConfig, FREE_CELL_M, Strategy, StrategyContext};
+use vantage_explorer::exploration::{
+    BODY_FRACTION, ExplorerConfig, FREE_CELL_M, Strategy, StrategyContext,
+};
 use vantage_explorer::free_space::FreeSpace;
 use vantage_explorer::region::Region;
 use vantage_explorer::world_map::{FeatureObservation, WorldMap};
@@ -83,7 +86,9 @@ fn state_with(features: usize) -> (Scene, State) {
         state
             .map
             .add_body_path(robot.position, robot.position, radius * BODY_FRACTION);
-        state.free.add_disc_path(robot.position, robot.position, radius);
+        state
+            .free
+            .add_disc_path(robot.position, robot.position, radius);
         state.path.push(robot);
         let camera = config.robot.camera_pose(&robot);
         let in_world: Vec<Vec2> = sensor
@@ -138,9 +143,18 @@ fn scaling(c: &mut Criterion) {
             scene.segments().len(),
             started.elapsed().as_secs_f64()
         );
+        // A strategy that has decided once on this state: its view memory is current, as in a
+        // run (the first decision rebuilds it from every view; that is timed apart).
+        let mut warm = ViewImprovement::new(Measure::Joint);
+        let first = std::time::Instant::now();
+        decide(&state, &mut warm);
+        eprintln!(
+            "{n}: first decision (view memory built from all views) {:.0} ms",
+            first.elapsed().as_secs_f64() * 1e3
+        );
         group.bench_with_input(BenchmarkId::from_parameter(n), &state, |b, s| {
             b.iter_batched(
-                || (s.clone(), ViewImprovement::new(Measure::Joint)),
+                || (s.clone(), warm.clone()),
                 |(s, mut strategy)| decide(&s, &mut strategy),
                 BatchSize::LargeInput,
             )
@@ -174,7 +188,10 @@ fn scaling(c: &mut Criterion) {
             1,
         );
         group.bench_function(
-            BenchmarkId::new("corner sensor view ×64", format!("{segments} segments ({n})")),
+            BenchmarkId::new(
+                "corner sensor view ×64",
+                format!("{segments} segments ({n})"),
+            ),
             |b| {
                 b.iter(|| {
                     poses

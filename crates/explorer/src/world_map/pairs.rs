@@ -156,13 +156,25 @@ mod tests {
         let mut p = PairWalls::new(10.0);
         let (a, b): (FeatureId, FeatureId) = (0, 1);
         p.add_feature(a, Vec2::new(-2.0, 0.27), &[], &[], &[]);
-        p.add_feature(b, Vec2::new(2.0, 0.27), &[(a, Vec2::new(-2.0, 0.27))], &[], &[]);
+        p.add_feature(
+            b,
+            Vec2::new(2.0, 0.27),
+            &[(a, Vec2::new(-2.0, 0.27))],
+            &[],
+            &[],
+        );
         assert_eq!(p.len(), 1);
         let at = Vec2::ZERO;
         assert!(p.path_is_clear(at, Vec2::new(0.0, -1.0), 0.3), "away");
-        assert!(p.path_is_clear(at, Vec2::new(1.0, -0.1), 0.3), "away and along");
+        assert!(
+            p.path_is_clear(at, Vec2::new(1.0, -0.1), 0.3),
+            "away and along"
+        );
         assert!(!p.path_is_clear(at, Vec2::new(0.0, 1.0), 0.3), "through it");
         assert!(!p.path_is_clear(at, Vec2::new(1.0, 0.05), 0.3), "closer");
-        assert!(!p.path_is_clear(Vec2::new(0.0, -1.0), Vec2::new(0.0, 0.0), 0.3), "arriving");
+        assert!(
+            !p.path_is_clear(Vec2::new(0.0, -1.0), Vec2::new(0.0, 0.0), 0.3),
+            "arriving"
+        );
     }
 }

@@ -229,7 +229,12 @@ impl CoverageGrid {
         let rays = ((fov_rad * range_m / (self.cell_m * 0.5)).ceil() as usize).clamp(8, 4096);
         for r in 0..=rays {
             let angle = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
-            self.march(camera.position, Vec2::from_angle(angle), range_m, &mut visit);
+            self.march(
+                camera.position,
+                Vec2::from_angle(angle),
+                range_m,
+                &mut visit,
+            );
         }
     }
 

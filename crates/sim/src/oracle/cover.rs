@@ -44,7 +44,8 @@ pub fn greedy_cover(
     for cells in already {
         mark(cells, &mut covered, &mut total);
     }
-    let gain = |cells: &[u32], covered: &[bool]| cells.iter().filter(|&&c| !covered[c as usize]).count();
+    let gain =
+        |cells: &[u32], covered: &[bool]| cells.iter().filter(|&&c| !covered[c as usize]).count();
     // Max-heap on (gain, lower index first): deterministic ties.
     let mut heap: BinaryHeap<(usize, std::cmp::Reverse<usize>)> = views
         .iter()

@@ -133,7 +133,9 @@ impl PathGrid {
     pub fn free_cells_on_stride(&self, k: usize) -> Vec<usize> {
         let k = k.max(1);
         (0..self.free.len())
-            .filter(|&i| self.free[i] && (i % self.nx).is_multiple_of(k) && (i / self.nx).is_multiple_of(k))
+            .filter(|&i| {
+                self.free[i] && (i % self.nx).is_multiple_of(k) && (i / self.nx).is_multiple_of(k)
+            })
             .collect()
     }
 

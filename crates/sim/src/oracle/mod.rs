@@ -43,7 +43,7 @@ use crate::index::SegmentIndex;
 use crate::metrics::{CoverageConfig, CoverageGrid};
 use crate::scene::Scene;
 use std::collections::VecDeque;
-use vantage_explorer::exploration::{Decision, StrategyContext, Strategy, Termination};
+use vantage_explorer::exploration::{Decision, Strategy, StrategyContext, Termination};
 use vantage_explorer::robot::{Move, RobotConfig};
 use vantage_geometry::{Pose, Vec2};
 
@@ -115,7 +115,12 @@ pub struct Oracle {
 impl Oracle {
     /// An oracle for `scene` (ground truth), planning for `robot` and measuring with the
     /// coverage settings the run uses.
-    pub fn new(scene: Scene, robot: RobotConfig, coverage: CoverageConfig, config: OracleConfig) -> Self {
+    pub fn new(
+        scene: Scene,
+        robot: RobotConfig,
+        coverage: CoverageConfig,
+        config: OracleConfig,
+    ) -> Self {
         Self {
             scene,
             robot,
@@ -327,7 +332,12 @@ impl Strategy for Oracle {
             ))
         } else {
             let direction = delta.y.atan2(delta.x);
-            Move::towards(&from, direction, length, drive.view_rad.unwrap_or(direction))
+            Move::towards(
+                &from,
+                direction,
+                length,
+                drive.view_rad.unwrap_or(direction),
+            )
         };
         let plan = self.plan.as_ref();
         Ok(Decision {
@@ -344,4 +354,3 @@ impl Strategy for Oracle {
         })
     }
 }
-

@@ -37,7 +37,10 @@ fn oracle_is_a_bound_for_joint_on_the_basic_scene() {
     let o = record("basic", oracle::NAME);
     let j = record("basic", "joint");
     let (Some(od), Some(jd)) = (o.distance_to_95, j.distance_to_95) else {
-        panic!("both reach 95 %: oracle {:?}, joint {:?}", o.distance_to_95, j.distance_to_95);
+        panic!(
+            "both reach 95 %: oracle {:?}, joint {:?}",
+            o.distance_to_95, j.distance_to_95
+        );
     };
     assert!(od <= jd, "oracle {od:.1} m > joint {jd:.1} m to 95 %");
 }

@@ -145,10 +145,12 @@ pub fn scene_ratios(records: &[BenchRecord], strategy: &str, reference: &str) ->
     };
     scenes
         .into_iter()
-        .filter_map(|scene| match (med(strategy, scene), med(reference, scene)) {
-            (Some(a), Some(b)) if b > 1e-9 => Some(a / b),
-            _ => None,
-        })
+        .filter_map(
+            |scene| match (med(strategy, scene), med(reference, scene)) {
+                (Some(a), Some(b)) if b > 1e-9 => Some(a / b),
+                _ => None,
+            },
+        )
         .collect()
 }
 
@@ -367,7 +369,10 @@ mod tests {
         let names: Vec<String> = ["joint", "frontier", "oracle"].map(String::from).to_vec();
         let md = ratios_markdown(&records, &names);
         // joint: 15 / median(10, 20) = 1.00 pooled; 1.5 on the one scene both reached.
-        assert!(md.contains("| joint | 1/2 | 15.0 | 1.00 | 1.50 (1) | 0.50 | 0.50 (1) |"), "{md}");
+        assert!(
+            md.contains("| joint | 1/2 | 15.0 | 1.00 | 1.50 (1) | 0.50 | 0.50 (1) |"),
+            "{md}"
+        );
         assert!(ratios_markdown(&records[2..4], &names).is_empty());
     }
 }

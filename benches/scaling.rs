@@ -132,7 +132,13 @@ fn scaling(c: &mut Criterion) {
     let mut group = c.benchmark_group("joint decision vs world features");
     group.sample_size(10);
     let mut scenes = Vec::new();
-    for n in [50usize, 200, 1000, 5000] {
+    // `VANTAGE_SCALING_SIZES=50,200` limits the sizes (building the 5000-feature map takes
+    // long: the map grows superlinearly per view).
+    let sizes: Vec<usize> = std::env::var("VANTAGE_SCALING_SIZES")
+        .ok()
+        .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect())
+        .unwrap_or_else(|| vec![50, 200, 1000, 5000]);
+    for n in sizes {
         let started = std::time::Instant::now();
         let (scene, state) = state_with(n);
         eprintln!(

@@ -350,7 +350,7 @@ impl Strategy for Oracle {
                 ("drives_left".into(), self.drives.len() as f64),
             ],
             candidates: plan.map_or(0, |p| p.candidates),
-            obstacle: None,
+            ..Decision::default()
         })
     }
 }

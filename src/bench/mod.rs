@@ -14,22 +14,38 @@
 pub mod html;
 pub mod report;
 
-use crate::run::{RunSpec, run};
+use crate::run::{RunSpec, SceneTruth, run_with_truth};
 use anyhow::{Context, Result, anyhow, bail};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 use std::io::Write;
 use std::path::Path;
-use std::sync::Mutex;
-use vantage_explorer::exploration::{ExplorerConfig, strategies};
+use std::sync::{Arc, Mutex, OnceLock};
+use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
+use vantage_sim::oracle;
 use vantage_sim::scene::format;
 
 /// Built-in scenes of the `thesis` suite.
 pub const THESIS_SCENES: [&str; 3] = ["basic", "hidden-room", "complex"];
 
+/// Where `--suite shared` looks for maps, relative to the working directory (the repository
+/// root, next to the `shared` checkout).
+pub const SHARED_DATA_DIR: &str = "../shared/data";
+
+/// A resolved suite: the scenes to run, and the files of a directory suite that were left out
+/// because they do not import (with the importer's reason).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Suite {
+    /// Scene names or paths, in run order.
+    pub scenes: Vec<String>,
+    /// Files skipped: (path, reason).
+    pub skipped: Vec<(String, String)>,
+}
+
 /// The scene names of a suite: `thesis`, or `generated:N` (N generated office plans,
-/// `generated:1` … `generated:N`).
+/// `generated:1` … `generated:N`). Directory suites (`shared`, a path) are resolved by
+/// [`resolve_suite`].
 pub fn suite_scenes(suite: &str) -> Result<Vec<String>> {
     if suite == "thesis" {
         return Ok(THESIS_SCENES.iter().map(|s| s.to_string()).collect());
@@ -43,7 +59,81 @@ pub fn suite_scenes(suite: &str) -> Result<Vec<String>> {
         }
         return Ok((1..=n).map(|k| format!("generated:{k}")).collect());
     }
-    bail!("unknown suite {suite:?} (available: thesis, generated:N)")
+    bail!("unknown suite {suite:?} (available: thesis, shared, generated:N, or a directory)")
+}
+
+/// Resolves any suite: `thesis`, `generated:N`, `shared` (every map under
+/// [`SHARED_DATA_DIR`] that imports) or a directory (every `.toml` scene file and every map
+/// [`vantage_sim::import::find_maps`] finds under it, recursively, that loads). Files that do
+/// not load are listed in [`Suite::skipped`]; a directory with no loadable scene is an error.
+pub fn resolve_suite(suite: &str, robot_radius_m: f64) -> Result<Suite> {
+    if suite == "thesis" || suite.starts_with("generated:") {
+        return Ok(Suite {
+            scenes: suite_scenes(suite)?,
+            skipped: Vec::new(),
+        });
+    }
+    let dir = if suite == "shared" {
+        let dir = Path::new(SHARED_DATA_DIR);
+        if !dir.is_dir() {
+            bail!(
+                "suite shared: {SHARED_DATA_DIR} not found (run from the repository root, next \
+                 to the shared checkout), so the shared maps are skipped"
+            );
+        }
+        dir
+    } else {
+        let dir = Path::new(suite);
+        if !dir.is_dir() {
+            return suite_scenes(suite).map(|scenes| Suite {
+                scenes,
+                skipped: Vec::new(),
+            });
+        }
+        dir
+    };
+    let files = scene_files(dir);
+    let mut out = Suite::default();
+    for f in files {
+        let name = f.display().to_string();
+        match format::load(&name, robot_radius_m) {
+            Ok(_) => out.scenes.push(name),
+            Err(e) => out.skipped.push((name, e.to_string())),
+        }
+    }
+    if out.scenes.is_empty() {
+        bail!(
+            "suite {suite:?}: no scene file or importable map in {} ({} skipped)",
+            dir.display(),
+            out.skipped.len()
+        );
+    }
+    Ok(out)
+}
+
+/// Scene files (`.toml`) and importable maps under `dir`, recursively, sorted.
+pub fn scene_files(dir: &Path) -> Vec<std::path::PathBuf> {
+    let mut out = vantage_sim::import::find_maps(dir);
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(d) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let p = e.path();
+            if p.is_dir() {
+                stack.push(p);
+            } else if p
+                .extension()
+                .is_some_and(|x| x.eq_ignore_ascii_case("toml"))
+            {
+                out.push(p);
+            }
+        }
+    }
+    out.sort();
+    out.dedup();
+    out
 }
 
 /// A shard: the `index`-th (1-based) of `count`.
@@ -170,6 +260,102 @@ impl BenchRecord {
     }
 }
 
+/// Every strategy name the bench accepts: the explorer's strategies and the `oracle` bound.
+pub fn strategy_names() -> Vec<&'static str> {
+    let mut names = strategies::NAMES.to_vec();
+    names.push(oracle::NAME);
+    names
+}
+
+/// A strategy by name for a run of `scene`: the explorer's strategies see only what the robot
+/// observes; `oracle` ([`vantage_sim::oracle`]) is handed the ground-truth scene (and the
+/// run's coverage grid) — it is the known-map bound, not an explorer.
+pub fn strategy_for(
+    name: &str,
+    seed: u64,
+    scene: &vantage_sim::Scene,
+    explorer: &ExplorerConfig,
+    truth: &SceneTruth,
+) -> Option<Box<dyn Strategy>> {
+    if name == oracle::NAME {
+        return Some(Box::new(
+            oracle::Oracle::new(
+                scene.clone(),
+                explorer.robot,
+                vantage_sim::metrics::CoverageConfig::default(),
+                oracle::OracleConfig::default(),
+            )
+            .with_coverage_grid(truth.coverage.clone()),
+        ));
+    }
+    strategies::by_name_seeded(name, seed)
+}
+
+/// A loaded scene and its truth ([`SceneTruth`]), shared by the runs of one scene.
+#[derive(Debug)]
+struct Prepared {
+    scene: vantage_sim::Scene,
+    truth: SceneTruth,
+}
+
+type Slot = Arc<OnceLock<std::result::Result<Arc<Prepared>, String>>>;
+
+/// Scenes loaded and measured once for all their runs (import, coverage grid, observable
+/// walls: most of a run's cost on a large map). A scene is dropped when its last run is done.
+#[derive(Debug, Default)]
+pub struct SceneCache {
+    slots: Mutex<BTreeMap<String, (Slot, usize)>>,
+}
+
+impl SceneCache {
+    /// A cache expecting these runs (each scene is kept until its runs are done).
+    pub fn for_runs(keys: &[RunKey]) -> Self {
+        let mut slots = BTreeMap::new();
+        for k in keys {
+            slots
+                .entry(k.scene.clone())
+                .or_insert_with(|| (Slot::default(), 0))
+                .1 += 1;
+        }
+        Self {
+            slots: Mutex::new(slots),
+        }
+    }
+
+    fn get(&self, scene: &str, explorer: &ExplorerConfig) -> Result<Arc<Prepared>> {
+        let slot = {
+            let mut slots = self.slots.lock().map_err(|_| anyhow!("scene cache lock"))?;
+            slots
+                .entry(scene.to_string())
+                .or_insert_with(|| (Slot::default(), 1))
+                .0
+                .clone()
+        };
+        slot.get_or_init(|| {
+            let loaded = format::load(scene, explorer.robot.radius_m).map_err(|e| e.to_string())?;
+            let mut spec = RunSpec::new(loaded.clone());
+            spec.explorer = *explorer;
+            Ok(Arc::new(Prepared {
+                truth: SceneTruth::new(&spec),
+                scene: loaded,
+            }))
+        })
+        .clone()
+        .map_err(|e| anyhow!(e))
+    }
+
+    fn done(&self, scene: &str) {
+        if let Ok(mut slots) = self.slots.lock()
+            && let Some((_, left)) = slots.get_mut(scene)
+        {
+            *left = left.saturating_sub(1);
+            if *left == 0 {
+                slots.remove(scene);
+            }
+        }
+    }
+}
+
 /// Runs one bench run; errors become a record with `error` set.
 pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
     run_one_replayed(key, max_moves, None)
@@ -178,6 +364,16 @@ pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
 /// [`run_one`], also writing the run's replay into `bench_dir/runs/NAME/` when `bench_dir` is
 /// given (see [`html`]); a replay that cannot be written makes the run an error.
 pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>) -> BenchRecord {
+    run_one_cached(key, max_moves, &SceneCache::default(), bench_dir)
+}
+
+/// [`run_one_replayed`] with scenes shared through `cache`.
+pub fn run_one_cached(
+    key: &RunKey,
+    max_moves: usize,
+    cache: &SceneCache,
+    bench_dir: Option<&Path>,
+) -> BenchRecord {
     let started = std::time::Instant::now();
     let mut record = BenchRecord {
         scene: key.scene.clone(),
@@ -201,20 +397,27 @@ pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>
     };
     let outcome = (|| -> Result<_> {
         let explorer = ExplorerConfig::default();
-        let scene = format::load(&key.scene, explorer.robot.radius_m)?;
-        let mut strategy = strategies::by_name_seeded(&key.strategy, key.seed)
-            .ok_or_else(|| anyhow!("unknown strategy {:?}", key.strategy))?;
-        let mut spec = RunSpec::new(scene);
+        let prepared = cache.get(&key.scene, &explorer)?;
+        let mut strategy = strategy_for(
+            &key.strategy,
+            key.seed,
+            &prepared.scene,
+            &explorer,
+            &prepared.truth,
+        )
+        .ok_or_else(|| anyhow!("unknown strategy {:?}", key.strategy))?;
+        let mut spec = RunSpec::new(prepared.scene.clone());
         spec.explorer = explorer;
         spec.seed = key.seed;
         spec.max_moves = Some(max_moves);
         spec.record_replay = bench_dir.is_some();
-        let result = run(&spec, strategy.as_mut(), |_| {})?;
+        let result = run_with_truth(&spec, &prepared.truth, strategy.as_mut(), |_| {})?;
         if let Some(dir) = bench_dir {
             html::write_run_replay(dir, &spec, &result)?;
         }
         Ok(result)
     })();
+    cache.done(&key.scene);
     match outcome {
         Ok(result) => {
             let s = &result.summary;
@@ -294,10 +497,10 @@ pub fn run_bench(
     on_done: impl Fn(&BenchRecord) + Sync,
 ) -> Result<Vec<BenchRecord>> {
     for s in &spec.strategies {
-        if strategies::by_name_seeded(s, 1).is_none() {
+        if !strategy_names().contains(&s.as_str()) {
             bail!(
                 "unknown strategy {s:?} (available: {})",
-                strategies::NAMES.join(", ")
+                strategy_names().join(", ")
             );
         }
     }
@@ -311,6 +514,7 @@ pub fn run_bench(
         .filter(|k| !done.contains(k))
         .collect();
     on_start(todo.len());
+    let cache = SceneCache::for_runs(&todo);
     let file = std::fs::OpenOptions::new()
         .create(true)
         .append(true)
@@ -323,7 +527,8 @@ pub fn run_bench(
     let written: Result<Vec<()>> = pool.install(|| {
         todo.par_iter()
             .map(|key| {
-                let record = run_one_replayed(key, spec.max_moves, spec.replays.then_some(dir));
+                let record =
+                    run_one_cached(key, spec.max_moves, &cache, spec.replays.then_some(dir));
                 let mut line = serde_json::to_string(&record)?;
                 line.push('\n');
                 {
@@ -407,5 +612,39 @@ mod tests {
         assert!(suite_scenes("nope").is_err());
         assert!(suite_scenes("generated:0").is_err());
         assert_eq!(suite_scenes("thesis").unwrap().len(), 3);
+        assert_eq!(resolve_suite("generated:4", 0.25).unwrap().scenes.len(), 4);
+        assert!(resolve_suite("generated:x", 0.25).is_err());
+    }
+
+    #[test]
+    fn directory_suite_lists_scene_files_and_skips_broken_ones() {
+        let dir = tempfile::tempdir().unwrap();
+        let good = "region = [[0, 0], [6, 0], [6, 4], [0, 4]]\n[start]\nposition = [1.0, 1.0]\n\
+                    [[wall]]\npoints = [[0, 0], [6, 0], [6, 4], [0, 4]]\nclosed = true\n";
+        std::fs::create_dir(dir.path().join("sub")).unwrap();
+        std::fs::write(dir.path().join("a.toml"), good).unwrap();
+        std::fs::write(dir.path().join("sub/b.toml"), good).unwrap();
+        std::fs::write(dir.path().join("broken.toml"), "region = 3").unwrap();
+        std::fs::write(dir.path().join("notes.txt"), "not a scene").unwrap();
+        let suite = resolve_suite(dir.path().to_str().unwrap(), 0.25).unwrap();
+        assert_eq!(suite.scenes.len(), 2, "{suite:?}");
+        assert!(suite.scenes[0].ends_with("a.toml"));
+        assert!(suite.scenes[1].ends_with("b.toml"));
+        assert_eq!(suite.skipped.len(), 1);
+        assert!(suite.skipped[0].0.ends_with("broken.toml"));
+        let empty = tempfile::tempdir().unwrap();
+        assert!(resolve_suite(empty.path().to_str().unwrap(), 0.25).is_err());
+    }
+
+    #[test]
+    fn shared_suite_imports_the_shared_maps() {
+        if !Path::new(SHARED_DATA_DIR).is_dir() {
+            println!("skipped: {SHARED_DATA_DIR} is absent");
+            return;
+        }
+        let suite = resolve_suite("shared", 0.25).unwrap();
+        // docs/maps.md: 53 of 54 files import; the bare intel.pgm needs a resolution.
+        assert!(suite.scenes.len() >= 50, "{}", suite.scenes.len());
+        assert!(suite.skipped.iter().all(|(_, why)| !why.is_empty()));
     }
 }

@@ -15,6 +15,7 @@
 //! truth.
 
 pub mod bench;
+pub mod export;
 pub mod output;
 pub mod plot;
 pub mod report;

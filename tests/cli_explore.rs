@@ -167,3 +167,25 @@ fn vision_sensor_runs_from_images() {
     assert_eq!(summary["views"].as_u64().map(|v| v >= 16), Some(true));
     assert_eq!(summary["collisions"], 0);
 }
+
+/// Without the `rerun` feature, `--rerun` is refused before the run with a way to get it.
+#[cfg(not(feature = "rerun"))]
+#[test]
+fn rerun_without_the_feature_says_how_to_get_it() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = vantage(
+        &[
+            "explore",
+            "--max-moves",
+            "2",
+            "--out",
+            "run",
+            "--rerun",
+            "x.rrd",
+        ],
+        dir.path(),
+    );
+    assert_clean_failure(&out, &["--features rerun"]);
+    assert!(!dir.path().join("run/summary.json").exists());
+    assert!(!dir.path().join("x.rrd").exists());
+}

@@ -58,6 +58,9 @@ pub struct ExploreArgs {
     /// Do not record the per-move replay (no replay.json, no report.html).
     #[arg(long)]
     no_replay: bool,
+    /// Also write the run as a Rerun recording (needs the cargo feature `rerun`).
+    #[arg(long, value_name = "FILE.rrd")]
+    rerun: Option<PathBuf>,
 }
 
 fn strategy_by_name(
@@ -163,6 +166,13 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             rotation_rad_per_rad: n[1],
         };
     }
+    if args.rerun.is_some() && args.no_replay {
+        bail!("--rerun needs the replay: drop --no-replay");
+    }
+    if let Some(path) = &args.rerun {
+        // Fail before the run, not after it.
+        vantage::export::check_rerun(path)?;
+    }
     spec.record_replay = !args.no_replay;
     spec.vision = args.sensor == "vision";
     let bar = indicatif::ProgressBar::new(args.max_moves.map_or(0, |m| m as u64 + 15));
@@ -192,6 +202,9 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             let mut text = serde_json::to_string(&replay)?;
             text.push('\n');
             vantage::output::write_atomic(&out.join("replay.json"), text.as_bytes())?;
+            if let Some(path) = &args.rerun {
+                vantage::export::write_rerun(path, &replay)?;
+            }
             Some(vantage::report::write(&out)?)
         }
         None => None,
@@ -217,6 +230,9 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     outln!("{}", out.join("summary.json").display());
     outln!("{}", out.join("map.png").display());
     outln!("{}", out.join("coverage.png").display());
+    if let Some(path) = &args.rerun {
+        outln!("{}", path.display());
+    }
     if let Some(report) = report {
         outln!("{}", report.display());
     }

@@ -2,9 +2,10 @@
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use vantage::output::write_json;
-use vantage::run::{RunSpec, run};
+use vantage::run::checkpoint::{Checkpoint, Setup, scene_argument};
+use vantage::run::{Run, RunSpec};
 
 use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
 use vantage_sim::scene::format;
@@ -58,6 +59,18 @@ pub struct ExploreArgs {
     /// Do not record the per-move replay (no replay.json, no report.html).
     #[arg(long)]
     no_replay: bool,
+    /// Save the whole run state to OUT/checkpoint.json after every N strategy moves, so that
+    /// `--resume OUT` can continue it after a crash (corner sensor only).
+    #[arg(long, value_name = "N")]
+    checkpoint_every: Option<usize>,
+    /// Continue the run in DIR from its last checkpoint (takes no other option: the run's
+    /// settings are in the checkpoint).
+    #[arg(long, value_name = "DIR", conflicts_with_all = [
+        "scene", "strategy", "sensor", "seed", "max_moves", "max_distance", "moves",
+        "stale_moves", "r", "corner_noise", "odometry_noise", "out", "no_replay",
+        "checkpoint_every",
+    ])]
+    resume: Option<PathBuf>,
 }
 
 fn strategy_by_name(
@@ -80,6 +93,9 @@ fn strategy_by_name(
 }
 
 pub fn explore(args: ExploreArgs) -> Result<()> {
+    if let Some(dir) = &args.resume {
+        return resume(dir);
+    }
     let explorer = ExplorerConfig::default();
     let scene = format::load(&args.scene, explorer.robot.radius_m)?;
     if args.sensor != "corners" && args.sensor != "vision" {
@@ -130,16 +146,26 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     });
     std::fs::create_dir_all(&out)
         .with_context(|| format!("cannot create output directory {}", out.display()))?;
-    let mut spec = RunSpec::new(scene.clone());
-    spec.explorer = explorer;
-    spec.seed = args.seed;
-    spec.max_moves = args.max_moves;
-    spec.max_distance_m = args.max_distance;
+    let mut setup = Setup {
+        scene: scene_argument(&args.scene),
+        strategy: args.strategy.clone(),
+        sensor: args.sensor.clone(),
+        explorer,
+        seed: args.seed,
+        corner_noise: Default::default(),
+        odometry_noise: Default::default(),
+        max_moves: args.max_moves,
+        max_distance_m: args.max_distance,
+        coverage: Default::default(),
+        obstacle_tolerance_m: RunSpec::new(scene.clone()).obstacle_tolerance_m,
+        record_replay: !args.no_replay,
+        checkpoint_every: 0,
+    };
     if let Some(n) = &args.corner_noise {
         if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             bail!("--corner-noise takes two non-negative numbers: BEARING_DEG,RANGE_M");
         }
-        spec.corner_noise = vantage_sim::sensor::CornerNoise {
+        setup.corner_noise = vantage_sim::sensor::CornerNoise {
             bearing_sigma_rad: n[0].to_radians(),
             range_sigma_m: n[1],
         };
@@ -148,25 +174,75 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             bail!("--odometry-noise takes two non-negative numbers: DISTANCE_FRACTION,RAD_PER_RAD");
         }
-        spec.odometry_noise = vantage_sim::robot::OdometryNoise {
+        setup.odometry_noise = vantage_sim::robot::OdometryNoise {
             distance_fraction: n[0],
             rotation_rad_per_rad: n[1],
         };
     }
-    spec.record_replay = !args.no_replay;
-    spec.vision = args.sensor == "vision";
-    let bar = indicatif::ProgressBar::new(args.max_moves.map_or(0, |m| m as u64 + 15));
+    if let Some(n) = args.checkpoint_every {
+        if n == 0 {
+            bail!("--checkpoint-every takes a positive number of moves");
+        }
+        if args.sensor != "corners" {
+            bail!("--checkpoint-every supports --sensor corners only (the vision mapper's state is not saved)");
+        }
+        if strategy.save_state().is_none() {
+            bail!("strategy {} cannot be checkpointed", strategy.name());
+        }
+        setup.checkpoint_every = n;
+    }
+    let spec = setup.spec(scene.clone());
+    let session = Run::start(&spec)?;
+    drive(&out, &setup, &spec, strategy.as_mut(), session)
+}
+
+/// `--resume DIR`: the run in `DIR` from its checkpoint.
+fn resume(dir: &Path) -> Result<()> {
+    let checkpoint = Checkpoint::load(dir)?;
+    let setup = checkpoint.setup.clone();
+    let scene = format::load(&setup.scene, setup.explorer.robot.radius_m)?;
+    checkpoint.check_scene(&scene)?;
+    let spec = setup.spec(scene);
+    let mut strategy = checkpoint.strategy.into_strategy();
+    let session = Run::resume(&spec, checkpoint.state)?;
+    drive(dir, &setup, &spec, strategy.as_mut(), session)
+}
+
+/// Runs `session` to its end, checkpointing as `setup` asks, and writes the outputs.
+fn drive(
+    out: &Path,
+    setup: &Setup,
+    spec: &RunSpec,
+    strategy: &mut dyn Strategy,
+    mut session: Run<'_>,
+) -> Result<()> {
+    let scene = &spec.scene;
+    let bar = indicatif::ProgressBar::new(setup.max_moves.map_or(0, |m| m as u64 + 15));
     bar.set_style(
         indicatif::ProgressStyle::with_template("{spinner} {pos} moves {wide_msg}")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
     );
-    let result = run(&spec, strategy.as_mut(), |m| {
-        bar.set_position(m.index as u64 + 1);
-        bar.set_message(format!(
-            "{:.1} m, area {:.1}%, obstacles {:.1}%",
-            m.distance_m, m.area_seen_pct, m.obstacles_seen_pct
-        ));
-    })?;
+    let terminated = loop {
+        let before = session.state().strategy_moves();
+        let step = session.step(strategy, |m| {
+            bar.set_position(m.index as u64 + 1);
+            bar.set_message(format!(
+                "{:.1} m, area {:.1}%, obstacles {:.1}%",
+                m.distance_m, m.area_seen_pct, m.obstacles_seen_pct
+            ));
+        })?;
+        if let Some(t) = step {
+            break t;
+        }
+        let moved = session.state().strategy_moves();
+        if setup.checkpoint_every > 0 && moved > before && moved % setup.checkpoint_every == 0 {
+            let Some(state) = strategy.save_state() else {
+                bail!("strategy {} cannot be checkpointed", strategy.name());
+            };
+            Checkpoint::save(out, setup, scene, session.state(), state)?;
+        }
+    };
+    let result = session.finish(strategy.name(), terminated);
     bar.finish_and_clear();
     write_json(&out.join("summary.json"), &result.summary)?;
     vantage::output::write_atomic(
@@ -174,18 +250,24 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         vantage::run::moves_csv::moves_csv(&result.moves).as_bytes(),
     )?;
     write_json(&out.join("timing.json"), &result.timing)?;
-    vantage::plot::map::draw_run_map(&result, &scene, &out.join("map.png"))?;
+    vantage::plot::map::draw_run_map(&result, scene, &out.join("map.png"))?;
     vantage::plot::coverage::draw_run_coverage(&result.summary, &out.join("coverage.png"))?;
-    let report = match vantage::run::replay::ReplayFile::from_run(&spec, &result) {
+    let report = match vantage::run::replay::ReplayFile::from_run(spec, &result) {
         Some(replay) => {
             // Compact JSON: a long run's replay is tens of megabytes pretty-printed.
             let mut text = serde_json::to_string(&replay)?;
             text.push('\n');
             vantage::output::write_atomic(&out.join("replay.json"), text.as_bytes())?;
-            Some(vantage::report::write(&out)?)
+            Some(vantage::report::write(out)?)
         }
         None => None,
     };
+    // The run is complete: its checkpoint would only resume into the same outputs.
+    let checkpoint = Checkpoint::path(out);
+    if checkpoint.exists() {
+        std::fs::remove_file(&checkpoint)
+            .with_context(|| format!("cannot remove {}", checkpoint.display()))?;
+    }
     let s = &result.summary;
     outln!(
         "{} / {}: {} moves, {} views, {:.2} m driven, {:.1} rad turned\n  area seen {:.1}% of {:.1} m², obstacles seen {:.1}% ({} of {} walls), {} features, {} collisions, ended: {:?}",

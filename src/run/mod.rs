@@ -8,6 +8,7 @@
 //! CoverageGrid / score_obstacles read the true views and the explorer's map, never the reverse.
 //! ```
 
+pub mod checkpoint;
 pub mod moves_csv;
 pub mod replay;
 pub mod summary;
@@ -15,6 +16,7 @@ pub mod summary;
 pub use summary::{MoveRecord, Summary};
 
 use anyhow::{Result, anyhow};
+use serde::{Deserialize, Serialize};
 use vantage_explorer::exploration::{Decision, Explorer, ExplorerConfig, Strategy, Termination};
 use vantage_explorer::region::Region;
 use vantage_geometry::Pose;
@@ -103,24 +105,65 @@ pub struct Timing {
     pub planning_ms_p99: f64,
     /// Longest decision.
     pub planning_ms_max: f64,
+    /// Decision times by move bucket, in run order (at most [`TIMING_BUCKETS`] buckets of
+    /// equal size): whether decisions slow down over a long run.
+    pub buckets: Vec<TimingBucket>,
+}
+
+/// Most buckets in [`Timing::buckets`].
+pub const TIMING_BUCKETS: usize = 20;
+
+/// Decision times of a run of consecutive moves, milliseconds.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TimingBucket {
+    /// First move of the bucket (0 = the first move after the initial scan).
+    pub first_move: usize,
+    /// Moves in the bucket.
+    pub moves: usize,
+    /// Mean decision time.
+    pub mean_ms: f64,
+    /// Median decision time.
+    pub median_ms: f64,
+    /// Longest decision.
+    pub max_ms: f64,
 }
 
 impl Timing {
     fn from_samples(samples: &[f64]) -> Self {
-        let mut v = samples.to_vec();
-        v.sort_by(f64::total_cmp);
-        let q = |p: f64| {
+        let sorted = |s: &[f64]| {
+            let mut v = s.to_vec();
+            v.sort_by(f64::total_cmp);
+            v
+        };
+        let q = |v: &[f64], p: f64| {
             if v.is_empty() {
                 0.0
             } else {
                 v[((v.len() - 1) as f64 * p).round() as usize]
             }
         };
+        let v = sorted(samples);
+        let size = samples.len().div_ceil(TIMING_BUCKETS).max(1);
+        let buckets = samples
+            .chunks(size)
+            .enumerate()
+            .map(|(i, chunk)| {
+                let c = sorted(chunk);
+                TimingBucket {
+                    first_move: i * size,
+                    moves: c.len(),
+                    mean_ms: c.iter().sum::<f64>() / c.len() as f64,
+                    median_ms: q(&c, 0.5),
+                    max_ms: q(&c, 1.0),
+                }
+            })
+            .collect();
         Self {
             decisions: v.len(),
-            planning_ms_median: q(0.5),
-            planning_ms_p99: q(0.99),
-            planning_ms_max: q(1.0),
+            planning_ms_median: q(&v, 0.5),
+            planning_ms_p99: q(&v, 0.99),
+            planning_ms_max: q(&v, 1.0),
+            buckets,
         }
     }
 }
@@ -134,90 +177,183 @@ pub fn run(
     strategy: &mut dyn Strategy,
     mut on_move: impl FnMut(&MoveRecord),
 ) -> Result<RunResult> {
-    let scene = &spec.scene;
-    let robot_cfg = spec.explorer.robot;
-    robot_cfg.validate().map_err(|e| anyhow!(e))?;
-    let mut robot = SimRobot::new(
-        scene.start,
-        robot_cfg.radius_m,
-        spec.odometry_noise,
-        spec.seed ^ 0x0D0_0E7E,
-    );
-    let mut vision = spec.vision.then(|| {
-        vantage_sim::sensor::vision::VisionSensor::new(robot_cfg.range_m, spec.seed ^ 0x1A_6E5)
-    });
-    let mut sensor = CornerSensor::new(
-        robot_cfg.fov_rad,
-        robot_cfg.range_m,
-        spec.corner_noise,
-        spec.seed ^ 0x5E_4502,
-    );
-    let mut coverage =
-        CoverageGrid::new(scene, robot_cfg.radius_m, robot_cfg.range_m, spec.coverage);
-    let observable = observable_walls(scene, coverage.samples(), robot_cfg.range_m);
-    let mut explorer = Explorer::new(
-        spec.explorer,
-        Region::new(scene.region.clone()),
-        scene.start,
-    );
+    let mut session = Run::start(spec)?;
+    loop {
+        if let Some(terminated) = session.step(strategy, &mut on_move)? {
+            return Ok(session.finish(strategy.name(), terminated));
+        }
+    }
+}
 
-    let mut true_views = Vec::new();
-    let mut true_path = vec![robot.true_pose()];
-    let mut moves: Vec<MoveRecord> = Vec::new();
-    let mut distance_m = 0.0;
-    let mut rotation_rad = 0.0;
-    let mut collisions = 0usize;
-    let mut strategy_moves = 0usize;
-    let mut planning_ms: Vec<f64> = Vec::new();
+/// Everything a run has accumulated, as data: the simulator (true pose, random-number
+/// generators of the odometry and sensor noise), the coverage grid, the explorer (world map,
+/// free space, estimates), the records of every move and the replay recording. With the
+/// strategy's own state ([`Strategy::save_state`]) it is all a run needs to continue: see
+/// [`checkpoint`].
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct RunState {
+    robot: SimRobot,
+    sensor: CornerSensor,
+    coverage: CoverageGrid,
+    explorer: Explorer,
+    true_views: Vec<Pose>,
+    true_path: Vec<Pose>,
+    moves: Vec<MoveRecord>,
+    distance_m: f64,
+    rotation_rad: f64,
+    collisions: usize,
+    strategy_moves: usize,
+    /// Wall-clock decision times so far, milliseconds (for `timing.json` only).
+    planning_ms: Vec<f64>,
+    recorder: Option<replay::ReplayRecorder>,
+}
 
-    let mut look = |robot: &SimRobot,
-                    explorer: &mut Explorer,
-                    coverage: &mut CoverageGrid,
-                    views: &mut Vec<Pose>|
-     -> Result<usize> {
-        let camera = robot_cfg.camera_pose(&robot.true_pose());
-        let corners = match vision.as_mut() {
-            Some(v) => v.observe(scene, &camera, &explorer.camera_estimate()),
-            None => sensor.observe(scene, &camera),
+impl RunState {
+    /// Moves chosen by the strategy so far (after the initial scan).
+    pub fn strategy_moves(&self) -> usize {
+        self.strategy_moves
+    }
+
+    /// True while the explorer is still in its initial scan.
+    pub fn scanning(&self) -> bool {
+        self.explorer.scanning()
+    }
+}
+
+/// A run in progress: the [`RunState`] and what is derived from the spec alone.
+pub struct Run<'a> {
+    spec: &'a RunSpec,
+    observable: Vec<bool>,
+    vision: Option<vantage_sim::sensor::vision::VisionSensor>,
+    state: RunState,
+}
+
+impl<'a> Run<'a> {
+    /// A new run: the simulator and explorer at the start, and the first view taken.
+    pub fn start(spec: &'a RunSpec) -> Result<Self> {
+        let scene = &spec.scene;
+        let robot_cfg = spec.explorer.robot;
+        robot_cfg.validate().map_err(|e| anyhow!(e))?;
+        let robot = SimRobot::new(
+            scene.start,
+            robot_cfg.radius_m,
+            spec.odometry_noise,
+            spec.seed ^ 0x0D0_0E7E,
+        );
+        let sensor = CornerSensor::new(
+            robot_cfg.fov_rad,
+            robot_cfg.range_m,
+            spec.corner_noise,
+            spec.seed ^ 0x5E_4502,
+        );
+        let coverage =
+            CoverageGrid::new(scene, robot_cfg.radius_m, robot_cfg.range_m, spec.coverage);
+        let explorer = Explorer::new(
+            spec.explorer,
+            Region::new(scene.region.clone()),
+            scene.start,
+        );
+        let state = RunState {
+            true_path: vec![robot.true_pose()],
+            robot,
+            sensor,
+            coverage,
+            explorer,
+            true_views: Vec::new(),
+            moves: Vec::new(),
+            distance_m: 0.0,
+            rotation_rad: 0.0,
+            collisions: 0,
+            strategy_moves: 0,
+            planning_ms: Vec::new(),
+            recorder: spec.record_replay.then(replay::ReplayRecorder::new),
         };
-        coverage.mark_view(&camera, robot_cfg.fov_rad, robot_cfg.range_m);
-        views.push(camera);
-        let update = explorer
+        let mut run = Self::resume(spec, state)?;
+        run.look()?;
+        run.record_step();
+        Ok(run)
+    }
+
+    /// A run continued from `state` (saved by a run of the same `spec`).
+    pub fn resume(spec: &'a RunSpec, state: RunState) -> Result<Self> {
+        let robot_cfg = spec.explorer.robot;
+        robot_cfg.validate().map_err(|e| anyhow!(e))?;
+        let vision = spec.vision.then(|| {
+            vantage_sim::sensor::vision::VisionSensor::new(robot_cfg.range_m, spec.seed ^ 0x1A_6E5)
+        });
+        let observable = observable_walls(&spec.scene, state.coverage.samples(), robot_cfg.range_m);
+        Ok(Self {
+            spec,
+            observable,
+            vision,
+            state,
+        })
+    }
+
+    /// The accumulated state (for checkpoints).
+    pub fn state(&self) -> &RunState {
+        &self.state
+    }
+
+    /// Takes a view from the current true pose and gives it to the explorer; returns the
+    /// number of new world features.
+    fn look(&mut self) -> Result<usize> {
+        let robot_cfg = self.spec.explorer.robot;
+        let s = &mut self.state;
+        let camera = robot_cfg.camera_pose(&s.robot.true_pose());
+        let corners = match self.vision.as_mut() {
+            Some(v) => v.observe(&self.spec.scene, &camera, &s.explorer.camera_estimate()),
+            None => s.sensor.observe(&self.spec.scene, &camera),
+        };
+        s.coverage
+            .mark_view(&camera, robot_cfg.fov_rad, robot_cfg.range_m);
+        s.true_views.push(camera);
+        let update = s
+            .explorer
             .observe(&corners)
             .map_err(|e| anyhow!("world map: {e}"))?;
         Ok(update.new_features.len())
-    };
-    look(&robot, &mut explorer, &mut coverage, &mut true_views)?;
-    let mut recorder = spec.record_replay.then(replay::ReplayRecorder::new);
-    let mut record_step = |explorer: &Explorer, views: &[Pose]| {
-        if let (Some(r), Some(camera)) = (recorder.as_mut(), views.last()) {
-            r.record(explorer.map(), camera);
-            r.record_layers(explorer);
-        }
-    };
-    record_step(&explorer, &true_views);
+    }
 
-    let terminated = loop {
-        let scanning = explorer.scanning();
+    fn record_step(&mut self) {
+        let s = &mut self.state;
+        if let (Some(r), Some(camera)) = (s.recorder.as_mut(), s.true_views.last()) {
+            r.record(s.explorer.map(), camera);
+            r.record_layers(&s.explorer);
+        }
+    }
+
+    /// One move: checks the budgets, asks the explorer (and `strategy`) for a move, executes
+    /// it in the simulator and takes the next view. `Some` when the run has ended, with why.
+    pub fn step(
+        &mut self,
+        strategy: &mut dyn Strategy,
+        mut on_move: impl FnMut(&MoveRecord),
+    ) -> Result<Option<Termination>> {
+        let spec = self.spec;
+        let scanning = self.state.explorer.scanning();
         if !scanning {
-            if spec.max_moves.is_some_and(|m| strategy_moves >= m) {
-                break Termination::MaxMoves;
+            let s = &self.state;
+            if spec.max_moves.is_some_and(|m| s.strategy_moves >= m) {
+                return Ok(Some(Termination::MaxMoves));
             }
-            if spec.max_distance_m.is_some_and(|d| distance_m >= d) {
-                break Termination::MaxDistance;
+            if spec.max_distance_m.is_some_and(|d| s.distance_m >= d) {
+                return Ok(Some(Termination::MaxDistance));
             }
-            if strategy_moves >= MOVE_CEILING {
-                break Termination::MaxMoves;
+            if s.strategy_moves >= MOVE_CEILING {
+                return Ok(Some(Termination::MaxMoves));
             }
         }
         let started = std::time::Instant::now();
-        let next = explorer.next_move(strategy);
+        let next = self.state.explorer.next_move(strategy);
         if !scanning {
-            planning_ms.push(started.elapsed().as_secs_f64() * 1e3);
+            self.state
+                .planning_ms
+                .push(started.elapsed().as_secs_f64() * 1e3);
         }
         let decision: Decision = match next {
             Ok(d) => d,
-            Err(t) => break t,
+            Err(t) => return Ok(Some(t)),
         };
         if !decision.mv.is_valid() {
             return Err(anyhow!(
@@ -226,67 +362,75 @@ pub fn run(
                 decision.mv
             ));
         }
-        let outcome = robot.execute(scene, &decision.mv);
-        explorer.apply_odometry(&outcome.odometry);
-        true_path.push(robot.true_pose());
-        distance_m += outcome.executed.drive_m;
-        rotation_rad += outcome.executed.rotation_rad();
-        collisions += usize::from(outcome.collided);
+        let s = &mut self.state;
+        let outcome = s.robot.execute(&spec.scene, &decision.mv);
+        s.explorer.apply_odometry(&outcome.odometry);
+        s.true_path.push(s.robot.true_pose());
+        s.distance_m += outcome.executed.drive_m;
+        s.rotation_rad += outcome.executed.rotation_rad();
+        s.collisions += usize::from(outcome.collided);
         if !scanning {
-            strategy_moves += 1;
+            s.strategy_moves += 1;
         }
-        let new_features = look(&robot, &mut explorer, &mut coverage, &mut true_views)?;
-        record_step(&explorer, &true_views);
+        let new_features = self.look()?;
+        self.record_step();
+        let s = &mut self.state;
         let obstacles = score_obstacles(
-            scene,
-            &observable,
-            explorer.map(),
+            &spec.scene,
+            &self.observable,
+            s.explorer.map(),
             spec.obstacle_tolerance_m,
         );
         let record = MoveRecord {
-            index: moves.len(),
+            index: s.moves.len(),
             scan: scanning,
             decision,
-            true_pose: robot.true_pose(),
-            estimated_pose: explorer.robot_estimate(),
+            true_pose: s.robot.true_pose(),
+            estimated_pose: s.explorer.robot_estimate(),
             collided: outcome.collided,
-            distance_m,
-            rotation_rad,
-            area_seen_pct: coverage.area_seen_pct(),
+            distance_m: s.distance_m,
+            rotation_rad: s.rotation_rad,
+            area_seen_pct: s.coverage.area_seen_pct(),
             obstacles_seen_pct: obstacles.pct,
             new_features,
         };
         on_move(&record);
-        moves.push(record);
-    };
+        s.moves.push(record);
+        Ok(None)
+    }
 
-    let obstacles = score_obstacles(
-        scene,
-        &observable,
-        explorer.map(),
-        spec.obstacle_tolerance_m,
-    );
-    let summary = Summary::new(
-        spec,
-        strategy.name(),
-        &explorer,
-        &coverage,
-        &obstacles,
-        &moves,
-        strategy_moves,
-        distance_m,
-        rotation_rad,
-        collisions,
-        terminated,
-    );
-    Ok(RunResult {
-        summary,
-        moves,
-        explorer,
-        true_views,
-        true_path,
-        coverage,
-        timing: Timing::from_samples(&planning_ms),
-        replay: recorder.map(replay::ReplayRecorder::finish),
-    })
+    /// The results of a run that ended with `terminated`.
+    pub fn finish(self, strategy_name: &str, terminated: Termination) -> RunResult {
+        let spec = self.spec;
+        let s = self.state;
+        let obstacles = score_obstacles(
+            &spec.scene,
+            &self.observable,
+            s.explorer.map(),
+            spec.obstacle_tolerance_m,
+        );
+        let summary = Summary::new(
+            spec,
+            strategy_name,
+            &s.explorer,
+            &s.coverage,
+            &obstacles,
+            &s.moves,
+            s.strategy_moves,
+            s.distance_m,
+            s.rotation_rad,
+            s.collisions,
+            terminated,
+        );
+        RunResult {
+            summary,
+            timing: Timing::from_samples(&s.planning_ms),
+            moves: s.moves,
+            explorer: s.explorer,
+            true_views: s.true_views,
+            true_path: s.true_path,
+            coverage: s.coverage,
+            replay: s.recorder.map(replay::ReplayRecorder::finish),
+        }
+    }
 }

@@ -110,11 +110,12 @@ pub fn view_sector(xi_rad: f64) -> u32 {
 pub type SideId = (u32, u32, u32);
 
 /// The view-memory layers at one step, in the replay's resolution.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LayerState {
     /// Area cell index → level (only cells with a level above 0).
     pub area: BTreeMap<u32, u32>,
     /// Obstacle side → sector mask per bin.
+    #[serde(with = "vantage_explorer::serde_pairs")]
     pub sides: BTreeMap<SideId, Vec<u32>>,
 }
 
@@ -225,9 +226,10 @@ impl AreaGrid {
 }
 
 /// Records the world map's changes view by view.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct ReplayRecorder {
     features: BTreeMap<u32, (i64, i64)>,
+    #[serde(with = "vantage_explorer::serde_pairs")]
     lines: BTreeMap<(u32, u32), i64>,
     steps: Vec<ReplayStep>,
     memory: Option<ViewMemory>,

@@ -2,13 +2,13 @@
 //! times) goes here, so two runs with the same arguments write identical files.
 
 use super::RunSpec;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use vantage_explorer::exploration::{Decision, Explorer, Termination};
 use vantage_geometry::Pose;
 use vantage_sim::metrics::{CoverageGrid, ObstacleScore};
 
 /// One executed move.
-#[derive(Debug, Clone, Serialize)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct MoveRecord {
     /// Position in the run, from 0 (initial scan rotations included).
     pub index: usize,

@@ -27,7 +27,7 @@ pub const START_SLACK: f64 = 1.25;
 pub const SIGHT_END_CLEARANCE_M: f64 = 0.2;
 
 /// Free-space certificate on a grid.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FreeSpace {
     origin: Vec2,
     cell_m: f64,

@@ -27,6 +27,7 @@ pub mod nbv;
 pub mod observation;
 pub mod region;
 pub mod robot;
+pub mod serde_pairs;
 pub mod view_memory;
 pub mod vision;
 pub mod world_map;

@@ -36,7 +36,7 @@ pub struct MoveOutcome {
 }
 
 /// The robot in the simulated world.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct SimRobot {
     pose: Pose,
     radius_m: f64,

@@ -11,8 +11,10 @@ pub mod initial_scan;
 pub mod stopping;
 pub mod strategies;
 pub mod strategy;
+pub mod strategy_state;
 
 pub use strategy::{Decision, Strategy, StrategyContext};
+pub use strategy_state::StrategyState;
 
 use crate::free_space::FreeSpace;
 use crate::observation::CornerObservation;
@@ -75,7 +77,7 @@ pub enum Termination {
 }
 
 /// The explorer's state.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct Explorer {
     config: ExplorerConfig,
     region: Region,

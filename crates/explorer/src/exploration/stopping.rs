@@ -4,7 +4,7 @@
 //! map" criterion it suggests.
 
 /// Counts decisions without progress.
-#[derive(Debug, Clone, Default, PartialEq, Eq)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Staleness {
     stale: usize,
     best_seen_cells: usize,

@@ -90,6 +90,13 @@ pub trait Strategy {
 
     /// The next move, or why the exploration should end.
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination>;
+
+    /// The strategy's whole state (settings and memory) for a checkpoint, or `None` when this
+    /// strategy cannot be saved (see [`super::strategy_state`]). The default is `None`, so a
+    /// strategy defined outside this crate works unchanged but cannot be checkpointed.
+    fn save_state(&self) -> Option<super::StrategyState> {
+        None
+    }
 }
 
 #[cfg(test)]
@@ -125,7 +132,7 @@ mod considered_tests {
 }
 
 /// The strategy of the first runnable job: stop after the initial scan.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 pub struct ScanOnly;
 
 impl Strategy for ScanOnly {
@@ -135,5 +142,9 @@ impl Strategy for ScanOnly {
 
     fn decide(&mut self, _ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
         Err(Termination::InitialScan)
+    }
+
+    fn save_state(&self) -> Option<super::StrategyState> {
+        Some(super::StrategyState::ScanOnly(*self))
     }
 }

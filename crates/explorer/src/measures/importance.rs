@@ -30,6 +30,7 @@ pub const MAX_IMPORTANCE: f64 = 1e30;
 /// Importance of every obstacle side ever seen.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct Importance {
+    #[serde(with = "crate::serde_pairs")]
     values: BTreeMap<SideKey, f64>,
 }
 

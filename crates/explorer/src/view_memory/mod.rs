@@ -52,10 +52,11 @@ impl Default for ViewMemoryConfig {
 }
 
 /// The obstacle and area histograms for the current world map.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ViewMemory {
     config: ViewMemoryConfig,
     occlusion: OcclusionGrid,
+    #[serde(with = "crate::serde_pairs")]
     obstacles: BTreeMap<SideKey, ObstacleHistogram>,
     area: AreaHistogram,
     signature: Vec<(FeatureId, FeatureId, [i64; 4])>,

@@ -10,7 +10,7 @@ use crate::world_map::{ConstructionLine, FeatureId};
 use vantage_geometry::Vec2;
 
 /// Obstacle cells on a fine grid covering the explorable region.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct OcclusionGrid {
     origin: Vec2,
     cell_m: f64,

@@ -12,7 +12,7 @@ use spade::handles::{FixedUndirectedEdgeHandle, FixedVertexHandle};
 use spade::{ConstrainedDelaunayTriangulation, HasPosition, Point2, Triangulation};
 use vantage_geometry::Vec2;
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 struct MeshVertex {
     position: Point2<f64>,
     id: FeatureId,
@@ -51,7 +51,7 @@ pub struct Quad {
 }
 
 /// The mesh: a constrained Delaunay triangulation whose vertices are feature ids.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct Mesh {
     cdt: ConstrainedDelaunayTriangulation<MeshVertex>,
     handles: Vec<Option<FixedVertexHandle>>,

@@ -111,7 +111,7 @@ pub struct MapView {
     pub camera: Pose,
 }
 
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 struct Evidence {
     sights: Vec<u32>,
     body: bool,
@@ -125,7 +125,7 @@ enum Association {
 }
 
 /// The world map.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct WorldMap {
     config: WorldMapConfig,
     features: Vec<WorldFeature>,
@@ -135,6 +135,7 @@ pub struct WorldMap {
     views: Vec<MapView>,
     /// Visibility-line indices crossing each evaluated pair (mesh edges and tested diagonals),
     /// and whether the robot's own body has been through it.
+    #[serde(with = "crate::serde_pairs")]
     crossings: BTreeMap<(FeatureId, FeatureId), Evidence>,
     /// Straight stretches the robot's centre has travelled, with the body radius that swept
     /// them (metres): free space the robot has occupied.
@@ -144,6 +145,7 @@ pub struct WorldMap {
     /// Per feature: confident enough that its lines of sight clear pairs.
     clearing: Vec<bool>,
     /// Co of the current mesh edges.
+    #[serde(with = "crate::serde_pairs")]
     lines: BTreeMap<(FeatureId, FeatureId), f64>,
 }
 

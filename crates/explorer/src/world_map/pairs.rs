@@ -17,10 +17,11 @@ use vantage_geometry::{Segment, Vec2, segment_capsule_clearance, segments_inters
 pub const CLEARING_CONFIDENCE: f64 = 0.3;
 
 /// The never-crossed feature pairs.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct PairWalls {
     max_length_m: f64,
     /// Uncrossed pairs (lower id first) with their segments.
+    #[serde(with = "crate::serde_pairs")]
     open: BTreeMap<(FeatureId, FeatureId), Segment>,
 }
 

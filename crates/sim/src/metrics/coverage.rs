@@ -39,7 +39,7 @@ impl Default for CoverageConfig {
 }
 
 /// Available and seen cells of one scene.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CoverageGrid {
     origin: Vec2,
     cell_m: f64,

@@ -26,7 +26,7 @@ pub struct CornerNoise {
 }
 
 /// The look-up-table sensor.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CornerSensor {
     fov_rad: f64,
     range_m: f64,

@@ -34,7 +34,7 @@ const OCCLUDED_MIN_M2: f64 = 0.5;
 const FALLBACK_SAMPLES: usize = 72;
 
 /// The §3.5.4 corner strategy with move length `r_m`.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct CornersStrategy {
     r_m: f64,
     candidates: CandidateConfig,
@@ -144,6 +144,10 @@ impl CornersStrategy {
 }
 
 impl Strategy for CornersStrategy {
+    fn save_state(&self) -> Option<crate::exploration::StrategyState> {
+        Some(crate::exploration::StrategyState::Corners(Box::new(self.clone())))
+    }
+
     fn name(&self) -> &str {
         "corners"
     }

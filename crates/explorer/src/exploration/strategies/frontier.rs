@@ -90,7 +90,7 @@ const OCCUPIED_BAND_CELLS: f64 = 0.75;
 const MAX_SEGMENT_M: f64 = 5.0;
 
 /// How frontiers are ranked.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum FrontierCost {
     /// explore_lite: `potential_scale · distance − gain_scale · size`, lowest first.
     ExploreLite {
@@ -233,7 +233,7 @@ pub struct RankedFrontier {
 }
 
 /// The frontier strategies `frontier` and `nearest-frontier`.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FrontierStrategy {
     cost: FrontierCost,
     candidates: CandidateConfig,
@@ -315,6 +315,10 @@ fn traversable(
 }
 
 impl Strategy for FrontierStrategy {
+    fn save_state(&self) -> Option<crate::exploration::StrategyState> {
+        Some(crate::exploration::StrategyState::Frontier(Box::new(self.clone())))
+    }
+
     fn name(&self) -> &str {
         match self.cost {
             FrontierCost::ExploreLite { .. } => "frontier",

@@ -24,7 +24,7 @@ pub const MAX_STEP_M: f64 = 2.5;
 pub const DEFAULT_BUDGET: usize = 300;
 
 /// The random walk.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct RandomWalk {
     rng: ChaCha8Rng,
     budget: usize,
@@ -47,6 +47,10 @@ impl RandomWalk {
 }
 
 impl Strategy for RandomWalk {
+    fn save_state(&self) -> Option<crate::exploration::StrategyState> {
+        Some(crate::exploration::StrategyState::RandomWalk(Box::new(self.clone())))
+    }
+
     fn name(&self) -> &str {
         "random-walk"
     }

@@ -76,7 +76,7 @@ impl Default for StoppingRule {
     }
 }
 
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 struct Pending {
     side: SideKey,
     predicted_cells: usize,
@@ -84,7 +84,7 @@ struct Pending {
 }
 
 /// A view-improvement strategy.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct ViewImprovement {
     measure: Measure,
     candidates: CandidateConfig,
@@ -92,6 +92,7 @@ pub struct ViewImprovement {
     stopping: StoppingRule,
     memory: Option<ViewMemory>,
     importance: Importance,
+    #[serde(with = "crate::serde_pairs")]
     geometry: BTreeMap<SideKey, (Vec2, Vec2)>,
     pending: Option<Pending>,
     below_epsilon: usize,
@@ -262,6 +263,10 @@ struct Scored {
 }
 
 impl Strategy for ViewImprovement {
+    fn save_state(&self) -> Option<crate::exploration::StrategyState> {
+        Some(crate::exploration::StrategyState::ViewImprovement(Box::new(self.clone())))
+    }
+
     fn name(&self) -> &str {
         self.measure.name()
     }

@@ -266,6 +266,21 @@ pub fn read_results(path: &Path) -> Result<Vec<BenchRecord>> {
         .collect()
 }
 
+/// Cuts a last line without its newline off `results.jsonl`: the record a kill interrupted
+/// while it was being appended (its run is simply run again). Complete lines are kept.
+pub fn drop_torn_line(path: &Path) -> Result<()> {
+    let text = match std::fs::read(path) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(()),
+        Err(e) => return Err(e).with_context(|| format!("cannot read {}", path.display())),
+    };
+    if text.is_empty() || text.ends_with(b"\n") {
+        return Ok(());
+    }
+    let keep = text.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
+    crate::output::write_atomic(path, &text[..keep])
+}
+
 /// What to bench.
 #[derive(Debug, Clone)]
 pub struct BenchSpec {
@@ -304,6 +319,7 @@ pub fn run_bench(
     std::fs::create_dir_all(dir)
         .with_context(|| format!("cannot create output directory {}", dir.display()))?;
     let results = dir.join("results.jsonl");
+    drop_torn_line(&results)?;
     let existing = read_results(&results)?;
     let done: BTreeSet<RunKey> = existing.iter().map(BenchRecord::key).collect();
     let todo: Vec<RunKey> = run_list(&spec.scenes, &spec.strategies, spec.seeds, spec.shard)

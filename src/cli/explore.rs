@@ -184,7 +184,9 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             bail!("--checkpoint-every takes a positive number of moves");
         }
         if args.sensor != "corners" {
-            bail!("--checkpoint-every supports --sensor corners only (the vision mapper's state is not saved)");
+            bail!(
+                "--checkpoint-every supports --sensor corners only (the vision mapper's state is not saved)"
+            );
         }
         if strategy.save_state().is_none() {
             bail!("strategy {} cannot be checkpointed", strategy.name());

@@ -145,7 +145,9 @@ impl CornersStrategy {
 
 impl Strategy for CornersStrategy {
     fn save_state(&self) -> Option<crate::exploration::StrategyState> {
-        Some(crate::exploration::StrategyState::Corners(Box::new(self.clone())))
+        Some(crate::exploration::StrategyState::Corners(Box::new(
+            self.clone(),
+        )))
     }
 
     fn name(&self) -> &str {

@@ -316,7 +316,9 @@ fn traversable(
 
 impl Strategy for FrontierStrategy {
     fn save_state(&self) -> Option<crate::exploration::StrategyState> {
-        Some(crate::exploration::StrategyState::Frontier(Box::new(self.clone())))
+        Some(crate::exploration::StrategyState::Frontier(Box::new(
+            self.clone(),
+        )))
     }
 
     fn name(&self) -> &str {

@@ -48,7 +48,9 @@ impl RandomWalk {
 
 impl Strategy for RandomWalk {
     fn save_state(&self) -> Option<crate::exploration::StrategyState> {
-        Some(crate::exploration::StrategyState::RandomWalk(Box::new(self.clone())))
+        Some(crate::exploration::StrategyState::RandomWalk(Box::new(
+            self.clone(),
+        )))
     }
 
     fn name(&self) -> &str {

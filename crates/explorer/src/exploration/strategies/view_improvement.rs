@@ -264,7 +264,9 @@ struct Scored {
 
 impl Strategy for ViewImprovement {
     fn save_state(&self) -> Option<crate::exploration::StrategyState> {
-        Some(crate::exploration::StrategyState::ViewImprovement(Box::new(self.clone())))
+        Some(crate::exploration::StrategyState::ViewImprovement(
+            Box::new(self.clone()),
+        ))
     }
 
     fn name(&self) -> &str {

@@ -7,6 +7,7 @@ use vantage::output::write_json;
 use vantage::run::checkpoint::{Checkpoint, Setup, scene_argument};
 use vantage::run::{Run, RunSpec};
 
+use vantage_explorer::exploration::pose_correction::OdometryModel;
 use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
 use vantage_sim::scene::format;
 
@@ -53,6 +54,10 @@ pub struct ExploreArgs {
         value_name = "DISTANCE_FRACTION,RAD_PER_RAD"
     )]
     odometry_noise: Option<Vec<f64>>,
+    /// Standard deviations of the explorer's pose uncertainty kept as extra clearance on every
+    /// path (default 2; matters only with --odometry-noise).
+    #[arg(long, value_name = "K")]
+    clearance_sigmas: Option<f64>,
     /// Output directory (default: runs/SCENE-STRATEGY-sSEED).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -67,7 +72,7 @@ pub struct ExploreArgs {
     /// settings are in the checkpoint).
     #[arg(long, value_name = "DIR", conflicts_with_all = [
         "scene", "strategy", "sensor", "seed", "max_moves", "max_distance", "moves",
-        "stale_moves", "r", "corner_noise", "odometry_noise", "out", "no_replay",
+        "stale_moves", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "out", "no_replay",
         "checkpoint_every",
     ])]
     resume: Option<PathBuf>,
@@ -178,6 +183,18 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             distance_fraction: n[0],
             rotation_rad_per_rad: n[1],
         };
+        // The explorer knows its robot's odometry data sheet: it tracks its uncertainty,
+        // corrects against the map and keeps clearance for it (pose_correction).
+        setup.explorer.odometry = OdometryModel {
+            distance_sigma_fraction: n[0],
+            rotation_sigma_rad_per_rad: n[1],
+        };
+    }
+    if let Some(k) = args.clearance_sigmas {
+        if !(k.is_finite() && k >= 0.0) {
+            bail!("--clearance-sigmas must be a non-negative number, got {k}");
+        }
+        setup.explorer.clearance_sigmas = k;
     }
     if let Some(n) = args.checkpoint_every {
         if n == 0 {

@@ -75,6 +75,8 @@ pub struct Summary {
     pub terminated: Termination,
     /// Error of the final pose estimate, metres.
     pub final_pose_error_m: f64,
+    /// Pose corrections the explorer made against its map (0 with perfect odometry).
+    pub pose_corrections: usize,
     /// Distance (metres) at which the area seen first reached 90, 95 and 99 % (null if never).
     pub distance_to_pct: DistanceToPct,
     /// Per move after the initial scan: [distance_m, area_seen_pct, obstacles_seen_pct, IJ,
@@ -154,6 +156,7 @@ impl Summary {
                 (explorer.robot_estimate().position - final_true.position).length(),
                 6,
             ),
+            pose_corrections: explorer.corrections(),
             distance_to_pct: DistanceToPct::from_curve(
                 std::iter::once((
                     0.0,

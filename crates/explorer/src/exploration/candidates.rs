@@ -241,7 +241,8 @@ pub(crate) fn path_is_safe(
     from: Vec2,
     to: Vec2,
 ) -> bool {
-    let radius = ctx.config.robot.radius_m + config.safety_margin_m;
+    let uncertainty_m = ctx.clearance_margin_m(from, to);
+    let radius = ctx.config.robot.radius_m + config.safety_margin_m + uncertainty_m;
     if !ctx.region.contains(to) || ctx.region.boundary_distance(to) < radius {
         return false;
     }
@@ -251,7 +252,15 @@ pub(crate) fn path_is_safe(
     if !ctx.map.path_is_safe(from, to, radius) {
         return false;
     }
-    if config.require_free_path && ctx.free.path_is_free(from, to, ctx.config.robot.radius_m) {
+    let path = vantage_geometry::Segment::new(from, to);
+    if ctx
+        .bumps
+        .iter()
+        .any(|b| vantage_geometry::distance_point_segment(*b, &path) < radius)
+    {
+        return false;
+    }
+    if config.require_free_path && ctx.free.path_is_free(from, to, ctx.config.robot.radius_m + uncertainty_m) {
         return true;
     }
     if config.require_seen_path {

@@ -8,6 +8,7 @@
 
 pub mod candidates;
 pub mod initial_scan;
+pub mod pose_correction;
 pub mod stopping;
 pub mod strategies;
 pub mod strategy;
@@ -39,6 +40,12 @@ pub struct ExplorerConfig {
     /// Position standard deviation assumed for a corner observation when the sensor reports
     /// none, metres (the covariance floor of every observed feature). Default 0.01.
     pub observation_sigma_m: f64,
+    /// What the explorer believes about its odometry noise (see [`pose_correction`]).
+    /// Default: perfect odometry, no drift, no pose correction (the thesis setting).
+    pub odometry: pose_correction::OdometryModel,
+    /// Standard deviations of pose uncertainty added to the robot's radius on every path
+    /// check ([`pose_correction::clearance_margin_m`]). Default 2.
+    pub clearance_sigmas: f64,
 }
 
 impl Default for ExplorerConfig {
@@ -49,6 +56,8 @@ impl Default for ExplorerConfig {
             scan_views: 16,
             scan_step_rad: 24f64.to_radians(),
             observation_sigma_m: 0.01,
+            odometry: pose_correction::OdometryModel::default(),
+            clearance_sigmas: 2.0,
         }
     }
 }
@@ -89,6 +98,18 @@ pub struct Explorer {
     /// Robot poses (estimated) after every move, starting with the start.
     path: Vec<Pose>,
     scan_remaining: usize,
+    /// Pose uncertainty since the last correction.
+    #[serde(default)]
+    uncertainty: pose_correction::PoseUncertainty,
+    /// Pose corrections made against the map.
+    #[serde(default)]
+    corrections: usize,
+    /// The move last handed out, to compare with what the odometry reports.
+    #[serde(default)]
+    commanded: Option<Move>,
+    /// Where the robot's front touched something it did not have in its map (map frame).
+    #[serde(default)]
+    bumps: Vec<Vec2>,
 }
 
 impl Explorer {
@@ -105,6 +126,10 @@ impl Explorer {
             views: Vec::new(),
             path: vec![start],
             scan_remaining: config.scan_views.saturating_sub(1),
+            uncertainty: pose_correction::PoseUncertainty::default(),
+            corrections: 0,
+            commanded: None,
+            bumps: Vec::new(),
         }
     }
 
@@ -148,6 +173,93 @@ impl Explorer {
         &self.path
     }
 
+    /// The pose uncertainty since the last correction.
+    pub fn uncertainty(&self) -> pose_correction::PoseUncertainty {
+        self.uncertainty
+    }
+
+    /// Contact points of drives the bumper stopped (map frame).
+    pub fn bumps(&self) -> &[Vec2] {
+        &self.bumps
+    }
+
+    /// Pose corrections made against the map so far.
+    pub fn corrections(&self) -> usize {
+        self.corrections
+    }
+
+    /// Corrects the pose estimate against the map from the corners of the coming view (see
+    /// [`pose_correction`]); true when it did. Only with an imperfect odometry model.
+    fn correct_pose(&mut self, corners: &[CornerObservation]) -> bool {
+        use pose_correction::{MAX_GATE_M, MIN_MATCHES, match_points, robust_fit};
+        if self.config.odometry.is_perfect() {
+            return false;
+        }
+        let camera = self.camera_estimate();
+        let observed: Vec<Vec2> = corners
+            .iter()
+            .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
+            .map(|c| camera.transform_point(c.point_in_camera()))
+            .collect();
+        let established: Vec<Vec2> = self
+            .map
+            .features()
+            .iter()
+            .filter(|f| f.seen >= 2)
+            .map(|f| f.position)
+            .collect();
+        if observed.len() < MIN_MATCHES || established.len() < MIN_MATCHES {
+            return false;
+        }
+        let farthest_m = observed
+            .iter()
+            .map(|p| (*p - camera.position).length())
+            .fold(0.0, f64::max);
+        let u = self.uncertainty;
+        // The gate is the map's own merge radius, widened only when the robot knows it is
+        // very unsure: a wider gate let wrong matches in (basic, 1 % odometry: 140 features
+        // instead of 49).
+        let gate = self
+            .config
+            .map
+            .merge_radius_m
+            .max(2.0 * (u.position_sigma_m + u.heading_sigma_rad * farthest_m))
+            .min(MAX_GATE_M);
+        let pairs: Vec<(Vec2, Vec2)> = match_points(&observed, &established, gate)
+            .into_iter()
+            .map(|(i, f)| (observed[i], f))
+            .collect();
+        let floor = 2.0 * self.config.observation_sigma_m.max(0.01);
+        let Some(fit) = robust_fit(&pairs, camera.position, floor, gate) else {
+            return false;
+        };
+        let robot = self.robot_estimate;
+        self.robot_estimate = Pose {
+            position: fit.apply(robot.position),
+            heading_rad: vantage_geometry::wrap_angle(robot.heading_rad + fit.rotation_rad),
+        };
+        if let Some(last) = self.path.last_mut() {
+            *last = self.robot_estimate;
+        }
+        // Not the fit's standard error (RMS/√n): the map features the view was fitted to
+        // carry their own errors, common to all of them, which the residuals do not show.
+        // The RMS residual itself (at least the observation σ) is the honest floor.
+        let standard_error = fit.rms_m.max(self.config.observation_sigma_m);
+        let spread = (pairs
+            .iter()
+            .map(|(q, _)| (*q - camera.position).length_squared())
+            .sum::<f64>()
+            / pairs.len() as f64)
+            .sqrt()
+            .max(0.5);
+        self.uncertainty = pose_correction::PoseUncertainty {
+            position_sigma_m: standard_error.min(self.uncertainty.position_sigma_m),
+            heading_sigma_rad: (standard_error / spread).min(self.uncertainty.heading_sigma_rad),
+        };
+        self.corrections += 1;
+        true
+    }
+
     /// True while the initial scan is not finished.
     pub fn scanning(&self) -> bool {
         self.scan_remaining > 0
@@ -155,6 +267,7 @@ impl Explorer {
 
     /// Integrates what the camera reported from the current pose.
     pub fn observe(&mut self, corners: &[CornerObservation]) -> Result<MapUpdate, MapError> {
+        self.correct_pose(corners);
         let camera = self.camera_estimate();
         let sigma2 = self.config.observation_sigma_m.powi(2);
         let in_world: Vec<Vec2> = corners
@@ -185,8 +298,23 @@ impl Explorer {
     /// where the robot's body has been (see [`WorldMap::add_body_path`]).
     pub fn apply_odometry(&mut self, measured: &Move) {
         let before = self.robot_estimate.position;
+        if let Some(commanded) = self.commanded.take()
+            && measured.is_valid()
+            && commanded.drive_m > 0.0
+        {
+            // A drive the wheels cut short, beyond what odometry noise explains, ended at
+            // contact: the bumper. Remember the contact point so no plan drives there again.
+            let noise_m = 4.0 * self.config.odometry.distance_sigma_fraction * commanded.drive_m;
+            if measured.drive_m < commanded.drive_m - noise_m.max(0.02) {
+                let after = measured.apply(&self.robot_estimate);
+                let heading = self.robot_estimate.heading_rad + measured.rotate_rad;
+                self.bumps
+                    .push(after.position + Vec2::from_angle(heading) * self.config.robot.radius_m);
+            }
+        }
         if measured.is_valid() {
             self.robot_estimate = measured.apply(&self.robot_estimate);
+            self.uncertainty = self.uncertainty.after_move(measured, &self.config.odometry);
         }
         if (self.robot_estimate.position - before).length() > 1e-9 || self.path.len() == 1 {
             self.map.add_body_path(
@@ -203,7 +331,9 @@ impl Explorer {
     pub fn next_move(&mut self, strategy: &mut dyn Strategy) -> Result<Decision, Termination> {
         if self.scan_remaining > 0 {
             self.scan_remaining -= 1;
-            return Ok(initial_scan::next_scan_move(self.config.scan_step_rad));
+            let decision = initial_scan::next_scan_move(self.config.scan_step_rad);
+            self.commanded = Some(decision.mv);
+            return Ok(decision);
         }
         let ctx = StrategyContext {
             config: &self.config,
@@ -213,7 +343,13 @@ impl Explorer {
             robot: self.robot_estimate,
             views: &self.views,
             path: &self.path,
+            uncertainty: self.uncertainty,
+            bumps: &self.bumps,
         };
-        strategy.decide(&ctx)
+        let decision = strategy.decide(&ctx);
+        if let Ok(d) = &decision {
+            self.commanded = Some(d.mv);
+        }
+        decision
     }
 }

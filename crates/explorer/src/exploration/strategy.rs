@@ -24,6 +24,26 @@ pub struct StrategyContext<'a> {
     pub views: &'a [Pose],
     /// Robot poses after every move.
     pub path: &'a [Pose],
+    /// The pose uncertainty since the last correction.
+    pub uncertainty: super::pose_correction::PoseUncertainty,
+    /// Contact points of drives the bumper stopped: obstacles the map may lack.
+    pub bumps: &'a [Vec2],
+}
+
+impl StrategyContext<'_> {
+    /// Clearance for pose uncertainty on a straight path, metres, added to the robot's radius
+    /// (see [`super::pose_correction::clearance_margin_m`]; zero with perfect odometry).
+    pub fn clearance_margin_m(&self, from: Vec2, to: Vec2) -> f64 {
+        super::pose_correction::clearance_margin_m(
+            &self.uncertainty,
+            &self.config.odometry,
+            self.config.clearance_sigmas,
+            from,
+            to,
+            self.robot.heading_rad,
+            (from - self.robot.position).length() < 1e-9,
+        )
+    }
 }
 
 /// A decided move and why.

@@ -39,6 +39,10 @@ pub struct ExploreArgs {
     /// Stop after this many moves that found no feature and no new area (default 100).
     #[arg(long)]
     stale_moves: Option<usize>,
+    /// Joint strategy: stop after this many moves whose best IJ stayed below ε (default 25).
+    /// With --stale-moves, a large value keeps a run going to --max-moves (long-run tests).
+    #[arg(long)]
+    patience: Option<usize>,
     /// Move length of the `corners` strategy, metres (§3.5.4 uses 2).
     #[arg(long)]
     r: Option<f64>,
@@ -72,7 +76,7 @@ pub struct ExploreArgs {
     /// settings are in the checkpoint).
     #[arg(long, value_name = "DIR", conflicts_with_all = [
         "scene", "strategy", "sensor", "seed", "max_moves", "max_distance", "moves",
-        "stale_moves", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "out", "no_replay",
+        "stale_moves", "patience", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "out", "no_replay",
         "checkpoint_every",
     ])]
     resume: Option<PathBuf>,
@@ -122,9 +126,13 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             }
             m => m,
         },
-        stopping: args.stale_moves.map(|n| strategies::StoppingRule {
-            stale_moves: n,
-            ..Default::default()
+        stopping: (args.stale_moves.is_some() || args.patience.is_some()).then(|| {
+            let default = strategies::StoppingRule::default();
+            strategies::StoppingRule {
+                stale_moves: args.stale_moves.unwrap_or(default.stale_moves),
+                patience: args.patience.unwrap_or(default.patience),
+                ..default
+            }
         }),
         corner_r_m: args.r,
     };

@@ -260,7 +260,11 @@ pub(crate) fn path_is_safe(
     {
         return false;
     }
-    if config.require_free_path && ctx.free.path_is_free(from, to, ctx.config.robot.radius_m + uncertainty_m) {
+    if config.require_free_path
+        && ctx
+            .free
+            .path_is_free(from, to, ctx.config.robot.radius_m + uncertainty_m)
+    {
         return true;
     }
     if config.require_seen_path {

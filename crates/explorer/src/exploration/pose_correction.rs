@@ -221,7 +221,12 @@ pub fn rigid_fit(pairs: &[(Vec2, Vec2)], pivot: Vec2) -> Option<RigidFit> {
 /// [`rigid_fit`] with one round of outlier rejection (residual above 3 × RMS and above
 /// `floor_m`), requiring [`MIN_MATCHES`] inliers, a rotation within [`MAX_CORRECTION_RAD`] and
 /// a translation within `max_shift_m`.
-pub fn robust_fit(pairs: &[(Vec2, Vec2)], pivot: Vec2, floor_m: f64, max_shift_m: f64) -> Option<RigidFit> {
+pub fn robust_fit(
+    pairs: &[(Vec2, Vec2)],
+    pivot: Vec2,
+    floor_m: f64,
+    max_shift_m: f64,
+) -> Option<RigidFit> {
     if pairs.len() < MIN_MATCHES {
         return None;
     }
@@ -302,14 +307,26 @@ mod tests {
         let m = clearance_margin_m(&a, &model, 2.0, Vec2::ZERO, Vec2::X, 0.0, true);
         assert!(m >= 2.0 * a.position_sigma_m);
         assert_eq!(
-            clearance_margin_m(&PoseUncertainty::default(), &OdometryModel::default(), 2.0, Vec2::ZERO, Vec2::X, 1.0, true),
+            clearance_margin_m(
+                &PoseUncertainty::default(),
+                &OdometryModel::default(),
+                2.0,
+                Vec2::ZERO,
+                Vec2::X,
+                1.0,
+                true
+            ),
             0.0
         );
     }
 
     #[test]
     fn matching_is_one_to_one_nearest_first() {
-        let obs = [Vec2::new(0.0, 0.0), Vec2::new(0.05, 0.0), Vec2::new(5.0, 5.0)];
+        let obs = [
+            Vec2::new(0.0, 0.0),
+            Vec2::new(0.05, 0.0),
+            Vec2::new(5.0, 5.0),
+        ];
         let feats = [Vec2::new(0.04, 0.0)];
         let m = match_points(&obs, &feats, 0.2);
         assert_eq!(m, vec![(1, feats[0])]);

@@ -182,6 +182,13 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             bearing_sigma_rad: n[0].to_radians(),
             range_sigma_m: n[1],
         };
+        // The explorer knows its sensor's data sheet too: a corner's position σ (the bearing
+        // error taken at a typical 3 m), kept as clearance, and sight lines must cross a
+        // line 2σ inside its ends to count against it.
+        let sigma_m = n[1].hypot(3.0 * n[0].to_radians());
+        setup.explorer.corner_sigma_m = sigma_m;
+        setup.explorer.map.crossing_margin_m =
+            setup.explorer.map.crossing_margin_m.max(2.0 * sigma_m);
     }
     if let Some(n) = &args.odometry_noise {
         if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {

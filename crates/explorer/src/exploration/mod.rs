@@ -46,6 +46,9 @@ pub struct ExplorerConfig {
     /// Standard deviations of pose uncertainty added to the robot's radius on every path
     /// check ([`pose_correction::clearance_margin_m`]). Default 2.
     pub clearance_sigmas: f64,
+    /// What the explorer believes about its corner sensor: σ of a corner's position, metres.
+    /// Adds `clearance_sigmas` × this to every path's clearance. Default 0 (exact, the thesis).
+    pub corner_sigma_m: f64,
 }
 
 impl Default for ExplorerConfig {
@@ -58,6 +61,7 @@ impl Default for ExplorerConfig {
             observation_sigma_m: 0.01,
             odometry: pose_correction::OdometryModel::default(),
             clearance_sigmas: 2.0,
+            corner_sigma_m: 0.0,
         }
     }
 }

@@ -34,15 +34,22 @@ impl StrategyContext<'_> {
     /// Clearance for pose uncertainty on a straight path, metres, added to the robot's radius
     /// (see [`super::pose_correction::clearance_margin_m`]; zero with perfect odometry).
     pub fn clearance_margin_m(&self, from: Vec2, to: Vec2) -> f64 {
-        super::pose_correction::clearance_margin_m(
-            &self.uncertainty,
-            &self.config.odometry,
-            self.config.clearance_sigmas,
-            from,
-            to,
-            self.robot.heading_rad,
-            (from - self.robot.position).length() < 1e-9,
-        )
+        let k = self.config.clearance_sigmas.max(0.0);
+        let map_m = if self.config.corner_sigma_m.is_finite() {
+            k * self.config.corner_sigma_m.max(0.0)
+        } else {
+            0.0
+        };
+        map_m
+            + super::pose_correction::clearance_margin_m(
+                &self.uncertainty,
+                &self.config.odometry,
+                self.config.clearance_sigmas,
+                from,
+                to,
+                self.robot.heading_rad,
+                (from - self.robot.position).length() < 1e-9,
+            )
     }
 }
 

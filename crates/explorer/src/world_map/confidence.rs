@@ -54,10 +54,25 @@ pub fn violates(
     a: FeatureId,
     b: FeatureId,
 ) -> bool {
+    violates_with_margin(sight_from, sight_feature, to, line, a, b, CROSSING_MARGIN_M)
+}
+
+/// [`violates`] with the crossing margin given: a sight line must pass at least `margin_m`
+/// inside the line's ends to count (wider with a noisy sensor, whose sight lines graze the
+/// ends of real walls).
+pub fn violates_with_margin(
+    sight_from: Vec2,
+    sight_feature: FeatureId,
+    to: Vec2,
+    line: &Segment,
+    a: FeatureId,
+    b: FeatureId,
+    margin_m: f64,
+) -> bool {
     if sight_feature == a || sight_feature == b {
         return false;
     }
-    segments_intersect_properly(&Segment::new(sight_from, to), line, CROSSING_MARGIN_M)
+    segments_intersect_properly(&Segment::new(sight_from, to), line, margin_m)
 }
 
 #[cfg(test)]

@@ -52,6 +52,10 @@ pub struct WorldMapConfig {
     pub seen_fov_margin_rad: f64,
     /// Longest feature pair tracked as a possible wall for path safety, metres. Default 15.
     pub max_pair_length_m: f64,
+    /// A visibility line violates a construction line only when it crosses it at least this
+    /// far inside its ends, metres (default [`confidence::CROSSING_MARGIN_M`]; a noisy sensor
+    /// needs a wider margin, see `pose_correction`).
+    pub crossing_margin_m: f64,
 }
 
 impl Default for WorldMapConfig {
@@ -63,6 +67,7 @@ impl Default for WorldMapConfig {
             max_diagonal_passes: 8,
             seen_fov_margin_rad: 1f64.to_radians(),
             max_pair_length_m: 15.0,
+            crossing_margin_m: confidence::CROSSING_MARGIN_M,
         }
     }
 }
@@ -446,13 +451,14 @@ impl WorldMap {
     fn sight_crosses(&self, sight: u32, (a, b): (FeatureId, FeatureId)) -> bool {
         let s = self.sight_lines[sight as usize];
         let line = Segment::new(self.anchors[a as usize], self.anchors[b as usize]);
-        confidence::violates(
+        confidence::violates_with_margin(
             s.from,
             s.feature,
             self.anchors[s.feature as usize],
             &line,
             a,
             b,
+            self.config.crossing_margin_m,
         )
     }
 
@@ -561,7 +567,7 @@ impl WorldMap {
         self.obstacles().all(|l| {
             Some(l.a) == target
                 || Some(l.b) == target
-                || !segments_intersect_properly(&sight, &l.segment, confidence::CROSSING_MARGIN_M)
+                || !segments_intersect_properly(&sight, &l.segment, self.config.crossing_margin_m)
         })
     }
 

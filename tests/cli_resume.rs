@@ -87,7 +87,10 @@ fn explore_killed_and_resumed_matches_the_uninterrupted_run() {
     );
     let saved: serde_json::Value = serde_json::from_slice(&read(&checkpoint)).unwrap();
     let at = saved["state"]["strategy_moves"].as_u64().unwrap();
-    assert!(at > 0 && at < 60 && at % 4 == 0, "checkpoint at move {at}");
+    assert!(
+        at > 0 && at < 60 && at.is_multiple_of(4),
+        "checkpoint at move {at}"
+    );
 
     ok(&vantage(&["explore", "--resume", "cut"], dir.path()));
     for file in ["summary.json", "moves.csv", "replay.json"] {

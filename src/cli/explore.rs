@@ -7,7 +7,6 @@ use vantage::output::write_json;
 use vantage::run::checkpoint::{Checkpoint, Setup, scene_argument};
 use vantage::run::{Run, RunSpec};
 
-use vantage_explorer::exploration::pose_correction::OdometryModel;
 use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
 use vantage_sim::scene::format;
 
@@ -182,13 +181,6 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             bearing_sigma_rad: n[0].to_radians(),
             range_sigma_m: n[1],
         };
-        // The explorer knows its sensor's data sheet too: a corner's position σ (the bearing
-        // error taken at a typical 3 m), kept as clearance, and sight lines must cross a
-        // line 2σ inside its ends to count against it.
-        let sigma_m = n[1].hypot(3.0 * n[0].to_radians());
-        setup.explorer.corner_sigma_m = sigma_m;
-        setup.explorer.map.crossing_margin_m =
-            setup.explorer.map.crossing_margin_m.max(2.0 * sigma_m);
     }
     if let Some(n) = &args.odometry_noise {
         if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
@@ -198,13 +190,12 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             distance_fraction: n[0],
             rotation_rad_per_rad: n[1],
         };
-        // The explorer knows its robot's odometry data sheet: it tracks its uncertainty,
-        // corrects against the map and keeps clearance for it (pose_correction).
-        setup.explorer.odometry = OdometryModel {
-            distance_sigma_fraction: n[0],
-            rotation_sigma_rad_per_rad: n[1],
-        };
     }
+    vantage::run::tell_explorer_the_noise(
+        &mut setup.explorer,
+        &setup.corner_noise,
+        &setup.odometry_noise,
+    );
     if let Some(k) = args.clearance_sigmas {
         if !(k.is_finite() && k >= 0.0) {
             bail!("--clearance-sigmas must be a non-negative number, got {k}");
@@ -269,7 +260,10 @@ fn drive(
             break t;
         }
         let moved = session.state().strategy_moves();
-        if setup.checkpoint_every > 0 && moved > before && moved % setup.checkpoint_every == 0 {
+        if setup.checkpoint_every > 0
+            && moved > before
+            && moved.is_multiple_of(setup.checkpoint_every)
+        {
             let Some(state) = strategy.save_state() else {
                 bail!("strategy {} cannot be checkpointed", strategy.name());
             };

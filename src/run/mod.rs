@@ -72,6 +72,29 @@ impl RunSpec {
     }
 }
 
+/// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's
+/// beliefs. Odometry noise becomes its
+/// [`OdometryModel`](vantage_explorer::exploration::pose_correction::OdometryModel) (it then
+/// tracks its pose uncertainty, corrects against the map and keeps clearance for it); corner
+/// noise becomes a corner position σ — the range σ and the bearing σ taken at a typical 3 m —
+/// kept as clearance, and sight lines must cross a construction line 2σ inside its ends to
+/// count against it. With no noise nothing changes (the thesis setting).
+pub fn tell_explorer_the_noise(
+    explorer: &mut ExplorerConfig,
+    corner: &CornerNoise,
+    odometry: &OdometryNoise,
+) {
+    explorer.odometry = vantage_explorer::exploration::pose_correction::OdometryModel {
+        distance_sigma_fraction: odometry.distance_fraction,
+        rotation_sigma_rad_per_rad: odometry.rotation_rad_per_rad,
+    };
+    let sigma_m = corner.range_sigma_m.hypot(3.0 * corner.bearing_sigma_rad);
+    if sigma_m.is_finite() && sigma_m > 0.0 {
+        explorer.corner_sigma_m = sigma_m;
+        explorer.map.crossing_margin_m = explorer.map.crossing_margin_m.max(2.0 * sigma_m);
+    }
+}
+
 /// What a run produced.
 #[derive(Debug, Clone)]
 pub struct RunResult {

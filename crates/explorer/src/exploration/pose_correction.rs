@@ -306,18 +306,16 @@ mod tests {
         assert_eq!(none, PoseUncertainty::default());
         let m = clearance_margin_m(&a, &model, 2.0, Vec2::ZERO, Vec2::X, 0.0, true);
         assert!(m >= 2.0 * a.position_sigma_m);
-        assert_eq!(
-            clearance_margin_m(
-                &PoseUncertainty::default(),
-                &OdometryModel::default(),
-                2.0,
-                Vec2::ZERO,
-                Vec2::X,
-                1.0,
-                true
-            ),
-            0.0
+        let none_m = clearance_margin_m(
+            &PoseUncertainty::default(),
+            &OdometryModel::default(),
+            2.0,
+            Vec2::ZERO,
+            Vec2::X,
+            1.0,
+            true,
         );
+        assert!(none_m.abs() < 1e-15, "{none_m}");
     }
 
     #[test]

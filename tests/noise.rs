@@ -1,0 +1,44 @@
+//! Noise: with the explorer told its noise models, the cases of issue #8 that used to collide
+//! do not, and perfect odometry never triggers a pose correction. The full sweep is
+//! `scripts/noise-sweep.sh` (docs/reliability.md).
+
+use vantage::run::{RunSpec, run, tell_explorer_the_noise};
+use vantage_explorer::exploration::strategies;
+use vantage_sim::robot::OdometryNoise;
+use vantage_sim::scene::builtin;
+use vantage_sim::sensor::CornerNoise;
+
+fn noisy_basic(bearing_deg: f64, range_m: f64, odometry: f64, seed: u64) -> vantage::run::Summary {
+    let mut spec = RunSpec::new(builtin::by_name("basic").expect("built-in"));
+    spec.seed = seed;
+    spec.max_moves = Some(400);
+    spec.corner_noise = CornerNoise {
+        bearing_sigma_rad: bearing_deg.to_radians(),
+        range_sigma_m: range_m,
+    };
+    spec.odometry_noise = OdometryNoise {
+        distance_fraction: odometry,
+        rotation_rad_per_rad: odometry,
+    };
+    tell_explorer_the_noise(&mut spec.explorer, &spec.corner_noise, &spec.odometry_noise);
+    let mut strategy = strategies::by_name("joint").expect("joint");
+    run(&spec, strategy.as_mut(), |_| {}).expect("run").summary
+}
+
+#[test]
+fn the_issue_8_case_no_longer_collides() {
+    // Before: 1 collision and 57 features (26 real corners).
+    let s = noisy_basic(0.5, 0.03, 0.01, 1);
+    assert_eq!(s.collisions, 0, "{s:?}");
+    assert!(s.pose_corrections > 0, "{s:?}");
+    assert!(s.final_pose_error_m < 0.1, "{s:?}");
+    assert!(s.area_seen_pct > 95.0, "{s:?}");
+}
+
+#[test]
+fn corner_noise_alone_keeps_the_map_and_never_corrects() {
+    let s = noisy_basic(0.2, 0.01, 0.0, 1);
+    assert_eq!(s.collisions, 0, "{s:?}");
+    assert_eq!(s.pose_corrections, 0, "perfect odometry is believed: {s:?}");
+    assert_eq!(s.features, 26, "{s:?}");
+}

@@ -20,7 +20,8 @@
 //! the least-squares sense is the pose error (2-D Kabsch/Umeyama: centroids q̄, f̄,
 //! θ = atan2(Σ (qᵢ − q̄) × (fᵢ − f̄), Σ (qᵢ − q̄)·(fᵢ − f̄)), t = f̄ − R(θ) q̄). Matches are the
 //! nearest established features (seen at least twice) within a gate that widens with σp; one
-//! round of outlier rejection (residual above 3 × the RMS, at least 2 cm) follows, and the
+//! iterative outlier rejection follows (the worst residual is dropped while it is above 2 cm
+//! and 3 × the RMS of the others), and the
 //! estimate needs [`MIN_MATCHES`] matches, a bounded size and a rotation within
 //! [`MAX_CORRECTION_RAD`]. It is applied to the pose before the view enters the map, so the
 //! re-observed corners merge with their features instead of becoming duplicates, and the
@@ -218,31 +219,42 @@ pub fn rigid_fit(pairs: &[(Vec2, Vec2)], pivot: Vec2) -> Option<RigidFit> {
     (fit.rms_m.is_finite() && translation.is_finite()).then_some(fit)
 }
 
-/// [`rigid_fit`] with one round of outlier rejection (residual above 3 × RMS and above
-/// `floor_m`), requiring [`MIN_MATCHES`] inliers, a rotation within [`MAX_CORRECTION_RAD`] and
-/// a translation within `max_shift_m`.
+/// [`rigid_fit`] with outlier rejection: while the worst residual exceeds both `floor_m` and
+/// 3 × the RMS of the other residuals, that pair is dropped and the fit repeated (one round
+/// against the RMS of all residuals cannot reject a single outlier: it inflates the RMS
+/// itself). Requires [`MIN_MATCHES`] inliers, a rotation within [`MAX_CORRECTION_RAD`] and a
+/// translation within `max_shift_m`.
 pub fn robust_fit(
     pairs: &[(Vec2, Vec2)],
     pivot: Vec2,
     floor_m: f64,
     max_shift_m: f64,
 ) -> Option<RigidFit> {
-    if pairs.len() < MIN_MATCHES {
-        return None;
+    let mut inliers: Vec<(Vec2, Vec2)> = pairs.to_vec();
+    loop {
+        if inliers.len() < MIN_MATCHES {
+            return None;
+        }
+        let fit = rigid_fit(&inliers, pivot)?;
+        let residuals: Vec<f64> = inliers
+            .iter()
+            .map(|(q, f)| (fit.apply(*q) - *f).length())
+            .collect();
+        let (worst, worst_m) = residuals
+            .iter()
+            .copied()
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))?;
+        let others_sq: f64 = residuals.iter().map(|r| r * r).sum::<f64>() - worst_m * worst_m;
+        let others_rms = (others_sq.max(0.0) / (residuals.len() - 1) as f64).sqrt();
+        if worst_m > floor_m && worst_m > 3.0 * others_rms {
+            inliers.remove(worst);
+            continue;
+        }
+        return (fit.rotation_rad.abs() <= MAX_CORRECTION_RAD
+            && fit.translation.length() <= max_shift_m)
+            .then_some(fit);
     }
-    let first = rigid_fit(pairs, pivot)?;
-    let cut = (3.0 * first.rms_m).max(floor_m);
-    let inliers: Vec<(Vec2, Vec2)> = pairs
-        .iter()
-        .copied()
-        .filter(|(q, f)| (first.apply(*q) - *f).length() <= cut)
-        .collect();
-    if inliers.len() < MIN_MATCHES {
-        return None;
-    }
-    let fit = rigid_fit(&inliers, pivot)?;
-    (fit.rotation_rad.abs() <= MAX_CORRECTION_RAD && fit.translation.length() <= max_shift_m)
-        .then_some(fit)
 }
 
 #[cfg(test)]

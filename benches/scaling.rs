@@ -124,6 +124,9 @@ fn decide(state: &State, strategy: &mut ViewImprovement) -> f64 {
         robot: *state.path.last().expect("a view"),
         views: &state.views,
         path: &state.path,
+        // A noise-free robot that has bumped into nothing.
+        uncertainty: Default::default(),
+        bumps: &[],
     };
     strategy.decide(&ctx).map(|d| d.score).unwrap_or(0.0)
 }

@@ -24,6 +24,33 @@ pub struct StrategyContext<'a> {
     pub views: &'a [Pose],
     /// Robot poses after every move.
     pub path: &'a [Pose],
+    /// The pose uncertainty since the last correction.
+    pub uncertainty: super::pose_correction::PoseUncertainty,
+    /// Contact points of drives the bumper stopped: obstacles the map may lack.
+    pub bumps: &'a [Vec2],
+}
+
+impl StrategyContext<'_> {
+    /// Clearance for pose uncertainty on a straight path, metres, added to the robot's radius
+    /// (see [`super::pose_correction::clearance_margin_m`]; zero with perfect odometry).
+    pub fn clearance_margin_m(&self, from: Vec2, to: Vec2) -> f64 {
+        let k = self.config.clearance_sigmas.max(0.0);
+        let map_m = if self.config.corner_sigma_m.is_finite() {
+            k * self.config.corner_sigma_m.max(0.0)
+        } else {
+            0.0
+        };
+        map_m
+            + super::pose_correction::clearance_margin_m(
+                &self.uncertainty,
+                &self.config.odometry,
+                self.config.clearance_sigmas,
+                from,
+                to,
+                self.robot.heading_rad,
+                (from - self.robot.position).length() < 1e-9,
+            )
+    }
 }
 
 /// A decided move and why.
@@ -90,6 +117,13 @@ pub trait Strategy {
 
     /// The next move, or why the exploration should end.
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination>;
+
+    /// The strategy's whole state (settings and memory) for a checkpoint, or `None` when this
+    /// strategy cannot be saved (see [`super::strategy_state`]). The default is `None`, so a
+    /// strategy defined outside this crate works unchanged but cannot be checkpointed.
+    fn save_state(&self) -> Option<super::StrategyState> {
+        None
+    }
 }
 
 #[cfg(test)]
@@ -125,7 +159,7 @@ mod considered_tests {
 }
 
 /// The strategy of the first runnable job: stop after the initial scan.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 pub struct ScanOnly;
 
 impl Strategy for ScanOnly {
@@ -135,5 +169,9 @@ impl Strategy for ScanOnly {
 
     fn decide(&mut self, _ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
         Err(Termination::InitialScan)
+    }
+
+    fn save_state(&self) -> Option<super::StrategyState> {
+        Some(super::StrategyState::ScanOnly(*self))
     }
 }

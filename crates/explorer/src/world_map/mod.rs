@@ -52,6 +52,10 @@ pub struct WorldMapConfig {
     pub seen_fov_margin_rad: f64,
     /// Longest feature pair tracked as a possible wall for path safety, metres. Default 15.
     pub max_pair_length_m: f64,
+    /// A visibility line violates a construction line only when it crosses it at least this
+    /// far inside its ends, metres (default [`confidence::CROSSING_MARGIN_M`]; a noisy sensor
+    /// needs a wider margin, see `pose_correction`).
+    pub crossing_margin_m: f64,
 }
 
 impl Default for WorldMapConfig {
@@ -63,6 +67,7 @@ impl Default for WorldMapConfig {
             max_diagonal_passes: 8,
             seen_fov_margin_rad: 1f64.to_radians(),
             max_pair_length_m: 15.0,
+            crossing_margin_m: confidence::CROSSING_MARGIN_M,
         }
     }
 }
@@ -111,7 +116,7 @@ pub struct MapView {
     pub camera: Pose,
 }
 
-#[derive(Debug, Clone, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 struct Evidence {
     sights: Vec<u32>,
     body: bool,
@@ -125,7 +130,7 @@ enum Association {
 }
 
 /// The world map.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub struct WorldMap {
     config: WorldMapConfig,
     features: Vec<WorldFeature>,
@@ -135,6 +140,7 @@ pub struct WorldMap {
     views: Vec<MapView>,
     /// Visibility-line indices crossing each evaluated pair (mesh edges and tested diagonals),
     /// and whether the robot's own body has been through it.
+    #[serde(with = "crate::serde_pairs")]
     crossings: BTreeMap<(FeatureId, FeatureId), Evidence>,
     /// Straight stretches the robot's centre has travelled, with the body radius that swept
     /// them (metres): free space the robot has occupied.
@@ -144,6 +150,7 @@ pub struct WorldMap {
     /// Per feature: confident enough that its lines of sight clear pairs.
     clearing: Vec<bool>,
     /// Co of the current mesh edges.
+    #[serde(with = "crate::serde_pairs")]
     lines: BTreeMap<(FeatureId, FeatureId), f64>,
 }
 
@@ -489,13 +496,14 @@ impl WorldMap {
     fn sight_crosses(&self, sight: u32, (a, b): (FeatureId, FeatureId)) -> bool {
         let s = self.sight_lines[sight as usize];
         let line = Segment::new(self.anchors[a as usize], self.anchors[b as usize]);
-        confidence::violates(
+        confidence::violates_with_margin(
             s.from,
             s.feature,
             self.anchors[s.feature as usize],
             &line,
             a,
             b,
+            self.config.crossing_margin_m,
         )
     }
 
@@ -604,7 +612,7 @@ impl WorldMap {
         self.obstacles().all(|l| {
             Some(l.a) == target
                 || Some(l.b) == target
-                || !segments_intersect_properly(&sight, &l.segment, confidence::CROSSING_MARGIN_M)
+                || !segments_intersect_properly(&sight, &l.segment, self.config.crossing_margin_m)
         })
     }
 

@@ -4,31 +4,40 @@
 //! Needs the cargo feature: `cargo test --release --features rerun --test rerun_export`.
 #![cfg(feature = "rerun")]
 
-use std::process::Command;
+mod common;
+
+use common::vantage;
+use std::process::Output;
 use vantage::export::rerun::{APPLICATION_ID, inspect};
 
-fn vantage() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_vantage"))
-}
-
-#[test]
-fn explore_writes_a_recording_rerun_can_read() {
-    let dir = tempfile::tempdir().unwrap();
-    let rrd = dir.path().join("basic.rrd");
-    let out = vantage()
-        .args(["explore", "--scene", "basic", "--max-moves", "12", "--out"])
-        .arg(dir.path().join("run"))
-        .arg("--rerun")
-        .arg(&rrd)
-        .output()
-        .unwrap();
+fn assert_success(out: &Output) {
     assert!(
         out.status.success(),
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
+}
+
+#[test]
+fn explore_writes_a_recording_rerun_can_read() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = vantage(
+        &[
+            "explore",
+            "--scene",
+            "basic",
+            "--max-moves",
+            "12",
+            "--out",
+            "run",
+            "--rerun",
+            "basic.rrd",
+        ],
+        dir.path(),
+    );
+    assert_success(&out);
     assert!(String::from_utf8_lossy(&out.stdout).contains("basic.rrd"));
-    let contents = inspect(&rrd).unwrap();
+    let contents = inspect(&dir.path().join("basic.rrd")).unwrap();
     assert!(
         contents.applications.contains(APPLICATION_ID),
         "{contents:?}"
@@ -66,34 +75,24 @@ fn explore_writes_a_recording_rerun_can_read() {
 #[test]
 fn report_exports_an_existing_run_and_rejects_a_non_recording() {
     let dir = tempfile::tempdir().unwrap();
-    let run = dir.path().join("run");
-    let ok = vantage()
-        .args([
+    assert_success(&vantage(
+        &[
             "explore",
             "--scene",
             "hidden-room",
             "--max-moves",
             "3",
             "--out",
-        ])
-        .arg(&run)
-        .status()
-        .unwrap();
-    assert!(ok.success());
-    let rrd = dir.path().join("again.rrd");
-    let out = vantage()
-        .arg("report")
-        .arg(&run)
-        .arg("--rerun")
-        .arg(&rrd)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(inspect(&rrd).unwrap().entities.contains("/map/lines"));
+            "run",
+        ],
+        dir.path(),
+    ));
+    assert_success(&vantage(
+        &["report", "run", "--rerun", "again.rrd"],
+        dir.path(),
+    ));
+    let contents = inspect(&dir.path().join("again.rrd")).unwrap();
+    assert!(contents.entities.contains("/map/lines"), "{contents:?}");
 
     let junk = dir.path().join("junk.rrd");
     std::fs::write(&junk, b"not a recording").unwrap();

@@ -7,8 +7,9 @@
 //! over the area cells visible from the candidate X. As for Io (DESIGN.md E3): magnitudes,
 //! the empty product is 1 (a cell never seen is worth most), and since an area cell has no
 //! normal we compare the directions of the viewlines themselves: |angle(w_X, w_p)| / π.
+//! A product stops once it is negligible ([`super::NEGLIGIBLE_PRODUCT`]).
 
-use super::angle_difference_factor;
+use super::{angle_difference_factor, product_of_factors};
 use crate::view_memory::AreaHistogram;
 use vantage_geometry::Vec2;
 
@@ -19,10 +20,11 @@ pub fn area_view_improvement(area: &AreaHistogram, camera: Vec2, visible: &[usiz
         .map(|&i| {
             let w = area.centre(i) - camera;
             let dir = w.y.atan2(w.x);
-            area.directions(i)
-                .iter()
-                .map(|&p| angle_difference_factor(dir, f64::from(p)))
-                .product::<f64>()
+            product_of_factors(
+                area.directions(i)
+                    .iter()
+                    .map(|&p| angle_difference_factor(dir, f64::from(p))),
+            )
         })
         .sum()
 }

@@ -10,9 +10,10 @@
 //! the stored angles ξ rather than n·w = cos ξ (see `view_memory::obstacle_histogram`), as
 //! |ξ_X − ξ_p| / π ∈ [0, 1]; and the empty product — a bin never seen — is 1, so an unseen
 //! bin is worth most. Io therefore counts, roughly, the bins X would see for the first time,
-//! plus a little for bins it would see from a new angle.
+//! plus a little for bins it would see from a new angle. A product stops once it is negligible
+//! ([`super::NEGLIGIBLE_PRODUCT`]).
 
-use super::angle_difference_factor;
+use super::{angle_difference_factor, product_of_factors};
 use crate::view_memory::ObstacleHistogram;
 
 /// Eq 4.2 with the E3 reading, for the bins `visible` from the candidate (bin index, ξ_X).
@@ -21,10 +22,7 @@ pub fn obstacle_view_improvement(histogram: &ObstacleHistogram, visible: &[(usiz
         .iter()
         .map(|&(i, xi)| {
             histogram.bins.get(i).map_or(1.0, |stored| {
-                stored
-                    .iter()
-                    .map(|&p| angle_difference_factor(xi, p))
-                    .product::<f64>()
+                product_of_factors(stored.iter().map(|&p| angle_difference_factor(xi, p)))
             })
         })
         .sum()

@@ -53,7 +53,7 @@ mod tests {
         // Stops at the first partial product below the cut: never below cut × smallest factor.
         let cut = product_of_factors(std::iter::repeat_n(0.5, 10_000));
         assert!(
-            cut < NEGLIGIBLE_PRODUCT && cut >= NEGLIGIBLE_PRODUCT * 0.5,
+            (NEGLIGIBLE_PRODUCT * 0.5..NEGLIGIBLE_PRODUCT).contains(&cut),
             "{cut}"
         );
         assert!(product_of_factors([0.3, 0.0, 0.9]).abs() < 1e-300);

@@ -34,6 +34,10 @@ use vantage_geometry::{
     Pose, Segment, Vec2, segment_capsule_clearance, segments_intersect_properly,
 };
 
+/// An unmatched observation this close to a feature is a repeated detection of it and is
+/// dropped, metres (1 mm: far below any sensor's resolution, far above rounding).
+pub const DUPLICATE_TOLERANCE_M: f64 = 1e-3;
+
 /// Settings of the world map. Defaults are documented per field.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -399,8 +403,9 @@ impl WorldMap {
 
     /// Data association: each observation becomes a known feature (nearest within the merge
     /// radius, each feature taking at most one observation per view, nearest pairs first), a
-    /// new feature, or — when it lies within the merge radius of a feature that took another
-    /// observation, or of an earlier new one of the same view — a duplicate to drop.
+    /// new feature, or — when it coincides (within [`DUPLICATE_TOLERANCE_M`]) with a feature
+    /// that took another observation, or with an earlier new one of the same view — a
+    /// duplicate to drop.
     fn associate(&self, observations: &[FeatureObservation]) -> Vec<Association> {
         let r = self.config.merge_radius_m;
         let mut pairs: Vec<(f64, usize, FeatureId)> = Vec::new();
@@ -421,18 +426,21 @@ impl WorldMap {
                 taken.insert(id);
             }
         }
-        // An observation left over within the merge radius of a known feature (which took a
-        // nearer observation of this view) is a second sighting of it, not a new feature: made
-        // new, it would sit on top of the known one — exactly on it for a repeated detection,
-        // which the mesh cannot hold (found by the `world_map` fuzz target).
+        // An observation left over on top of a known feature (which took another observation
+        // of this view), or of an earlier new one, is a repeated detection, not a new feature:
+        // the mesh cannot hold two vertices at one point (found by the `world_map` fuzz
+        // target). Only coincident ones are dropped: two real corners closer than the merge
+        // radius (a door jamb beside a wall end) are both kept — dropping those left walls out
+        // of the map and let the robot drive into them on the shared maps.
+        let tol = DUPLICATE_TOLERANCE_M;
         let mut fresh: Vec<Vec2> = Vec::new();
         for (i, o) in observations.iter().enumerate() {
             if out[i] == Association::New {
                 let near_known = self
                     .features
                     .iter()
-                    .any(|f| (f.position - o.position).length() < r);
-                if near_known || fresh.iter().any(|p| (*p - o.position).length() < r) {
+                    .any(|f| (f.position - o.position).length() < tol);
+                if near_known || fresh.iter().any(|p| (*p - o.position).length() < tol) {
                     out[i] = Association::Duplicate;
                 } else {
                     fresh.push(o.position);

@@ -131,7 +131,8 @@ proptest! {
 
 /// Regression (fuzz target `world_map`): a feature detected twice in one view, once at its
 /// known place, used to become a second feature exactly on top of the first, which the mesh
-/// could not hold.
+/// could not hold. A distinct corner 5 cm away (inside the merge radius) is still a feature of
+/// its own: dropping such corners lost walls on real maps.
 #[test]
 fn a_repeated_detection_in_one_view_is_one_feature() {
     let mut map = WorldMap::new(WorldMapConfig::default());
@@ -145,7 +146,12 @@ fn a_repeated_detection_in_one_view_is_one_feature() {
         &[obs(3.0, 0.0), obs(3.0, 0.0), obs(3.05, 0.0)],
     )
     .unwrap();
-    assert_eq!(map.features().len(), 2);
+    assert_eq!(map.features().len(), 3);
+    assert!(
+        map.features()
+            .iter()
+            .any(|f| (f.position - Vec2::new(3.05, 0.0)).length() < 1e-9)
+    );
     crate::fuzzing::check_map(&map);
 }
 

@@ -30,12 +30,12 @@
 //! The file is written atomically like every other output: to a temporary name first, then
 //! renamed once the stream has been flushed and closed.
 
-use crate::run::replay::ReplayFile;
+use crate::run::replay::{MapState, ReplayFile};
 use anyhow::{Context, Result, bail};
 use rerun::{
     Arrows2D, Color, LineStrips2D, Points2D, RecordingStream, RecordingStreamBuilder, Scalars,
 };
-use std::collections::{BTreeMap, BTreeSet};
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 /// Above this many views the path is re-logged only every `views / MAX_PATH_LOGS` views.
@@ -60,27 +60,6 @@ fn color([r, g, b, a]: [u8; 4]) -> Color {
 
 fn xy(x: f64, y: f64) -> [f32; 2] {
     [x as f32, y as f32]
-}
-
-/// The world map as it stands after a replay step: feature anchors and lines with Co.
-#[derive(Debug, Default)]
-struct MapState {
-    features: BTreeMap<u32, [f64; 2]>,
-    lines: BTreeMap<(u32, u32), f64>,
-}
-
-impl MapState {
-    fn apply(&mut self, step: &crate::run::replay::ReplayStep) {
-        for f in &step.features {
-            self.features.insert(f[0] as u32, [f[1], f[2]]);
-        }
-        for l in &step.lines {
-            self.lines.insert((l[0] as u32, l[1] as u32), l[2]);
-        }
-        for r in &step.removed {
-            self.lines.remove(&(r[0], r[1]));
-        }
-    }
 }
 
 /// Writes `replay` as a Rerun recording at `path` (atomically).

@@ -109,6 +109,31 @@ pub fn view_sector(xi_rad: f64) -> u32 {
 /// An obstacle side in the replay: feature ids and `0` for left, `1` for right.
 pub type SideId = (u32, u32, u32);
 
+/// The world map at one step, as a reader of the replay rebuilds it: feature anchors (metres)
+/// and construction lines with their Co.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct MapState {
+    /// Feature id → anchor `[x_m, y_m]`.
+    pub features: BTreeMap<u32, [f64; 2]>,
+    /// Construction line `(a, b)` → Co.
+    pub lines: BTreeMap<(u32, u32), f64>,
+}
+
+impl MapState {
+    /// Applies one step's map changes (what the report's JavaScript does).
+    pub fn apply(&mut self, step: &ReplayStep) {
+        for [id, x, y] in &step.features {
+            self.features.insert(*id as u32, [*x, *y]);
+        }
+        for [a, b, co] in &step.lines {
+            self.lines.insert((*a as u32, *b as u32), *co);
+        }
+        for [a, b] in &step.removed {
+            self.lines.remove(&(*a, *b));
+        }
+    }
+}
+
 /// The view-memory layers at one step, in the replay's resolution.
 #[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LayerState {
@@ -516,9 +541,9 @@ mod tests {
     use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
     /// The map part of a replay state: features (mm) and lines (Co in 10⁻³).
-    type MapState = (BTreeMap<u32, (i64, i64)>, BTreeMap<(u32, u32), i64>);
+    type QuantisedMap = (BTreeMap<u32, (i64, i64)>, BTreeMap<(u32, u32), i64>);
 
-    fn apply_map(state: &mut MapState, step: &ReplayStep) {
+    fn apply_map(state: &mut QuantisedMap, step: &ReplayStep) {
         for [id, x, y] in &step.features {
             state.0.insert(*id as u32, (mm(*x), mm(*y)));
         }
@@ -530,7 +555,7 @@ mod tests {
         }
     }
 
-    fn map_state(map: &WorldMap) -> MapState {
+    fn map_state(map: &WorldMap) -> QuantisedMap {
         let features = map
             .features()
             .iter()
@@ -630,7 +655,7 @@ mod tests {
         let mut explorer = Explorer::new(config, Region::new(scene.region.clone()), scene.start);
         let mut strategy = ViewImprovement::new(Measure::Joint);
         let mut recorder = ReplayRecorder::new();
-        let (mut map, mut layers) = (MapState::default(), LayerState::default());
+        let (mut map, mut layers) = (QuantisedMap::default(), LayerState::default());
         let (mut removed_lines, mut cleared_cells, mut side_changes) = (0, 0, 0);
         for k in 0..(config.scan_views + 25) {
             if k > 0 {

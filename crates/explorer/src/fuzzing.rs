@@ -1,5 +1,5 @@
 //! Entry point shared by the world-map fuzz target (`fuzz/fuzz_targets/world_map.rs`, run with
-//! `cargo +nightly fuzz run world_map`) and the corpus replay test (`tests/fuzz_corpus.rs`), so
+//! `cargo +nightly fuzz run world_map`) and the corpus replay test (`crates/sim/tests/fuzz_corpus.rs`), so
 //! that CI replays every kept input through exactly the code the fuzzer exercised.
 //!
 //! [`world_map`] reads the bytes as a little program of map operations — views with arbitrary

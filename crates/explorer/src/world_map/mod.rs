@@ -38,13 +38,32 @@ use vantage_geometry::{
 /// dropped, metres (1 mm: far below any sensor's resolution, far above rounding).
 pub const DUPLICATE_TOLERANCE_M: f64 = 1e-3;
 
+/// An observation is a known feature only within this many standard deviations of their
+/// combined position uncertainty (capped by `merge_radius_m`).
+pub const GATE_SIGMAS: f64 = 3.0;
+
+/// The association gate is never narrower than this, metres.
+pub const MIN_GATE_M: f64 = 0.02;
+
+/// Mean variance of a covariance's two axes, m².
+fn mean_variance(c: &Covariance) -> f64 {
+    let v = 0.5 * (c[0][0] + c[1][1]);
+    if v.is_finite() { v.max(0.0) } else { 0.0 }
+}
+
 /// Settings of the world map. Defaults are documented per field.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct WorldMapConfig {
-    /// An observation within this distance of a feature is that feature, metres. Default
-    /// 0.2 m: well above the sensors' noise, well below the spacing of real corners.
+    /// The widest association gate, metres: an observation further than this from a feature
+    /// is never that feature, however uncertain both are (the gate itself is
+    /// [`GATE_SIGMAS`] of their combined uncertainty). Default 0.2 m.
     pub merge_radius_m: f64,
+    /// Narrow the association gate to [`GATE_SIGMAS`] of the observation's and feature's
+    /// combined uncertainty (at least [`MIN_GATE_M`], at most `merge_radius_m`). Default
+    /// true: with an exact sensor corners a few centimetres apart stay apart. A robot that
+    /// knows it is noisy turns it off (its covariances are floors, not its noise).
+    pub covariance_gate: bool,
     /// Co at or above which a construction line is an obstacle (§4.2.1: 0.7).
     pub obstacle_co: f64,
     /// A feature's mesh vertex follows its estimate once it has moved this far, metres.
@@ -66,6 +85,7 @@ impl Default for WorldMapConfig {
     fn default() -> Self {
         Self {
             merge_radius_m: 0.2,
+            covariance_gate: true,
             obstacle_co: OBSTACLE_CO,
             anchor_move_m: 0.01,
             max_diagonal_passes: 8,
@@ -401,8 +421,8 @@ impl WorldMap {
         Ok(update)
     }
 
-    /// Data association: each observation becomes a known feature (nearest within the merge
-    /// radius, each feature taking at most one observation per view, nearest pairs first), a
+    /// Data association: each observation becomes a known feature (nearest within the gate:
+    /// [`GATE_SIGMAS`] of their combined uncertainty, at most the merge radius; each feature taking at most one observation per view, nearest pairs first), a
     /// new feature, or — when it coincides (within [`DUPLICATE_TOLERANCE_M`]) with a feature
     /// that took another observation, or with an earlier new one of the same view — a
     /// duplicate to drop.
@@ -410,9 +430,19 @@ impl WorldMap {
         let r = self.config.merge_radius_m;
         let mut pairs: Vec<(f64, usize, FeatureId)> = Vec::new();
         for (i, o) in observations.iter().enumerate() {
+            let var_o = mean_variance(&o.covariance);
             for f in &self.features {
                 let d = (f.position - o.position).length();
-                if d < r {
+                // A fixed radius fused distinct corners a few centimetres apart (raster maps
+                // have many), and the fused position, off both walls, let lines of sight
+                // "cross" real walls: the gate follows the uncertainty instead.
+                let gate = if self.config.covariance_gate {
+                    (GATE_SIGMAS * (var_o + mean_variance(&f.covariance)).sqrt())
+                        .clamp(MIN_GATE_M, r.max(MIN_GATE_M))
+                } else {
+                    r
+                };
+                if d < gate.min(r) {
                     pairs.push((d, i, f.id));
                 }
             }

@@ -155,6 +155,29 @@ fn a_repeated_detection_in_one_view_is_one_feature() {
     crate::fuzzing::check_map(&map);
 }
 
+/// Two real corners 5 cm apart (one cell of a ROS map) seen in different views (each hides the other) stay two
+/// features with the default covariance gate; the fixed merge radius of a robot that knows
+/// it is noisy fuses them (the fused point, off both walls, once let sight lines "cross" real
+/// walls on raster maps).
+#[test]
+fn corners_five_centimetres_apart_in_different_views_stay_apart() {
+    let cam = Pose::new(0.0, 0.0, 0.0);
+    let views = |config: WorldMapConfig| {
+        let mut map = WorldMap::new(config);
+        map.integrate(cam, FOV, RANGE, &[obs(3.0, 0.0), obs(0.0, 3.0)])
+            .unwrap();
+        map.integrate(cam, FOV, RANGE, &[obs(3.05, 0.0), obs(0.0, 3.0)])
+            .unwrap();
+        map.features().len()
+    };
+    assert_eq!(views(WorldMapConfig::default()), 3);
+    let by_radius = WorldMapConfig {
+        covariance_gate: false,
+        ..WorldMapConfig::default()
+    };
+    assert_eq!(views(by_radius), 2);
+}
+
 /// Regression (fuzz target `world_map`): a view the map rejects leaves it as it was; a
 /// subnormal coordinate is accepted (stored as 0 in the mesh).
 #[test]

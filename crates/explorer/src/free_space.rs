@@ -11,6 +11,17 @@
 //! f_i–f_j, the wall must end inside (it cannot leave through the same side), and that end is a
 //! corner inside the view, nearer than f_i or f_j, which the sensor would have reported.
 //!
+//! **Panorama lemma.** The views of an in-place turn (a *station*: every view taken while the
+//! robot's centre o stays put) merge into one panorama. Let corners a and b be adjacent in
+//! bearing about o among all the station's corners, seen from cameras c_i and c_j, and let the
+//! fields of view of the station's views together cover the whole triangle (o, a, b). Then no
+//! wall crosses the polygon (o, c_i, a, b, c_j): its sides c_i–a and b–c_j are lines of sight,
+//! o–c_i and c_j–o lie inside the robot's body, so a wall entering it must enter through a–b
+//! and end inside — at a corner some view had in its field of view, and would have reported
+//! between a and b. (The cameras sit off the centre, so "would have reported" holds up to the
+//! camera offset's parallax; the coverage test allows a margin for it.) This is what lets the
+//! robot trust the floor in front of a long wall whose two ends no single 60° view holds.
+//!
 //! The union of these fan triangles, with the robot's own swept path, is space the robot knows
 //! to be free. Cells of a fine grid are marked free only when they lie wholly inside one
 //! the union of fans at all four corners, so the certificate is conservative up to gaps
@@ -26,6 +37,20 @@ pub const START_SLACK: f64 = 1.25;
 /// The band around lines of sight stops this short of the corner seen, metres.
 pub const SIGHT_END_CLEARANCE_M: f64 = 0.2;
 
+/// Two corners closer than this are one corner seen twice from a station, metres.
+const SAME_CORNER_M: f64 = 1e-3;
+
+/// The station moves on when the robot's centre moves further than this between views,
+/// metres (pose correction nudges the estimate a little during an in-place turn).
+const STATION_TOLERANCE_M: f64 = 0.05;
+
+/// A point counts as in a view's field of view only this far inside its edge, radians: the
+/// margin for the parallax of the camera's offset and for bearing noise.
+const FOV_MARGIN_RAD: f64 = 2.0 * std::f64::consts::PI / 180.0;
+
+/// Samples per side of the barycentric grid on which a panorama triangle's coverage is tested.
+const COVERAGE_SAMPLES: usize = 12;
+
 /// Free-space certificate on a grid.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FreeSpace {
@@ -35,6 +60,47 @@ pub struct FreeSpace {
     ny: usize,
     free: Vec<bool>,
     shrink_m: f64,
+    /// The views of the current in-place turn (see the panorama lemma).
+    #[serde(default)]
+    station: Station,
+}
+
+/// What a view of a station contributes: where its camera was and where it looked.
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
+pub struct StationView {
+    /// The robot's centre, world frame.
+    pub robot: Vec2,
+    /// The camera's position, world frame.
+    pub camera: Vec2,
+    /// The camera's heading, radians.
+    pub heading_rad: f64,
+    /// Full field of view, radians.
+    pub fov_rad: f64,
+    /// Range of the corner detector, metres.
+    pub range_m: f64,
+    /// Radius of the robot's body, metres (the body's own disc is free).
+    pub body_radius_m: f64,
+}
+
+/// The views taken from one robot position and the corners they reported.
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
+struct Station {
+    views: Vec<StationView>,
+    /// Each corner once, with the index of the first view that reported it.
+    corners: Vec<(Vec2, usize)>,
+    /// Pairs of corner indices whose polygon has been certified already.
+    done: std::collections::BTreeSet<(usize, usize)>,
+}
+
+impl StationView {
+    fn sees(&self, p: Vec2) -> bool {
+        let d = p - self.camera;
+        let range = d.length();
+        range <= self.range_m
+            && range > 1e-9
+            && vantage_geometry::angle_between(self.heading_rad, d.y.atan2(d.x)).abs()
+                <= self.fov_rad / 2.0 - FOV_MARGIN_RAD
+    }
 }
 
 impl FreeSpace {
@@ -52,7 +118,138 @@ impl FreeSpace {
             ny,
             free: vec![false; nx * ny],
             shrink_m,
+            station: Station::default(),
         }
+    }
+
+    /// Adds one view as [`FreeSpace::add_view`] does, and merges it into the panorama of the
+    /// current station (the views since the robot's centre last moved): see the panorama
+    /// lemma in the module docs.
+    pub fn add_station_view(&mut self, view: StationView, corners: &[Vec2]) {
+        self.add_view(view.camera, corners);
+        if !view.robot.is_finite() || !view.camera.is_finite() || !view.heading_rad.is_finite() {
+            return;
+        }
+        let moved = self
+            .station
+            .views
+            .first()
+            .is_none_or(|v| (v.robot - view.robot).length() > STATION_TOLERANCE_M);
+        if moved {
+            self.station = Station::default();
+        }
+        let index = self.station.views.len();
+        self.station.views.push(view);
+        for c in corners.iter().filter(|c| c.is_finite()) {
+            if self
+                .station
+                .corners
+                .iter()
+                .all(|(k, _)| (*k - *c).length() > SAME_CORNER_M)
+            {
+                self.station.corners.push((*c, index));
+            }
+        }
+        self.add_panorama();
+    }
+
+    /// Certifies the polygon (o, c_i, a, b, c_j) of every pair of bearing-adjacent station
+    /// corners seen from different views whose triangle (o, a, b) the views cover.
+    fn add_panorama(&mut self) {
+        let Some(o) = self.station.views.first().map(|v| v.robot) else {
+            return;
+        };
+        let mut order: Vec<(f64, usize)> = self
+            .station
+            .corners
+            .iter()
+            .enumerate()
+            .filter(|(_, (c, _))| (*c - o).length() > 1e-6)
+            .map(|(k, (c, _))| ((*c - o).y.atan2((*c - o).x), k))
+            .collect();
+        order.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+        let n = order.len();
+        if n < 2 {
+            return;
+        }
+        let mut polygons = Vec::new();
+        for k in 0..n {
+            let (ta, ia) = order[k];
+            let (tb, ib) = order[(k + 1) % n];
+            let gap = vantage_geometry::wrap_angle_positive(tb - ta);
+            let key = (ia, ib);
+            let (a, va) = self.station.corners[ia];
+            let (b, vb) = self.station.corners[ib];
+            if va == vb
+                || gap <= 0.0
+                || gap >= std::f64::consts::PI
+                || self.station.done.contains(&key)
+            {
+                continue;
+            }
+            if !self.station_covers(o, a, b) {
+                continue;
+            }
+            let poly = vec![
+                o,
+                self.station.views[va].camera,
+                a,
+                b,
+                self.station.views[vb].camera,
+            ];
+            if !is_simple(&poly) {
+                continue;
+            }
+            // The cameras sit off the centre, so bearing order about o is not what each
+            // camera saw: a corner of the station inside the polygon means something stands
+            // in it.
+            let holds_a_corner = self.station.corners.iter().enumerate().any(|(k, (c, _))| {
+                k != ia && k != ib && vantage_geometry::polygon_contains(&poly, *c)
+            });
+            if holds_a_corner {
+                continue;
+            }
+            self.station.done.insert(key);
+            polygons.push(poly);
+        }
+        for poly in polygons {
+            self.add_polygon(&poly);
+        }
+    }
+
+    /// True when every sample of the triangle (o, a, b) outside the robot's body lies in the
+    /// field of view and range of some view of the station.
+    fn station_covers(&self, o: Vec2, a: Vec2, b: Vec2) -> bool {
+        let views = &self.station.views;
+        let body = views.iter().map(|v| v.body_radius_m).fold(0.0, f64::max);
+        let n = COVERAGE_SAMPLES;
+        (0..=n).all(|u| {
+            (0..=n - u).all(|v| {
+                let p = o + (a - o) * (u as f64 / n as f64) + (b - o) * (v as f64 / n as f64);
+                (p - o).length() < body || views.iter().any(|w| w.sees(p))
+            })
+        })
+    }
+
+    /// Marks the lattice points inside `poly` (at least the shrink margin from its sides).
+    fn add_polygon(&mut self, poly: &[Vec2]) {
+        let margin = self.shrink_m;
+        let lo = poly
+            .iter()
+            .fold(Vec2::splat(f64::INFINITY), |m, p| m.min(*p));
+        let hi = poly
+            .iter()
+            .fold(Vec2::splat(f64::NEG_INFINITY), |m, p| m.max(*p));
+        let k = poly.len();
+        let sides: Vec<vantage_geometry::Segment> = (0..k)
+            .map(|i| vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]))
+            .collect();
+        self.for_cells_in_box(lo, hi, |c| {
+            vantage_geometry::polygon_contains(poly, c)
+                && sides
+                    .iter()
+                    .all(|s| vantage_geometry::distance_point_segment(c, s) >= margin)
+        });
     }
 
     /// Adds the fan triangles of one view: the camera position and every corner it reported,
@@ -183,6 +380,10 @@ impl FreeSpace {
     /// radius of `from` are not checked: the robot stands there, and its bumper ring reaches a
     /// little beyond the disc the certificate records.
     pub fn path_is_free(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+        // A convex wall corner can poke into a cell whose four lattice points are certified:
+        // the certificate is exact only up to a cell's diagonal, so the disc is widened by it.
+        let body_m = radius_m;
+        let radius_m = radius_m + self.cell_m * std::f64::consts::SQRT_2;
         let d = to - from;
         let len = d.length();
         let dir = if len > 1e-9 { d / len } else { Vec2::X };
@@ -195,7 +396,7 @@ impl FreeSpace {
             for j in 0..=n_across {
                 let off = -radius_m + 2.0 * radius_m * j as f64 / n_across.max(1) as f64;
                 let q = c + side * off;
-                if (q - from).length() > radius_m * START_SLACK && !self.is_free(q) {
+                if (q - from).length() > body_m * START_SLACK && !self.is_free(q) {
                     return false;
                 }
             }
@@ -222,6 +423,17 @@ impl FreeSpace {
     }
 }
 
+/// True when no two non-adjacent sides of the closed polygon meet (touching counts).
+fn is_simple(poly: &[Vec2]) -> bool {
+    let k = poly.len();
+    let side = |i: usize| vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]);
+    (0..k).all(|i| {
+        (i + 2..k)
+            .filter(|&j| (j + 1) % k != i)
+            .all(|j| vantage_geometry::segments_intersection(&side(i), &side(j), 1e-9).is_none())
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -244,6 +456,96 @@ mod tests {
         assert!(!f.is_free(Vec2::new(4.5, 0.0)));
         assert!(f.path_is_free(Vec2::new(1.5, 0.0), Vec2::new(3.0, 0.0), 0.25));
         assert!(!f.path_is_free(Vec2::new(1.5, 0.0), Vec2::new(3.0, 1.0), 0.25));
+    }
+
+    /// A station at the origin turning in 24° steps (those listed) with a 60° field of view,
+    /// its camera 0.15 m ahead of the centre, each view seeing the corners in its field.
+    fn turn_in_place(f: &mut FreeSpace, steps: &[usize], corners: &[Vec2]) {
+        f.add_disc_path(Vec2::ZERO, Vec2::ZERO, 0.25);
+        for &k in steps {
+            let heading_rad = (k as f64 * 24.0).to_radians();
+            let camera = Vec2::from_angle(heading_rad) * 0.15;
+            let view = StationView {
+                robot: Vec2::ZERO,
+                camera,
+                heading_rad,
+                fov_rad: 60f64.to_radians(),
+                range_m: 6.0,
+                body_radius_m: 0.25,
+            };
+            f.add_station_view(view, &in_view(camera, heading_rad, corners));
+        }
+    }
+
+    fn in_view(camera: Vec2, heading_rad: f64, corners: &[Vec2]) -> Vec<Vec2> {
+        corners
+            .iter()
+            .copied()
+            .filter(|c| {
+                let d = *c - camera;
+                angle_between(heading_rad, d.y.atan2(d.x)).abs() <= 30f64.to_radians()
+            })
+            .collect()
+    }
+
+    use vantage_geometry::angle_between;
+
+    #[test]
+    fn a_turn_certifies_the_floor_before_a_wall_no_single_view_spans() {
+        // A wall from (−2, 3) to (2, 3): its ends are 67° apart, more than one view holds.
+        let wall = [Vec2::new(-2.0, 3.0), Vec2::new(2.0, 3.0)];
+        let mut f = FreeSpace::new(&region(), 0.05, 0.0);
+        turn_in_place(&mut f, &(0..15).collect::<Vec<_>>(), &wall);
+        assert!(f.is_free(Vec2::new(0.0, 2.0)));
+        assert!(f.path_is_free(Vec2::new(0.0, 1.0), Vec2::new(0.0, 2.2), 0.25));
+        assert!(!f.is_free(Vec2::new(0.0, 3.5)), "beyond the wall");
+        // The single views alone prove nothing there.
+        let mut single = FreeSpace::new(&region(), 0.05, 0.0);
+        for k in 0..15 {
+            let heading_rad = (k as f64 * 24.0).to_radians();
+            let camera = Vec2::from_angle(heading_rad) * 0.15;
+            single.add_view(camera, &in_view(camera, heading_rad, &wall));
+        }
+        assert!(!single.is_free(Vec2::new(0.0, 2.0)));
+    }
+
+    #[test]
+    fn a_turn_with_a_blind_sector_certifies_nothing_across_it() {
+        // The same wall, but the views facing it are missing: a wall end could hide there.
+        let wall = [Vec2::new(-2.0, 3.0), Vec2::new(2.0, 3.0)];
+        let mut f = FreeSpace::new(&region(), 0.05, 0.0);
+        turn_in_place(&mut f, &[0, 1, 2, 6, 7, 8, 9, 10, 11, 12, 13, 14], &wall);
+        assert!(!f.is_free(Vec2::new(0.0, 2.0)));
+    }
+
+    #[test]
+    fn a_path_keeps_a_cell_diagonal_from_uncertified_floor() {
+        let mut f = FreeSpace::new(&region(), 0.05, 0.0);
+        // Certified: a corridor 0.8 m wide along y = 0.
+        f.add_disc_path(Vec2::new(-3.0, 0.0), Vec2::new(3.0, 0.0), 0.4);
+        assert!(f.path_is_free(Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0), 0.25));
+        // Samples 0.33 m out lie in cells wholly inside the corridor, but a wall corner could
+        // reach that far into a cell: a disc of 0.33 m is not trusted.
+        assert!(f.is_free(Vec2::new(0.0, 0.33)));
+        assert!(!f.path_is_free(Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0), 0.33));
+    }
+
+    #[test]
+    fn polygons_that_cross_themselves_are_not_simple() {
+        let bow_tie = [
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(1.0, 0.0),
+            Vec2::new(0.0, 1.0),
+        ];
+        assert!(!is_simple(&bow_tie));
+        let square = [
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(0.0, 1.0),
+        ];
+        assert!(is_simple(&square));
     }
 
     #[test]

@@ -742,6 +742,18 @@ fn table() -> Vec<Row> {
             vec!["--odometry-noise"],
         ),
         (
+            "explore --path-rule unknown",
+            vec![],
+            vec!["explore", "--path-rule", "anywhere", "--out", "run"],
+            vec!["--path-rule", "certified"],
+        ),
+        (
+            "bench --path-rule unknown",
+            vec![],
+            vec!["bench", "--path-rule", "anywhere", "--out", "b"],
+            vec!["--path-rule", "certified"],
+        ),
+        (
             "explore --r 0",
             vec![],
             vec![

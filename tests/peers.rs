@@ -5,7 +5,7 @@ use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::{ExplorerConfig, Termination, strategies};
 use vantage_sim::scene::{builtin, format};
 
-const MAX_MOVES: usize = 400;
+const MAX_MOVES: usize = 600;
 
 fn check(strategy: &str) {
     for scene_name in builtin::NAMES {

@@ -364,13 +364,20 @@ pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
 /// [`run_one`], also writing the run's replay into `bench_dir/runs/NAME/` when `bench_dir` is
 /// given (see [`html`]); a replay that cannot be written makes the run an error.
 pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>) -> BenchRecord {
-    run_one_cached(key, max_moves, &SceneCache::default(), bench_dir)
+    run_one_cached(
+        key,
+        max_moves,
+        &ExplorerConfig::default(),
+        &SceneCache::default(),
+        bench_dir,
+    )
 }
 
-/// [`run_one_replayed`] with scenes shared through `cache`.
+/// [`run_one_replayed`] with the explorer's settings given and scenes shared through `cache`.
 pub fn run_one_cached(
     key: &RunKey,
     max_moves: usize,
+    explorer: &ExplorerConfig,
     cache: &SceneCache,
     bench_dir: Option<&Path>,
 ) -> BenchRecord {
@@ -396,7 +403,7 @@ pub fn run_one_cached(
         curve: Vec::new(),
     };
     let outcome = (|| -> Result<_> {
-        let explorer = ExplorerConfig::default();
+        let explorer = *explorer;
         let prepared = cache.get(&key.scene, &explorer)?;
         let mut strategy = strategy_for(
             &key.strategy,
@@ -501,6 +508,8 @@ pub struct BenchSpec {
     pub shard: Option<Shard>,
     /// Write every run's replay (`runs/NAME/report.html`, linked from `report.html`).
     pub replays: bool,
+    /// The explorer's settings for every run (the path rule, say).
+    pub explorer: ExplorerConfig,
 }
 
 /// Runs the bench into `dir` (resuming), then writes the report. `on_done(done, total)` is
@@ -543,8 +552,13 @@ pub fn run_bench(
     let written: Result<Vec<()>> = pool.install(|| {
         todo.par_iter()
             .map(|key| {
-                let record =
-                    run_one_cached(key, spec.max_moves, &cache, spec.replays.then_some(dir));
+                let record = run_one_cached(
+                    key,
+                    spec.max_moves,
+                    &spec.explorer,
+                    &cache,
+                    spec.replays.then_some(dir),
+                );
                 let mut line = serde_json::to_string(&record)?;
                 line.push('\n');
                 {

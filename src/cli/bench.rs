@@ -56,6 +56,10 @@ struct RunArgs {
     /// Do not write each run's replay (runs/NAME/report.html, linked from report.html).
     #[arg(long)]
     no_replays: bool,
+    /// Which floor the explorers' paths may cross: `certified` or `certified-or-seen` (the
+    /// default; see `vantage explore --help`). Do not mix rules in one output directory.
+    #[arg(long, value_name = "RULE", default_value = "certified-or-seen")]
+    path_rule: vantage_explorer::exploration::PathRule,
 }
 
 pub fn bench(args: BenchArgs) -> Result<()> {
@@ -99,6 +103,10 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         max_moves: a.max_moves,
         shard: a.shard,
         replays: !a.no_replays,
+        explorer: vantage_explorer::exploration::ExplorerConfig {
+            path_rule: a.path_rule,
+            ..Default::default()
+        },
     };
     let bar = indicatif::ProgressBar::new(0);
     bar.set_style(

@@ -7,7 +7,7 @@ use vantage::output::write_json;
 use vantage::run::checkpoint::{Checkpoint, Setup, scene_argument};
 use vantage::run::{Run, RunSpec};
 
-use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
+use vantage_explorer::exploration::{ExplorerConfig, PathRule, Strategy, strategies};
 use vantage_sim::scene::format;
 
 #[derive(Debug, Args)]
@@ -61,6 +61,11 @@ pub struct ExploreArgs {
     /// path (default 2; matters only with --odometry-noise).
     #[arg(long, value_name = "K")]
     clearance_sigmas: Option<f64>,
+    /// Which floor a path may cross: `certified` (only floor the corners seen prove empty:
+    /// no collision with a wall they rule out) or `certified-or-seen` (also floor merely
+    /// seen; the default, explores further).
+    #[arg(long, value_name = "RULE")]
+    path_rule: Option<PathRule>,
     /// Output directory (default: runs/SCENE-STRATEGY-sSEED).
     #[arg(long)]
     out: Option<PathBuf>,
@@ -78,7 +83,7 @@ pub struct ExploreArgs {
     /// settings are in the checkpoint).
     #[arg(long, value_name = "DIR", conflicts_with_all = [
         "scene", "strategy", "sensor", "seed", "max_moves", "max_distance", "moves",
-        "stale_moves", "patience", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "out", "no_replay",
+        "stale_moves", "patience", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "path_rule", "out", "no_replay",
         "checkpoint_every", "rerun",
     ])]
     resume: Option<PathBuf>,
@@ -222,6 +227,9 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             bail!("--clearance-sigmas must be a non-negative number, got {k}");
         }
         setup.explorer.clearance_sigmas = k;
+    }
+    if let Some(rule) = args.path_rule {
+        setup.explorer.path_rule = rule;
     }
     if let Some(n) = args.checkpoint_every {
         if n == 0 {

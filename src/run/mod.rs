@@ -78,7 +78,8 @@ impl RunSpec {
 /// tracks its pose uncertainty, corrects against the map and keeps clearance for it); corner
 /// noise becomes a corner position σ — the range σ and the bearing σ taken at a typical 3 m —
 /// kept as clearance, and sight lines must cross a construction line 2σ inside its ends to
-/// count against it. With no noise nothing changes (the thesis setting).
+/// count against it, and observations are associated by the merge radius alone (see
+/// `WorldMapConfig::covariance_gate`). With no noise nothing changes (the thesis setting).
 pub fn tell_explorer_the_noise(
     explorer: &mut ExplorerConfig,
     corner: &CornerNoise,
@@ -88,6 +89,16 @@ pub fn tell_explorer_the_noise(
         distance_sigma_fraction: odometry.distance_fraction,
         rotation_sigma_rad_per_rad: odometry.rotation_rad_per_rad,
     };
+    // A noisy robot associates by distance alone: a gate of a few σ of the (floor)
+    // covariance split noisy re-observations into duplicates (the #8 case: 61 features and
+    // 2 collisions instead of 0).
+    if odometry.distance_fraction > 0.0
+        || odometry.rotation_rad_per_rad > 0.0
+        || corner.range_sigma_m > 0.0
+        || corner.bearing_sigma_rad > 0.0
+    {
+        explorer.map.covariance_gate = false;
+    }
     let sigma_m = corner.range_sigma_m.hypot(3.0 * corner.bearing_sigma_rad);
     if sigma_m.is_finite() && sigma_m > 0.0 {
         explorer.corner_sigma_m = sigma_m;
@@ -281,6 +292,11 @@ impl RunState {
     /// True while the explorer is still in its initial scan.
     pub fn scanning(&self) -> bool {
         self.explorer.scanning()
+    }
+
+    /// The explorer: the robot's own world map, free space and pose estimate.
+    pub fn explorer(&self) -> &Explorer {
+        &self.explorer
     }
 }
 

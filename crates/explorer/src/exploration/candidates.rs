@@ -8,6 +8,7 @@
 //! and cross only area the camera has already seen — the field of view is limited, and a wall
 //! whose corners were never seen is not in the map (§5.5.1).
 
+use super::PathRule;
 use super::strategy::StrategyContext;
 use crate::measures::similarity::position_similarity;
 use crate::robot::Move;
@@ -26,12 +27,6 @@ pub struct CandidateConfig {
     pub moves_m: Vec<f64>,
     /// Extra clearance beyond the robot's radius on every path, metres. Default 0.05.
     pub safety_margin_m: f64,
-    /// Require paths to cross only area already seen, unless they stay in certified free
-    /// space. Default true.
-    pub require_seen_path: bool,
-    /// Accept paths in certified free space (see [`crate::free_space`]) even where the
-    /// seen-area rule would not. Default true.
-    pub require_free_path: bool,
     /// Radius D of the similarity measure, metres (eq 4.4: 3r, with r the largest move).
     pub similarity_radius_m: f64,
 }
@@ -41,8 +36,6 @@ impl Default for CandidateConfig {
         Self {
             moves_m: vec![0.0, 0.4, 1.2],
             safety_margin_m: 0.05,
-            require_seen_path: true,
-            require_free_path: true,
             similarity_radius_m: 3.6,
         }
     }
@@ -253,6 +246,13 @@ pub(crate) fn path_is_safe(
         return false;
     }
     let path = vantage_geometry::Segment::new(from, to);
+    // Every feature is a vertical edge of something solid: the body must pass it clear.
+    if ctx.map.features().iter().any(|f| {
+        let p = ctx.map.anchor(f.id);
+        vantage_geometry::distance_point_segment(p, &path) < radius && (p - from).length() >= radius
+    }) {
+        return false;
+    }
     if ctx
         .bumps
         .iter()
@@ -260,14 +260,13 @@ pub(crate) fn path_is_safe(
     {
         return false;
     }
-    if config.require_free_path
-        && ctx
-            .free
-            .path_is_free(from, to, ctx.config.robot.radius_m + uncertainty_m)
+    if ctx
+        .free
+        .path_is_free(from, to, ctx.config.robot.radius_m + uncertainty_m)
     {
         return true;
     }
-    if config.require_seen_path {
+    if ctx.config.path_rule == PathRule::CertifiedOrSeen {
         let area = memory.area();
         let d = to - from;
         let len = d.length();
@@ -291,6 +290,7 @@ pub(crate) fn path_is_safe(
                 }
             }
         }
+        return true;
     }
-    true
+    false
 }

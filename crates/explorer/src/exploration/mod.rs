@@ -49,6 +49,62 @@ pub struct ExplorerConfig {
     /// What the explorer believes about its corner sensor: σ of a corner's position, metres.
     /// Adds `clearance_sigmas` × this to every path's clearance. Default 0 (exact, the thesis).
     pub corner_sigma_m: f64,
+    /// Which floor a path may cross. Default [`PathRule::CertifiedOrSeen`].
+    pub path_rule: PathRule,
+}
+
+/// Which floor the planner trusts a path over, besides keeping clear of the world map's
+/// obstacle lines, never-crossed feature pairs, mapped corners and bump points.
+///
+/// A corner camera cannot see a wall's face, only its ends: a long wall whose ends are out of
+/// range or out of every view is invisible (§5.5.1). [`crate::free_space`] proves floor empty
+/// from the corners seen; area merely inside a field of view proves nothing about such walls.
+/// The choice is a trade between a guarantee and how far the robot gets.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum PathRule {
+    /// Only certified free space: no collision with a wall the corners seen rule out, at the
+    /// cost of not entering corridors whose walls show no corner within range.
+    Certified,
+    /// Certified free space, or else area the camera has seen (the seen-area histogram, with
+    /// the map's known obstacles occluding). Explores much further; may meet a wall whose
+    /// ends were never seen.
+    #[default]
+    CertifiedOrSeen,
+}
+
+impl PathRule {
+    /// Every rule, by its name on the command line.
+    pub const NAMES: [(&'static str, PathRule); 2] = [
+        ("certified", PathRule::Certified),
+        ("certified-or-seen", PathRule::CertifiedOrSeen),
+    ];
+
+    /// The rule's name on the command line.
+    pub fn name(self) -> &'static str {
+        match self {
+            PathRule::Certified => "certified",
+            PathRule::CertifiedOrSeen => "certified-or-seen",
+        }
+    }
+}
+
+impl std::str::FromStr for PathRule {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Self::NAMES
+            .iter()
+            .find(|(name, _)| *name == s)
+            .map(|(_, rule)| *rule)
+            .ok_or_else(|| format!("unknown path rule {s:?} (certified, certified-or-seen)"))
+    }
+}
+
+impl std::fmt::Display for PathRule {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
 }
 
 impl Default for ExplorerConfig {
@@ -62,6 +118,7 @@ impl Default for ExplorerConfig {
             odometry: pose_correction::OdometryModel::default(),
             clearance_sigmas: 2.0,
             corner_sigma_m: 0.0,
+            path_rule: PathRule::CertifiedOrSeen,
         }
     }
 }
@@ -273,13 +330,23 @@ impl Explorer {
     pub fn observe(&mut self, corners: &[CornerObservation]) -> Result<MapUpdate, MapError> {
         self.correct_pose(corners);
         let camera = self.camera_estimate();
-        let sigma2 = self.config.observation_sigma_m.powi(2);
         let in_world: Vec<Vec2> = corners
             .iter()
             .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
             .map(|c| camera.transform_point(c.point_in_camera()))
             .collect();
-        self.free.add_view(camera.position, &in_world);
+        self.free.add_station_view(
+            crate::free_space::StationView {
+                robot: self.robot_estimate.position,
+                camera: camera.position,
+                heading_rad: camera.heading_rad,
+                fov_rad: self.config.robot.fov_rad,
+                range_m: self.config.robot.range_m,
+                body_radius_m: self.config.robot.radius_m,
+            },
+            &in_world,
+        );
+        let sigma2 = self.config.observation_sigma_m.powi(2);
         let observations: Vec<FeatureObservation> = in_world
             .into_iter()
             .filter(|p| self.region.accepts_feature(*p))
@@ -326,6 +393,13 @@ impl Explorer {
                 self.robot_estimate.position,
                 self.config.robot.radius_m * BODY_FRACTION,
             );
+            // The floor the body swept is free, up to where the estimate may be wrong.
+            let certain_m = self.config.robot.radius_m
+                - self.config.clearance_sigmas * self.uncertainty.position_sigma_m;
+            if certain_m > 0.0 {
+                self.free
+                    .add_disc_path(before, self.robot_estimate.position, certain_m);
+            }
         }
         self.path.push(self.robot_estimate);
     }

@@ -51,8 +51,11 @@
 //! strategy uses) accepts, facing the direction of travel, and the plan is redone after every
 //! move (explore_lite replans too), but the robot stays committed to its goal while that goal
 //! still borders a frontier (without this, two frontiers of similar cost take turns and the
-//! robot oscillates between them — a known explore_lite behaviour). On arrival the robot looks round on the spot
-//! ([`LOOK_STEPS`] rotations of 60°, a view after each).
+//! robot oscillates between them — a known explore_lite behaviour). On arrival the robot looks
+//! round on the spot ([`LOOK_STEPS`] rotations of 45°, a view after each). With a 60° field of
+//! view, 60° steps would leave seams between the views, which the camera's offset from the
+//! turning centre widens near the robot: a corner there went unseen and the robot drove into
+//! it (`tb3_sandbox`). Overlapping views close them.
 //!
 //! Blacklisting (explore_lite blacklists goals that make no progress): a goal is blacklisted
 //! when no safe first segment towards it exists, when the robot has arrived and looked round
@@ -79,7 +82,7 @@ pub const GOAL_REACH_M: f64 = 1.0;
 /// Goals closer than this to a blacklisted goal are skipped, metres.
 pub const BLACKLIST_RADIUS_M: f64 = 1.0;
 /// Rotations of the look round on arrival (each 360° / LOOK_STEPS).
-pub const LOOK_STEPS: usize = 6;
+pub const LOOK_STEPS: usize = 8;
 /// Moves without shortening the remaining path before the goal is blacklisted.
 pub const PATIENCE: usize = 3;
 /// Shortening of the remaining path that counts as progress, metres.

@@ -1,0 +1,48 @@
+//! The `certified` path rule: every explorer strategy, on the built-in scenes and on
+//! generated plans, never touches a wall, and still moves. Heavy: run with `--release`.
+
+use vantage::run::{RunSpec, run};
+use vantage_explorer::exploration::{ExplorerConfig, PathRule, strategies};
+use vantage_sim::scene::format;
+
+#[test]
+fn certified_paths_never_collide() {
+    for scene_name in [
+        "basic",
+        "hidden-room",
+        "complex",
+        "generated:3",
+        "generated:7",
+    ] {
+        for strategy in ["joint", "frontier", "random-walk"] {
+            let explorer = ExplorerConfig {
+                path_rule: PathRule::Certified,
+                ..ExplorerConfig::default()
+            };
+            let scene = format::load(scene_name, explorer.robot.radius_m).expect("scene");
+            let mut spec = RunSpec::new(scene);
+            spec.explorer = explorer;
+            spec.max_moves = Some(150);
+            let mut s = strategies::by_name_seeded(strategy, 3).expect("registered");
+            let sum = run(&spec, s.as_mut(), |_| {}).expect("run").summary;
+            println!(
+                "{scene_name} / {strategy}: {} moves, {:.1} m, area {:.1} %",
+                sum.moves, sum.distance_m, sum.area_seen_pct
+            );
+            assert_eq!(sum.collisions, 0, "{scene_name} / {strategy}");
+            assert!(
+                sum.distance_m > 0.0,
+                "{scene_name} / {strategy} never drove"
+            );
+        }
+    }
+}
+
+#[test]
+fn path_rules_parse_by_their_names() {
+    for (name, rule) in PathRule::NAMES {
+        assert_eq!(name.parse::<PathRule>(), Ok(rule));
+        assert_eq!(rule.to_string(), name);
+    }
+    assert!("anywhere".parse::<PathRule>().is_err());
+}

@@ -197,7 +197,7 @@ impl FreeSpace {
                 b,
                 self.station.views[vb].camera,
             ];
-            if !is_simple(&poly) {
+            if !vantage_geometry::polygon_is_simple(&poly) {
                 continue;
             }
             // The cameras sit off the centre, so bearing order about o is not what each
@@ -234,12 +234,7 @@ impl FreeSpace {
     /// Marks the lattice points inside `poly` (at least the shrink margin from its sides).
     fn add_polygon(&mut self, poly: &[Vec2]) {
         let margin = self.shrink_m;
-        let lo = poly
-            .iter()
-            .fold(Vec2::splat(f64::INFINITY), |m, p| m.min(*p));
-        let hi = poly
-            .iter()
-            .fold(Vec2::splat(f64::NEG_INFINITY), |m, p| m.max(*p));
+        let (lo, hi) = vantage_geometry::bounding_box(poly.iter());
         let k = poly.len();
         let sides: Vec<vantage_geometry::Segment> = (0..k)
             .map(|i| vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]))
@@ -289,12 +284,7 @@ impl FreeSpace {
         poly.push(camera);
         poly.extend_from_slice(fan);
         let margin = self.shrink_m;
-        let lo = poly
-            .iter()
-            .fold(Vec2::splat(f64::INFINITY), |m, p| m.min(*p));
-        let hi = poly
-            .iter()
-            .fold(Vec2::splat(f64::NEG_INFINITY), |m, p| m.max(*p));
+        let (lo, hi) = vantage_geometry::bounding_box(poly.iter());
         let region = Region::new(poly.clone());
         let k = poly.len();
         let band = self.cell_m;
@@ -423,17 +413,6 @@ impl FreeSpace {
     }
 }
 
-/// True when no two non-adjacent sides of the closed polygon meet (touching counts).
-fn is_simple(poly: &[Vec2]) -> bool {
-    let k = poly.len();
-    let side = |i: usize| vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]);
-    (0..k).all(|i| {
-        (i + 2..k)
-            .filter(|&j| (j + 1) % k != i)
-            .all(|j| vantage_geometry::segments_intersection(&side(i), &side(j), 1e-9).is_none())
-    })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -528,24 +507,6 @@ mod tests {
         // reach that far into a cell: a disc of 0.33 m is not trusted.
         assert!(f.is_free(Vec2::new(0.0, 0.33)));
         assert!(!f.path_is_free(Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0), 0.33));
-    }
-
-    #[test]
-    fn polygons_that_cross_themselves_are_not_simple() {
-        let bow_tie = [
-            Vec2::new(0.0, 0.0),
-            Vec2::new(1.0, 1.0),
-            Vec2::new(1.0, 0.0),
-            Vec2::new(0.0, 1.0),
-        ];
-        assert!(!is_simple(&bow_tie));
-        let square = [
-            Vec2::new(0.0, 0.0),
-            Vec2::new(1.0, 0.0),
-            Vec2::new(1.0, 1.0),
-            Vec2::new(0.0, 1.0),
-        ];
-        assert!(is_simple(&square));
     }
 
     #[test]

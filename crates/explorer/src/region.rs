@@ -43,9 +43,6 @@ impl Region {
 
     /// Axis-aligned bounds (min, max).
     pub fn bounds(&self) -> (Vec2, Vec2) {
-        self.polygon.iter().fold(
-            (Vec2::splat(f64::INFINITY), Vec2::splat(f64::NEG_INFINITY)),
-            |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-        )
+        vantage_geometry::bounding_box(&self.polygon)
     }
 }

@@ -18,7 +18,7 @@ pub mod sweep;
 
 pub use angle::{angle_between, wrap_angle, wrap_angle_positive};
 pub use glam::DVec2 as Vec2;
-pub use polygon::{polygon_contains, signed_area};
+pub use polygon::{bounding_box, polygon_contains, polygon_is_simple, signed_area};
 pub use pose::Pose;
 pub use segment::{
     Segment, SegmentHit, distance_point_segment, ray_segment_hit, segments_intersect_properly,

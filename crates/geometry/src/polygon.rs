@@ -2,6 +2,26 @@
 
 use crate::Vec2;
 
+/// Axis-aligned bounds (min, max) of some points; (+∞, −∞) for none.
+pub fn bounding_box<'a>(points: impl IntoIterator<Item = &'a Vec2>) -> (Vec2, Vec2) {
+    points.into_iter().fold(
+        (Vec2::splat(f64::INFINITY), Vec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+    )
+}
+
+/// True when no two non-adjacent sides of the closed polygon meet (touching counts; collinear
+/// overlaps are not detected, see [`crate::segments_intersection`]).
+pub fn polygon_is_simple(poly: &[Vec2]) -> bool {
+    let k = poly.len();
+    let side = |i: usize| crate::Segment::new(poly[i], poly[(i + 1) % k]);
+    (0..k).all(|i| {
+        (i + 2..k)
+            .filter(|&j| (j + 1) % k != i)
+            .all(|j| crate::segments_intersection(&side(i), &side(j), 1e-9).is_none())
+    })
+}
+
 /// Signed area (positive when the vertices run anticlockwise), square metres.
 pub fn signed_area(poly: &[Vec2]) -> f64 {
     let n = poly.len();
@@ -41,5 +61,23 @@ mod tests {
         assert!(polygon_contains(&sq, Vec2::new(1.0, 1.0)));
         assert!(!polygon_contains(&sq, Vec2::new(3.0, 1.0)));
         assert!((signed_area(&sq) - 4.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn polygons_that_cross_themselves_are_not_simple() {
+        let bow_tie = [
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(1.0, 0.0),
+            Vec2::new(0.0, 1.0),
+        ];
+        assert!(!polygon_is_simple(&bow_tie));
+        let square = [
+            Vec2::new(0.0, 0.0),
+            Vec2::new(1.0, 0.0),
+            Vec2::new(1.0, 1.0),
+            Vec2::new(0.0, 1.0),
+        ];
+        assert!(polygon_is_simple(&square));
     }
 }

@@ -155,17 +155,11 @@ impl Scene {
 
     /// Axis-aligned bounds of the walls and the region: (min, max).
     pub fn bounds(&self) -> (Vec2, Vec2) {
-        let mut lo = Vec2::splat(f64::INFINITY);
-        let mut hi = Vec2::splat(f64::NEG_INFINITY);
-        for p in self
-            .region
-            .iter()
-            .chain(self.walls.iter().flat_map(|w| w.points.iter()))
-        {
-            lo = lo.min(*p);
-            hi = hi.max(*p);
-        }
-        (lo, hi)
+        vantage_geometry::bounding_box(
+            self.region
+                .iter()
+                .chain(self.walls.iter().flat_map(|w| w.points.iter())),
+        )
     }
 
     /// Area of the explorable region, square metres.

@@ -18,15 +18,18 @@
 //! wall crosses the polygon (o, c_i, a, b, c_j): its sides c_i–a and b–c_j are lines of sight,
 //! o–c_i and c_j–o lie inside the robot's body, so a wall entering it must enter through a–b
 //! and end inside — at a corner some view had in its field of view, and would have reported
-//! between a and b. (The cameras sit off the centre, so "would have reported" holds up to the
-//! camera offset's parallax; the coverage test allows a margin for it.) This is what lets the
-//! robot trust the floor in front of a long wall whose two ends no single 60° view holds.
+//! between a and b. The cameras sit off the centre, so bearing order about o is not quite
+//! what each camera saw: the coverage test keeps a margin inside each field of view, and a
+//! polygon with any station corner inside it is not certified (on `tb3_sandbox` one such
+//! polygon, built on a corner seen past a pillar's edge from one camera, held the pillar).
+//! This is what lets the robot trust the floor in front of a long wall whose two ends no
+//! single 60° view holds.
 //!
-//! The union of these fan triangles, with the robot's own swept path, is space the robot knows
-//! to be free. Cells of a fine grid are marked free only when they lie wholly inside one
-//! the union of fans at all four corners, so the certificate is conservative up to gaps
-//! narrower than a cell. With sensor noise it holds up to the noise: the triangles are shrunk by
-//! `shrink_m`.
+//! The union of these polygons, with the robot's own swept path, is space the robot knows to
+//! be free. A cell of the fine grid counts as free when all four of its lattice points lie in
+//! that union; a convex wall corner can still poke into such a cell, so
+//! [`FreeSpace::path_is_free`] keeps a cell's diagonal of extra clearance. With sensor noise
+//! the certificate holds up to the noise: the polygons are shrunk by `shrink_m`.
 
 use crate::region::Region;
 use vantage_geometry::Vec2;

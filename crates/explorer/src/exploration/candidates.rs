@@ -4,9 +4,11 @@
 //! whose path is feasible (§4.2.1) and from which the obstacle is visible are kept.
 //!
 //! The planner keeps clearance for its own uncertainty: besides the world map's obstacle lines
-//! (with a safety margin on the robot's radius), a path must stay inside the explorable region
-//! and cross only area the camera has already seen — the field of view is limited, and a wall
-//! whose corners were never seen is not in the map (§5.5.1).
+//! (with a safety margin on the robot's radius), a path must stay inside the explorable region,
+//! pass every mapped corner and bump point clear, and cross only floor the corners seen prove
+//! empty ([`crate::free_space`]) or, under [`PathRule::CertifiedOrSeen`], area the camera has
+//! already seen — the field of view is limited, and a wall whose corners were never seen is
+//! not in the map (§5.5.1).
 
 use super::PathRule;
 use super::strategy::StrategyContext;

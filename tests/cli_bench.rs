@@ -89,6 +89,12 @@ fn bench_writes_results_resumes_and_merges_shards() {
     b.sort();
     assert_eq!(a, b);
     assert!(dir.path().join("merged/summary.md").exists());
+    // The merged report links every run's replay, copied from the shards.
+    let report = std::fs::read_to_string(dir.path().join("merged/report.html")).unwrap();
+    let replay = "runs/basic-nearest-frontier-s1/report.html";
+    assert!(report.contains(&format!("href=\"{replay}\"")), "{report}");
+    assert!(dir.path().join("merged").join(replay).is_file());
+    assert_eq!(report.matches(">replay</a>").count(), 12);
 }
 
 #[test]

@@ -611,8 +611,43 @@ pub fn merge(dirs: &[&Path], out: &Path) -> Result<Vec<BenchRecord>> {
         text.push('\n');
     }
     crate::output::write_atomic(&out.join("results.jsonl"), text.as_bytes())?;
+    copy_replays(dirs, out, &records)?;
     report::write_report(out, &records, &order)?;
     Ok(records)
+}
+
+/// Copies each record's replay (`runs/NAME/`) from the first shard directory that has it into
+/// `out`, so that the merged report links every replay and the merged directory stands alone.
+fn copy_replays(dirs: &[&Path], out: &Path, records: &[BenchRecord]) -> Result<()> {
+    for r in records {
+        let name = html::run_dir_name(&r.scene, &r.strategy, r.seed);
+        let target = out.join(html::RUNS_DIR).join(&name);
+        let Some(source) = dirs
+            .iter()
+            .map(|d| d.join(html::RUNS_DIR).join(&name))
+            .find(|d| d.join(crate::report::REPORT_FILE).is_file())
+        else {
+            continue;
+        };
+        if source == target {
+            continue;
+        }
+        std::fs::create_dir_all(&target)
+            .with_context(|| format!("cannot create {}", target.display()))?;
+        for entry in std::fs::read_dir(&source)
+            .with_context(|| format!("cannot read {}", source.display()))?
+        {
+            let path = entry?.path();
+            if path.is_file()
+                && let Some(file) = path.file_name()
+            {
+                let bytes = std::fs::read(&path)
+                    .with_context(|| format!("cannot read {}", path.display()))?;
+                crate::output::write_atomic(&target.join(file), &bytes)?;
+            }
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]

@@ -501,6 +501,26 @@ mod tests {
     }
 
     #[test]
+    fn a_station_corner_inside_a_panorama_polygon_voids_it() {
+        // a and b are adjacent in bearing about the centre; c lies at a smaller bearing than a
+        // about the centre, but inside the polygon (o, c_i, a, b, c_j) that the camera offset
+        // makes of them: something stands there, so the polygon proves nothing.
+        let (a, b, c) = (
+            Vec2::new(3.0, 1.0),
+            Vec2::new(-1.0, 3.0),
+            Vec2::new(1.0, 0.32),
+        );
+        let all_steps: Vec<usize> = (0..15).collect();
+        let p = Vec2::new(0.5, 1.5);
+        let mut without = FreeSpace::new(&region(), 0.05, 0.0);
+        turn_in_place(&mut without, &all_steps, &[a, b]);
+        assert!(without.is_free(p));
+        let mut with = FreeSpace::new(&region(), 0.05, 0.0);
+        turn_in_place(&mut with, &all_steps, &[a, b, c]);
+        assert!(!with.is_free(p));
+    }
+
+    #[test]
     fn a_path_keeps_a_cell_diagonal_from_uncertified_floor() {
         let mut f = FreeSpace::new(&region(), 0.05, 0.0);
         // Certified: a corridor 0.8 m wide along y = 0.

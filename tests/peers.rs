@@ -28,6 +28,17 @@ fn check(strategy: &str) {
         );
         assert!(sum.moves > 0, "{scene_name} / {strategy} never moved");
         if strategy != "random-walk" {
+            // Their decisions list the frontiers weighed (the replay's candidates), best first.
+            let listed = result
+                .moves
+                .iter()
+                .filter(|m| !m.scan && !m.decision.considered.is_empty())
+                .count();
+            assert!(listed > 0, "{scene_name} / {strategy}: no frontier listed");
+            for m in &result.moves {
+                let scores: Vec<f64> = m.decision.considered.iter().map(|c| c.score).collect();
+                assert!(scores.windows(2).all(|w| w[0] >= w[1]), "{scores:?}");
+            }
             // The frontier strategies must stop by their own rule (no frontier left), not by
             // the cap, and must see more than the initial scan did.
             assert_eq!(

@@ -462,6 +462,22 @@ impl FrontierStrategy {
             ranked.insert(0, committed);
         }
 
+        // What the replay shows as this move's candidates: the frontiers' goals, best first.
+        let considered = crate::exploration::strategy::top_considered(
+            ranked
+                .iter()
+                .map(|f| {
+                    let g = area.centre(f.goal);
+                    let d = g - robot;
+                    crate::exploration::strategy::Considered {
+                        target: g,
+                        heading_rad: d.y.atan2(d.x),
+                        score: -f.cost,
+                        obstacle: None,
+                    }
+                })
+                .collect(),
+        );
         for f in &ranked {
             let goal_p = area.centre(f.goal);
             // The path, goal first, back to the start.
@@ -536,7 +552,7 @@ impl FrontierStrategy {
                     ("goal_y".into(), goal_p.y),
                 ],
                 candidates: frontier_count,
-                considered: Vec::new(),
+                considered,
             });
         }
         Err(Termination::Converged)

@@ -54,6 +54,18 @@ fn bench_writes_results_resumes_and_merges_shards() {
         all.len()
     );
 
+    // Another path rule into the same directory would mix two benches: refused.
+    let mut other = args.clone();
+    other.extend(["--path-rule", "certified"]);
+    assert_clean_failure(
+        &vantage(&other, dir.path()),
+        &["--path-rule certified-or-seen", "use another --out"],
+    );
+    assert!(
+        summary.contains("Path rule: certified-or-seen."),
+        "{summary}"
+    );
+
     // Two shards cover the same runs; merged they give the same records (bar wall time).
     for (i, name) in [(1, "s1"), (2, "s2")] {
         let shard = format!("{i}/2");

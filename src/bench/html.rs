@@ -333,6 +333,7 @@ mod tests {
             planning_ms_p99: 2.0,
             wall_s: 0.5,
             curve: vec![[0.0, 20.0], [6.0, 80.0], [12.0, 97.0]],
+            path_rule: None,
         }
     }
 

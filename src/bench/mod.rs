@@ -242,9 +242,20 @@ pub struct BenchRecord {
     pub wall_s: f64,
     /// (distance m, area seen %) after every strategy move, starting after the initial scan.
     pub curve: Vec<[f64; 2]>,
+    /// The explorers' path rule (`certified`, `certified-or-seen`); absent in records written
+    /// before the rule existed, which used `certified-or-seen`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path_rule: Option<String>,
 }
 
 impl BenchRecord {
+    /// The path rule the run used (records from before the rule: the default).
+    pub fn rule(&self) -> &str {
+        self.path_rule
+            .as_deref()
+            .unwrap_or(vantage_explorer::exploration::PathRule::CertifiedOrSeen.name())
+    }
+
     /// The run this record is of.
     pub fn key(&self) -> RunKey {
         RunKey {
@@ -401,6 +412,7 @@ pub fn run_one_cached(
         planning_ms_p99: 0.0,
         wall_s: 0.0,
         curve: Vec::new(),
+        path_rule: Some(explorer.path_rule.name().to_string()),
     };
     let outcome = (|| -> Result<_> {
         let explorer = *explorer;
@@ -533,6 +545,18 @@ pub fn run_bench(
     let results = dir.join("results.jsonl");
     drop_torn_line(&results)?;
     let existing = read_results(&results)?;
+    let rule = spec.explorer.path_rule.name();
+    if let Some(other) = existing.iter().find(|r| r.rule() != rule) {
+        bail!(
+            "{} holds runs under --path-rule {} ({} / {} / seed {}); this call asks for {rule}: \
+             use another --out, or the same rule",
+            results.display(),
+            other.rule(),
+            other.scene,
+            other.strategy,
+            other.seed
+        );
+    }
     let done: BTreeSet<RunKey> = existing.iter().map(BenchRecord::key).collect();
     let todo: Vec<RunKey> = run_list(&spec.scenes, &spec.strategies, spec.seeds, spec.shard)
         .into_iter()

@@ -55,6 +55,9 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
         records.len(),
         scenes.iter().copied().collect::<Vec<_>>().join(", ")
     );
+    let rules: std::collections::BTreeSet<&str> = records.iter().map(BenchRecord::rule).collect();
+    let rules: Vec<&str> = rules.into_iter().collect();
+    let _ = writeln!(out, "Path rule: {}.\n", rules.join(", "));
     let _ = writeln!(
         out,
         "| strategy | runs | d→90 % | d→95 % | d→99 % | final area % | moves | decision ms | collisions | failures |"
@@ -350,6 +353,7 @@ mod tests {
             planning_ms_p99: 0.0,
             wall_s: 0.0,
             curve: Vec::new(),
+            path_rule: None,
         }
     }
 

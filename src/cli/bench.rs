@@ -57,7 +57,8 @@ struct RunArgs {
     #[arg(long)]
     no_replays: bool,
     /// Which floor the explorers' paths may cross: `certified` or `certified-or-seen` (the
-    /// default; see `vantage explore --help`). Do not mix rules in one output directory.
+    /// default; see `vantage explore --help`). An output directory holds one rule: resuming
+    /// it under another is refused.
     #[arg(long, value_name = "RULE", default_value = "certified-or-seen")]
     path_rule: vantage_explorer::exploration::PathRule,
 }

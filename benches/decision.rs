@@ -58,10 +58,8 @@ fn decision(c: &mut Criterion) {
         )
     });
     // A whole short run, for the cost of everything around the decision too.
-    let spec = RunSpec {
-        max_moves: Some(20),
-        ..RunSpec::new(builtin::basic(builtin::BASIC_SEED))
-    };
+    let mut spec = RunSpec::new(builtin::basic(builtin::BASIC_SEED));
+    spec.settings.max_moves = Some(20);
     c.bench_function("basic run, scan and 20 joint moves", |b| {
         b.iter(|| {
             run(&spec, &mut ViewImprovement::new(Measure::Joint), |_| {})

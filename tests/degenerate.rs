@@ -39,8 +39,8 @@ fn boxed(name: &str, w: f64, h: f64, walls: Vec<Wall>, start: Pose) -> Scene {
 /// Runs `strategy` for at most `max_moves` moves and checks the invariants of the module docs.
 fn check_run(scene: &Scene, strategy: &str, max_moves: usize, seed: u64) -> RunResult {
     let mut spec = RunSpec::new(scene.clone());
-    spec.seed = seed;
-    spec.max_moves = Some(max_moves);
+    spec.settings.seed = seed;
+    spec.settings.max_moves = Some(max_moves);
     let mut s = strategies::by_name_seeded(strategy, seed)
         .or_else(|| strategies::by_name(strategy))
         .expect("strategy exists");
@@ -112,7 +112,7 @@ fn check_run(scene: &Scene, strategy: &str, max_moves: usize, seed: u64) -> RunR
         &region,
         map,
         result.explorer.views(),
-        &spec.explorer.robot,
+        &spec.settings.explorer.robot,
     );
     for (key, hist) in memory.obstacles() {
         for angle in hist.bins.iter().flatten() {

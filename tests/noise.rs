@@ -10,17 +10,21 @@ use vantage_sim::sensor::CornerNoise;
 
 fn noisy_basic(bearing_deg: f64, range_m: f64, odometry: f64, seed: u64) -> vantage::run::Summary {
     let mut spec = RunSpec::new(builtin::by_name("basic").expect("built-in"));
-    spec.seed = seed;
-    spec.max_moves = Some(400);
-    spec.corner_noise = CornerNoise {
+    spec.settings.seed = seed;
+    spec.settings.max_moves = Some(400);
+    spec.settings.corner_noise = CornerNoise {
         bearing_sigma_rad: bearing_deg.to_radians(),
         range_sigma_m: range_m,
     };
-    spec.odometry_noise = OdometryNoise {
+    spec.settings.odometry_noise = OdometryNoise {
         distance_fraction: odometry,
         rotation_rad_per_rad: odometry,
     };
-    tell_explorer_the_noise(&mut spec.explorer, &spec.corner_noise, &spec.odometry_noise);
+    tell_explorer_the_noise(
+        &mut spec.settings.explorer,
+        &spec.settings.corner_noise,
+        &spec.settings.odometry_noise,
+    );
     let mut strategy = strategies::by_name("joint").expect("joint");
     run(&spec, strategy.as_mut(), |_| {}).expect("run").summary
 }

@@ -21,8 +21,8 @@ fn certified_paths_never_collide() {
             };
             let scene = format::load(scene_name, explorer.robot.radius_m).expect("scene");
             let mut spec = RunSpec::new(scene);
-            spec.explorer = explorer;
-            spec.max_moves = Some(150);
+            spec.settings.explorer = explorer;
+            spec.settings.max_moves = Some(150);
             let mut s = strategies::by_name_seeded(strategy, 3).expect("registered");
             let sum = run(&spec, s.as_mut(), |_| {}).expect("run").summary;
             println!(

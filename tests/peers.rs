@@ -12,7 +12,7 @@ fn check(strategy: &str) {
         let explorer = ExplorerConfig::default();
         let scene = format::load(scene_name, explorer.robot.radius_m).expect("built-in scene");
         let mut spec = RunSpec::new(scene);
-        spec.max_moves = Some(MAX_MOVES);
+        spec.settings.max_moves = Some(MAX_MOVES);
         let mut s = strategies::by_name_seeded(strategy, 7).expect("registered");
         let result = run(&spec, s.as_mut(), |_| {}).expect("run");
         let sum = &result.summary;
@@ -80,7 +80,7 @@ fn random_walk_stays_safe_on_every_builtin_scene() {
 fn random_walk_is_deterministic_per_seed() {
     let scene = format::load("basic", ExplorerConfig::default().robot.radius_m).expect("scene");
     let mut spec = RunSpec::new(scene);
-    spec.max_moves = Some(30);
+    spec.settings.max_moves = Some(30);
     let go = |seed| {
         let mut s = strategies::by_name_seeded("random-walk", seed).expect("registered");
         run(&spec, s.as_mut(), |_| {})

@@ -8,7 +8,7 @@ use vantage_sim::scene::builtin;
 fn spec(scene: &str, strategy: &str) -> RunSpec {
     let mut spec = RunSpec::new(builtin::by_name(scene).expect("built-in"));
     if strategy == "corners" {
-        spec.explorer.robot.fov_rad = std::f64::consts::TAU - 1e-6;
+        spec.settings.explorer.robot.fov_rad = std::f64::consts::TAU - 1e-6;
     }
     spec
 }
@@ -50,7 +50,7 @@ fn joint_meets_the_thesis_scenes() {
         ("complex", 400, 0.0),
     ] {
         let mut s = spec(scene, "joint");
-        s.max_moves = Some(moves);
+        s.settings.max_moves = Some(moves);
         let mut strategy = strategies::by_name("joint").expect("joint");
         let r = run(&s, strategy.as_mut(), |_| {}).expect("run");
         let best_area = r.moves.iter().map(|m| m.area_seen_pct).fold(0.0, f64::max);

@@ -298,9 +298,10 @@ pub fn write_run_replay(
         return Ok(());
     };
     let s = &result.summary;
-    let dir = bench_dir
-        .join(RUNS_DIR)
-        .join(run_dir_name(&s.scene, &s.strategy, spec.seed));
+    let dir =
+        bench_dir
+            .join(RUNS_DIR)
+            .join(run_dir_name(&s.scene, &s.strategy, spec.settings.seed));
     std::fs::create_dir_all(&dir)?;
     crate::output::write_json(&dir.join("summary.json"), &result.summary)?;
     let summary = serde_json::to_value(&result.summary)?;

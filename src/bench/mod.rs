@@ -345,7 +345,7 @@ impl SceneCache {
         slot.get_or_init(|| {
             let loaded = format::load(scene, explorer.robot.radius_m).map_err(|e| e.to_string())?;
             let mut spec = RunSpec::new(loaded.clone());
-            spec.explorer = *explorer;
+            spec.settings.explorer = *explorer;
             Ok(Arc::new(Prepared {
                 truth: SceneTruth::new(&spec),
                 scene: loaded,
@@ -426,10 +426,10 @@ pub fn run_one_cached(
         )
         .ok_or_else(|| anyhow!("unknown strategy {:?}", key.strategy))?;
         let mut spec = RunSpec::new(prepared.scene.clone());
-        spec.explorer = explorer;
-        spec.seed = key.seed;
-        spec.max_moves = Some(max_moves);
-        spec.record_replay = bench_dir.is_some();
+        spec.settings.explorer = explorer;
+        spec.settings.seed = key.seed;
+        spec.settings.max_moves = Some(max_moves);
+        spec.settings.record_replay = bench_dir.is_some();
         let result = run_with_truth(&spec, &prepared.truth, strategy.as_mut(), |_| {})?;
         if let Some(dir) = bench_dir {
             html::write_run_replay(dir, &spec, &result)?;

@@ -5,7 +5,7 @@ use clap::Args;
 use std::path::{Path, PathBuf};
 use vantage::output::write_json;
 use vantage::run::checkpoint::{Checkpoint, Setup, scene_argument};
-use vantage::run::{Run, RunSpec};
+use vantage::run::{Run, RunSettings, RunSpec};
 
 use vantage_explorer::exploration::{ExplorerConfig, PathRule, Strategy, strategies};
 use vantage_sim::scene::format;
@@ -180,15 +180,15 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         scene: scene_argument(&args.scene),
         strategy: args.strategy.clone(),
         sensor: args.sensor.clone(),
-        explorer,
-        seed: args.seed,
-        corner_noise: Default::default(),
-        odometry_noise: Default::default(),
-        max_moves: args.max_moves,
-        max_distance_m: args.max_distance,
-        coverage: Default::default(),
-        obstacle_tolerance_m: RunSpec::new(scene.clone()).obstacle_tolerance_m,
-        record_replay: !args.no_replay,
+        run: RunSettings {
+            explorer,
+            seed: args.seed,
+            max_moves: args.max_moves,
+            max_distance_m: args.max_distance,
+            vision: args.sensor == "vision",
+            record_replay: !args.no_replay,
+            ..RunSettings::default()
+        },
         checkpoint_every: 0,
         rerun: args.rerun.clone(),
     };
@@ -196,7 +196,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             bail!("--corner-noise takes two non-negative numbers: BEARING_DEG,RANGE_M");
         }
-        setup.corner_noise = vantage_sim::sensor::CornerNoise {
+        setup.run.corner_noise = vantage_sim::sensor::CornerNoise {
             bearing_sigma_rad: n[0].to_radians(),
             range_sigma_m: n[1],
         };
@@ -205,7 +205,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             bail!("--odometry-noise takes two non-negative numbers: DISTANCE_FRACTION,RAD_PER_RAD");
         }
-        setup.odometry_noise = vantage_sim::robot::OdometryNoise {
+        setup.run.odometry_noise = vantage_sim::robot::OdometryNoise {
             distance_fraction: n[0],
             rotation_rad_per_rad: n[1],
         };
@@ -218,18 +218,18 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         vantage::export::check_rerun(path)?;
     }
     vantage::run::tell_explorer_the_noise(
-        &mut setup.explorer,
-        &setup.corner_noise,
-        &setup.odometry_noise,
+        &mut setup.run.explorer,
+        &setup.run.corner_noise,
+        &setup.run.odometry_noise,
     );
     if let Some(k) = args.clearance_sigmas {
         if !(k.is_finite() && k >= 0.0) {
             bail!("--clearance-sigmas must be a non-negative number, got {k}");
         }
-        setup.explorer.clearance_sigmas = k;
+        setup.run.explorer.clearance_sigmas = k;
     }
     if let Some(rule) = args.path_rule {
-        setup.explorer.path_rule = rule;
+        setup.run.explorer.path_rule = rule;
     }
     if let Some(n) = args.checkpoint_every {
         if n == 0 {
@@ -254,7 +254,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
 fn resume(dir: &Path) -> Result<()> {
     let checkpoint = Checkpoint::load(dir)?;
     let setup = checkpoint.setup.clone();
-    let scene = format::load(&setup.scene, setup.explorer.robot.radius_m)?;
+    let scene = format::load(&setup.scene, setup.run.explorer.robot.radius_m)?;
     checkpoint.check_scene(&scene)?;
     let spec = setup.spec(scene);
     let mut strategy = checkpoint.strategy.into_strategy();
@@ -271,7 +271,7 @@ fn drive(
     mut session: Run<'_>,
 ) -> Result<()> {
     let scene = &spec.scene;
-    let bar = indicatif::ProgressBar::new(setup.max_moves.map_or(0, |m| m as u64 + 15));
+    let bar = indicatif::ProgressBar::new(setup.run.max_moves.map_or(0, |m| m as u64 + 15));
     bar.set_style(
         indicatif::ProgressStyle::with_template("{spinner} {pos} moves {wide_msg}")
             .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),

@@ -26,22 +26,19 @@
 //! The scene is stored by its command-line name (a file path is made absolute) and its walls;
 //! resuming reloads the scene and refuses to continue if the walls changed.
 
-use super::{RunSpec, RunState};
+use super::{RunSettings, RunSpec, RunState};
 use crate::output::write_atomic;
 use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
-use vantage_explorer::exploration::{ExplorerConfig, StrategyState};
-use vantage_sim::metrics::CoverageConfig;
-use vantage_sim::robot::OdometryNoise;
+use vantage_explorer::exploration::StrategyState;
 use vantage_sim::scene::Scene;
-use vantage_sim::sensor::CornerNoise;
 
 /// File name of the checkpoint in a run directory.
 pub const CHECKPOINT_FILE: &str = "checkpoint.json";
 
 /// Version of the checkpoint layout; a different version is refused.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// What the command line asked for: enough to rebuild the [`RunSpec`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -53,24 +50,8 @@ pub struct Setup {
     pub strategy: String,
     /// Sensor mode (`corners`).
     pub sensor: String,
-    /// The explorer's settings.
-    pub explorer: ExplorerConfig,
-    /// Seed.
-    pub seed: u64,
-    /// Corner-sensor noise.
-    pub corner_noise: CornerNoise,
-    /// Odometry noise.
-    pub odometry_noise: OdometryNoise,
-    /// Move budget.
-    pub max_moves: Option<usize>,
-    /// Distance budget, metres.
-    pub max_distance_m: Option<f64>,
-    /// Coverage grid settings.
-    pub coverage: CoverageConfig,
-    /// Tolerance for a mapped feature to stand for a true wall end, metres.
-    pub obstacle_tolerance_m: f64,
-    /// Record the replay.
-    pub record_replay: bool,
+    /// Everything else the run was started with (`vision` agrees with `sensor`).
+    pub run: RunSettings,
     /// Strategy moves between checkpoints (0: none).
     pub checkpoint_every: usize,
     /// Also write a Rerun recording here at the end (`--rerun`).
@@ -81,18 +62,10 @@ pub struct Setup {
 impl Setup {
     /// The run spec of this setup on `scene`.
     pub fn spec(&self, scene: Scene) -> RunSpec {
-        let mut spec = RunSpec::new(scene);
-        spec.explorer = self.explorer;
-        spec.seed = self.seed;
-        spec.corner_noise = self.corner_noise;
-        spec.odometry_noise = self.odometry_noise;
-        spec.max_moves = self.max_moves;
-        spec.max_distance_m = self.max_distance_m;
-        spec.coverage = self.coverage;
-        spec.obstacle_tolerance_m = self.obstacle_tolerance_m;
-        spec.vision = self.sensor == "vision";
-        spec.record_replay = self.record_replay;
-        spec
+        RunSpec {
+            scene,
+            settings: self.run.clone(),
+        }
     }
 }
 

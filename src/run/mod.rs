@@ -31,6 +31,24 @@ use vantage_sim::sensor::{CornerNoise, CornerSensor};
 pub struct RunSpec {
     /// Ground truth.
     pub scene: Scene,
+    /// Everything else (what a checkpoint stores to rebuild the spec).
+    pub settings: RunSettings,
+}
+
+impl RunSpec {
+    /// A noise-free run of `scene` with default settings.
+    pub fn new(scene: Scene) -> Self {
+        Self {
+            scene,
+            settings: RunSettings::default(),
+        }
+    }
+}
+
+/// A run's settings besides its scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSettings {
     /// The explorer's settings.
     pub explorer: ExplorerConfig,
     /// Seed of every random choice in the simulator (sensor and odometry noise).
@@ -53,11 +71,10 @@ pub struct RunSpec {
     pub record_replay: bool,
 }
 
-impl RunSpec {
-    /// A noise-free run of `scene` with default settings.
-    pub fn new(scene: Scene) -> Self {
+impl Default for RunSettings {
+    /// Noise-free, unbounded, corner sensor, no replay.
+    fn default() -> Self {
         Self {
-            scene,
             explorer: ExplorerConfig::default(),
             seed: 1,
             corner_noise: CornerNoise::default(),
@@ -220,12 +237,12 @@ pub struct SceneTruth {
 impl SceneTruth {
     /// Computes the truth of `spec`'s scene.
     pub fn new(spec: &RunSpec) -> Self {
-        let robot_cfg = spec.explorer.robot;
+        let robot_cfg = spec.settings.explorer.robot;
         let coverage = CoverageGrid::new(
             &spec.scene,
             robot_cfg.radius_m,
             robot_cfg.range_m,
-            spec.coverage,
+            spec.settings.coverage,
         );
         let observable = observable_walls(&spec.scene, coverage.samples(), robot_cfg.range_m);
         Self {
@@ -318,23 +335,23 @@ impl<'a> Run<'a> {
     /// robot and coverage settings).
     pub fn start_with_truth(spec: &'a RunSpec, truth: &SceneTruth) -> Result<Self> {
         let scene = &spec.scene;
-        let robot_cfg = spec.explorer.robot;
+        let robot_cfg = spec.settings.explorer.robot;
         robot_cfg.validate().map_err(|e| anyhow!(e))?;
         let robot = SimRobot::new(
             scene.start,
             robot_cfg.radius_m,
-            spec.odometry_noise,
-            spec.seed ^ 0x0D0_0E7E,
+            spec.settings.odometry_noise,
+            spec.settings.seed ^ 0x0D0_0E7E,
         );
         let sensor = CornerSensor::new(
             robot_cfg.fov_rad,
             robot_cfg.range_m,
-            spec.corner_noise,
-            spec.seed ^ 0x5E_4502,
+            spec.settings.corner_noise,
+            spec.settings.seed ^ 0x5E_4502,
         );
         let coverage = truth.coverage.clone();
         let explorer = Explorer::new(
-            spec.explorer,
+            spec.settings.explorer,
             Region::new(scene.region.clone()),
             scene.start,
         );
@@ -351,7 +368,10 @@ impl<'a> Run<'a> {
             collisions: 0,
             strategy_moves: 0,
             planning_ms: Vec::new(),
-            recorder: spec.record_replay.then(replay::ReplayRecorder::new),
+            recorder: spec
+                .settings
+                .record_replay
+                .then(replay::ReplayRecorder::new),
         };
         let mut run = Self::assemble(spec, state, truth.observable.clone())?;
         run.look()?;
@@ -361,17 +381,20 @@ impl<'a> Run<'a> {
 
     /// A run continued from `state` (saved by a run of the same `spec`).
     pub fn resume(spec: &'a RunSpec, state: RunState) -> Result<Self> {
-        let robot_cfg = spec.explorer.robot;
+        let robot_cfg = spec.settings.explorer.robot;
         let observable = observable_walls(&spec.scene, state.coverage.samples(), robot_cfg.range_m);
         Self::assemble(spec, state, observable)
     }
 
     /// The run around `state`, with the walls observable in its scene.
     fn assemble(spec: &'a RunSpec, state: RunState, observable: Vec<bool>) -> Result<Self> {
-        let robot_cfg = spec.explorer.robot;
+        let robot_cfg = spec.settings.explorer.robot;
         robot_cfg.validate().map_err(|e| anyhow!(e))?;
-        let vision = spec.vision.then(|| {
-            vantage_sim::sensor::vision::VisionSensor::new(robot_cfg.range_m, spec.seed ^ 0x1A_6E5)
+        let vision = spec.settings.vision.then(|| {
+            vantage_sim::sensor::vision::VisionSensor::new(
+                robot_cfg.range_m,
+                spec.settings.seed ^ 0x1A_6E5,
+            )
         });
         Ok(Self {
             spec,
@@ -389,7 +412,7 @@ impl<'a> Run<'a> {
     /// Takes a view from the current true pose and gives it to the explorer; returns the
     /// number of new world features.
     fn look(&mut self) -> Result<usize> {
-        let robot_cfg = self.spec.explorer.robot;
+        let robot_cfg = self.spec.settings.explorer.robot;
         let s = &mut self.state;
         let camera = robot_cfg.camera_pose(&s.robot.true_pose());
         let corners = match self.vision.as_mut() {
@@ -425,10 +448,18 @@ impl<'a> Run<'a> {
         let scanning = self.state.explorer.scanning();
         if !scanning {
             let s = &self.state;
-            if spec.max_moves.is_some_and(|m| s.strategy_moves >= m) {
+            if spec
+                .settings
+                .max_moves
+                .is_some_and(|m| s.strategy_moves >= m)
+            {
                 return Ok(Some(Termination::MaxMoves));
             }
-            if spec.max_distance_m.is_some_and(|d| s.distance_m >= d) {
+            if spec
+                .settings
+                .max_distance_m
+                .is_some_and(|d| s.distance_m >= d)
+            {
                 return Ok(Some(Termination::MaxDistance));
             }
             if s.strategy_moves >= MOVE_CEILING {
@@ -470,7 +501,7 @@ impl<'a> Run<'a> {
             &spec.scene,
             &self.observable,
             s.explorer.map(),
-            spec.obstacle_tolerance_m,
+            spec.settings.obstacle_tolerance_m,
         );
         let record = MoveRecord {
             index: s.moves.len(),
@@ -498,7 +529,7 @@ impl<'a> Run<'a> {
             &spec.scene,
             &self.observable,
             s.explorer.map(),
-            spec.obstacle_tolerance_m,
+            spec.settings.obstacle_tolerance_m,
         );
         let summary = Summary::new(
             spec,

@@ -444,7 +444,7 @@ impl ReplayFile {
     pub fn from_run(spec: &super::RunSpec, result: &super::RunResult) -> Option<Self> {
         let steps = result.replay.clone()?;
         let scene = &spec.scene;
-        let robot = spec.explorer.robot;
+        let robot = spec.settings.explorer.robot;
         let moves = result
             .moves
             .iter()

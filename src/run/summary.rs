@@ -136,8 +136,13 @@ impl Summary {
         Self {
             scene: spec.scene.name.clone(),
             strategy: strategy.to_string(),
-            sensor: if spec.vision { "vision" } else { "corners" }.into(),
-            seed: spec.seed,
+            sensor: if spec.settings.vision {
+                "vision"
+            } else {
+                "corners"
+            }
+            .into(),
+            seed: spec.settings.seed,
             moves: strategy_moves,
             views: explorer.views().len(),
             distance_m: round(distance_m, 4),

@@ -94,9 +94,18 @@ impl Default for RunSettings {
 /// [`OdometryModel`](vantage_explorer::exploration::pose_correction::OdometryModel) (it then
 /// tracks its pose uncertainty, corrects against the map and keeps clearance for it); corner
 /// noise becomes a corner position σ — the range σ and the bearing σ taken at a typical 3 m —
-/// kept as clearance, and sight lines must cross a construction line 2σ inside its ends to
-/// count against it, and observations are associated by the merge radius alone (see
-/// `WorldMapConfig::covariance_gate`). With no noise nothing changes (the thesis setting).
+/// kept as clearance and used as the observations' σ (their covariance in the map, and the
+/// sensor's variance when correcting the pose against it), and sight lines must cross a
+/// construction line 2σ inside its ends to count against it, and observations are associated
+/// by the merge radius alone (see `WorldMapConfig::covariance_gate`).
+///
+/// A robot that knows it is noisy also drives only over floor its corners prove empty
+/// ([`PathRule::Certified`](vantage_explorer::exploration::PathRule)): the floor merely
+/// *seen* is placed from poses and sight lines it doubts, and in the noise sweep the seen
+/// rule let the robot graze walls whose position it had right to 2–3 cm (7 collisions in 36
+/// noisy runs of `basic` and `hidden-room`, against 0 with the certified rule). A later
+/// explicit choice (`--path-rule`) overrides this. With no noise nothing changes (the thesis
+/// setting).
 pub fn tell_explorer_the_noise(
     explorer: &mut ExplorerConfig,
     corner: &CornerNoise,
@@ -115,10 +124,12 @@ pub fn tell_explorer_the_noise(
         || corner.bearing_sigma_rad > 0.0
     {
         explorer.map.covariance_gate = false;
+        explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
     }
     let sigma_m = corner.range_sigma_m.hypot(3.0 * corner.bearing_sigma_rad);
     if sigma_m.is_finite() && sigma_m > 0.0 {
         explorer.corner_sigma_m = sigma_m;
+        explorer.observation_sigma_m = explorer.observation_sigma_m.max(sigma_m);
         explorer.map.crossing_margin_m = explorer.map.crossing_margin_m.max(2.0 * sigma_m);
     }
 }
@@ -515,6 +526,8 @@ impl<'a> Run<'a> {
             area_seen_pct: s.coverage.area_seen_pct(),
             obstacles_seen_pct: obstacles.pct,
             new_features,
+            position_sigma_m: s.explorer.uncertainty().position_sigma_m,
+            heading_sigma_rad: s.explorer.uncertainty().heading_sigma_rad,
         };
         on_move(&record);
         s.moves.push(record);

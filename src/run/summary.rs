@@ -32,6 +32,13 @@ pub struct MoveRecord {
     pub obstacles_seen_pct: f64,
     /// World features created by the view after the move.
     pub new_features: usize,
+    /// The explorer's own position standard deviation after the move (and its view's pose
+    /// correction), metres: what it believed its error to be, beside `true_pose`.
+    #[serde(default)]
+    pub position_sigma_m: f64,
+    /// The explorer's heading standard deviation after the move, radians.
+    #[serde(default)]
+    pub heading_sigma_rad: f64,
 }
 
 /// The summary of a run.

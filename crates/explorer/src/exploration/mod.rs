@@ -252,70 +252,86 @@ impl Explorer {
     /// Corrects the pose estimate against the map from the corners of the coming view (see
     /// [`pose_correction`]); true when it did. Only with an imperfect odometry model.
     fn correct_pose(&mut self, corners: &[CornerObservation]) -> bool {
-        use pose_correction::{MAX_GATE_M, MIN_MATCHES, match_points, robust_fit};
+        use pose_correction::{CornerMatch, MIN_MATCHES};
         if self.config.odometry.is_perfect() {
             return false;
         }
         let camera = self.camera_estimate();
+        let robot = self.robot_estimate;
         let observed: Vec<Vec2> = corners
             .iter()
             .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
             .map(|c| camera.transform_point(c.point_in_camera()))
             .collect();
-        let established: Vec<Vec2> = self
+        let established: Vec<(Vec2, crate::world_map::Covariance)> = self
             .map
             .features()
             .iter()
             .filter(|f| f.seen >= 2)
-            .map(|f| f.position)
+            .map(|f| (f.position, f.covariance))
             .collect();
-        if observed.len() < MIN_MATCHES || established.len() < MIN_MATCHES {
+        if observed.is_empty() || established.is_empty() {
             return false;
         }
-        let farthest_m = observed
-            .iter()
-            .map(|p| (*p - camera.position).length())
-            .fold(0.0, f64::max);
+        let positions: Vec<Vec2> = established.iter().map(|(p, _)| *p).collect();
         let u = self.uncertainty;
-        // The gate is the map's own merge radius, widened only when the robot knows it is
-        // very unsure: a wider gate let wrong matches in (basic, 1 % odometry: 140 features
-        // instead of 49).
-        let gate = self
-            .config
-            .map
-            .merge_radius_m
-            .max(2.0 * (u.position_sigma_m + u.heading_sigma_rad * farthest_m))
-            .min(MAX_GATE_M);
-        let pairs: Vec<(Vec2, Vec2)> = match_points(&observed, &established, gate)
-            .into_iter()
-            .map(|(i, f)| (observed[i], f))
+        let observation_var = self.config.observation_sigma_m.powi(2).max(1e-6);
+        let gate = pose_correction::MatchGate {
+            pivot: camera.position,
+            position_sigma_m: u.position_sigma_m,
+            heading_sigma_rad: u.heading_sigma_rad,
+            min_gate_m: self.config.map.merge_radius_m,
+            inlier_m: (3.0 * std::f64::consts::SQRT_2 * self.config.observation_sigma_m).max(0.05),
+        };
+        // Rich views: the rigid motion most corners agree on, robust to a large heading
+        // error. Poor views (one or two corners) or no agreement: unambiguous matches within
+        // the Mahalanobis gate of the prior.
+        let fit = if observed.len() >= MIN_MATCHES && positions.len() >= MIN_MATCHES {
+            pose_correction::hypothesis_fit(&observed, &positions, &gate)
+        } else {
+            None
+        };
+        let (pairs, start) = match fit {
+            Some(fit) => {
+                let placed: Vec<Vec2> = observed.iter().map(|o| fit.apply(*o)).collect();
+                let pairs = pose_correction::match_indices(&placed, &positions, gate.inlier_m);
+                let start = (fit.apply(robot.position) - robot.position, fit.rotation_rad);
+                (pairs, Some(start))
+            }
+            None => (
+                pose_correction::compatible_matches(
+                    robot.position,
+                    &u,
+                    &observed,
+                    &established,
+                    observation_var,
+                ),
+                None,
+            ),
+        };
+        let matches: Vec<CornerMatch> = pairs
+            .iter()
+            .map(|&(i, j)| CornerMatch {
+                placed: observed[i],
+                feature: established[j].0,
+                feature_covariance: established[j].1,
+            })
             .collect();
-        let floor = 2.0 * self.config.observation_sigma_m.max(0.01);
-        let Some(fit) = robust_fit(&pairs, camera.position, floor, gate) else {
+        let Some(update) =
+            pose_correction::map_update(robot.position, &u, &matches, observation_var, start)
+        else {
             return false;
         };
-        let robot = self.robot_estimate;
         self.robot_estimate = Pose {
-            position: fit.apply(robot.position),
-            heading_rad: vantage_geometry::wrap_angle(robot.heading_rad + fit.rotation_rad),
+            position: robot.position + update.translation,
+            heading_rad: vantage_geometry::wrap_angle(robot.heading_rad + update.rotation_rad),
         };
         if let Some(last) = self.path.last_mut() {
             *last = self.robot_estimate;
         }
-        // Not the fit's standard error (RMS/√n): the map features the view was fitted to
-        // carry their own errors, common to all of them, which the residuals do not show.
-        // The RMS residual itself (at least the observation σ) is the honest floor.
-        let standard_error = fit.rms_m.max(self.config.observation_sigma_m);
-        let spread = (pairs
-            .iter()
-            .map(|(q, _)| (*q - camera.position).length_squared())
-            .sum::<f64>()
-            / pairs.len() as f64)
-            .sqrt()
-            .max(0.5);
         self.uncertainty = pose_correction::PoseUncertainty {
-            position_sigma_m: standard_error.min(self.uncertainty.position_sigma_m),
-            heading_sigma_rad: (standard_error / spread).min(self.uncertainty.heading_sigma_rad),
+            position_sigma_m: update.posterior.position_sigma_m.min(u.position_sigma_m),
+            heading_sigma_rad: update.posterior.heading_sigma_rad.min(u.heading_sigma_rad),
         };
         self.corrections += 1;
         true
@@ -347,18 +363,29 @@ impl Explorer {
             &in_world,
         );
         let sigma2 = self.config.observation_sigma_m.powi(2);
+        let doubt = (!self.config.odometry.is_perfect()).then_some(self.uncertainty);
         let observations: Vec<FeatureObservation> = in_world
             .into_iter()
             .filter(|p| self.region.accepts_feature(*p))
             .map(|position| FeatureObservation {
                 position,
-                covariance: [[sigma2, 0.0], [0.0, sigma2]],
+                covariance: match doubt {
+                    Some(u) => observation_covariance(sigma2, &u, camera.position, position),
+                    None => [[sigma2, 0.0], [0.0, sigma2]],
+                },
                 confidence: None,
             })
             .collect();
         self.views.push(camera);
-        self.map.integrate(
+        let doubt = doubt.map_or_else(crate::world_map::ViewDoubt::default, |u| {
+            crate::world_map::ViewDoubt {
+                position_sigma_m: u.position_sigma_m,
+                heading_sigma_rad: u.heading_sigma_rad,
+            }
+        });
+        self.map.integrate_uncertain(
             camera,
+            doubt,
             self.config.robot.fov_rad,
             self.config.robot.range_m,
             &observations,
@@ -429,5 +456,36 @@ impl Explorer {
             self.commanded = Some(d.mv);
         }
         decision
+    }
+}
+
+/// The covariance of a corner placed from a pose the robot doubts: the sensor's own variance
+/// `sigma2`, plus the position doubt in every direction, plus the heading doubt times the
+/// range across the ray. Without it a corner mapped from a drifted pose would look as certain
+/// as one mapped from the start, fusion would weigh them alike, and a later correction
+/// against it would claim an accuracy the map does not have.
+fn observation_covariance(
+    sigma2: f64,
+    doubt: &pose_correction::PoseUncertainty,
+    camera: Vec2,
+    point: Vec2,
+) -> crate::world_map::Covariance {
+    let ray = point - camera;
+    let range = ray.length();
+    let across = if range > 1e-9 {
+        ray.perp() / range
+    } else {
+        Vec2::ZERO
+    };
+    let iso = sigma2 + doubt.position_sigma_m.powi(2);
+    let side = (doubt.heading_sigma_rad * range).powi(2);
+    let c = [
+        [iso + side * across.x * across.x, side * across.x * across.y],
+        [side * across.x * across.y, iso + side * across.y * across.y],
+    ];
+    if c.iter().flatten().all(|v| v.is_finite()) {
+        c
+    } else {
+        [[sigma2, 0.0], [0.0, sigma2]]
     }
 }

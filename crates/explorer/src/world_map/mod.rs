@@ -24,7 +24,7 @@ pub mod feature;
 pub mod mesh;
 pub mod pairs;
 
-pub use confidence::{OBSTACLE_CO, SightLine, obstacle_confidence};
+pub use confidence::{OBSTACLE_CO, SightLine, ViewDoubt, obstacle_confidence};
 pub use feature::{Covariance, FeatureId, WorldFeature, feature_confidence};
 pub use mesh::{Mesh, MeshError, Quad, edge_key};
 
@@ -283,6 +283,20 @@ impl WorldMap {
         range_m: f64,
         observations: &[FeatureObservation],
     ) -> Result<MapUpdate, MapError> {
+        self.integrate_uncertain(camera, ViewDoubt::default(), fov_rad, range_m, observations)
+    }
+
+    /// [`Self::integrate`] for a view taken from a pose the robot doubts: its sight lines
+    /// count against a construction line only when they cross it `doubt.margin_m(length)`
+    /// inside its ends (see [`ViewDoubt`]).
+    pub fn integrate_uncertain(
+        &mut self,
+        camera: Pose,
+        doubt: ViewDoubt,
+        fov_rad: f64,
+        range_m: f64,
+        observations: &[FeatureObservation],
+    ) -> Result<MapUpdate, MapError> {
         if !camera.is_finite() {
             return Err(MapError::NonFinite("camera pose"));
         }
@@ -395,9 +409,11 @@ impl WorldMap {
         // 4. Visibility lines of this view.
         let first_new_sight = self.sight_lines.len();
         for &id in &update.observed {
+            let length_m = (self.anchors[id as usize] - camera.position).length();
             self.sight_lines.push(SightLine {
                 from: camera.position,
                 feature: id,
+                margin_m: doubt.margin_m(length_m),
             });
         }
         let new_sights: Vec<u32> =
@@ -498,11 +514,14 @@ impl WorldMap {
         for &id in &newly_confident {
             self.clearing[id as usize] = true;
         }
-        let sights: Vec<(Vec2, Vec2, FeatureId)> = self
+        let sights: Vec<(Vec2, Vec2, FeatureId, f64)> = self
             .sight_lines
             .iter()
             .filter(|s| self.clearing[s.feature as usize])
-            .map(|s| (s.from, self.anchors[s.feature as usize], s.feature))
+            .map(|s| {
+                let margin = s.margin_m.max(self.config.crossing_margin_m);
+                (s.from, self.anchors[s.feature as usize], s.feature, margin)
+            })
             .collect();
         let others: Vec<(FeatureId, Vec2)> = (0..self.features.len())
             .map(|i| (i as FeatureId, self.anchors[i]))
@@ -517,10 +536,10 @@ impl WorldMap {
             );
         }
         let camera = self.views.last().map(|v| v.camera.position);
-        for &(from, to, fid) in &sights {
+        for &(from, to, fid, margin) in &sights {
             let fresh = Some(from) == camera && update.observed.contains(&fid);
             if fresh || newly_confident.contains(&fid) {
-                self.pairs.add_sight(from, to, fid);
+                self.pairs.add_sight(from, to, fid, margin);
             }
         }
     }
@@ -541,7 +560,7 @@ impl WorldMap {
             &line,
             a,
             b,
-            self.config.crossing_margin_m,
+            s.margin_m.max(self.config.crossing_margin_m),
         )
     }
 

@@ -43,7 +43,7 @@ impl PairWalls {
         id: FeatureId,
         at: Vec2,
         others: &[(FeatureId, Vec2)],
-        sights: &[(Vec2, Vec2, FeatureId)],
+        sights: &[(Vec2, Vec2, FeatureId, f64)],
         bodies: &[(Segment, f64)],
     ) {
         for &(o, p) in others {
@@ -51,10 +51,10 @@ impl PairWalls {
                 continue;
             }
             let seg = Segment::new(at, p);
-            let crossed = sights.iter().any(|(f, t, fid)| {
+            let crossed = sights.iter().any(|(f, t, fid, margin)| {
                 *fid != id
                     && *fid != o
-                    && segments_intersect_properly(&Segment::new(*f, *t), &seg, 0.01)
+                    && segments_intersect_properly(&Segment::new(*f, *t), &seg, *margin)
             }) || bodies
                 .iter()
                 .any(|(b, r)| segment_capsule_clearance(b, &seg) < *r);
@@ -65,11 +65,12 @@ impl PairWalls {
         }
     }
 
-    /// Removes the pairs a new line of sight (to feature `target`) crosses.
-    pub fn add_sight(&mut self, from: Vec2, to: Vec2, target: FeatureId) {
+    /// Removes the pairs a new line of sight (to feature `target`) crosses at least
+    /// `margin_m` inside the ends of both.
+    pub fn add_sight(&mut self, from: Vec2, to: Vec2, target: FeatureId, margin_m: f64) {
         let sight = Segment::new(from, to);
         self.open.retain(|(a, b), seg| {
-            *a == target || *b == target || !segments_intersect_properly(&sight, seg, 0.01)
+            *a == target || *b == target || !segments_intersect_properly(&sight, seg, margin_m)
         });
     }
 

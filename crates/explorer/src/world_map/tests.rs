@@ -54,6 +54,35 @@ fn a_sight_line_through_a_line_clears_it() {
     assert!(map.path_is_feasible(Vec2::new(0.0, -2.0), Vec2::new(0.0, 2.0), 0.25));
 }
 
+/// A sight line that crosses a wall 6 cm inside its end clears the wall when the pose it was
+/// drawn from is certain, and does not when the robot doubted that pose by 1° (margin
+/// 2 · 1° · 6 m ≈ 0.2 m): it may really have passed beside the wall.
+#[test]
+fn a_sight_line_from_a_doubted_pose_must_cross_well_inside_the_ends() {
+    let run = |doubt: ViewDoubt| {
+        let mut map = WorldMap::new(WorldMapConfig::default());
+        let cam = Pose::new(0.0, -3.0, std::f64::consts::FRAC_PI_2);
+        for _ in 0..2 {
+            map.integrate(cam, FOV, RANGE, &[obs(-1.0, 0.0), obs(1.0, 0.0)])
+                .unwrap();
+        }
+        // C seen through the line 6 cm from B's end (the crossing is at x = 0.94).
+        let c = obs(1.88, 3.0);
+        for _ in 0..2 {
+            map.integrate_uncertain(cam, doubt, FOV, RANGE, &[obs(-1.0, 0.0), obs(1.0, 0.0), c])
+                .unwrap();
+        }
+        map.line_co(0, 1).unwrap()
+    };
+    assert!(run(ViewDoubt::default()) < OBSTACLE_CO);
+    let doubted = ViewDoubt {
+        position_sigma_m: 0.0,
+        heading_sigma_rad: 1f64.to_radians(),
+    };
+    assert!((doubted.margin_m(6.0) - 2.0 * 6.0 * 1f64.to_radians()).abs() < 1e-12);
+    assert_eq!(run(doubted), 1.0);
+}
+
 #[test]
 fn diagonal_test_keeps_the_wall() {
     // A wall from A(0,0) to B(4,0.2) with features C, D above and below it, arranged so Delaunay

@@ -16,7 +16,19 @@
 //!    (the maximum a posteriori pose, one iterated Kalman-style update; no filter state beyond
 //!    the pose and its covariance);
 //! 4. back-project the edges (eq 2.8–2.11) and add the evidence of every pair of lines from this
-//!    view and the previous one to the accumulator (eq 2.12–2.15);
+//!    view and the previous one to the accumulator (eq 2.12–2.15).
+//!    Deviation: the thesis back-projects each view from its own (corrected) pose. Two views
+//!    0.1 m apart see a feature 3 m away under a parallax of only ~2°, so a relative heading
+//!    error of 0.06° between the two poses already moves the intersection ~3 % (9 cm) in
+//!    depth; the corrected poses jitter by that much from frame to frame, while odometry's
+//!    heading change over a straight drive is nearly exact. So when the odometry step's
+//!    heading variance is below that of the two corrected poses (their sum), the previous
+//!    view is placed by the odometry step back from this frame's pose: the pair keeps
+//!    odometry's relative geometry and the correction's place in the world. Over a turn
+//!    (σ ∝ the angle) the corrected poses are kept. Measured on the noisy gallery run of
+//!    `tests/vision.rs` (seeds 1–8, mean final error): 8.1 → 7.8 cm and 0.19° → 0.18° with
+//!    its 2 % distance bias, 2.4 → 1.9 cm and 0.25° → 0.17° without it; on the straight
+//!    traverse of `basic` (render seeds 1–8) the mean corner RMS stays 3.4 cm;
 //! 5. extract the accumulator's peaks, keep those with `Cf > 0` (eq 2.13) and merge them into the
 //!    feature list by the Bhattacharyya distance (eq 2.16), fusing the Gaussians;
 //! 6. refresh every feature's `S`, `V` and `Cf`, and report which features this image saw.
@@ -129,6 +141,8 @@ pub struct Mapper {
     last_odometry: Option<Pose>,
     pose_covariance: [[f64; 3]; 3],
     frames: usize,
+    /// The previous image's edges (to back-project them again from another pose).
+    previous_edges: Vec<ImageEdge>,
 }
 
 /// `a⁻¹ ∘ b`: the pose `b` seen from `a`.
@@ -137,6 +151,11 @@ fn relative(a: &Pose, b: &Pose) -> Pose {
         position: a.inverse_transform_point(b.position),
         heading_rad: wrap_angle(b.heading_rad - a.heading_rad),
     }
+}
+
+/// `a⁻¹`: the pose that undoes `a`.
+fn inverse(a: &Pose) -> Pose {
+    relative(a, &Pose::new(0.0, 0.0, 0.0))
 }
 
 impl Mapper {
@@ -151,6 +170,7 @@ impl Mapper {
             last_odometry: None,
             pose_covariance: [[0.0; 3]; 3],
             frames: 0,
+            previous_edges: Vec::new(),
         }
     }
 
@@ -180,6 +200,15 @@ impl Mapper {
         }
     }
 
+    /// The variance of the heading change odometry reports for one step (the heading part of
+    /// [`Self::grow_covariance`]), rad².
+    fn step_heading_variance(&self, step: &Pose) -> f64 {
+        let n = self.config.odometry_noise;
+        ((n.rotation_rad_per_rad + n.rotation_bias_rad_per_rad.abs()) * step.heading_rad.abs()
+            + n.heading_rad_per_m * step.position.length())
+        .powi(2)
+    }
+
     /// Grows the pose covariance by one odometry step (`step` in the camera frame at heading
     /// `heading_rad`): σ along the motion `distance_fraction · d`, σ of the heading
     /// `rotation_rad_per_rad · |Δα| + heading_rad_per_m · d`, and the heading's own uncertainty
@@ -189,10 +218,7 @@ impl Mapper {
         let d = step.position.length();
         let dir = Vec2::from_angle(heading_rad).rotate(step.position.normalize_or_zero());
         let var_along = ((n.distance_fraction + n.distance_bias_fraction.abs()) * d).powi(2);
-        let var_heading = ((n.rotation_rad_per_rad + n.rotation_bias_rad_per_rad.abs())
-            * step.heading_rad.abs()
-            + n.heading_rad_per_m * d)
-            .powi(2);
+        let var_heading = self.step_heading_variance(step);
         let var_side = d * d * self.pose_covariance[2][2];
         let side = dir.perp();
         let c = &mut self.pose_covariance;
@@ -221,11 +247,15 @@ impl Mapper {
     ) -> FrameOutput {
         let cfg = self.config;
         let edges = detect_vertical_edges(lines, &cfg.edges);
+        // The heading variance of the previous pose, before this frame's step grows it.
+        let previous_heading_var = self.pose_covariance[2][2];
+        let mut odometry_step = None;
         let predicted = match (&self.previous, &self.last_odometry) {
             (Some((last_camera, _, _)), Some(last_odo)) => {
                 let (last_camera, step) =
                     (*last_camera, relative(last_odo, &odometry_camera_in_world));
                 self.grow_covariance(last_camera.heading_rad, &step);
+                odometry_step = Some(step);
                 last_camera.compose(&step)
             }
             _ => odometry_camera_in_world,
@@ -279,7 +309,20 @@ impl Mapper {
         let mut peaks = 0;
         let mut seen: std::collections::BTreeSet<u32> = std::collections::BTreeSet::new();
         let mut new_ids = Vec::new();
-        if let Some((prev_camera, prev_lines, prev_model)) = self.previous.take() {
+        if let Some((mut prev_camera, mut prev_lines, prev_model)) = self.previous.take() {
+            // The pair's relative geometry (see the module doc, step 4): from odometry when
+            // its heading change is better known than that of the two corrected poses.
+            if let (Some(step), Some(est)) = (odometry_step, &pose_estimate) {
+                let corrected_var = est.covariance[2][2] + previous_heading_var;
+                if self.step_heading_variance(&step) < corrected_var {
+                    prev_camera = camera.compose(&inverse(&step));
+                    prev_lines = self
+                        .previous_edges
+                        .iter()
+                        .map(|e| BackProjectedLine::new(&cfg.intrinsics, &prev_camera, e))
+                        .collect();
+                }
+            }
             let (cone_a, cone_b) = (self.cone(prev_camera), self.cone(camera));
             self.accumulator.begin_update(cone_a, cone_b);
             for a in &prev_lines {
@@ -384,6 +427,7 @@ impl Mapper {
         }
 
         self.previous = Some((camera, lines_now, model));
+        self.previous_edges = edges.clone();
         let frame = self.frames;
         self.frames += 1;
         FrameOutput {

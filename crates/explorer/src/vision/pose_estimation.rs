@@ -40,7 +40,21 @@
 //! runs a triple with sub-pixel residuals was off by 10–15 cm and 2–3°. Given the odometry
 //! prediction and its covariance, the refinement becomes the maximum a posteriori pose: pixel
 //! residuals plus the prediction as a Gaussian prior (one iterated Kalman-style update). The
-//! images fix what they see well, odometry the rest.
+//! images fix what they see well, odometry the rest. With the prior, fewer than three matches
+//! are used too (see [`PoseEstimationConfig::min_matches_with_prior`]): each must pass a χ
+//! gate on its innovation and carry more information than the prediction already has.
+//!
+//! **What the images cannot correct: the scale.** Bearings are unchanged when the whole scene
+//! and the camera path are scaled about any point, so the images fix the camera pose only
+//! relative to the map, and the map's scale is the scale of the odometry baselines it was
+//! triangulated from. A *systematic* distance error of odometry (a wheel radius 2 % off)
+//! therefore scales map and path alike, and the position error it causes along the
+//! displacement from where the map began, about 2 % of that displacement, stays however good
+//! the matching is: on the 40-move gallery run of `tests/vision.rs` with a 2 % distance bias
+//! and nothing else, odometry ends 7.9 cm off and the corrected pose 7.6 cm (heading and the
+//! across-track position, which the images do see, are corrected). Only an absolute length
+//! (a known object size, a range sensor, the camera height over a visible floor) could fix
+//! it; the 1D scan-line camera of §2.3 has none.
 
 use super::camera::{CameraIntrinsics, project};
 use super::edges::ImageEdge;
@@ -158,6 +172,18 @@ pub struct PoseEstimationConfig {
     /// Pixel σ of a match in the refinement (the mapped features' own errors show up as pixels
     /// too). Default 1.
     pub pixel_sigma_px: f64,
+    /// With a prior (the odometry prediction) this many matches suffice. Default 1. Our
+    /// deviation from the thesis' three: one bearing to a mapped feature, weighed against the
+    /// prediction's covariance, still corrects the heading. It matters after a turn, when
+    /// only one or two mapped features remain in view: without it the turn's heading error
+    /// stays uncorrected until new features are mapped from the erring pose, and then those
+    /// features confirm the error for good (measured on the gallery run: frames 21–23 after
+    /// the −30° turn had 1–2 matches). Fewer than three matches skip the triples and the mean
+    /// shift, so each match must pass the innovation gate instead.
+    pub min_matches_with_prior: usize,
+    /// Matches used without a consensus must have innovations within this many predicted σ
+    /// ([`innovation`]). Default 3.
+    pub innovation_gate_sigmas: f64,
     /// Estimates farther than this from the odometry prediction are rejected, metres.
     pub max_correction_m: f64,
     /// … or turned more than this from it, radians.
@@ -178,6 +204,8 @@ impl Default for PoseEstimationConfig {
             min_inliers: 4,
             max_rms_px: 1.5,
             pixel_sigma_px: 1.0,
+            min_matches_with_prior: 1,
+            innovation_gate_sigmas: 3.0,
             max_correction_m: 0.5,
             max_correction_rad: 0.2,
         }
@@ -433,13 +461,47 @@ pub fn match_features(
     out
 }
 
+/// The innovation of one match seen from `predicted`: the pixel residual `r` and the
+/// variance the prediction gives it, `J P Jᵀ` (pixels²), `J` the gradient of the feature's
+/// pixel over `(x, y, α)` and `P` the prediction's covariance; `None` for a point behind the
+/// camera. `|r| / √(J P Jᵀ + σ²)` is the χ test of a Kalman update.
+pub fn innovation(
+    intrinsics: &CameraIntrinsics,
+    predicted: &Pose,
+    covariance: &[[f64; 3]; 3],
+    m: &WorldImageMatch,
+) -> Option<(f64, f64)> {
+    let at = |p: &Pose| project(intrinsics, p, m.point_in_world, 0.05);
+    let px0 = at(predicted)?;
+    let steps = [1e-5, 1e-5, 1e-6];
+    let mut j = [0.0; 3];
+    for (k, h) in steps.iter().enumerate() {
+        let mut p = *predicted;
+        match k {
+            0 => p.position.x += h,
+            1 => p.position.y += h,
+            _ => p.heading_rad += h,
+        }
+        j[k] = (at(&p)? - px0) / h;
+    }
+    let mut var = 0.0;
+    for (a, ja) in j.iter().enumerate() {
+        for (b, jb) in j.iter().enumerate() {
+            var += ja * covariance[a][b] * jb;
+        }
+    }
+    let r = px0 - m.pixel_x;
+    (r.is_finite() && var.is_finite()).then_some((r, var.max(0.0)))
+}
+
 /// The robust camera pose from `matches` (all `NC3` triples, mean shift), or `None` when there
 /// are fewer than three matches, too little support, or the result strays too far from
 /// `predicted`.
 ///
 /// With `prior_covariance` the refinement is the maximum a posteriori pose given the
-/// prediction as a Gaussian prior (see the module doc), and a mean-shift mode with too little
-/// support falls back to refining all matches from the prediction.
+/// prediction as a Gaussian prior (see the module doc); then `min_matches_with_prior` matches
+/// suffice, and with fewer than three or a mean-shift mode with too little support the
+/// matches that pass the innovation gate are refined from the prediction.
 pub fn estimate_pose(
     intrinsics: &CameraIntrinsics,
     predicted: &Pose,
@@ -448,7 +510,12 @@ pub fn estimate_pose(
     prior_covariance: Option<&[[f64; 3]; 3]>,
 ) -> Option<PoseEstimate> {
     let m: Vec<&WorldImageMatch> = matches.iter().take(config.max_matches).collect();
-    if m.len() < 3 {
+    let fewest = if prior_covariance.is_some() {
+        config.min_matches_with_prior.max(1)
+    } else {
+        3
+    };
+    if m.len() < fewest {
         return None;
     }
     let mut solutions: Vec<[f64; 3]> = Vec::new();
@@ -486,11 +553,29 @@ pub fn estimate_pose(
                 .collect();
             (mode_pose, inliers)
         }
-        (None, Some(_)) => (*predicted, m.clone()),
+        (None, Some(cov)) => {
+            // No consensus vouches for these matches (fewer than three, or no mode with enough
+            // support): keep those whose innovation agrees with the prediction's covariance.
+            // With fewer than three, a match must also tell more than the prediction does
+            // (`J P Jᵀ ≥ σ²`): otherwise it would only bring its feature's own error in.
+            let var_px = config.pixel_sigma_px.powi(2);
+            let few = m.len() < 3;
+            let gated = m
+                .iter()
+                .copied()
+                .filter(|x| {
+                    innovation(intrinsics, predicted, cov, x).is_some_and(|(r, var)| {
+                        r.abs() <= config.innovation_gate_sigmas * (var + var_px).sqrt()
+                            && (!few || var >= var_px)
+                    })
+                })
+                .collect();
+            (*predicted, gated)
+        }
         (None, None) => return None,
     };
     let needed = if prior_covariance.is_some() {
-        3
+        fewest
     } else {
         config.min_inliers.max(3)
     };

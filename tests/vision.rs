@@ -96,9 +96,42 @@ fn gallery() -> vantage::sim::Scene {
     )
 }
 
-/// Runs the 40-move zig-zag east through the gallery, camera looking north; returns the final
-/// position errors (odometry alone, corrected) in metres and headings in radians.
-fn noisy_gallery_run(seed: u64) -> ((f64, f64), (f64, f64), usize) {
+/// Final errors of one gallery run.
+#[derive(Debug, Clone, Copy, Default)]
+struct GalleryErrors {
+    /// Position error by odometry alone and corrected, metres.
+    odometry_m: f64,
+    corrected_m: f64,
+    /// Heading error by odometry alone and corrected, radians.
+    odometry_rad: f64,
+    corrected_rad: f64,
+    /// The position errors split along the true displacement from the start (the direction in
+    /// which a scale error shows) and across it, absolute values, metres.
+    odometry_along_m: f64,
+    odometry_across_m: f64,
+    corrected_along_m: f64,
+    corrected_across_m: f64,
+    /// Frames whose pose was corrected.
+    corrected_frames: usize,
+}
+
+impl std::ops::AddAssign for GalleryErrors {
+    fn add_assign(&mut self, o: Self) {
+        self.odometry_m += o.odometry_m;
+        self.corrected_m += o.corrected_m;
+        self.odometry_rad += o.odometry_rad;
+        self.corrected_rad += o.corrected_rad;
+        self.odometry_along_m += o.odometry_along_m;
+        self.odometry_across_m += o.odometry_across_m;
+        self.corrected_along_m += o.corrected_along_m;
+        self.corrected_across_m += o.corrected_across_m;
+        self.corrected_frames += o.corrected_frames;
+    }
+}
+
+/// Runs the 40-move zig-zag east through the gallery, camera looking north, and returns its
+/// final errors.
+fn noisy_gallery_run(seed: u64) -> GalleryErrors {
     let scene = gallery();
     // 2 % of distance and 1° per radian of rotation, both as a systematic drift and as random
     // error per move.
@@ -125,63 +158,125 @@ fn noisy_gallery_run(seed: u64) -> ((f64, f64), (f64, f64), usize) {
         &mut mapper,
         |_, _| {},
     );
-    let last = log.last().expect("frames");
-    let odo = pose_error(&last.odometry_camera_in_world, &last.true_camera_in_world);
-    let cor = pose_error(&last.output.camera_in_world, &last.true_camera_in_world);
-    let corrected = log
-        .iter()
-        .filter(|f| f.output.pose_estimate.is_some())
-        .count();
-    (odo, cor, corrected)
+    let (first, last) = (log.first().expect("frames"), log.last().expect("frames"));
+    let truth = last.true_camera_in_world;
+    let (odometry_m, odometry_rad) = pose_error(&last.odometry_camera_in_world, &truth);
+    let (corrected_m, corrected_rad) = pose_error(&last.output.camera_in_world, &truth);
+    let along = (truth.position - first.true_camera_in_world.position).normalize_or_zero();
+    let split = |p: &Pose| {
+        let d = p.position - truth.position;
+        (d.dot(along).abs(), d.dot(along.perp()).abs())
+    };
+    let (odometry_along_m, odometry_across_m) = split(&last.odometry_camera_in_world);
+    let (corrected_along_m, corrected_across_m) = split(&last.output.camera_in_world);
+    GalleryErrors {
+        odometry_m,
+        corrected_m,
+        odometry_rad,
+        corrected_rad,
+        odometry_along_m,
+        odometry_across_m,
+        corrected_along_m,
+        corrected_across_m,
+        corrected_frames: log
+            .iter()
+            .filter(|f| f.output.pose_estimate.is_some())
+            .count(),
+    }
 }
 
-/// Final errors summed over four seeds: (odometry m, corrected m, odometry rad, corrected rad).
-fn gallery_error_sums() -> (f64, f64, f64, f64) {
-    let mut sums = (0.0, 0.0, 0.0, 0.0);
-    for seed in 1..=4u64 {
-        let ((odo_m, odo_rad), (cor_m, cor_rad), corrected) = noisy_gallery_run(seed);
+/// The seeds of the gallery checks.
+const GALLERY_SEEDS: std::ops::RangeInclusive<u64> = 1..=8;
+
+/// Final errors summed over [`GALLERY_SEEDS`] (printed per seed).
+fn gallery_error_sums() -> GalleryErrors {
+    let mut sums = GalleryErrors::default();
+    let n = GALLERY_SEEDS.count() as f64;
+    for seed in GALLERY_SEEDS {
+        let e = noisy_gallery_run(seed);
         println!(
-            "seed {seed}: final error odometry {odo_m:.3} m {:.2}°, corrected {cor_m:.3} m {:.2}° ({corrected}/41 frames corrected)",
-            odo_rad.to_degrees(),
-            cor_rad.to_degrees()
+            "seed {seed}: final error odometry {:.3} m {:.2}° (along {:.3} across {:.3}), corrected {:.3} m {:.2}° (along {:.3} across {:.3}); {}/41 frames corrected",
+            e.odometry_m,
+            e.odometry_rad.to_degrees(),
+            e.odometry_along_m,
+            e.odometry_across_m,
+            e.corrected_m,
+            e.corrected_rad.to_degrees(),
+            e.corrected_along_m,
+            e.corrected_across_m,
+            e.corrected_frames,
         );
-        sums.0 += odo_m;
-        sums.1 += cor_m;
-        sums.2 += odo_rad;
-        sums.3 += cor_rad;
+        sums += e;
     }
     println!(
-        "mean final error: odometry {:.3} m {:.2}°, corrected {:.3} m {:.2}°",
-        sums.0 / 4.0,
-        sums.2.to_degrees() / 4.0,
-        sums.1 / 4.0,
-        sums.3.to_degrees() / 4.0
+        "mean final error: odometry {:.3} m {:.2}° (along {:.3} across {:.3}), corrected {:.3} m {:.2}° (along {:.3} across {:.3})",
+        sums.odometry_m / n,
+        sums.odometry_rad.to_degrees() / n,
+        sums.odometry_along_m / n,
+        sums.odometry_across_m / n,
+        sums.corrected_m / n,
+        sums.corrected_rad.to_degrees() / n,
+        sums.corrected_along_m / n,
+        sums.corrected_across_m / n,
     );
     sums
 }
 
-/// What pose correction achieves today on the 40-move noisy run: the final heading error at
-/// least halves (measured: mean 0.69° → 0.24°).
+/// Pose correction at least halves the final heading error on the 40-move noisy run
+/// (measured, seeds 1–8: mean 0.58° → 0.18°; seeds 9–16: 0.30° → 0.04°).
 #[test]
 fn pose_correction_halves_the_final_heading_error() {
-    let (_, _, odo_rad, cor_rad) = gallery_error_sums();
+    let e = gallery_error_sums();
     assert!(
-        cor_rad <= 0.5 * odo_rad,
-        "corrected {cor_rad} rad vs odometry {odo_rad} rad"
+        e.corrected_rad <= 0.5 * e.odometry_rad,
+        "corrected {} rad vs odometry {} rad",
+        e.corrected_rad,
+        e.odometry_rad
     );
 }
 
-/// KNOWN FAILURE (ignored so CI stays green; run with `--ignored`): the brief asks for the
-/// final *position* error to halve; measured mean 8.4 cm → 8.3 cm. The drift here is mostly
-/// along the track, which a camera looking at one wall sees only through the heading/sideways
-/// ambiguity, and features mapped after the drift began move with it (no loop closure).
+/// What pose correction can do for the position on the noisy run: it must not make it worse
+/// than odometry, in total or along the track (the along-track error is the odometry's scale
+/// error, which a bearing-only camera cannot see, so the correction may only leave it as it
+/// is; see the module doc of `vantage_explorer::vision::pose_estimation`). Measured, seeds
+/// 1–8: mean 8.4 → 7.8 cm in total, 7.8 → 7.7 cm along, 2.6 → 1.1 cm across.
 #[test]
-#[ignore = "pose correction does not yet halve the position error (it halves the heading error)"]
-fn pose_correction_halves_the_final_pose_error() {
-    let (odo_m, cor_m, _, _) = gallery_error_sums();
+fn pose_correction_does_not_worsen_the_final_position_error() {
+    let e = gallery_error_sums();
     assert!(
-        cor_m <= 0.5 * odo_m,
-        "corrected {cor_m} vs odometry {odo_m}"
+        e.corrected_m <= e.odometry_m,
+        "corrected {} m vs odometry {} m",
+        e.corrected_m,
+        e.odometry_m
+    );
+    assert!(
+        e.corrected_along_m <= 1.1 * e.odometry_along_m,
+        "along the track: corrected {} m vs odometry {} m",
+        e.corrected_along_m,
+        e.odometry_along_m
+    );
+}
+
+/// NOT ACHIEVABLE with this noise model (ignored so CI stays green; run with `--ignored`): the
+/// brief asks for the final *position* error to halve. Measured, seeds 1–8: mean 8.4 → 7.8 cm.
+/// Why it cannot: the 2 % systematic distance error makes the truth drive 2 % farther than
+/// odometry says; every baseline the map is triangulated from is 2 % short, so the map is a
+/// copy of the room scaled by 1/1.02, and the images (bearings only, unchanged by scaling)
+/// place the camera correctly *in that map*, ≈ 2 % of the ~4 m displacement (≈ 7.7 cm) short
+/// of the truth. That along-track part is ~93 % of the odometry's error here; the heading and
+/// the across-track error, which the images do see, are corrected (across: 2.6 → 1.1 cm).
+/// With the same run and only the 2 % bias, odometry ends 7.9 cm off and the correction
+/// 7.4 cm; without the bias (zero-mean noise only) the mean goes 2.8 → 1.9 cm on seeds 1–8 but
+/// 1.8 → 2.2 cm on seeds 9–16 (the map's scale then comes from the first few noisy baselines).
+#[test]
+#[ignore = "unachievable: a systematic distance bias scales map and path alike (bearings are scale-free)"]
+fn pose_correction_halves_the_final_pose_error() {
+    let e = gallery_error_sums();
+    assert!(
+        e.corrected_m <= 0.5 * e.odometry_m,
+        "corrected {} vs odometry {}",
+        e.corrected_m,
+        e.odometry_m
     );
 }
 

@@ -51,7 +51,7 @@
 //! therefore scales map and path alike, and the position error it causes along the
 //! displacement from where the map began, about 2 % of that displacement, stays however good
 //! the matching is: on the 40-move gallery run of `tests/vision.rs` with a 2 % distance bias
-//! and nothing else, odometry ends 7.9 cm off and the corrected pose 7.6 cm (heading and the
+//! and nothing else, odometry ends 7.9 cm off and the corrected pose 7.4 cm (heading and the
 //! across-track position, which the images do see, are corrected). Only an absolute length
 //! (a known object size, a range sensor, the camera height over a visible floor) could fix
 //! it; the 1D scan-line camera of §2.3 has none.

@@ -730,6 +730,54 @@ mod tests {
         assert_eq!(est.solutions, 20);
     }
 
+    /// The covariance of a prediction with σ 1 cm in position and `sigma_heading_rad`.
+    fn prior(sigma_heading_rad: f64) -> [[f64; 3]; 3] {
+        [
+            [1e-4, 0.0, 0.0],
+            [0.0, 1e-4, 0.0],
+            [0.0, 0.0, sigma_heading_rad * sigma_heading_rad],
+        ]
+    }
+
+    #[test]
+    fn one_match_with_a_prior_corrects_the_heading() {
+        let cam = Pose::new(1.0, 2.0, 0.4);
+        let m = matches_for(&cam, &[cam.transform_point(Vec2::new(3.0, 0.2))]);
+        // Predicted 1° off with a heading σ of 1°: one bearing is worth more than the prior.
+        let predicted = Pose::new(1.0, 2.0, 0.4 + 1f64.to_radians());
+        let c = prior(1f64.to_radians());
+        let est = estimate_pose(
+            &CameraIntrinsics::default(),
+            &predicted,
+            &m,
+            &PoseEstimationConfig::default(),
+            Some(&c),
+        )
+        .expect("one informative match");
+        let before = wrap_angle(predicted.heading_rad - cam.heading_rad).abs();
+        let after = wrap_angle(est.camera_in_world.heading_rad - cam.heading_rad).abs();
+        assert!(after < 0.2 * before, "{after} rad vs {before} rad");
+        assert_eq!(est.inliers, 1);
+    }
+
+    #[test]
+    fn one_match_is_refused_when_uninformative_or_inconsistent() {
+        let k = CameraIntrinsics::default();
+        let cam = Pose::new(1.0, 2.0, 0.4);
+        let m = matches_for(&cam, &[cam.transform_point(Vec2::new(3.0, 0.2))]);
+        let cfg = PoseEstimationConfig::default();
+        // The prediction already knows the heading to 0.01° (a fraction of a pixel).
+        let tight = prior(0.01f64.to_radians());
+        assert!(estimate_pose(&k, &cam, &m, &cfg, Some(&tight)).is_none());
+        // 30 px away from where a 1° heading σ (≈ 5 px) puts it: outside the χ gate.
+        let mut wild = m.clone();
+        wild[0].pixel_x += 30.0;
+        let loose = prior(1f64.to_radians());
+        assert!(estimate_pose(&k, &cam, &wild, &cfg, Some(&loose)).is_none());
+        // Without a prior one match is never enough.
+        assert!(estimate_pose(&k, &cam, &m, &cfg, None).is_none());
+    }
+
     #[test]
     fn zero_noise_changes_nothing() {
         use rand::SeedableRng;

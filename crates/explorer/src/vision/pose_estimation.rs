@@ -179,7 +179,9 @@ pub struct PoseEstimationConfig {
     /// stays uncorrected until new features are mapped from the erring pose, and then those
     /// features confirm the error for good (measured on the gallery run: frames 21–23 after
     /// the −30° turn had 1–2 matches). Fewer than three matches skip the triples and the mean
-    /// shift, so each match must pass the innovation gate instead.
+    /// shift, so each match must pass the innovation gate instead. Measured on that run
+    /// (seeds 1–8, mean final error, against requiring three): 8.4 → 7.8 cm and 0.27° → 0.18°
+    /// with its 2 % distance bias, 3.1 → 1.9 cm and 0.38° → 0.17° without it.
     pub min_matches_with_prior: usize,
     /// Matches used without a consensus must have innovations within this many predicted σ
     /// ([`innovation`]). Default 3.

@@ -9,7 +9,17 @@ use vantage_sim::scene::builtin;
 use vantage_sim::sensor::CornerNoise;
 
 fn noisy_basic(bearing_deg: f64, range_m: f64, odometry: f64, seed: u64) -> vantage::run::Summary {
-    let mut spec = RunSpec::new(builtin::by_name("basic").expect("built-in"));
+    noisy("basic", bearing_deg, range_m, odometry, seed)
+}
+
+fn noisy(
+    scene: &str,
+    bearing_deg: f64,
+    range_m: f64,
+    odometry: f64,
+    seed: u64,
+) -> vantage::run::Summary {
+    let mut spec = RunSpec::new(builtin::by_name(scene).expect("built-in"));
     spec.settings.seed = seed;
     spec.settings.max_moves = Some(400);
     spec.settings.corner_noise = CornerNoise {
@@ -45,4 +55,39 @@ fn corner_noise_alone_keeps_the_map_and_never_corrects() {
     assert_eq!(s.collisions, 0, "{s:?}");
     assert_eq!(s.pose_corrections, 0, "perfect odometry is believed: {s:?}");
     assert_eq!(s.features, 26, "{s:?}");
+}
+
+/// 2 % odometry noise in `basic`, on seeds the sweep (seeds 1 and 2) never ran: no collision,
+/// the pose kept to within a fraction of the robot's radius, the map near the 26 real corners
+/// instead of the hundreds of duplicates a runaway drift makes (before the pose update from
+/// one corner up, seed 1 ended 4.3 m off with 159 features and 2 collisions). Harder cases
+/// still fail — hidden-room at 5 % with 3 cm corner noise, seed 4, ends 1.3 m off with a
+/// collision — and are reported in docs/reliability.md, not tested here.
+#[test]
+fn two_percent_odometry_noise_does_not_collide_or_run_away() {
+    let summaries: Vec<_> = std::thread::scope(|scope| {
+        let handles: Vec<_> = [3, 4]
+            .map(|seed| scope.spawn(move || noisy("basic", 0.0, 0.0, 0.02, seed)))
+            .into_iter()
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("run"))
+            .collect()
+    });
+    for s in &summaries {
+        println!(
+            "seed {}: area {:.1} %, {} collisions, {} features, final pose error {:.3} m, {} corrections",
+            s.seed,
+            s.area_seen_pct,
+            s.collisions,
+            s.features,
+            s.final_pose_error_m,
+            s.pose_corrections
+        );
+        assert_eq!(s.collisions, 0, "{s:?}");
+        assert!(s.final_pose_error_m < 0.25, "{s:?}");
+        assert!(s.features < 60, "{s:?}");
+        assert!(s.area_seen_pct > 90.0, "{s:?}");
+    }
 }

@@ -514,6 +514,11 @@ impl<'a> Run<'a> {
             s.explorer.map(),
             spec.settings.obstacle_tolerance_m,
         );
+        // The record keeps only the candidates the replay shows: a run holds every record
+        // until its end, and a strategy lists up to `MAX_CONSIDERED`.
+        let mut decision = decision;
+        decision.considered.truncate(replay::REPLAY_CANDIDATES);
+        decision.considered.shrink_to_fit();
         let record = MoveRecord {
             index: s.moves.len(),
             scan: scanning,

@@ -360,6 +360,8 @@ pub fn hypothesis_fit(observed: &[Vec2], features: &[Vec2], gate: &MatchGate) ->
     let max_rotation = gate.max_rotation_rad();
     let max_shift = gate.gate_m(0.0);
     let mut best: Option<(usize, f64, RigidFit)> = None;
+    // Every proposal's support, to tell a unique answer from one of several (below).
+    let mut proposals: Vec<(usize, RigidFit)> = Vec::new();
     for i in 0..observed.len() {
         for j in (i + 1)..observed.len() {
             let dq = observed[j] - observed[i];
@@ -391,6 +393,7 @@ pub fn hypothesis_fit(observed: &[Vec2], features: &[Vec2], gate: &MatchGate) ->
                         .iter()
                         .map(|(k, f)| (placed[*k] - *f).length())
                         .sum();
+                    proposals.push((matched.len(), fit));
                     let better = match &best {
                         None => true,
                         Some((n, r, _)) => {
@@ -406,6 +409,19 @@ pub fn hypothesis_fit(observed: &[Vec2], features: &[Vec2], gate: &MatchGate) ->
     }
     let (count, _, proposal) = best?;
     if count < MIN_MATCHES {
+        return None;
+    }
+    // Distinctness: a different motion (another rotation by more than 1°, or a shift by more
+    // than the inlier radius) that explains as many observations means the view fits the map
+    // in two ways — a row of equally spaced corners, a symmetric room corner — and picking
+    // one is a guess. A wrong guess is the worst outcome: it is accepted with a confident
+    // posterior, and the corners mapped next cement it (seen in `basic`, 5 cm corner noise,
+    // 2 % odometry: a 14° error believed to 0.8°).
+    let distinct = |f: &RigidFit| {
+        (f.rotation_rad - proposal.rotation_rad).abs() > 1f64.to_radians()
+            || (f.apply(gate.pivot) - proposal.apply(gate.pivot)).length() > gate.inlier_m
+    };
+    if proposals.iter().any(|(n, f)| *n >= count && distinct(f)) {
         return None;
     }
 

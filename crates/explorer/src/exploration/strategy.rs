@@ -100,6 +100,9 @@ pub fn top_considered(mut scored: Vec<Considered>) -> Vec<Considered> {
     // Stable: ties stay in generation order.
     scored.sort_by(|p, q| q.score.total_cmp(&p.score));
     scored.truncate(MAX_CONSIDERED);
+    // Decisions are kept for the whole run (moves.csv, the replay): without this each would
+    // hold the capacity of every candidate scored (≈ 5 kB a move on `complex`).
+    scored.shrink_to_fit();
     scored
 }
 

@@ -418,7 +418,7 @@ impl WorldMap {
         }
         let new_sights: Vec<u32> =
             (first_new_sight as u32..self.sight_lines.len() as u32).collect();
-        self.update_pairs(&update);
+        self.update_pairs(&update, first_new_sight);
         let keys: Vec<_> = self.crossings.keys().copied().collect();
         for key in keys {
             let extra: Vec<u32> = new_sights
@@ -496,7 +496,9 @@ impl WorldMap {
         out
     }
 
-    fn update_pairs(&mut self, update: &MapUpdate) {
+    /// Brings the never-crossed pairs up to date with a view whose lines of sight start at
+    /// index `first_new_sight`.
+    fn update_pairs(&mut self, update: &MapUpdate, first_new_sight: usize) {
         let threshold = pairs::CLEARING_CONFIDENCE;
         for &id in update.new_features.iter().chain(&update.moved) {
             self.pairs.remove_feature(id);
@@ -514,33 +516,49 @@ impl WorldMap {
         for &id in &newly_confident {
             self.clearing[id as usize] = true;
         }
-        let sights: Vec<(Vec2, Vec2, FeatureId, f64)> = self
-            .sight_lines
-            .iter()
-            .filter(|s| self.clearing[s.feature as usize])
-            .map(|s| {
-                let margin = s.margin_m.max(self.config.crossing_margin_m);
-                (s.from, self.anchors[s.feature as usize], s.feature, margin)
-            })
-            .collect();
-        let others: Vec<(FeatureId, Vec2)> = (0..self.features.len())
-            .map(|i| (i as FeatureId, self.anchors[i]))
-            .collect();
-        for &id in update.new_features.iter().chain(&update.moved) {
-            self.pairs.add_feature(
-                id,
-                self.anchors[id as usize],
-                &others,
-                &sights,
-                &self.body_paths,
-            );
-        }
-        let camera = self.views.last().map(|v| v.camera.position);
-        for &(from, to, fid, margin) in &sights {
-            let fresh = Some(from) == camera && update.observed.contains(&fid);
-            if fresh || newly_confident.contains(&fid) {
-                self.pairs.add_sight(from, to, fid, margin);
+        let sight = |s: &SightLine| {
+            let margin = s.margin_m.max(self.config.crossing_margin_m);
+            (s.from, self.anchors[s.feature as usize], s.feature, margin)
+        };
+        let changed = !(update.new_features.is_empty() && update.moved.is_empty());
+        if changed || !newly_confident.is_empty() {
+            // Only new or moved features and newly confident ones need every line of sight;
+            // a view that brings neither costs only its own lines (before, every view went
+            // through all of them, and a run of thousands of moves slowed down with its
+            // length).
+            let sights: Vec<(Vec2, Vec2, FeatureId, f64)> = self
+                .sight_lines
+                .iter()
+                .filter(|s| self.clearing[s.feature as usize])
+                .map(sight)
+                .collect();
+            if changed {
+                let others: Vec<(FeatureId, Vec2)> = (0..self.features.len())
+                    .map(|i| (i as FeatureId, self.anchors[i]))
+                    .collect();
+                for &id in update.new_features.iter().chain(&update.moved) {
+                    self.pairs.add_feature(
+                        id,
+                        self.anchors[id as usize],
+                        &others,
+                        &sights,
+                        &self.body_paths,
+                    );
+                }
             }
+            for &(from, to, fid, margin) in &sights {
+                if newly_confident.contains(&fid) {
+                    self.pairs.add_sight(from, to, fid, margin);
+                }
+            }
+        }
+        let fresh: Vec<(Vec2, Vec2, FeatureId, f64)> = self.sight_lines[first_new_sight..]
+            .iter()
+            .filter(|s| self.clearing[s.feature as usize] && !newly_confident.contains(&s.feature))
+            .map(sight)
+            .collect();
+        for (from, to, fid, margin) in fresh {
+            self.pairs.add_sight(from, to, fid, margin);
         }
     }
 

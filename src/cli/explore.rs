@@ -62,8 +62,9 @@ pub struct ExploreArgs {
     #[arg(long, value_name = "K")]
     clearance_sigmas: Option<f64>,
     /// Which floor a path may cross: `certified` (only floor the corners seen prove empty:
-    /// no collision with a wall they rule out) or `certified-or-seen` (also floor merely
-    /// seen; the default, explores further).
+    /// no collision with a wall they rule out; the default with --corner-noise or
+    /// --odometry-noise) or `certified-or-seen` (also floor merely seen; the default without
+    /// noise, explores further).
     #[arg(long, value_name = "RULE")]
     path_rule: Option<PathRule>,
     /// Output directory (default: runs/SCENE-STRATEGY-sSEED).

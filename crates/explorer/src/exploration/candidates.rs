@@ -12,7 +12,7 @@
 
 use super::PathRule;
 use super::strategy::StrategyContext;
-use crate::measures::similarity::position_similarity;
+use crate::measures::similarity::{ViewPositions, grouped_similarity};
 use crate::robot::Move;
 use crate::view_memory::obstacle_histogram::{bin_centres, visible_bins};
 use crate::view_memory::{Side, SideKey, ViewMemory};
@@ -135,19 +135,18 @@ pub fn generate(
     let lines: Vec<ConstructionLine> = ctx.map.obstacles().collect();
     // Eq 4.4 sums over the views within D of a candidate's camera, and every candidate's
     // camera lies within the longest move plus the camera's offset of the robot: the views
-    // farther than that plus D from the robot never count. Filtering them once, in order,
-    // leaves every sum bit for bit as it was and makes a decision late in a long run cost
-    // the views near the robot, not all of them.
+    // farther than that plus D from the robot never count. They are dropped once per
+    // decision, and the rest grouped by position (see `ViewPositions`), so a decision late in
+    // a long run costs the distinct positions near the robot, not every view so far.
     let reach_m = config.moves_m.iter().copied().fold(0.0, f64::max)
         + robot_cfg.camera_in_robot().length()
         + config.similarity_radius_m
         + 1e-6;
-    let nearby_views: Vec<Pose> = ctx
-        .views
-        .iter()
-        .filter(|v| (v.position - ctx.robot.position).length() < reach_m)
-        .copied()
-        .collect();
+    let nearby_views = ViewPositions::new(
+        ctx.views
+            .iter()
+            .filter(|v| (v.position - ctx.robot.position).length() < reach_m),
+    );
     let per_line = |line: &ConstructionLine| -> Vec<Candidate> {
         let mut out = Vec::new();
         let centres = bin_centres(line, bin_m);
@@ -198,7 +197,7 @@ pub fn generate(
                         memory.occlusion(),
                     );
                     let similarity =
-                        position_similarity(&camera, &nearby_views, config.similarity_radius_m);
+                        grouped_similarity(&camera, &nearby_views, config.similarity_radius_m);
                     out.push(Candidate {
                         side: key,
                         line: *line,

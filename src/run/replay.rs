@@ -151,7 +151,7 @@ impl LayerState {
         let (nx, ny) = hist.dims();
         let area = (0..nx * ny)
             .filter_map(|i| {
-                let level = area_level(hist.directions(i).len());
+                let level = area_level(hist.times_seen(i));
                 (level > 0).then_some((i as u32, level))
             })
             .collect();

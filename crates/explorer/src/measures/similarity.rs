@@ -113,9 +113,15 @@ mod tests {
             let c = Pose::new(0.4 * k as f64 - 1.0, 0.2, 0.3 * k as f64);
             let plain = position_similarity(&c, &views, 3.6);
             let fast = grouped_similarity(&c, &grouped, 3.6);
-            assert!((plain - fast).abs() <= 1e-9 * plain.abs().max(1.0), "{plain} {fast}");
+            assert!(
+                (plain - fast).abs() <= 1e-9 * plain.abs().max(1.0),
+                "{plain} {fast}"
+            );
         }
-        assert_eq!(grouped_similarity(&views[0], &ViewPositions::default(), 3.6), 0.0);
+        assert_eq!(
+            grouped_similarity(&views[0], &ViewPositions::default(), 3.6),
+            0.0
+        );
     }
 
     #[test]

@@ -18,9 +18,52 @@ pub struct AreaHistogram {
     nx: usize,
     ny: usize,
     inside: Vec<bool>,
-    /// Per cell, the viewline directions (radians, world frame) it was seen from.
+    /// Per cell, the viewline directions (radians, world frame) it was seen from, until the
+    /// cell is [saturated](saturated).
     directions: Vec<Vec<f32>>,
+    /// Per cell, how many views saw it (every one, saturated or not).
+    seen: Vec<u32>,
+    /// Per cell, true once its directions make eq 4.3's product negligible for any new view.
+    full: Vec<bool>,
     inside_count: usize,
+}
+
+/// True when the product of eq 4.3 over `directions` is below
+/// [`NEGLIGIBLE_PRODUCT`](crate::measures::NEGLIGIBLE_PRODUCT) for every viewline direction a
+/// candidate could have.
+///
+/// Then [`product_of_factors`](crate::measures::product_of_factors), which multiplies the
+/// stored directions in order and stops below the cut, never reads past them: directions
+/// recorded later change no decision, and need not be stored. Without this the histogram
+/// grows with every view (6 kB a view on `complex`, 82 MB over 10,000 moves).
+///
+/// The test is a bound: the circle is cut into 360 arcs, and on each the factor
+/// `|angle(θ, d)|/π` of a stored `d` is at most its value at one end of the arc, or 1 when the
+/// arc holds `d`'s opposite direction; the product of these maxima must be below the cut on
+/// every arc.
+pub fn saturated(directions: &[f32]) -> bool {
+    use crate::measures::{NEGLIGIBLE_PRODUCT, angle_difference_factor};
+    use std::f64::consts::PI;
+    const ARCS: usize = 360;
+    let step = 2.0 * PI / ARCS as f64;
+    (0..ARCS).all(|k| {
+        let (a, b) = (-PI + step * k as f64, -PI + step * (k + 1) as f64);
+        let mut bound = 1.0;
+        for &d in directions {
+            let d = f64::from(d);
+            let opposite = vantage_geometry::wrap_angle(d + PI);
+            let most = if (a..=b).contains(&opposite) {
+                1.0
+            } else {
+                angle_difference_factor(a, d).max(angle_difference_factor(b, d))
+            };
+            bound *= most;
+            if bound < NEGLIGIBLE_PRODUCT {
+                return true;
+            }
+        }
+        false
+    })
 }
 
 impl AreaHistogram {
@@ -37,6 +80,8 @@ impl AreaHistogram {
             ny,
             inside: vec![false; nx * ny],
             directions: vec![Vec::new(); nx * ny],
+            seen: vec![0; nx * ny],
+            full: vec![false; nx * ny],
             inside_count: 0,
         };
         for i in 0..nx * ny {
@@ -106,12 +151,29 @@ impl AreaHistogram {
     /// Records that `camera` saw `cells`.
     pub fn record(&mut self, camera: Vec2, cells: &[usize]) {
         for &i in cells {
+            self.seen[i] = self.seen[i].saturating_add(1);
+            if self.full[i] {
+                continue;
+            }
             let w = self.centre(i) - camera;
-            self.directions[i].push(w.y.atan2(w.x) as f32);
+            let dirs = &mut self.directions[i];
+            dirs.push(w.y.atan2(w.x) as f32);
+            // Tested at 64, 128, 256, … directions: the test costs a few hundred factors per
+            // direction, spread over the directions since the last one.
+            if dirs.len() >= 64 && dirs.len().is_power_of_two() && saturated(dirs) {
+                dirs.shrink_to_fit();
+                self.full[i] = true;
+            }
         }
     }
 
-    /// The directions cell `i` was seen from.
+    /// How many views saw cell `i`.
+    pub fn times_seen(&self, i: usize) -> usize {
+        self.seen[i] as usize
+    }
+
+    /// The directions cell `i` was seen from (all of them until the cell is saturated, see
+    /// [`saturated`]).
     pub fn directions(&self, i: usize) -> &[f32] {
         &self.directions[i]
     }
@@ -198,6 +260,43 @@ impl AreaHistogram {
     pub fn cells(&self) -> impl Iterator<Item = (Vec2, usize)> + '_ {
         (0..self.inside.len())
             .filter(|&i| self.inside[i])
-            .map(|i| (self.centre(i), self.directions[i].len()))
+            .map(|i| (self.centre(i), self.seen[i] as usize))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::measures::{NEGLIGIBLE_PRODUCT, angle_difference_factor, product_of_factors};
+    use proptest::prelude::*;
+
+    #[test]
+    fn few_or_one_sided_directions_are_not_saturated() {
+        assert!(!saturated(&[]));
+        assert!(
+            !saturated(&[0.3; 500]),
+            "the opposite direction still scores 1"
+        );
+        let around: Vec<f32> = (0..200).map(|i| (i as f32 * 0.7).sin() * 3.1).collect();
+        assert!(saturated(&around));
+    }
+
+    proptest! {
+        /// The bound is sound: whatever `saturated` accepts gives a product below the cut for
+        /// every direction, so directions added afterwards are never read.
+        #[test]
+        fn saturated_means_negligible_for_every_direction(
+            dirs in proptest::collection::vec(-3.14f32..3.14, 40..160),
+            probes in proptest::collection::vec(-3.1416f64..3.1416, 50),
+        ) {
+            if saturated(&dirs) {
+                for t in probes {
+                    let p = product_of_factors(
+                        dirs.iter().map(|&d| angle_difference_factor(t, f64::from(d))),
+                    );
+                    prop_assert!(p < NEGLIGIBLE_PRODUCT, "{t}: {p}");
+                }
+            }
+        }
     }
 }

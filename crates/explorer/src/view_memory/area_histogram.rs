@@ -277,7 +277,7 @@ mod tests {
             !saturated(&[0.3; 500]),
             "the opposite direction still scores 1"
         );
-        let around: Vec<f32> = (0..200).map(|i| (i as f32 * 0.7).sin() * 3.1).collect();
+        let around: Vec<f32> = (0..200).map(|i| (i as f32 * 0.7).sin() * 3.0).collect();
         assert!(saturated(&around));
     }
 
@@ -286,8 +286,8 @@ mod tests {
         /// every direction, so directions added afterwards are never read.
         #[test]
         fn saturated_means_negligible_for_every_direction(
-            dirs in proptest::collection::vec(-3.14f32..3.14, 40..160),
-            probes in proptest::collection::vec(-3.1416f64..3.1416, 50),
+            dirs in proptest::collection::vec(-std::f32::consts::PI..std::f32::consts::PI, 40..160),
+            probes in proptest::collection::vec(-std::f64::consts::PI..=std::f64::consts::PI, 50),
         ) {
             if saturated(&dirs) {
                 for t in probes {

@@ -218,6 +218,9 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         // Fail before the run, not after it.
         vantage::export::check_rerun(path)?;
     }
+    if setup.run.vision {
+        vantage::run::use_vision_scan(&mut setup.run.explorer);
+    }
     vantage::run::tell_explorer_the_noise(
         &mut setup.run.explorer,
         &setup.run.corner_noise,

@@ -89,6 +89,16 @@ impl Default for RunSettings {
     }
 }
 
+/// Sets the explorer's initial scan for the vision sensor: [`SCAN_VIEWS`] views evenly
+/// round a full turn instead of the corner sensor's 16 (see that constant for why).
+///
+/// [`SCAN_VIEWS`]: vantage_sim::sensor::vision::SCAN_VIEWS
+pub fn use_vision_scan(explorer: &mut ExplorerConfig) {
+    let views = vantage_sim::sensor::vision::SCAN_VIEWS;
+    explorer.scan_views = views;
+    explorer.scan_step_rad = std::f64::consts::TAU / views as f64;
+}
+
 /// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's
 /// beliefs. Odometry noise becomes its
 /// [`OdometryModel`](vantage_explorer::exploration::pose_correction::OdometryModel) (it then

@@ -240,6 +240,14 @@ impl Accumulator {
         self.touched.clear();
     }
 
+    /// Starts a further update for the view pair `(earlier, current)` of the same frame
+    /// (see `MapperConfig::pair_window`): like [`Self::begin_update`] it counts as one update
+    /// for `V` and `S`, but the cells touched so far this frame stay listed, so
+    /// [`Self::extract_peaks`] looks at every pair of the frame.
+    pub fn continue_update(&mut self, earlier: ViewCone, current: ViewCone) {
+        self.updates.push([earlier, current]);
+    }
+
     /// Cells touched by the current update, in the order first touched.
     pub fn touched(&self) -> &[(i32, i32)] {
         &self.touched

@@ -80,6 +80,25 @@ pub struct MapperConfig {
     pub fuse_pose: bool,
     /// Features are reported as seen when matched within this many pixels. Default 4.
     pub seen_gate_px: f64,
+    /// Each new view is paired with this many views before it (those whose fields of view
+    /// overlap it). Default 1: the thesis pairs each view with the previous one (§2.5).
+    ///
+    /// Deviation (for windows above 1): in an in-place scan the camera, 0.15 m ahead of the
+    /// turning centre, moves only ~6 cm between views 24° apart; a corner 3 m away is then
+    /// seen under a parallax of ~1°, the lines of consecutive views cross far from each
+    /// other's intersections, and no cell collects the second vote a feature needs for
+    /// `Cf > 0` (eq 2.13). Pairing a view also with the views two or more steps back that
+    /// still overlap it widens the baseline (≈ 12 cm two steps back) and gives a corner seen
+    /// in three views three pairs instead of two. Every pair is one update, exactly as the
+    /// thesis' consecutive pair: its evidence is `Cm · P1 · P2` (eq 2.12–2.15), it adds one
+    /// to `V` of the cells it reaches and one to `S` of the cells both its views contain, so
+    /// `Cf = 1 − S/V²` keeps its meaning (evidence found where both views could find it).
+    #[serde(default = "default_pair_window")]
+    pub pair_window: usize,
+}
+
+fn default_pair_window() -> usize {
+    1
 }
 
 impl Default for MapperConfig {
@@ -101,6 +120,7 @@ impl Default for MapperConfig {
             },
             fuse_pose: true,
             seen_gate_px: 4.0,
+            pair_window: 1,
         }
     }
 }
@@ -143,6 +163,8 @@ pub struct Mapper {
     frames: usize,
     /// The previous image's edges (to back-project them again from another pose).
     previous_edges: Vec<ImageEdge>,
+    /// The views before the previous one still inside the pair window, newest first.
+    earlier: std::collections::VecDeque<(Pose, Vec<BackProjectedLine>, LineErrorModel)>,
 }
 
 /// `a⁻¹ ∘ b`: the pose `b` seen from `a`.
@@ -171,6 +193,7 @@ impl Mapper {
             pose_covariance: [[0.0; 3]; 3],
             frames: 0,
             previous_edges: Vec::new(),
+            earlier: std::collections::VecDeque::new(),
         }
     }
 
@@ -309,7 +332,8 @@ impl Mapper {
         let mut peaks = 0;
         let mut seen: std::collections::BTreeSet<u32> = std::collections::BTreeSet::new();
         let mut new_ids = Vec::new();
-        if let Some((mut prev_camera, mut prev_lines, prev_model)) = self.previous.take() {
+        if let Some(stored_previous) = self.previous.take() {
+            let (mut prev_camera, mut prev_lines, prev_model) = stored_previous.clone();
             // The pair's relative geometry (see the module doc, step 4): from odometry when
             // its heading change is better known than that of the two corrected poses.
             if let (Some(step), Some(est)) = (odometry_step, &pose_estimate) {
@@ -334,6 +358,32 @@ impl Mapper {
                     );
                     self.accumulator.add_pair(a, &prev_model, b, &model, cm);
                 }
+            }
+            // The wider pairs of the window (see `MapperConfig::pair_window`), from the poses
+            // the earlier views were mapped from.
+            let cone_now = self.cone(camera);
+            for (earlier_camera, earlier_lines, earlier_model) in &self.earlier {
+                let cone_earlier = self.cone(*earlier_camera);
+                let apart_rad =
+                    wrap_angle(camera.heading_rad - earlier_camera.heading_rad).abs();
+                if apart_rad >= cone_now.half_fov_rad + cone_earlier.half_fov_rad {
+                    continue;
+                }
+                self.accumulator.continue_update(cone_earlier, cone_now);
+                for a in earlier_lines {
+                    for b in &lines_now {
+                        let unit = cfg.gradient_unit.max(1e-9);
+                        let cm = match_confidence(
+                            &a.gradient.map(|v| v / unit),
+                            &b.gradient.map(|v| v / unit),
+                        );
+                        self.accumulator.add_pair(a, earlier_model, b, &model, cm);
+                    }
+                }
+            }
+            if cfg.pair_window > 1 {
+                self.earlier.push_front(stored_previous);
+                self.earlier.truncate(cfg.pair_window - 1);
             }
             let found = self.accumulator.extract_peaks();
             peaks = found.len();

@@ -16,6 +16,21 @@ use vantage_explorer::observation::CornerObservation;
 use vantage_explorer::vision::mapper::{Mapper, MapperConfig};
 use vantage_geometry::Pose;
 
+/// Views each new view is paired with ([`MapperConfig::pair_window`]): with the scan of
+/// [`SCAN_VIEWS`] views 11.25° apart, every earlier view still overlapping the 60° field of
+/// view. Measured on the initial scan of `basic` (features with `Cf > 0`, RMS error to the
+/// nearest true corner): 16 views, window 1 (the thesis): 1; 16 views, window 2: 4 (7.6 cm);
+/// 32 views, window 2: 4 (5.0 cm); 32 views, window 4: 14 (8.4 cm, one at 0.15 m or more).
+pub const PAIR_WINDOW: usize = 4;
+
+/// Views of the initial scan with the vision sensor (§4.4 takes 16, 24° apart).
+///
+/// Deviation: with 16 views a corner falls inside two or three fields of view, so at most
+/// three view pairs can vote for it; with 32 views (11.25° apart) it is inside five, and with
+/// [`PAIR_WINDOW`] they give up to ten pairs, the wider ones 12–15 cm apart. See the numbers at
+/// [`PAIR_WINDOW`].
+pub const SCAN_VIEWS: usize = 32;
+
 /// A camera and the Chapter 2 mapper.
 #[derive(Debug, Clone)]
 pub struct VisionSensor {
@@ -35,6 +50,7 @@ impl VisionSensor {
         let mapper = Mapper::new(MapperConfig {
             correct_pose: false,
             intrinsics: render.intrinsics,
+            pair_window: PAIR_WINDOW,
             ..MapperConfig::default()
         });
         Self {

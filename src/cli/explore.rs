@@ -219,7 +219,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         vantage::export::check_rerun(path)?;
     }
     if setup.run.vision {
-        vantage::run::use_vision_scan(&mut setup.run.explorer);
+        vantage::run::use_vision_sensor(&mut setup.run.explorer);
     }
     vantage::run::tell_explorer_the_noise(
         &mut setup.run.explorer,

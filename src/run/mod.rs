@@ -89,14 +89,23 @@ impl Default for RunSettings {
     }
 }
 
-/// Sets the explorer's initial scan for the vision sensor: [`SCAN_VIEWS`] views evenly
-/// round a full turn instead of the corner sensor's 16 (see that constant for why).
+/// Sets the explorer up for the vision sensor: an initial scan of [`SCAN_VIEWS`] views evenly
+/// round a full turn instead of the corner sensor's 16 (see that constant for why), and paths
+/// over certified free space only ([`PathRule::Certified`]).
+///
+/// Why the certified rule: the vision map holds only the corners the accumulator has confirmed
+/// (`Cf > 0`, eq 2.13), far fewer than the corner sensor reports, so the seen-area rule, which
+/// trusts floor merely inside a field of view unless a *mapped* wall occludes it, drives
+/// through walls the map lacks (measured on `basic`, window 16: 1 collision with
+/// `certified-or-seen`, 0 with `certified`). A later `--path-rule` overrides this.
 ///
 /// [`SCAN_VIEWS`]: vantage_sim::sensor::vision::SCAN_VIEWS
-pub fn use_vision_scan(explorer: &mut ExplorerConfig) {
+/// [`PathRule::Certified`]: vantage_explorer::exploration::PathRule::Certified
+pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
     let views = vantage_sim::sensor::vision::SCAN_VIEWS;
     explorer.scan_views = views;
     explorer.scan_step_rad = std::f64::consts::TAU / views as f64;
+    explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
 }
 
 /// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's

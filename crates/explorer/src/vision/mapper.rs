@@ -16,7 +16,9 @@
 //!    (the maximum a posteriori pose, one iterated Kalman-style update; no filter state beyond
 //!    the pose and its covariance);
 //! 4. back-project the edges (eq 2.8–2.11) and add the evidence of every pair of lines from this
-//!    view and the previous one to the accumulator (eq 2.12–2.15).
+//!    view and the previous one to the accumulator (eq 2.12–2.15) — and, with
+//!    [`MapperConfig::pair_window`] above 1, of this view and each of the views before that
+//!    (a deviation that widens the baseline of in-place scans; see there);
 //!    Deviation: the thesis back-projects each view from its own (corrected) pose. Two views
 //!    0.1 m apart see a feature 3 m away under a parallax of only ~2°, so a relative heading
 //!    error of 0.06° between the two poses already moves the intersection ~3 % (9 cm) in
@@ -80,8 +82,10 @@ pub struct MapperConfig {
     pub fuse_pose: bool,
     /// Features are reported as seen when matched within this many pixels. Default 4.
     pub seen_gate_px: f64,
-    /// Each new view is paired with this many views before it (those whose fields of view
-    /// overlap it). Default 1: the thesis pairs each view with the previous one (§2.5).
+    /// Each new view is paired with this many views before it. Default 1: the thesis pairs
+    /// each view with the previous one (§2.5). A pair whose fields of view do not overlap
+    /// adds nothing: its lines cannot meet inside both views, and `S` counts only cells both
+    /// views contain.
     ///
     /// Deviation (for windows above 1): in an in-place scan the camera, 0.15 m ahead of the
     /// turning centre, moves only ~6 cm between views 24° apart; a corner 3 m away is then
@@ -364,11 +368,6 @@ impl Mapper {
             let cone_now = self.cone(camera);
             for (earlier_camera, earlier_lines, earlier_model) in &self.earlier {
                 let cone_earlier = self.cone(*earlier_camera);
-                let apart_rad =
-                    wrap_angle(camera.heading_rad - earlier_camera.heading_rad).abs();
-                if apart_rad >= cone_now.half_fov_rad + cone_earlier.half_fov_rad {
-                    continue;
-                }
                 self.accumulator.continue_update(cone_earlier, cone_now);
                 for a in earlier_lines {
                     for b in &lines_now {

@@ -13,15 +13,23 @@
 use crate::Scene;
 use crate::render::{RenderConfig, render_scan_lines};
 use vantage_explorer::observation::CornerObservation;
+use vantage_explorer::vision::accumulator::AccumulatorConfig;
 use vantage_explorer::vision::mapper::{Mapper, MapperConfig};
 use vantage_geometry::Pose;
 
-/// Views each new view is paired with ([`MapperConfig::pair_window`]): with the scan of
-/// [`SCAN_VIEWS`] views 11.25° apart, every earlier view still overlapping the 60° field of
-/// view. Measured on the initial scan of `basic` (features with `Cf > 0`, RMS error to the
-/// nearest true corner): 16 views, window 1 (the thesis): 1; 16 views, window 2: 4 (7.6 cm);
-/// 32 views, window 2: 4 (5.0 cm); 32 views, window 4: 14 (8.4 cm, one at 0.15 m or more).
-pub const PAIR_WINDOW: usize = 4;
+/// Views each new view is paired with ([`MapperConfig::pair_window`]): the last 16 views,
+/// half the initial scan of [`SCAN_VIEWS`] views and, while exploring, the views of the last
+/// few moves (a corner seen from three stations of a drive then collects three votes, where
+/// consecutive pairs alone rarely give the two a feature needs for `Cf > 0`).
+///
+/// Measured on the initial scan of `basic` (features with `Cf > 0`, RMS error to the nearest
+/// true corner): 16 views, window 1 (the thesis): 1; 16 views, window 2: 4 (7.6 cm); 32 views,
+/// window 2: 4 (5.0 cm); 32 views, window 4: 14 (8.4 cm, one at 0.15 m or more).
+/// Measured on `vantage explore --sensor vision --scene basic` (certified path rule, range
+/// 8 m; area seen after 200 moves or at the end, collisions): window 4: 88.3 % at 91 moves, 1;
+/// 8: 91.0 %, 0; 12: 93.7 % at 228 moves, 0; 16: 100 % (95 % at move 100), 0; 24: 91.0 % at
+/// 115 moves, 1. The window is a tuning of this one scene, not a law: see issue #5.
+pub const PAIR_WINDOW: usize = 16;
 
 /// Views of the initial scan with the vision sensor (§4.4 takes 16, 24° apart).
 ///
@@ -42,6 +50,9 @@ pub struct VisionSensor {
 
 impl VisionSensor {
     /// A camera with the default 320-pixel, 60° intrinsics, the given range and noise seed.
+    /// The accumulator keeps intersections out to `range_m` (the mapper's default is 5 m; the
+    /// corner sensor sees 8 m, and with the far corners unmapped the joint strategy stopped at
+    /// 88–94 % of `basic`).
     pub fn new(range_m: f64, seed: u64) -> Self {
         let render = RenderConfig {
             seed,
@@ -51,6 +62,10 @@ impl VisionSensor {
             correct_pose: false,
             intrinsics: render.intrinsics,
             pair_window: PAIR_WINDOW,
+            accumulator: AccumulatorConfig {
+                range_m,
+                ..AccumulatorConfig::default()
+            },
             ..MapperConfig::default()
         });
         Self {

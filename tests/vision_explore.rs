@@ -81,3 +81,17 @@ fn vision_explores_basic_to_95_percent_in_200_moves_without_collision() {
     assert!(s.moves <= 200, "{s:?}");
     assert!(s.area_seen_pct >= 95.0, "{s:?}");
 }
+
+#[test]
+fn vision_exploration_repeats_exactly() {
+    let record = || {
+        let mut spec = RunSpec::new(builtin::by_name("basic").expect("built-in"));
+        spec.settings.vision = true;
+        spec.settings.max_moves = Some(40);
+        use_vision_sensor(&mut spec.settings.explorer);
+        let mut strategy = strategies::by_name("joint").expect("known strategy");
+        let result = run(&spec, strategy.as_mut(), |_| {}).expect("run completes");
+        serde_json::to_string(&result.moves).expect("moves serialise")
+    };
+    assert_eq!(record(), record());
+}

@@ -99,6 +99,11 @@ impl Default for RunSettings {
 /// through walls the map lacks (measured on `basic`, window 16: 1 collision with
 /// `certified-or-seen`, 0 with `certified`). A later `--path-rule` overrides this.
 ///
+/// And the certificate keeps a cell's diagonal from every side joining two corners
+/// ([`FreeSpace::with_corner_side_margin`]): such a side may be a wall the vision map lacks.
+///
+/// [`FreeSpace::with_corner_side_margin`]: vantage_explorer::free_space::FreeSpace::with_corner_side_margin
+///
 /// [`SCAN_VIEWS`]: vantage_sim::sensor::vision::SCAN_VIEWS
 /// [`PathRule::Certified`]: vantage_explorer::exploration::PathRule::Certified
 pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
@@ -106,6 +111,8 @@ pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
     explorer.scan_views = views;
     explorer.scan_step_rad = std::f64::consts::TAU / views as f64;
     explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
+    explorer.free_corner_side_margin_m =
+        vantage_explorer::exploration::FREE_CELL_M * std::f64::consts::SQRT_2;
 }
 
 /// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's

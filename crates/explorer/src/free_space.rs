@@ -63,6 +63,10 @@ pub struct FreeSpace {
     ny: usize,
     free: Vec<bool>,
     shrink_m: f64,
+    /// Extra margin kept from the corner-to-corner sides of fans and panorama polygons,
+    /// metres (see [`FreeSpace::with_corner_side_margin`]). Default 0.
+    #[serde(default)]
+    corner_side_margin_m: f64,
     /// The views of the current in-place turn (see the panorama lemma).
     #[serde(default)]
     station: Station,
@@ -121,8 +125,30 @@ impl FreeSpace {
             ny,
             free: vec![false; nx * ny],
             shrink_m,
+            corner_side_margin_m: 0.0,
             station: Station::default(),
         }
+    }
+
+    /// Keeps lattice points `margin_m` away from the sides that join two corners (f_i–f_j of a
+    /// fan, a–b of a panorama polygon), besides the shrink margin.
+    ///
+    /// Why: such a side may be a wall itself (both its ends seen). Each lemma proves the open
+    /// polygon empty, not the side; two polygons on either side of one wall, each holding
+    /// lattice points arbitrarily close to it, leave the cells the wall crosses with all four
+    /// points certified, and a path over them crosses the wall. The corner sensor's map holds
+    /// that wall as an obstacle line, which every path also avoids; a map that lacks it (the
+    /// vision map, where a corner placed at the wrong depth can rule the line out) does not,
+    /// and `basic` met such a wall (1 collision at move 222). A margin of a cell's diagonal
+    /// leaves every cell the side touches uncertified (any point of a cell is within its
+    /// diagonal of any other).
+    pub fn with_corner_side_margin(mut self, margin_m: f64) -> Self {
+        self.corner_side_margin_m = if margin_m.is_finite() {
+            margin_m.max(0.0)
+        } else {
+            0.0
+        };
+        self
     }
 
     /// Adds one view as [`FreeSpace::add_view`] does, and merges it into the panorama of the
@@ -234,9 +260,12 @@ impl FreeSpace {
         })
     }
 
-    /// Marks the lattice points inside `poly` (at least the shrink margin from its sides).
+    /// Marks the lattice points inside `poly` (at least the shrink margin from its sides; the
+    /// corner side a–b of a panorama polygon (o, c_i, a, b, c_j), its third side, also keeps the
+    /// corner-side margin).
     fn add_polygon(&mut self, poly: &[Vec2]) {
         let margin = self.shrink_m;
+        let corner_margin = margin + self.corner_side_margin_m;
         let (lo, hi) = vantage_geometry::bounding_box(poly.iter());
         let k = poly.len();
         let sides: Vec<vantage_geometry::Segment> = (0..k)
@@ -244,9 +273,10 @@ impl FreeSpace {
             .collect();
         self.for_cells_in_box(lo, hi, |c| {
             vantage_geometry::polygon_contains(poly, c)
-                && sides
-                    .iter()
-                    .all(|s| vantage_geometry::distance_point_segment(c, s) >= margin)
+                && sides.iter().enumerate().all(|(i, s)| {
+                    let m = if i == 2 { corner_margin } else { margin };
+                    vantage_geometry::distance_point_segment(c, s) >= m
+                })
         });
     }
 
@@ -287,6 +317,7 @@ impl FreeSpace {
         poly.push(camera);
         poly.extend_from_slice(fan);
         let margin = self.shrink_m;
+        let corner_margin = margin + self.corner_side_margin_m;
         let (lo, hi) = vantage_geometry::bounding_box(poly.iter());
         let region = Region::new(poly.clone());
         let k = poly.len();
@@ -304,10 +335,16 @@ impl FreeSpace {
             })
             .collect();
         self.for_cells_in_box(lo - Vec2::splat(band), hi + Vec2::splat(band), |c| {
+            // Sides 1..k-1 join two corners (the camera is poly[0]).
             let in_fan = region.contains(c)
                 && (0..k).all(|i| {
                     let s = vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]);
-                    vantage_geometry::distance_point_segment(c, &s) >= margin
+                    let m = if i >= 1 && i + 1 < k {
+                        corner_margin
+                    } else {
+                        margin
+                    };
+                    vantage_geometry::distance_point_segment(c, &s) >= m
                 });
             // A line of sight is free itself; the band of one cell around it closes the
             // slivers between the fans of consecutive views (their cameras differ by the

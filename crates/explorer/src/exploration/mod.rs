@@ -51,6 +51,10 @@ pub struct ExplorerConfig {
     pub corner_sigma_m: f64,
     /// Which floor a path may cross. Default [`PathRule::CertifiedOrSeen`].
     pub path_rule: PathRule,
+    /// Margin the free-space certificate keeps from the sides joining two corners, metres
+    /// ([`FreeSpace::with_corner_side_margin`]). Default 0 (the corner sensor, whose map holds
+    /// those walls as obstacle lines).
+    pub free_corner_side_margin_m: f64,
 }
 
 /// Which floor the planner trusts a path over, besides keeping clear of the world map's
@@ -119,6 +123,7 @@ impl Default for ExplorerConfig {
             clearance_sigmas: 2.0,
             corner_sigma_m: 0.0,
             path_rule: PathRule::CertifiedOrSeen,
+            free_corner_side_margin_m: 0.0,
         }
     }
 }
@@ -176,7 +181,8 @@ pub struct Explorer {
 impl Explorer {
     /// An explorer that believes it starts at `start` (the origin of its map frame) in `region`.
     pub fn new(config: ExplorerConfig, region: Region, start: Pose) -> Self {
-        let mut free = FreeSpace::new(&region, FREE_CELL_M, 0.0);
+        let mut free = FreeSpace::new(&region, FREE_CELL_M, 0.0)
+            .with_corner_side_margin(config.free_corner_side_margin_m);
         free.add_disc_path(start.position, start.position, config.robot.radius_m);
         Self {
             config,

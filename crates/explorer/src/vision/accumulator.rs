@@ -390,6 +390,9 @@ impl Accumulator {
             })
             .collect();
         keys.sort_unstable();
+        // A cell reached by several updates of one frame (`continue_update`) is listed once
+        // per update; it is one peak.
+        keys.dedup();
         keys.into_iter().map(|k| self.peak_at(k)).collect()
     }
 
@@ -502,6 +505,32 @@ mod tests {
         assert!((pk.cf() - (1.0 - 6.0 / 36.0)).abs() < 1e-12);
         // Only the cells near the intersection exist: the grid is sparse.
         assert!(acc.len() < 2000, "{}", acc.len());
+    }
+
+    #[test]
+    fn continued_updates_vote_separately_and_keep_the_frame_touched() {
+        // Three views of one point; the third is paired with both earlier ones in one frame.
+        let model = LineErrorModel {
+            sigma_beta_rad: 0.0036,
+            sigma_position_m: 0.02,
+        };
+        let mut acc = Accumulator::new(AccumulatorConfig::default());
+        let p = Vec2::new(3.03, 1.01);
+        let cams = [0.0, 0.2, 0.4].map(|y| Pose::new(0.0, y, 0.3));
+        acc.begin_update(cone(cams[0]), cone(cams[1]));
+        acc.add_pair(&line(&cams[0], p), &model, &line(&cams[1], p), &model, 1.0);
+        acc.begin_update(cone(cams[1]), cone(cams[2]));
+        acc.add_pair(&line(&cams[1], p), &model, &line(&cams[2], p), &model, 1.0);
+        let touched_by_consecutive = acc.touched().len();
+        acc.continue_update(cone(cams[0]), cone(cams[2]));
+        acc.add_pair(&line(&cams[0], p), &model, &line(&cams[2], p), &model, 1.0);
+        assert!(acc.touched().len() >= touched_by_consecutive);
+        assert_eq!(acc.update_count(), 3);
+        let peaks = acc.extract_peaks();
+        assert_eq!(peaks.len(), 1, "{peaks:?}");
+        assert_eq!(peaks[0].votes, 3);
+        assert_eq!(peaks[0].seen, 3);
+        assert!((peaks[0].cf() - (1.0 - 3.0 / 9.0)).abs() < 1e-12);
     }
 
     #[test]

@@ -96,8 +96,11 @@ impl Default for RunSettings {
 /// Why the certified rule: the vision map holds only the corners the accumulator has confirmed
 /// (`Cf > 0`, eq 2.13), far fewer than the corner sensor reports, so the seen-area rule, which
 /// trusts floor merely inside a field of view unless a *mapped* wall occludes it, drives
-/// through walls the map lacks (measured on `basic`, window 16: 1 collision with
-/// `certified-or-seen`, 0 with `certified`). A later `--path-rule` overrides this.
+/// through walls the map lacks. Measured on `basic` with pair windows 4, 8, 12, 16 and 24:
+/// `certified-or-seen` collided in 3 of the 5 runs, `certified` in 3 too, both 0 with window
+/// 16, where `certified` reaches 95 % of the area at move 66 and `certified-or-seen` at move
+/// 181. The rule is kept for the reason, not for these numbers. A later `--path-rule`
+/// overrides this.
 ///
 /// And the certificate keeps a cell's diagonal from every side joining two corners
 /// ([`FreeSpace::with_corner_side_margin`]): such a side may be a wall the vision map lacks.

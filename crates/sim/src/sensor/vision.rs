@@ -22,13 +22,14 @@ use vantage_geometry::Pose;
 /// few moves (a corner seen from three stations of a drive then collects three votes, where
 /// consecutive pairs alone rarely give the two a feature needs for `Cf > 0`).
 ///
-/// Measured on the initial scan of `basic` (features with `Cf > 0`, RMS error to the nearest
-/// true corner): 16 views, window 1 (the thesis): 1; 16 views, window 2: 4 (7.6 cm); 32 views,
-/// window 2: 4 (5.0 cm); 32 views, window 4: 14 (8.4 cm, one at 0.15 m or more).
-/// Measured on `vantage explore --sensor vision --scene basic` (certified path rule, range
-/// 8 m; area seen after 200 moves or at the end, collisions): window 4: 88.3 % at 91 moves, 1;
-/// 8: 91.0 %, 0; 12: 93.7 % at 228 moves, 0; 16: 100 % (95 % at move 100), 0; 24: 91.0 % at
-/// 115 moves, 1. The window is a tuning of this one scene, not a law: see issue #5.
+/// Measured on the initial scan of `basic` (features with `Cf > 0`; `tests/vision_explore.rs`):
+/// 16 views, window 1 (the thesis): 1; 32 views, window 4: 14 (the worst 0.23 m from a true corner).
+/// Measured on `vantage explore --sensor vision --scene basic` (certified path rule, range 8 m,
+/// the corner-side margin `vantage::run::use_vision_sensor` sets; area at the end,
+/// the move that reached 95 %, collisions): window 1: 75.6 %, –, 0; 4: 78.3 %, –, 1; 8:
+/// 99.6 %, 30, 1; 12: 99.1 %, 199, 0; 16: 100 %, 66, 0; 24: 82.5 %, –, 1. The window is a
+/// tuning of this one scene, not a law (the runs are chaotic: a feature more or less changes
+/// every later decision); see issue #5.
 pub const PAIR_WINDOW: usize = 16;
 
 /// Views of the initial scan with the vision sensor (§4.4 takes 16, 24° apart).
@@ -51,8 +52,8 @@ pub struct VisionSensor {
 impl VisionSensor {
     /// A camera with the default 320-pixel, 60° intrinsics, the given range and noise seed.
     /// The accumulator keeps intersections out to `range_m` (the mapper's default is 5 m; the
-    /// corner sensor sees 8 m, and with the far corners unmapped the joint strategy stopped at
-    /// 88–94 % of `basic`).
+    /// corner sensor sees 8 m; on `basic` with 5 m the joint strategy stops at 81.7 % after 57
+    /// moves, with 8 m it reaches 100 %).
     pub fn new(range_m: f64, seed: u64) -> Self {
         let render = RenderConfig {
             seed,

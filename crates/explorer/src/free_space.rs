@@ -467,6 +467,27 @@ mod tests {
     }
 
     #[test]
+    fn corner_side_margin_keeps_a_wall_between_two_corners_uncertified() {
+        // A wall from (1, -1) to (1, 1), its two ends seen from cameras on either side: each
+        // fan triangle is empty, but the wall is their common side.
+        let wall_a = Vec2::new(1.0, -1.0);
+        let wall_b = Vec2::new(1.0, 1.0);
+        let crossing = |margin_m: f64| {
+            let mut f = FreeSpace::new(&region(), 0.05, 0.0).with_corner_side_margin(margin_m);
+            f.add_view(Vec2::new(-1.0, 0.0), &[wall_a, wall_b]);
+            f.add_view(Vec2::new(3.0, 0.0), &[wall_a, wall_b]);
+            f.path_is_free(Vec2::new(0.2, 0.0), Vec2::new(1.8, 0.0), 0.1)
+        };
+        assert!(crossing(0.0), "without the margin the union closes over the wall");
+        assert!(!crossing(0.05 * std::f64::consts::SQRT_2));
+        // Each side on its own stays certified up to the margin.
+        let mut f = FreeSpace::new(&region(), 0.05, 0.0).with_corner_side_margin(0.071);
+        f.add_view(Vec2::new(-1.0, 0.0), &[wall_a, wall_b]);
+        assert!(f.is_free(Vec2::new(0.8, 0.0)));
+        assert!(!f.is_free(Vec2::new(0.98, 0.0)));
+    }
+
+    #[test]
     fn fan_between_adjacent_corners_is_free() {
         let mut f = FreeSpace::new(&region(), 0.05, 0.0);
         f.add_view(Vec2::ZERO, &[Vec2::new(4.0, -1.0), Vec2::new(4.0, 1.0)]);

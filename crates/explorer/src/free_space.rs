@@ -478,7 +478,10 @@ mod tests {
             f.add_view(Vec2::new(3.0, 0.0), &[wall_a, wall_b]);
             f.path_is_free(Vec2::new(0.2, 0.0), Vec2::new(1.8, 0.0), 0.1)
         };
-        assert!(crossing(0.0), "without the margin the union closes over the wall");
+        assert!(
+            crossing(0.0),
+            "without the margin the union closes over the wall"
+        );
         assert!(!crossing(0.05 * std::f64::consts::SQRT_2));
         // Each side on its own stays certified up to the margin.
         let mut f = FreeSpace::new(&region(), 0.05, 0.0).with_corner_side_margin(0.071);

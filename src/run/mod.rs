@@ -89,6 +89,35 @@ impl Default for RunSettings {
     }
 }
 
+/// Sets the explorer up for the vision sensor: an initial scan of [`SCAN_VIEWS`] views evenly
+/// round a full turn instead of the corner sensor's 16 (see that constant for why), and paths
+/// over certified free space only ([`PathRule::Certified`]).
+///
+/// Why the certified rule: the vision map holds only the corners the accumulator has confirmed
+/// (`Cf > 0`, eq 2.13), far fewer than the corner sensor reports, so the seen-area rule, which
+/// trusts floor merely inside a field of view unless a *mapped* wall occludes it, drives
+/// through walls the map lacks. Measured on `basic` with pair windows 4, 8, 12, 16 and 24:
+/// `certified-or-seen` collided in 3 of the 5 runs, `certified` in 3 too, both 0 with window
+/// 16, where `certified` reaches 95 % of the area at move 66 and `certified-or-seen` at move
+/// 181. The rule is kept for the reason, not for these numbers. A later `--path-rule`
+/// overrides this.
+///
+/// And the certificate keeps a cell's diagonal from every side joining two corners
+/// ([`FreeSpace::with_corner_side_margin`]): such a side may be a wall the vision map lacks.
+///
+/// [`FreeSpace::with_corner_side_margin`]: vantage_explorer::free_space::FreeSpace::with_corner_side_margin
+///
+/// [`SCAN_VIEWS`]: vantage_sim::sensor::vision::SCAN_VIEWS
+/// [`PathRule::Certified`]: vantage_explorer::exploration::PathRule::Certified
+pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
+    let views = vantage_sim::sensor::vision::SCAN_VIEWS;
+    explorer.scan_views = views;
+    explorer.scan_step_rad = std::f64::consts::TAU / views as f64;
+    explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
+    explorer.free_corner_side_margin_m =
+        vantage_explorer::exploration::FREE_CELL_M * std::f64::consts::SQRT_2;
+}
+
 /// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's
 /// beliefs. Odometry noise becomes its
 /// [`OdometryModel`](vantage_explorer::exploration::pose_correction::OdometryModel) (it then

@@ -16,7 +16,9 @@
 //!    (the maximum a posteriori pose, one iterated Kalman-style update; no filter state beyond
 //!    the pose and its covariance);
 //! 4. back-project the edges (eq 2.8–2.11) and add the evidence of every pair of lines from this
-//!    view and the previous one to the accumulator (eq 2.12–2.15).
+//!    view and the previous one to the accumulator (eq 2.12–2.15) — and, with
+//!    [`MapperConfig::pair_window`] above 1, of this view and each of the views before that
+//!    (a deviation that widens the baseline of in-place scans; see there);
 //!    Deviation: the thesis back-projects each view from its own (corrected) pose. Two views
 //!    0.1 m apart see a feature 3 m away under a parallax of only ~2°, so a relative heading
 //!    error of 0.06° between the two poses already moves the intersection ~3 % (9 cm) in
@@ -80,6 +82,27 @@ pub struct MapperConfig {
     pub fuse_pose: bool,
     /// Features are reported as seen when matched within this many pixels. Default 4.
     pub seen_gate_px: f64,
+    /// Each new view is paired with this many views before it. Default 1: the thesis pairs
+    /// each view with the previous one (§2.5). A pair whose fields of view do not overlap
+    /// adds nothing: its lines cannot meet inside both views, and `S` counts only cells both
+    /// views contain.
+    ///
+    /// Deviation (for windows above 1): in an in-place scan the camera, 0.15 m ahead of the
+    /// turning centre, moves only ~6 cm between views 24° apart; a corner 3 m away is then
+    /// seen under a parallax of ~1°, the lines of consecutive views cross far from each
+    /// other's intersections, and no cell collects the second vote a feature needs for
+    /// `Cf > 0` (eq 2.13). Pairing a view also with the views two or more steps back that
+    /// still overlap it widens the baseline (≈ 12 cm two steps back) and gives a corner seen
+    /// in three views three pairs instead of two. Every pair is one update, exactly as the
+    /// thesis' consecutive pair: its evidence is `Cm · P1 · P2` (eq 2.12–2.15), it adds one
+    /// to `V` of the cells it reaches and one to `S` of the cells both its views contain, so
+    /// `Cf = 1 − S/V²` keeps its meaning (evidence found where both views could find it).
+    #[serde(default = "default_pair_window")]
+    pub pair_window: usize,
+}
+
+fn default_pair_window() -> usize {
+    1
 }
 
 impl Default for MapperConfig {
@@ -101,6 +124,7 @@ impl Default for MapperConfig {
             },
             fuse_pose: true,
             seen_gate_px: 4.0,
+            pair_window: 1,
         }
     }
 }
@@ -143,6 +167,8 @@ pub struct Mapper {
     frames: usize,
     /// The previous image's edges (to back-project them again from another pose).
     previous_edges: Vec<ImageEdge>,
+    /// The views before the previous one still inside the pair window, newest first.
+    earlier: std::collections::VecDeque<(Pose, Vec<BackProjectedLine>, LineErrorModel)>,
 }
 
 /// `a⁻¹ ∘ b`: the pose `b` seen from `a`.
@@ -171,6 +197,7 @@ impl Mapper {
             pose_covariance: [[0.0; 3]; 3],
             frames: 0,
             previous_edges: Vec::new(),
+            earlier: std::collections::VecDeque::new(),
         }
     }
 
@@ -309,7 +336,8 @@ impl Mapper {
         let mut peaks = 0;
         let mut seen: std::collections::BTreeSet<u32> = std::collections::BTreeSet::new();
         let mut new_ids = Vec::new();
-        if let Some((mut prev_camera, mut prev_lines, prev_model)) = self.previous.take() {
+        if let Some(stored_previous) = self.previous.take() {
+            let (mut prev_camera, mut prev_lines, prev_model) = stored_previous.clone();
             // The pair's relative geometry (see the module doc, step 4): from odometry when
             // its heading change is better known than that of the two corrected poses.
             if let (Some(step), Some(est)) = (odometry_step, &pose_estimate) {
@@ -334,6 +362,27 @@ impl Mapper {
                     );
                     self.accumulator.add_pair(a, &prev_model, b, &model, cm);
                 }
+            }
+            // The wider pairs of the window (see `MapperConfig::pair_window`), from the poses
+            // the earlier views were mapped from.
+            let cone_now = self.cone(camera);
+            for (earlier_camera, earlier_lines, earlier_model) in &self.earlier {
+                let cone_earlier = self.cone(*earlier_camera);
+                self.accumulator.continue_update(cone_earlier, cone_now);
+                for a in earlier_lines {
+                    for b in &lines_now {
+                        let unit = cfg.gradient_unit.max(1e-9);
+                        let cm = match_confidence(
+                            &a.gradient.map(|v| v / unit),
+                            &b.gradient.map(|v| v / unit),
+                        );
+                        self.accumulator.add_pair(a, earlier_model, b, &model, cm);
+                    }
+                }
+            }
+            if cfg.pair_window > 1 {
+                self.earlier.push_front(stored_previous);
+                self.earlier.truncate(cfg.pair_window - 1);
             }
             let found = self.accumulator.extract_peaks();
             peaks = found.len();

@@ -13,8 +13,32 @@
 use crate::Scene;
 use crate::render::{RenderConfig, render_scan_lines};
 use vantage_explorer::observation::CornerObservation;
+use vantage_explorer::vision::accumulator::AccumulatorConfig;
 use vantage_explorer::vision::mapper::{Mapper, MapperConfig};
 use vantage_geometry::Pose;
+
+/// Views each new view is paired with ([`MapperConfig::pair_window`]): the last 16 views,
+/// half the initial scan of [`SCAN_VIEWS`] views and, while exploring, the views of the last
+/// few moves (a corner seen from three stations of a drive then collects three votes, where
+/// consecutive pairs alone rarely give the two a feature needs for `Cf > 0`).
+///
+/// Measured on the initial scan of `basic` (features with `Cf > 0`; `tests/vision_explore.rs`):
+/// 16 views, window 1 (the thesis): 1; 32 views, window 4: 14 (the worst 0.23 m from a true corner).
+/// Measured on `vantage explore --sensor vision --scene basic` (certified path rule, range 8 m,
+/// the corner-side margin `vantage::run::use_vision_sensor` sets; area at the end,
+/// the move that reached 95 %, collisions): window 1: 75.6 %, –, 0; 4: 78.3 %, –, 1; 8:
+/// 99.6 %, 30, 1; 12: 99.1 %, 199, 0; 16: 100 %, 66, 0; 24: 82.5 %, –, 1. The window is a
+/// tuning of this one scene, not a law (the runs are chaotic: a feature more or less changes
+/// every later decision); see issue #5.
+pub const PAIR_WINDOW: usize = 16;
+
+/// Views of the initial scan with the vision sensor (§4.4 takes 16, 24° apart).
+///
+/// Deviation: with 16 views a corner falls inside two or three fields of view, so at most
+/// three view pairs can vote for it; with 32 views (11.25° apart) it is inside five, and with
+/// [`PAIR_WINDOW`] they give up to ten pairs, the wider ones 12–15 cm apart. See the numbers at
+/// [`PAIR_WINDOW`].
+pub const SCAN_VIEWS: usize = 32;
 
 /// A camera and the Chapter 2 mapper.
 #[derive(Debug, Clone)]
@@ -27,6 +51,9 @@ pub struct VisionSensor {
 
 impl VisionSensor {
     /// A camera with the default 320-pixel, 60° intrinsics, the given range and noise seed.
+    /// The accumulator keeps intersections out to `range_m` (the mapper's default is 5 m; the
+    /// corner sensor sees 8 m; on `basic` with 5 m the joint strategy stops at 81.7 % after 57
+    /// moves, with 8 m it reaches 100 %).
     pub fn new(range_m: f64, seed: u64) -> Self {
         let render = RenderConfig {
             seed,
@@ -35,6 +62,11 @@ impl VisionSensor {
         let mapper = Mapper::new(MapperConfig {
             correct_pose: false,
             intrinsics: render.intrinsics,
+            pair_window: PAIR_WINDOW,
+            accumulator: AccumulatorConfig {
+                range_m,
+                ..AccumulatorConfig::default()
+            },
             ..MapperConfig::default()
         });
         Self {

@@ -140,9 +140,8 @@ fn bad_arguments_fail_cleanly() {
 
 #[test]
 fn vision_sensor_runs_from_images() {
-    // The Chapter 2 pipeline in the loop: the summary names the sensor; what it maps after the
-    // initial scan is what the accumulator could triangulate from the offset camera's short
-    // baseline (few features: see the vision module's notes).
+    // The Chapter 2 pipeline in the loop: the summary names the sensor (the exploration
+    // itself is tests/vision_explore.rs; docs/vision.md).
     let dir = tempfile::tempdir().unwrap();
     let out = vantage(
         &[

@@ -91,3 +91,19 @@ fn two_percent_odometry_noise_does_not_collide_or_run_away() {
         assert!(s.area_seen_pct > 90.0, "{s:?}");
     }
 }
+
+/// A robot whose pose doubt grew after it stopped near a wall must still turn on the spot
+/// (a turn moves no part of a round body): before, its own position fell inside the widened
+/// clearance, every move was refused and the run ended `NoCandidate` at 77.5 % (hidden-room,
+/// 1 % odometry noise, seed 2).
+#[test]
+fn doubt_near_a_wall_does_not_end_the_run() {
+    let s = noisy("hidden-room", 0.0, 0.0, 0.01, 2);
+    println!("{s:?}");
+    assert_ne!(
+        s.terminated,
+        vantage_explorer::exploration::Termination::NoCandidate
+    );
+    assert_eq!(s.collisions, 0);
+    assert!(s.area_seen_pct > 95.0, "{}", s.area_seen_pct);
+}

@@ -250,6 +250,13 @@ pub(crate) fn path_is_safe(
     from: Vec2,
     to: Vec2,
 ) -> bool {
+    if (to - from).length() < 1e-9 && from == ctx.robot.position {
+        // Turning on the spot moves no part of a round body. Without this a robot whose pose
+        // doubt had grown since it stopped near a wall found its own position inside the
+        // widened clearance, refused even to turn and look, and ended the run
+        // (`NoCandidate` at 77 % in hidden-room at 1 % odometry noise, seed 2).
+        return true;
+    }
     let uncertainty_m = ctx.clearance_margin_m(from, to);
     let radius = ctx.config.robot.radius_m + config.safety_margin_m + uncertainty_m;
     if !ctx.region.contains(to) || ctx.region.boundary_distance(to) < radius {

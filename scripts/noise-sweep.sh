@@ -4,6 +4,7 @@
 # Usage: scripts/noise-sweep.sh [OUT_DIR]   env: SCENES="basic hidden-room" SEEDS="1 2 3" JOBS=2
 #        PATH_RULE=certified|certified-or-seen (default: the explorer's own choice, which is
 #        `certified` whenever it is told of noise — every cell but the noise-free one)
+#        EXTRA_ARGS="..." (more `vantage explore` options for every run, e.g. --clearance-sigmas 3)
 #
 # Corner noise levels pair a range σ with a small bearing σ (about 0.17° per cm, so a corner at
 # 3 m moves as much sideways as along the ray): 0 | 1 cm, 0.2° | 3 cm, 0.5° | 5 cm, 0.8°.
@@ -22,10 +23,10 @@ odometry_levels="0,0 0.01,0.01 0.02,0.02 0.05,0.05"
 mkdir -p "$out"
 for scene in $scenes; do for c in $corner_levels; do for o in $odometry_levels; do for s in $seeds; do
   echo "$scene $c $o $s"
-done; done; done; done | RULE="$rule" xargs -P "$jobs" -L 1 sh -c '
+done; done; done; done | RULE="$rule" EXTRA="${EXTRA_ARGS:-}" xargs -P "$jobs" -L 1 sh -c '
   dir="$0/$2-c$3-o$4-s$5"
   [ -f "$dir/summary.json" ] || "$1" explore --scene "$2" --corner-noise "$3" --odometry-noise "$4" \
-    --seed "$5" --max-moves 400 ${RULE:+--path-rule "$RULE"} --no-replay --out "$dir" > /dev/null' "$out" "$bin"
+    --seed "$5" --max-moves 400 ${RULE:+--path-rule "$RULE"} $EXTRA --no-replay --out "$dir" > /dev/null' "$out" "$bin"
 python3 - "$out" "$scenes" "$corner_levels" "$odometry_levels" "$seeds" <<'PY'
 import json, sys, statistics
 out, scenes, cl, ol, seeds = sys.argv[1], sys.argv[2].split(), sys.argv[3].split(), sys.argv[4].split(), sys.argv[5].split()

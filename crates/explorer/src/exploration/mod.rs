@@ -258,7 +258,7 @@ impl Explorer {
     /// Corrects the pose estimate against the map from the corners of the coming view (see
     /// [`pose_correction`]); true when it did. Only with an imperfect odometry model.
     fn correct_pose(&mut self, corners: &[CornerObservation]) -> bool {
-        use pose_correction::{CornerMatch, MIN_MATCHES};
+        use pose_correction::CornerMatch;
         if self.config.odometry.is_perfect() {
             return false;
         }
@@ -289,14 +289,10 @@ impl Explorer {
             min_gate_m: self.config.map.merge_radius_m,
             inlier_m: (3.0 * std::f64::consts::SQRT_2 * self.config.observation_sigma_m).max(0.05),
         };
-        // Rich views: the rigid motion most corners agree on, robust to a large heading
+        // Rich views (three corners or more): the rigid motion most corners agree on, robust to a large heading
         // error. Poor views (one or two corners) or no agreement: unambiguous matches within
         // the Mahalanobis gate of the prior.
-        let fit = if observed.len() >= MIN_MATCHES && positions.len() >= MIN_MATCHES {
-            pose_correction::hypothesis_fit(&observed, &positions, &gate)
-        } else {
-            None
-        };
+        let fit = pose_correction::hypothesis_fit(&observed, &positions, &gate);
         let (pairs, start) = match fit {
             Some(fit) => {
                 let placed: Vec<Vec2> = observed.iter().map(|o| fit.apply(*o)).collect();
@@ -383,15 +379,9 @@ impl Explorer {
             })
             .collect();
         self.views.push(camera);
-        let doubt = doubt.map_or_else(crate::world_map::ViewDoubt::default, |u| {
-            crate::world_map::ViewDoubt {
-                position_sigma_m: u.position_sigma_m,
-                heading_sigma_rad: u.heading_sigma_rad,
-            }
-        });
         self.map.integrate_uncertain(
             camera,
-            doubt,
+            doubt.unwrap_or_default(),
             self.config.robot.fov_rad,
             self.config.robot.range_m,
             &observations,

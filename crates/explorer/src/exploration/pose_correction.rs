@@ -85,14 +85,7 @@ impl OdometryModel {
     }
 }
 
-/// The explorer's pose uncertainty since its last correction.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct PoseUncertainty {
-    /// Position standard deviation, metres.
-    pub position_sigma_m: f64,
-    /// Heading standard deviation, radians.
-    pub heading_sigma_rad: f64,
-}
+pub use crate::robot::PoseUncertainty;
 
 impl PoseUncertainty {
     /// The uncertainty after executing `mv` with odometry `model` (the propagation above).
@@ -430,8 +423,7 @@ pub fn hypothesis_fit(observed: &[Vec2], features: &[Vec2], gate: &MatchGate) ->
         .into_iter()
         .map(|(k, f)| (observed[k], f))
         .collect();
-    let fit = robust_fit_within(&pairs, gate.pivot, gate.inlier_m, max_shift, max_rotation)?;
-    Some(fit)
+    robust_fit_within(&pairs, gate.pivot, gate.inlier_m, max_shift, max_rotation)
 }
 
 /// A re-observed corner: where the view placed it from the estimated pose, and the map
@@ -527,6 +519,14 @@ fn innovation_covariance(p: &[[f64; 3]; 3], j: &[[f64; 3]; 2], r: &[[f64; 2]; 2]
     s
 }
 
+/// True when the residual `r` lies within the 99 % gate of the covariance whose inverse is
+/// `information`: `rᵀ Σ⁻¹ r < χ²₂(99 %)`.
+fn within_gate(r: Vec2, information: &[[f64; 2]; 2]) -> bool {
+    let d2 = r.x * (information[0][0] * r.x + information[0][1] * r.y)
+        + r.y * (information[1][0] * r.x + information[1][1] * r.y);
+    d2.is_finite() && d2 < CHI2_2DOF_99
+}
+
 fn residual_covariance(observation_var: f64, c: &[[f64; 2]; 2]) -> [[f64; 2]; 2] {
     [
         [observation_var + c[0][0].max(0.0), c[0][1]],
@@ -560,10 +560,7 @@ pub fn compatible_matches(
                     let Some(si) = inverse2(s) else {
                         return false;
                     };
-                    let r = *f - *o;
-                    let d2 = r.x * (si[0][0] * r.x + si[0][1] * r.y)
-                        + r.y * (si[1][0] * r.x + si[1][1] * r.y);
-                    d2.is_finite() && d2 < CHI2_2DOF_99
+                    within_gate(*f - *o, &si)
                 })
                 .collect()
         })
@@ -672,9 +669,10 @@ pub fn map_update(
         }
     }
     let residuals_agree = matches.iter().zip(&weights).all(|(m, w)| {
-        let r = m.feature - (robot + d + Vec2::from_angle(th).rotate(m.placed - robot));
-        let d2 = r.x * (w[0][0] * r.x + w[0][1] * r.y) + r.y * (w[1][0] * r.x + w[1][1] * r.y);
-        d2.is_finite() && d2 < CHI2_2DOF_99
+        within_gate(
+            m.feature - (robot + d + Vec2::from_angle(th).rotate(m.placed - robot)),
+            w,
+        )
     });
     let ok = d.is_finite()
         && th.is_finite()

@@ -14,6 +14,7 @@
 //! violations, since every factor is in [0, 1].
 
 use super::feature::FeatureId;
+use crate::robot::PoseUncertainty;
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Segment, Vec2, segments_intersect_properly};
 
@@ -32,32 +33,20 @@ pub struct SightLine {
     /// The feature seen.
     pub feature: FeatureId,
     /// How far inside a construction line's ends this line must cross it to count, metres:
-    /// the doubt about where the line really ran (see [`ViewDoubt`]); the map's own
+    /// the doubt about where the line really ran (see [`sight_margin_m`]); the map's own
     /// `crossing_margin_m` when larger.
     #[serde(default)]
     pub margin_m: f64,
 }
 
-/// How unsure the robot was of the camera pose a view was taken from. A sight line drawn from
-/// a pose off by `σp` and `σθ` may really have run `σp + σθ·d` to the side at distance `d`: a
-/// line that seems to cross a wall just inside its end may have passed beside it, and
-/// counting it would lower the wall's Co (with odometry noise in `basic`, walls opened this
-/// way and the planner drove into them with the pose right to 1 cm).
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-pub struct ViewDoubt {
-    /// Position standard deviation, metres.
-    pub position_sigma_m: f64,
-    /// Heading standard deviation, radians.
-    pub heading_sigma_rad: f64,
-}
-
-impl ViewDoubt {
-    /// The crossing margin of a sight line `range_m` long: 2σ of its sideways error at its far
-    /// end. Zero for a certain pose; never NaN.
-    pub fn margin_m(&self, range_m: f64) -> f64 {
-        let m = 2.0 * (self.position_sigma_m.max(0.0) + self.heading_sigma_rad.max(0.0) * range_m);
-        if m.is_finite() { m } else { 0.0 }
-    }
+/// The crossing margin of a sight line `range_m` long drawn from a pose the robot doubted by
+/// `doubt`: 2σ of its sideways error at its far end, `2(σp + σθ·d)`. A line that seems to
+/// cross a wall just inside its end may have passed beside it, and counting it would lower
+/// the wall's Co (with odometry noise in `basic`, walls opened this way and the planner
+/// drove into them with the pose right to 1 cm). Zero for a certain pose; never NaN.
+pub fn sight_margin_m(doubt: &PoseUncertainty, range_m: f64) -> f64 {
+    let m = 2.0 * (doubt.position_sigma_m.max(0.0) + doubt.heading_sigma_rad.max(0.0) * range_m);
+    if m.is_finite() { m } else { 0.0 }
 }
 
 /// Eq 4.1: Co from the confidences of the features whose visibility lines cross the line.

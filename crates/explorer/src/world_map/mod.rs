@@ -24,10 +24,11 @@ pub mod feature;
 pub mod mesh;
 pub mod pairs;
 
-pub use confidence::{OBSTACLE_CO, SightLine, ViewDoubt, obstacle_confidence};
+pub use confidence::{OBSTACLE_CO, SightLine, obstacle_confidence, sight_margin_m};
 pub use feature::{Covariance, FeatureId, WorldFeature, feature_confidence};
 pub use mesh::{Mesh, MeshError, Quad, edge_key};
 
+use crate::robot::PoseUncertainty;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vantage_geometry::{
@@ -283,16 +284,22 @@ impl WorldMap {
         range_m: f64,
         observations: &[FeatureObservation],
     ) -> Result<MapUpdate, MapError> {
-        self.integrate_uncertain(camera, ViewDoubt::default(), fov_rad, range_m, observations)
+        self.integrate_uncertain(
+            camera,
+            PoseUncertainty::default(),
+            fov_rad,
+            range_m,
+            observations,
+        )
     }
 
     /// [`Self::integrate`] for a view taken from a pose the robot doubts: its sight lines
     /// count against a construction line only when they cross it `doubt.margin_m(length)`
-    /// inside its ends (see [`ViewDoubt`]).
+    /// inside its ends (see [`sight_margin_m`]).
     pub fn integrate_uncertain(
         &mut self,
         camera: Pose,
-        doubt: ViewDoubt,
+        doubt: PoseUncertainty,
         fov_rad: f64,
         range_m: f64,
         observations: &[FeatureObservation],
@@ -413,7 +420,7 @@ impl WorldMap {
             self.sight_lines.push(SightLine {
                 from: camera.position,
                 feature: id,
-                margin_m: doubt.margin_m(length_m),
+                margin_m: sight_margin_m(&doubt, length_m),
             });
         }
         let new_sights: Vec<u32> =

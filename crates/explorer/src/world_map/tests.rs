@@ -59,7 +59,7 @@ fn a_sight_line_through_a_line_clears_it() {
 /// 2 · 1° · 6 m ≈ 0.2 m): it may really have passed beside the wall.
 #[test]
 fn a_sight_line_from_a_doubted_pose_must_cross_well_inside_the_ends() {
-    let run = |doubt: ViewDoubt| {
+    let run = |doubt: PoseUncertainty| {
         let mut map = WorldMap::new(WorldMapConfig::default());
         let cam = Pose::new(0.0, -3.0, std::f64::consts::FRAC_PI_2);
         for _ in 0..2 {
@@ -74,12 +74,12 @@ fn a_sight_line_from_a_doubted_pose_must_cross_well_inside_the_ends() {
         }
         map.line_co(0, 1).unwrap()
     };
-    assert!(run(ViewDoubt::default()) < OBSTACLE_CO);
-    let doubted = ViewDoubt {
+    assert!(run(PoseUncertainty::default()) < OBSTACLE_CO);
+    let doubted = PoseUncertainty {
         position_sigma_m: 0.0,
         heading_sigma_rad: 1f64.to_radians(),
     };
-    assert!((doubted.margin_m(6.0) - 2.0 * 6.0 * 1f64.to_radians()).abs() < 1e-12);
+    assert!((sight_margin_m(&doubted, 6.0) - 2.0 * 6.0 * 1f64.to_radians()).abs() < 1e-12);
     assert_eq!(run(doubted), 1.0);
 }
 

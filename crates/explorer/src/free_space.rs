@@ -67,6 +67,10 @@ pub struct FreeSpace {
     /// metres (see [`FreeSpace::with_corner_side_margin`]). Default 0.
     #[serde(default)]
     corner_side_margin_m: f64,
+    /// Growth of that margin per metre from the camera to the side's farther end (see
+    /// [`FreeSpace::with_corner_side_margin_per_m`]). Default 0.
+    #[serde(default)]
+    corner_side_margin_per_m: f64,
     /// The views of the current in-place turn (see the panorama lemma).
     #[serde(default)]
     station: Station,
@@ -126,6 +130,7 @@ impl FreeSpace {
             free: vec![false; nx * ny],
             shrink_m,
             corner_side_margin_m: 0.0,
+            corner_side_margin_per_m: 0.0,
             station: Station::default(),
         }
     }
@@ -149,6 +154,30 @@ impl FreeSpace {
             0.0
         };
         self
+    }
+
+    /// Makes the corner-side margin grow by `per_m` for every metre between the camera and the
+    /// side's farther end.
+    ///
+    /// Why: a corner seen with a bearing error σ_b at range d is σ_b·d off sideways, so a side
+    /// joining two far corners can lie well past the wall it stands for; with 5 cm and 0.8°
+    /// of corner noise a fixed margin let the certificates of the two sides of `basic`'s long
+    /// wall meet on it (a collision at move 143 of seed 2 at 2 % odometry noise, with the pose
+    /// right to 4 cm). With `2 σ_b`, the margin covers two such σ at every distance.
+    pub fn with_corner_side_margin_per_m(mut self, per_m: f64) -> Self {
+        self.corner_side_margin_per_m = if per_m.is_finite() {
+            per_m.max(0.0)
+        } else {
+            0.0
+        };
+        self
+    }
+
+    /// The corner-side margin of the side `a`–`b` seen from `origin`, metres.
+    fn corner_margin_m(&self, origin: Vec2, a: Vec2, b: Vec2) -> f64 {
+        let far_m = (a - origin).length().max((b - origin).length());
+        let m = self.corner_side_margin_m + self.corner_side_margin_per_m * far_m;
+        if m.is_finite() { m } else { 0.0 }
     }
 
     /// Adds one view as [`FreeSpace::add_view`] does, and merges it into the panorama of the
@@ -265,7 +294,10 @@ impl FreeSpace {
     /// corner-side margin).
     fn add_polygon(&mut self, poly: &[Vec2]) {
         let margin = self.shrink_m;
-        let corner_margin = margin + self.corner_side_margin_m;
+        let corner_margin = match poly {
+            [o, _, a, b, ..] => margin + self.corner_margin_m(*o, *a, *b),
+            _ => margin + self.corner_side_margin_m,
+        };
         let (lo, hi) = vantage_geometry::bounding_box(poly.iter());
         let k = poly.len();
         let sides: Vec<vantage_geometry::Segment> = (0..k)
@@ -317,10 +349,19 @@ impl FreeSpace {
         poly.push(camera);
         poly.extend_from_slice(fan);
         let margin = self.shrink_m;
-        let corner_margin = margin + self.corner_side_margin_m;
         let (lo, hi) = vantage_geometry::bounding_box(poly.iter());
         let region = Region::new(poly.clone());
         let k = poly.len();
+        // Sides 1..k-1 join two corners (the camera is poly[0]).
+        let corner_margins: Vec<f64> = (0..k)
+            .map(|i| {
+                if i >= 1 && i + 1 < k {
+                    margin + self.corner_margin_m(camera, poly[i], poly[i + 1])
+                } else {
+                    margin
+                }
+            })
+            .collect();
         let band = self.cell_m;
         let sights: Vec<vantage_geometry::Segment> = fan
             .iter()
@@ -334,23 +375,22 @@ impl FreeSpace {
                 })
             })
             .collect();
+        let exact_bearings = self.corner_side_margin_per_m == 0.0;
         self.for_cells_in_box(lo - Vec2::splat(band), hi + Vec2::splat(band), |c| {
-            // Sides 1..k-1 join two corners (the camera is poly[0]).
             let in_fan = region.contains(c)
                 && (0..k).all(|i| {
                     let s = vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]);
-                    let m = if i >= 1 && i + 1 < k {
-                        corner_margin
-                    } else {
-                        margin
-                    };
-                    vantage_geometry::distance_point_segment(c, &s) >= m
+                    vantage_geometry::distance_point_segment(c, &s) >= corner_margins[i]
                 });
             // A line of sight is free itself; the band of one cell around it closes the
             // slivers between the fans of consecutive views (their cameras differ by the
-            // offset camera's sweep), short of the corner at its end.
+            // offset camera's sweep), short of the corner at its end. Not with bearing noise:
+            // a line drawn to a corner seen a little off may cut the end of the wall it
+            // grazed (`basic`, 5 cm and 0.8° of corner noise, exact odometry, seed 2: a
+            // collision at the long wall's end, move 169).
             in_fan
                 || (margin == 0.0
+                    && exact_bearings
                     && sights
                         .iter()
                         .any(|s| vantage_geometry::distance_point_segment(c, s) <= band))
@@ -488,6 +528,33 @@ mod tests {
         f.add_view(Vec2::new(-1.0, 0.0), &[wall_a, wall_b]);
         assert!(f.is_free(Vec2::new(0.8, 0.0)));
         assert!(!f.is_free(Vec2::new(0.98, 0.0)));
+    }
+
+    #[test]
+    fn corner_side_margin_grows_with_range_for_bearing_noise() {
+        // A wall from (0, -1) to (0, 1), its ends seen from 4 m on either side with a bearing
+        // error of 2° (2 σ of a 1° sensor) that shifts both towards the far side (14 cm at
+        // 4 m): each side's fan then reaches past the true wall. A fixed margin of a cell's
+        // diagonal leaves the union across it; the per-metre margin of 2 σ_b does not.
+        let shift = 4.0 * 2f64.to_radians();
+        let diagonal = 0.05 * std::f64::consts::SQRT_2;
+        let crossing = |per_m: f64| {
+            let mut f = FreeSpace::new(&region(), 0.05, 0.0)
+                .with_corner_side_margin(diagonal)
+                .with_corner_side_margin_per_m(per_m);
+            let west = Vec2::new(-4.0, 0.0);
+            let east = Vec2::new(4.0, 0.0);
+            f.add_view(west, &[Vec2::new(shift, -1.0), Vec2::new(shift, 1.0)]);
+            f.add_view(east, &[Vec2::new(-shift, -1.0), Vec2::new(-shift, 1.0)]);
+            f.path_is_free(Vec2::new(-0.5, 0.0), Vec2::new(0.5, 0.0), 0.05)
+        };
+        assert!(crossing(0.0), "the fixed margin closes over the wall");
+        assert!(!crossing(2.0 * 1f64.to_radians()));
+        // The margin is finite and never negative whatever it is given.
+        let f = FreeSpace::new(&region(), 0.05, 0.0).with_corner_side_margin_per_m(f64::NAN);
+        assert!(f.corner_side_margin_per_m.abs() < 1e-15);
+        let f = FreeSpace::new(&region(), 0.05, 0.0).with_corner_side_margin_per_m(-1.0);
+        assert!(f.corner_side_margin_per_m.abs() < 1e-15);
     }
 
     #[test]

@@ -107,3 +107,58 @@ fn doubt_near_a_wall_does_not_end_the_run() {
     assert_eq!(s.collisions, 0);
     assert!(s.area_seen_pct > 95.0, "{}", s.area_seen_pct);
 }
+
+/// A robot that doubts its odometry turns and looks before a drive that follows a large
+/// rotation (`Explorer::next_move`): the case where that rotation's error became a sideways
+/// error over the drive and met a wall (basic, 1 cm corner noise, 2 % odometry noise, seed 1:
+/// a 126° rotation 2.9 σ off, 0.33 m off at the collision of move 63) no longer collides, no
+/// move drives straight after a large rotation, and the drive legs are not counted as moves.
+#[test]
+fn a_large_rotation_is_looked_at_before_the_drive() {
+    use vantage_explorer::exploration::Leg;
+    let mut spec = RunSpec::new(builtin::by_name("basic").expect("built-in"));
+    spec.settings.seed = 1;
+    spec.settings.max_moves = Some(400);
+    spec.settings.corner_noise = CornerNoise {
+        bearing_sigma_rad: 0.2f64.to_radians(),
+        range_sigma_m: 0.01,
+    };
+    spec.settings.odometry_noise = OdometryNoise {
+        distance_fraction: 0.02,
+        rotation_rad_per_rad: 0.02,
+    };
+    tell_explorer_the_noise(
+        &mut spec.settings.explorer,
+        &spec.settings.corner_noise,
+        &spec.settings.odometry_noise,
+    );
+    let limit = spec.settings.explorer.look_before_drive_rad;
+    let mut strategy = strategies::by_name("joint").expect("joint");
+    let result = run(&spec, strategy.as_mut(), |_| {}).expect("run");
+    let s = &result.summary;
+    println!(
+        "area {:.1} %, {} collisions, {} moves, {} views, final pose error {:.3} m",
+        s.area_seen_pct, s.collisions, s.moves, s.views, s.final_pose_error_m
+    );
+    assert_eq!(s.collisions, 0, "{} collisions", s.collisions);
+    let strategy_moves = result.moves.iter().filter(|m| !m.scan).collect::<Vec<_>>();
+    let looks = strategy_moves
+        .iter()
+        .filter(|m| m.decision.leg == Leg::Look)
+        .count();
+    let drives = strategy_moves
+        .iter()
+        .filter(|m| m.decision.leg == Leg::Drive)
+        .count();
+    assert!(looks > 0 && drives > 0, "{looks} looks, {drives} drives");
+    for m in &strategy_moves {
+        let mv = m.decision.mv;
+        match m.decision.leg {
+            Leg::Look => assert!(mv.drive_m == 0.0 && mv.rotate_rad.abs() > limit, "{mv:?}"),
+            Leg::Whole => assert!(mv.drive_m == 0.0 || mv.rotate_rad.abs() <= limit, "{mv:?}"),
+            Leg::Drive => {}
+        }
+    }
+    assert_eq!(s.moves, strategy_moves.len() - drives);
+    assert!(s.area_seen_pct > 95.0, "{}", s.area_seen_pct);
+}

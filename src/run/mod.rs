@@ -135,6 +135,16 @@ pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
 /// noisy runs of `basic` and `hidden-room`, against 0 with the certified rule). A later
 /// explicit choice (`--path-rule`) overrides this. With no noise nothing changes (the thesis
 /// setting).
+///
+/// And its certificate keeps a cell's diagonal, plus 2σ of a corner's range and 2σ of its
+/// bearing times the side's distance, from every side joining two corners
+/// ([`FreeSpace::with_corner_side_margin`], `…_per_m`), as the vision sensor's does: such a
+/// side may be a thin wall seen from both sides, and a noisy robot's map may lack it (a
+/// sight line to a noisy corner just past its end rules it out). Without the margin the
+/// certificates of the two sides met on the wall, and `basic` with 5 cm corner noise and
+/// exact odometry (seed 1, `--clearance-sigmas 3`) drove into its long wall at move 218.
+///
+/// [`FreeSpace::with_corner_side_margin`]: vantage_explorer::free_space::FreeSpace::with_corner_side_margin
 pub fn tell_explorer_the_noise(
     explorer: &mut ExplorerConfig,
     corner: &CornerNoise,
@@ -154,12 +164,22 @@ pub fn tell_explorer_the_noise(
     {
         explorer.map.covariance_gate = false;
         explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
+        explorer.free_corner_side_margin_m = explorer
+            .free_corner_side_margin_m
+            .max(vantage_explorer::exploration::FREE_CELL_M * std::f64::consts::SQRT_2);
     }
     let sigma_m = corner.range_sigma_m.hypot(3.0 * corner.bearing_sigma_rad);
     if sigma_m.is_finite() && sigma_m > 0.0 {
         explorer.corner_sigma_m = sigma_m;
         explorer.observation_sigma_m = explorer.observation_sigma_m.max(sigma_m);
         explorer.map.crossing_margin_m = explorer.map.crossing_margin_m.max(2.0 * sigma_m);
+        explorer.free_corner_side_margin_m = explorer.free_corner_side_margin_m.max(
+            vantage_explorer::exploration::FREE_CELL_M * std::f64::consts::SQRT_2
+                + 2.0 * corner.range_sigma_m,
+        );
+        explorer.free_corner_side_margin_per_m = explorer
+            .free_corner_side_margin_per_m
+            .max(2.0 * corner.bearing_sigma_rad);
     }
 }
 
@@ -508,15 +528,18 @@ impl<'a> Run<'a> {
         }
         let started = std::time::Instant::now();
         let next = self.state.explorer.next_move(strategy);
-        if !scanning {
-            self.state
-                .planning_ms
-                .push(started.elapsed().as_secs_f64() * 1e3);
-        }
         let decision: Decision = match next {
             Ok(d) => d,
             Err(t) => return Ok(Some(t)),
         };
+        // The drive leg of a split move was decided with its look: it is neither a decision
+        // to time nor a move of the budget.
+        let decided = !scanning && decision.leg != vantage_explorer::exploration::Leg::Drive;
+        if decided {
+            self.state
+                .planning_ms
+                .push(started.elapsed().as_secs_f64() * 1e3);
+        }
         if !decision.mv.is_valid() {
             return Err(anyhow!(
                 "strategy {} produced an invalid move {:?}",
@@ -531,7 +554,7 @@ impl<'a> Run<'a> {
         s.distance_m += outcome.executed.drive_m;
         s.rotation_rad += outcome.executed.rotation_rad();
         s.collisions += usize::from(outcome.collided);
-        if !scanning {
+        if decided {
             s.strategy_moves += 1;
         }
         let new_features = self.look()?;

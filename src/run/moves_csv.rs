@@ -6,7 +6,7 @@ use super::MoveRecord;
 /// The CSV text of a run's moves.
 pub fn moves_csv(moves: &[MoveRecord]) -> String {
     let mut out = String::from(
-        "move,scan,true_x,true_y,true_heading_deg,est_x,est_y,est_heading_deg,r_m,theta_deg,view_deg,obstacle_a,obstacle_b,oi,score,ij,io,ia,ip,candidates,new_features,collided,distance_m,area_seen_pct,obstacles_seen_pct,est_sigma_m,est_heading_sigma_deg\n",
+        "move,scan,true_x,true_y,true_heading_deg,est_x,est_y,est_heading_deg,r_m,theta_deg,view_deg,obstacle_a,obstacle_b,oi,score,ij,io,ia,ip,candidates,new_features,collided,distance_m,area_seen_pct,obstacles_seen_pct,est_sigma_m,est_heading_sigma_deg,leg\n",
     );
     for m in moves {
         let part = |name: &str| m.decision.part(name);
@@ -18,7 +18,7 @@ pub fn moves_csv(moves: &[MoveRecord]) -> String {
             .unwrap_or_default();
         let mv = &m.decision.mv;
         out.push_str(&format!(
-            "{},{},{:.4},{:.4},{:.3},{:.4},{:.4},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.6},{},{},{},{},{},{},{},{:.4},{:.3},{:.3},{:.4},{:.3}\n",
+            "{},{},{:.4},{:.4},{:.3},{:.4},{:.4},{:.3},{:.3},{:.3},{:.3},{},{},{},{:.6},{},{},{},{},{},{},{},{:.4},{:.3},{:.3},{:.4},{:.3},{}\n",
             m.index,
             u8::from(m.scan),
             m.true_pose.position.x,
@@ -45,7 +45,8 @@ pub fn moves_csv(moves: &[MoveRecord]) -> String {
             m.area_seen_pct,
             m.obstacles_seen_pct,
             m.position_sigma_m,
-            m.heading_sigma_rad.to_degrees()
+            m.heading_sigma_rad.to_degrees(),
+            m.decision.leg.name()
         ));
     }
     out

@@ -243,30 +243,44 @@ pub fn view_orientations(target: Vec2, line: &ConstructionLine, fov_rad: f64) ->
     out
 }
 
-pub(crate) fn path_is_safe(
+/// What the map alone says of a straight path (see [`path_check`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum PathCheck {
+    /// It passes too near a wall, corner or bump point, or leaves the region.
+    Blocked,
+    /// It crosses only floor the corners seen prove empty.
+    Certified,
+    /// Nothing known is in the way, but the floor is not proven empty: only
+    /// [`PathRule::CertifiedOrSeen`] may take it, over floor the camera has seen.
+    Unproven,
+}
+
+/// The tests of [`path_is_safe`] that need no view memory: the region, the world map's
+/// obstacle lines, the mapped corners, the bump points and the certified free space, all with
+/// the robot's radius plus `safety_margin_m` plus the clearance for its pose uncertainty.
+pub(crate) fn path_check(
     ctx: &StrategyContext<'_>,
-    memory: &ViewMemory,
-    config: &CandidateConfig,
+    safety_margin_m: f64,
     from: Vec2,
     to: Vec2,
-) -> bool {
+) -> PathCheck {
     if (to - from).length() < 1e-9 && from == ctx.robot.position {
         // Turning on the spot moves no part of a round body. Without this a robot whose pose
         // doubt had grown since it stopped near a wall found its own position inside the
         // widened clearance, refused even to turn and look, and ended the run
         // (`NoCandidate` at 77 % in hidden-room at 1 % odometry noise, seed 2).
-        return true;
+        return PathCheck::Certified;
     }
     let uncertainty_m = ctx.clearance_margin_m(from, to);
-    let radius = ctx.config.robot.radius_m + config.safety_margin_m + uncertainty_m;
+    let radius = ctx.config.robot.radius_m + safety_margin_m + uncertainty_m;
     if !ctx.region.contains(to) || ctx.region.boundary_distance(to) < radius {
-        return false;
+        return PathCheck::Blocked;
     }
     if (to - from).length() < 1e-9 {
-        return true;
+        return PathCheck::Certified;
     }
     if !ctx.map.path_is_safe(from, to, radius) {
-        return false;
+        return PathCheck::Blocked;
     }
     let path = vantage_geometry::Segment::new(from, to);
     // Every feature is a vertical edge of something solid: the body must pass it clear.
@@ -274,20 +288,38 @@ pub(crate) fn path_is_safe(
         let p = ctx.map.anchor(f.id);
         vantage_geometry::distance_point_segment(p, &path) < radius && (p - from).length() >= radius
     }) {
-        return false;
+        return PathCheck::Blocked;
     }
     if ctx
         .bumps
         .iter()
         .any(|b| vantage_geometry::distance_point_segment(*b, &path) < radius)
     {
-        return false;
+        return PathCheck::Blocked;
     }
     if ctx
         .free
         .path_is_free(from, to, ctx.config.robot.radius_m + uncertainty_m)
     {
-        return true;
+        PathCheck::Certified
+    } else {
+        PathCheck::Unproven
+    }
+}
+
+/// True when the robot may drive straight from `from` to `to`: [`path_check`], and under
+/// [`PathRule::CertifiedOrSeen`] floor that is not certified but the camera has seen.
+pub(crate) fn path_is_safe(
+    ctx: &StrategyContext<'_>,
+    memory: &ViewMemory,
+    config: &CandidateConfig,
+    from: Vec2,
+    to: Vec2,
+) -> bool {
+    match path_check(ctx, config.safety_margin_m, from, to) {
+        PathCheck::Blocked => return false,
+        PathCheck::Certified => return true,
+        PathCheck::Unproven => {}
     }
     if ctx.config.path_rule == PathRule::CertifiedOrSeen {
         let area = memory.area();

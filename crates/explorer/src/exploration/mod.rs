@@ -14,13 +14,13 @@ pub mod strategies;
 pub mod strategy;
 pub mod strategy_state;
 
-pub use strategy::{Decision, Strategy, StrategyContext};
+pub use strategy::{Decision, Leg, Strategy, StrategyContext};
 pub use strategy_state::StrategyState;
 
 use crate::free_space::FreeSpace;
 use crate::observation::CornerObservation;
 use crate::region::Region;
-use crate::robot::{Move, RobotConfig};
+use crate::robot::{Move, PoseUncertainty, RobotConfig};
 use crate::world_map::{FeatureObservation, MapError, MapUpdate, WorldMap, WorldMapConfig};
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2};
@@ -55,6 +55,13 @@ pub struct ExplorerConfig {
     /// ([`FreeSpace::with_corner_side_margin`]). Default 0 (the corner sensor, whose map holds
     /// those walls as obstacle lines).
     pub free_corner_side_margin_m: f64,
+    /// Growth of that margin per metre of range
+    /// ([`FreeSpace::with_corner_side_margin_per_m`]). Default 0 (exact bearings).
+    pub free_corner_side_margin_per_m: f64,
+    /// Rotation before a drive above which a robot that doubts its odometry turns, looks and
+    /// corrects its heading before it drives (see [`Explorer::next_move`]), radians. Default
+    /// 0.1 (≈ 6°); infinity never splits a move. No effect with perfect odometry.
+    pub look_before_drive_rad: f64,
 }
 
 /// Which floor the planner trusts a path over, besides keeping clear of the world map's
@@ -124,6 +131,8 @@ impl Default for ExplorerConfig {
             corner_sigma_m: 0.0,
             path_rule: PathRule::CertifiedOrSeen,
             free_corner_side_margin_m: 0.0,
+            free_corner_side_margin_per_m: 0.0,
+            look_before_drive_rad: 0.1,
         }
     }
 }
@@ -176,13 +185,22 @@ pub struct Explorer {
     /// Where the robot's front touched something it did not have in its map (map frame).
     #[serde(default)]
     bumps: Vec<Vec2>,
+    /// The rest of a move split by [`Explorer::next_move`]: the decision and the robot pose
+    /// it aims at (map frame), to be driven after the look.
+    #[serde(default)]
+    pending_drive: Option<(Decision, Pose)>,
+    /// For every feature, the least pose doubt it was ever observed from (see
+    /// [`Explorer::correct_pose`]).
+    #[serde(default, with = "crate::serde_pairs")]
+    anchor_doubt: std::collections::BTreeMap<crate::world_map::FeatureId, PoseUncertainty>,
 }
 
 impl Explorer {
     /// An explorer that believes it starts at `start` (the origin of its map frame) in `region`.
     pub fn new(config: ExplorerConfig, region: Region, start: Pose) -> Self {
         let mut free = FreeSpace::new(&region, FREE_CELL_M, 0.0)
-            .with_corner_side_margin(config.free_corner_side_margin_m);
+            .with_corner_side_margin(config.free_corner_side_margin_m)
+            .with_corner_side_margin_per_m(config.free_corner_side_margin_per_m);
         free.add_disc_path(start.position, start.position, config.robot.radius_m);
         Self {
             config,
@@ -197,6 +215,8 @@ impl Explorer {
             corrections: 0,
             commanded: None,
             bumps: Vec::new(),
+            pending_drive: None,
+            anchor_doubt: std::collections::BTreeMap::new(),
         }
     }
 
@@ -257,6 +277,17 @@ impl Explorer {
 
     /// Corrects the pose estimate against the map from the corners of the coming view (see
     /// [`pose_correction`]); true when it did. Only with an imperfect odometry model.
+    ///
+    /// The map's features are not independent of each other or of the pose: every corner
+    /// placed from one pose shares that pose's error, and a feature fused from many views
+    /// corrected against the map claims an accuracy the map never had (the pose's own doubt
+    /// came back to it through the correction). Treated as independent, the posterior shrank
+    /// far below the truth: 1.29 m of true error believed as 1.5 cm (hidden-room, 1 cm corner
+    /// noise, 2 % odometry, seed 1), and the clearance kept for that doubt was useless. So each
+    /// feature remembers the least pose doubt it was ever observed from (its anchor doubt), a
+    /// match never counts its feature as better placed than that, and the corrected pose is
+    /// never believed better than its best-anchored match: the shared error cannot be
+    /// averaged away, as covariance intersection would have it for unknown correlations.
     fn correct_pose(&mut self, corners: &[CornerObservation]) -> bool {
         use pose_correction::CornerMatch;
         if self.config.odometry.is_perfect() {
@@ -269,12 +300,23 @@ impl Explorer {
             .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
             .map(|c| camera.transform_point(c.point_in_camera()))
             .collect();
+        let established_ids: Vec<crate::world_map::FeatureId> = self
+            .map
+            .features()
+            .iter()
+            .filter(|f| f.seen >= 2)
+            .map(|f| f.id)
+            .collect();
+        let anchor = |id| self.anchor_doubt.get(&id).copied().unwrap_or_default();
         let established: Vec<(Vec2, crate::world_map::Covariance)> = self
             .map
             .features()
             .iter()
             .filter(|f| f.seen >= 2)
-            .map(|f| (f.position, f.covariance))
+            .map(|f| {
+                let floor = anchor(f.id).position_sigma_m.powi(2);
+                (f.position, at_least_isotropic(f.covariance, floor))
+            })
             .collect();
         if observed.is_empty() || established.is_empty() {
             return false;
@@ -331,9 +373,27 @@ impl Explorer {
         if let Some(last) = self.path.last_mut() {
             *last = self.robot_estimate;
         }
-        self.uncertainty = pose_correction::PoseUncertainty {
-            position_sigma_m: update.posterior.position_sigma_m.min(u.position_sigma_m),
-            heading_sigma_rad: update.posterior.heading_sigma_rad.min(u.heading_sigma_rad),
+        let best_anchor = pairs
+            .iter()
+            .map(|&(_, j)| anchor(established_ids[j]))
+            .fold(None, |best: Option<PoseUncertainty>, a| {
+                Some(best.map_or(a, |b| PoseUncertainty {
+                    position_sigma_m: b.position_sigma_m.min(a.position_sigma_m),
+                    heading_sigma_rad: b.heading_sigma_rad.min(a.heading_sigma_rad),
+                }))
+            })
+            .unwrap_or_default();
+        self.uncertainty = PoseUncertainty {
+            position_sigma_m: update
+                .posterior
+                .position_sigma_m
+                .max(best_anchor.position_sigma_m)
+                .min(u.position_sigma_m),
+            heading_sigma_rad: update
+                .posterior
+                .heading_sigma_rad
+                .max(best_anchor.heading_sigma_rad)
+                .min(u.heading_sigma_rad),
         };
         self.corrections += 1;
         true
@@ -379,13 +439,21 @@ impl Explorer {
             })
             .collect();
         self.views.push(camera);
-        self.map.integrate_uncertain(
+        let update = self.map.integrate_uncertain(
             camera,
             doubt.unwrap_or_default(),
             self.config.robot.fov_rad,
             self.config.robot.range_m,
             &observations,
-        )
+        )?;
+        if let Some(now) = doubt {
+            for id in &update.observed {
+                let a = self.anchor_doubt.entry(*id).or_insert(now);
+                a.position_sigma_m = a.position_sigma_m.min(now.position_sigma_m);
+                a.heading_sigma_rad = a.heading_sigma_rad.min(now.heading_sigma_rad);
+            }
+        }
+        Ok(update)
     }
 
     /// Updates the pose estimate with the move the odometry measured, and tells the world map
@@ -429,6 +497,16 @@ impl Explorer {
 
     /// The next move: the rest of the initial scan, then whatever `strategy` decides. `None`
     /// ends the exploration, with the reason.
+    ///
+    /// A robot that doubts its odometry does not drive straight after a large rotation.
+    /// Deviation from the thesis, whose moves are rotate, drive, turn, then a view: the
+    /// rotation's error (σ per radian turned) grows into a sideways error of σ·|ρ|·r over the
+    /// drive, and this is where the noisy runs met walls (`basic`, 1 cm and 2 %, seed 1: a
+    /// 126° rotation 2.9 σ off became 0.15 m sideways over 1.2 m). Such a move is handed out in
+    /// two legs: the rotation alone ([`Leg::Look`]; the view after it corrects the pose), then,
+    /// at the next call, the drive and turn to the same target pose from the corrected
+    /// estimate ([`Leg::Drive`]), provided that path still passes the map's checks with the
+    /// corrected uncertainty; otherwise the strategy decides afresh.
     pub fn next_move(&mut self, strategy: &mut dyn Strategy) -> Result<Decision, Termination> {
         if self.scan_remaining > 0 {
             self.scan_remaining -= 1;
@@ -436,7 +514,32 @@ impl Explorer {
             self.commanded = Some(decision.mv);
             return Ok(decision);
         }
-        let ctx = StrategyContext {
+        if let Some((decision, target)) = self.pending_drive.take()
+            && let Some(leg) = self.drive_leg(decision, target)
+        {
+            self.commanded = Some(leg.mv);
+            return Ok(leg);
+        }
+        let ctx = self.context();
+        let mut decision = strategy.decide(&ctx)?;
+        if !self.config.odometry.is_perfect()
+            && decision.mv.drive_m > 0.0
+            && decision.mv.rotate_rad.abs() > self.config.look_before_drive_rad
+        {
+            let target = decision.mv.apply(&self.robot_estimate);
+            let mut rest = decision.clone();
+            rest.considered = Vec::new();
+            self.pending_drive = Some((rest, target));
+            decision.mv = Move::rotate(decision.mv.rotate_rad);
+            decision.leg = strategy::Leg::Look;
+        }
+        self.commanded = Some(decision.mv);
+        Ok(decision)
+    }
+
+    /// What a strategy may see now.
+    fn context(&self) -> StrategyContext<'_> {
+        StrategyContext {
             config: &self.config,
             region: &self.region,
             map: &self.map,
@@ -446,12 +549,57 @@ impl Explorer {
             path: &self.path,
             uncertainty: self.uncertainty,
             bumps: &self.bumps,
-        };
-        let decision = strategy.decide(&ctx);
-        if let Ok(d) = &decision {
-            self.commanded = Some(d.mv);
         }
-        decision
+    }
+
+    /// The drive leg of a split move towards `target` from the current (corrected) estimate,
+    /// or `None` when the map's checks no longer let that path pass.
+    fn drive_leg(&self, mut decision: Decision, target: Pose) -> Option<Decision> {
+        use vantage_geometry::angle_between;
+        let robot = self.robot_estimate;
+        let d = target.position - robot.position;
+        let drive_m = d.length();
+        let mv = if drive_m > 1e-9 {
+            let direction = d.y.atan2(d.x);
+            Move {
+                rotate_rad: angle_between(robot.heading_rad, direction),
+                drive_m,
+                turn_rad: angle_between(direction, target.heading_rad),
+            }
+        } else {
+            Move::rotate(angle_between(robot.heading_rad, target.heading_rad))
+        };
+        let safety_margin_m = candidates::CandidateConfig::default().safety_margin_m;
+        let check = candidates::path_check(
+            &self.context(),
+            safety_margin_m,
+            robot.position,
+            target.position,
+        );
+        let passes = match check {
+            candidates::PathCheck::Blocked => false,
+            candidates::PathCheck::Certified => true,
+            // The strategy found the floor seen when it planned; what is seen stays seen.
+            candidates::PathCheck::Unproven => self.config.path_rule == PathRule::CertifiedOrSeen,
+        };
+        (passes && mv.is_valid()).then(|| {
+            decision.mv = mv;
+            decision.leg = strategy::Leg::Drive;
+            decision
+        })
+    }
+}
+
+/// `c`, raised where needed so that no direction has a variance below `floor` (the smallest
+/// eigenvalue lifted to `floor`, the others unchanged or more).
+fn at_least_isotropic(c: crate::world_map::Covariance, floor: f64) -> crate::world_map::Covariance {
+    let (a, b, d) = (c[0][0], c[0][1], c[1][1]);
+    let smallest = 0.5 * (a + d) - (0.25 * (a - d).powi(2) + b * b).sqrt();
+    let lift = floor - smallest;
+    if lift > 0.0 && lift.is_finite() {
+        [[a + lift, b], [b, d + lift]]
+    } else {
+        c
     }
 }
 
@@ -483,5 +631,31 @@ fn observation_covariance(
         c
     } else {
         [[sigma2, 0.0], [0.0, sigma2]]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn eigenvalues(c: &crate::world_map::Covariance) -> (f64, f64) {
+        let (a, b, d) = (c[0][0], c[0][1], c[1][1]);
+        let r = (0.25 * (a - d).powi(2) + b * b).sqrt();
+        (0.5 * (a + d) - r, 0.5 * (a + d) + r)
+    }
+
+    #[test]
+    fn at_least_isotropic_lifts_only_the_smallest_variance() {
+        // An ellipse long across a ray (heading doubt), thin along it.
+        let c = [[0.04, 0.015], [0.015, 0.01]];
+        let (small, large) = eigenvalues(&c);
+        let lifted = at_least_isotropic(c, 0.02);
+        let (small2, large2) = eigenvalues(&lifted);
+        assert!((small2 - 0.02).abs() < 1e-12, "{small} → {small2}");
+        assert!(large2 >= large, "{large} → {large2}");
+        assert!((lifted[0][1] - c[0][1]).abs() < 1e-15);
+        // Already wide enough, or a floor that is not a number: unchanged.
+        assert_eq!(at_least_isotropic(c, small * 0.5), c);
+        assert_eq!(at_least_isotropic(c, f64::NAN), c);
     }
 }

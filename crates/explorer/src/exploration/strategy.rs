@@ -75,6 +75,39 @@ pub struct Decision {
     /// scored candidates.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub considered: Vec<Considered>,
+    /// Which part of the decided move this is: a robot that doubts its odometry turns and
+    /// looks before it drives (see [`super::Explorer::next_move`]).
+    #[serde(default, skip_serializing_if = "Leg::is_whole")]
+    pub leg: Leg,
+}
+
+/// A part of a decided move.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Leg {
+    /// The whole move: rotate, drive, turn, then the view.
+    #[default]
+    Whole,
+    /// Only the rotation towards the target, then a view that corrects the heading.
+    Look,
+    /// The drive to the target from the corrected pose, and the turn to the view heading.
+    Drive,
+}
+
+impl Leg {
+    /// True for [`Leg::Whole`].
+    pub fn is_whole(&self) -> bool {
+        *self == Leg::Whole
+    }
+
+    /// The name in `moves.csv`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Leg::Whole => "whole",
+            Leg::Look => "look",
+            Leg::Drive => "drive",
+        }
+    }
 }
 
 /// How many candidates a decision keeps in [`Decision::considered`].

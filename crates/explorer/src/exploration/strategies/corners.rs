@@ -218,6 +218,7 @@ impl Strategy for CornersStrategy {
             ],
             candidates: targets.len(),
             considered: Vec::new(),
+            leg: Default::default(),
         })
     }
 }

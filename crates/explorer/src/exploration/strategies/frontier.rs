@@ -553,6 +553,7 @@ impl FrontierStrategy {
                 ],
                 candidates: frontier_count,
                 considered,
+                leg: Default::default(),
             });
         }
         Err(Termination::Converged)

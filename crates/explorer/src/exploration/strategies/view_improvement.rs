@@ -361,6 +361,7 @@ impl Strategy for ViewImprovement {
             ],
             candidates: candidates.len(),
             considered: top_considered(considered),
+            leg: Default::default(),
         };
         self.memory = Some(memory);
         Ok(decision)

@@ -129,35 +129,30 @@ impl std::ops::AddAssign for GalleryErrors {
     }
 }
 
-/// Runs the 40-move zig-zag east through the gallery, camera looking north, and returns its
-/// final errors.
-fn noisy_gallery_run(seed: u64) -> GalleryErrors {
-    let scene = gallery();
-    // 2 % of distance and 1° per radian of rotation, both as a systematic drift and as random
-    // error per move.
-    let noise = OdometryNoise {
+/// The odometry error of the noisy runs: 2 % of distance and 1° per radian of rotation, both
+/// as a systematic drift and as random error per move.
+fn noise_2_percent_1_degree() -> OdometryNoise {
+    OdometryNoise {
         distance_bias_fraction: 0.02,
         rotation_bias_rad_per_rad: 1f64.to_radians(),
         distance_fraction: 0.02,
         rotation_rad_per_rad: 1f64.to_radians(),
         heading_rad_per_m: 0.0,
-    };
+    }
+}
+
+/// Runs `moves` through the gallery from `start` with the camera panned by `pan_rad` and the
+/// odometry error of [`noise_2_percent_1_degree`], and returns the final errors.
+fn noisy_run(seed: u64, start: Pose, moves: &[Move], pan_rad: f64) -> GalleryErrors {
+    let scene = gallery();
     let config = CameraRunConfig {
-        pan_rad: FRAC_PI_2,
-        noise,
+        pan_rad,
+        noise: noise_2_percent_1_degree(),
         seed,
         ..Default::default()
     };
     let mut mapper = mapper_for(&config);
-    let start = Pose::new(1.5, 3.0, 0.0);
-    let log = run(
-        &scene,
-        start,
-        &turning_drive(),
-        &config,
-        &mut mapper,
-        |_, _| {},
-    );
+    let log = run(&scene, start, moves, &config, &mut mapper, |_, _| {});
     let (first, last) = (log.first().expect("frames"), log.last().expect("frames"));
     let truth = last.true_camera_in_world;
     let (odometry_m, odometry_rad) = pose_error(&last.odometry_camera_in_world, &truth);
@@ -185,15 +180,22 @@ fn noisy_gallery_run(seed: u64) -> GalleryErrors {
     }
 }
 
-/// The seeds of the gallery checks.
+/// Runs the 40-move zig-zag east through the gallery, camera looking north, and returns its
+/// final errors.
+fn noisy_gallery_run(seed: u64) -> GalleryErrors {
+    noisy_run(seed, Pose::new(1.5, 3.0, 0.0), &turning_drive(), FRAC_PI_2)
+}
+
+/// The seeds of the gallery and loop checks (seeds 9–16 were held out: measured once, after
+/// the loop's layout was chosen on these).
 const GALLERY_SEEDS: std::ops::RangeInclusive<u64> = 1..=8;
 
-/// Final errors summed over [`GALLERY_SEEDS`] (printed per seed).
-fn gallery_error_sums() -> GalleryErrors {
+/// Final errors of `run` summed over [`GALLERY_SEEDS`] (printed per seed and as means).
+fn error_sums(run: impl Fn(u64) -> GalleryErrors) -> GalleryErrors {
     let mut sums = GalleryErrors::default();
     let n = GALLERY_SEEDS.count() as f64;
     for seed in GALLERY_SEEDS {
-        let e = noisy_gallery_run(seed);
+        let e = run(seed);
         println!(
             "seed {seed}: final error odometry {:.3} m {:.2}° (along {:.3} across {:.3}), corrected {:.3} m {:.2}° (along {:.3} across {:.3}); {}/41 frames corrected",
             e.odometry_m,
@@ -220,6 +222,11 @@ fn gallery_error_sums() -> GalleryErrors {
         sums.corrected_across_m / n,
     );
     sums
+}
+
+/// Final errors of the gallery zig-zag summed over [`GALLERY_SEEDS`] (printed per seed).
+fn gallery_error_sums() -> GalleryErrors {
+    error_sums(noisy_gallery_run)
 }
 
 /// Pose correction at least halves the final heading error on the 40-move noisy run
@@ -324,4 +331,61 @@ fn recorded_sequence_from_disk_maps_like_the_simulation() {
     assert!(b["frames"].as_array().map(Vec::len) == Some(20));
     assert!(live.join("covariance_areas.png").exists() && live.join("snapshot_019.png").exists());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A closed square loop of `4 · side_moves` drives of `step_m`, turning 90° left at the end of
+/// every side (the last turn brings the robot back to its start heading).
+fn square_loop(side_moves: usize, step_m: f64) -> Vec<Move> {
+    (0..4 * side_moves)
+        .map(|i| Move {
+            rotate_rad: 0.0,
+            drive_m: step_m,
+            turn_rad: if i % side_moves == side_moves - 1 {
+                FRAC_PI_2
+            } else {
+                0.0
+            },
+        })
+        .collect()
+}
+
+/// Runs the 40-move loop: a 1 m square (ten 0.1 m drives a side, four 90° left turns) round
+/// the middle of the gallery, back to the start pose, the camera looking out to the right, at
+/// walls 2.5–3.5 m away (4–7 panel joints in every view). The first view sees the south wall;
+/// so does the last, after the fourth turn.
+fn noisy_loop_run(seed: u64) -> GalleryErrors {
+    noisy_run(
+        seed,
+        Pose::new(3.5, 2.5, 0.0),
+        &square_loop(10, 0.1),
+        -FRAC_PI_2,
+    )
+}
+
+/// Pose correction at least halves the final pose error on a 40-move closed loop with 2 % of
+/// distance and 1° per radian of rotation (bias and random), the run where rotation errors
+/// dominate (thesis §2.1: on real robots they dominate the global position error). On a loop
+/// the distance bias cancels (a scaled square still closes), and the four 90° turns leave
+/// odometry off by 1–10° and 4–8 cm; the last view sees the features mapped from the start.
+///
+/// Measured (mean final error, camera pose): seeds 1–8, odometry 6.0 cm 4.65° → corrected
+/// 2.1 cm 0.39° (ratio 0.35); held-out seeds 9–16, 6.3 cm 5.29° → 2.9 cm 0.60° (0.46; one
+/// seed, 14, ends worse in position, 3.1 → 4.9 cm). Before the fixes of this run (the
+/// correlated pose covariance, the map's anchors, the world-wide matching gate; see the module
+/// doc of `vantage_explorer::vision::mapper`) seeds 1–8 went 6.0 → 5.8 cm and 4.65° → 3.78°.
+#[test]
+fn pose_correction_halves_the_final_pose_error_on_a_loop() {
+    let e = error_sums(noisy_loop_run);
+    assert!(
+        e.corrected_m <= 0.5 * e.odometry_m,
+        "position: corrected {} m vs odometry {} m",
+        e.corrected_m,
+        e.odometry_m
+    );
+    assert!(
+        e.corrected_rad <= 0.5 * e.odometry_rad,
+        "heading: corrected {} rad vs odometry {} rad",
+        e.corrected_rad,
+        e.odometry_rad
+    );
 }

@@ -163,7 +163,16 @@ pub struct Mapper {
     next_id: u32,
     previous: Option<(Pose, Vec<BackProjectedLine>, LineErrorModel)>,
     last_odometry: Option<Pose>,
+    /// The covariance of the camera pose in the world (odometry's growth since the map was
+    /// anchored plus the world uncertainty of the map the pose was corrected against).
     pose_covariance: [[f64; 3]; 3],
+    /// The covariance of the camera pose relative to the map features it was last corrected
+    /// against (the refinement's own covariance, grown by odometry since): how well two
+    /// corrected poses agree with each other, for the pair geometry of step 4.
+    relative_covariance: [[f64; 3]; 3],
+    /// Each feature's anchor: the world covariance of the camera pose it was first mapped
+    /// from, by feature id (see [`Mapper::process_frame`], step 3).
+    anchors: std::collections::BTreeMap<u32, (Vec2, [[f64; 3]; 3])>,
     frames: usize,
     /// The previous image's edges (to back-project them again from another pose).
     previous_edges: Vec<ImageEdge>,
@@ -177,6 +186,53 @@ fn relative(a: &Pose, b: &Pose) -> Pose {
         position: a.inverse_transform_point(b.position),
         heading_rad: wrap_angle(b.heading_rad - a.heading_rad),
     }
+}
+
+/// `c` with a small floor so it stays invertible (1 mm, 0.01°).
+fn floored(mut c: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    c[0][0] += 1e-6;
+    c[1][1] += 1e-6;
+    c[2][2] += (0.01f64.to_radians()).powi(2);
+    c
+}
+
+/// A pose covariance carried over a rigid displacement `delta_in_world`: `F P Fᵀ` with
+/// `F = [[1, 0, −Δy], [0, 1, Δx], [0, 0, 1]]` (a heading error δ at the start moves the end
+/// by `δ · Δ⊥`).
+fn shear(p: &[[f64; 3]; 3], delta_in_world: Vec2) -> [[f64; 3]; 3] {
+    let f = [
+        [1.0, 0.0, -delta_in_world.y],
+        [0.0, 1.0, delta_in_world.x],
+        [0.0, 0.0, 1.0],
+    ];
+    let fp: [[f64; 3]; 3] =
+        std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| f[i][k] * p[k][j]).sum()));
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| fp[i][k] * f[j][k]).sum()))
+}
+
+/// The sum of the diagonal (m² and rad² added: only used to rank covariances of one kind).
+fn trace(c: &[[f64; 3]; 3]) -> f64 {
+    c[0][0] + c[1][1] + c[2][2]
+}
+
+/// `a − b`, elementwise.
+fn difference(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] - b[i][j]))
+}
+
+/// `a + b`, elementwise.
+fn sum(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] + b[i][j]))
+}
+
+/// Sylvester's criterion: a symmetric 3×3 matrix is positive definite when its three leading
+/// principal minors are.
+fn positive_definite(m: &[[f64; 3]; 3]) -> bool {
+    let minor2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    m[0][0] > 0.0 && minor2 > 0.0 && det > 0.0
 }
 
 /// `a⁻¹`: the pose that undoes `a`.
@@ -195,6 +251,8 @@ impl Mapper {
             previous: None,
             last_odometry: None,
             pose_covariance: [[0.0; 3]; 3],
+            relative_covariance: [[0.0; 3]; 3],
+            anchors: std::collections::BTreeMap::new(),
             frames: 0,
             previous_edges: Vec::new(),
             earlier: std::collections::VecDeque::new(),
@@ -236,33 +294,51 @@ impl Mapper {
         .powi(2)
     }
 
-    /// Grows the pose covariance by one odometry step (`step` in the camera frame at heading
-    /// `heading_rad`): σ along the motion `distance_fraction · d`, σ of the heading
-    /// `rotation_rad_per_rad · |Δα| + heading_rad_per_m · d`, and the heading's own uncertainty
-    /// swept sideways over the distance.
+    /// Grows the pose covariances by one odometry step (`step` in the camera frame at heading
+    /// `heading_rad`; see [`Self::grown`]).
     fn grow_covariance(&mut self, heading_rad: f64, step: &Pose) {
-        let n = self.config.odometry_noise;
-        let d = step.position.length();
-        let dir = Vec2::from_angle(heading_rad).rotate(step.position.normalize_or_zero());
-        let var_along = ((n.distance_fraction + n.distance_bias_fraction.abs()) * d).powi(2);
-        let var_heading = self.step_heading_variance(step);
-        let var_side = d * d * self.pose_covariance[2][2];
-        let side = dir.perp();
-        let c = &mut self.pose_covariance;
-        c[0][0] += var_along * dir.x * dir.x + var_side * side.x * side.x;
-        c[0][1] += var_along * dir.x * dir.y + var_side * side.x * side.y;
-        c[1][0] = c[0][1];
-        c[1][1] += var_along * dir.y * dir.y + var_side * side.y * side.y;
-        c[2][2] += var_heading;
+        self.pose_covariance = self.grown(self.pose_covariance, heading_rad, step);
+        self.relative_covariance = self.grown(self.relative_covariance, heading_rad, step);
     }
 
-    /// The pose covariance with a small floor so it stays invertible (1 mm, 0.01°).
-    fn pose_covariance_floored(&self) -> [[f64; 3]; 3] {
-        let mut c = self.pose_covariance;
-        c[0][0] += 1e-6;
-        c[1][1] += 1e-6;
-        c[2][2] += (0.01f64.to_radians()).powi(2);
+    /// `covariance` carried through one odometry step to first order, `F P Fᵀ + Q`: `F` moves
+    /// the step's displacement `Δ` (world frame) with the heading, `F = [[1, 0, −Δy], [0, 1,
+    /// Δx], [0, 0, 1]]`, so a heading error sweeps the position sideways *and stays correlated
+    /// with it* (a heading corrected later corrects the position it swept); `Q` has σ along
+    /// the motion `distance_fraction · d` and σ of the heading `rotation_rad_per_rad · |Δα| +
+    /// heading_rad_per_m · d` (biases added to the σ).
+    fn grown(&self, covariance: [[f64; 3]; 3], heading_rad: f64, step: &Pose) -> [[f64; 3]; 3] {
+        let n = self.config.odometry_noise;
+        let d = step.position.length();
+        let delta = Vec2::from_angle(heading_rad).rotate(step.position);
+        let dir = delta.normalize_or_zero();
+        let var_along = ((n.distance_fraction + n.distance_bias_fraction.abs()) * d).powi(2);
+        let var_heading = self.step_heading_variance(step);
+        let mut c = shear(&covariance, delta);
+        c[0][0] += var_along * dir.x * dir.x;
+        c[0][1] += var_along * dir.x * dir.y;
+        c[1][0] += var_along * dir.x * dir.y;
+        c[1][1] += var_along * dir.y * dir.y;
+        c[2][2] += var_heading;
         c
+    }
+
+    /// The world uncertainty of the matched map as seen at a camera at `camera_position`: each
+    /// matched feature's anchor carried rigidly from where it was taken to here (an error of
+    /// the anchor pose moves the whole map built from it, and a camera placed exactly in that
+    /// map moves with it: [`shear`]); of those, the best known (smallest trace). Zero when no
+    /// matched feature has an anchor.
+    fn map_anchor(
+        &self,
+        matches: &[super::pose_estimation::WorldImageMatch],
+        camera_position: Vec2,
+    ) -> [[f64; 3]; 3] {
+        matches
+            .iter()
+            .filter_map(|m| self.anchors.get(&m.feature_id))
+            .map(|(at, c)| shear(c, camera_position - *at))
+            .min_by(|a, b| trace(a).total_cmp(&trace(b)))
+            .unwrap_or([[0.0; 3]; 3])
     }
 
     /// Processes one image: `odometry_camera_in_world` is the camera pose the odometry reports
@@ -275,7 +351,7 @@ impl Mapper {
         let cfg = self.config;
         let edges = detect_vertical_edges(lines, &cfg.edges);
         // The heading variance of the previous pose, before this frame's step grows it.
-        let previous_heading_var = self.pose_covariance[2][2];
+        let previous_heading_var = self.relative_covariance[2][2];
         let mut odometry_step = None;
         let predicted = match (&self.previous, &self.last_odometry) {
             (Some((last_camera, _, _)), Some(last_odo)) => {
@@ -294,6 +370,8 @@ impl Mapper {
         if cfg.correct_pose {
             // The matching gate grows with the prediction's uncertainty: 3σ of the heading,
             // and 3σ of the position seen at 2 m, in pixels (capped at 60 px).
+            // The world covariance, not the relative one: a loop closing is matched against
+            // features mapped before the drift, whose pixels may be that far off.
             let c = self.pose_covariance;
             let widen_px = 3.0
                 * cfg.intrinsics.ku_f_px
@@ -310,7 +388,22 @@ impl Mapper {
                 &pose_cfg,
                 cfg.accumulator.range_m,
             );
-            let prior = self.pose_covariance_floored();
+            // The prior: the prediction's uncertainty relative to the matched map. Usually
+            // that map was built since the last correction, and the prior is the relative
+            // covariance. When the matched map is older and better known in the world than
+            // the last one (a loop closed), the prediction is less sure of its place in *it*:
+            // its world covariance less the map's own (the anchor), if that difference is a
+            // covariance at all and the larger.
+            let anchor = self.map_anchor(&matches, predicted.position);
+            let relative = floored(self.relative_covariance);
+            let against_anchor = floored(difference(&self.pose_covariance, &anchor));
+            let prior = if positive_definite(&against_anchor)
+                && trace(&against_anchor) > trace(&relative)
+            {
+                against_anchor
+            } else {
+                relative
+            };
             pose_estimate = estimate_pose(
                 &cfg.intrinsics,
                 &predicted,
@@ -320,7 +413,13 @@ impl Mapper {
             );
             if let Some(est) = pose_estimate {
                 camera = est.camera_in_world;
-                self.pose_covariance = est.covariance;
+                self.relative_covariance = est.covariance;
+                // In the world the pose is now as well known as the map plus the pose relative
+                // to it, and never worse than the prediction was.
+                let world = sum(&anchor, &est.covariance);
+                if trace(&world) < trace(&self.pose_covariance) {
+                    self.pose_covariance = world;
+                }
             }
         }
 
@@ -439,6 +538,8 @@ impl Mapper {
                         });
                         new_ids.push(id);
                         seen.insert(id);
+                        self.anchors
+                            .insert(id, (camera.position, self.pose_covariance));
                     }
                 }
             }

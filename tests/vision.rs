@@ -230,7 +230,8 @@ fn gallery_error_sums() -> GalleryErrors {
 }
 
 /// Pose correction at least halves the final heading error on the 40-move noisy run
-/// (measured, seeds 1–8: mean 0.58° → 0.18°; seeds 9–16: 0.30° → 0.04°).
+/// (measured, seeds 1–8: mean 0.58° → 0.17°; seeds 9–16: 0.30° → 0.12°; before the
+/// loop-closure changes of the mapper 0.18° and 0.04°).
 #[test]
 fn pose_correction_halves_the_final_heading_error() {
     let e = gallery_error_sums();
@@ -246,7 +247,8 @@ fn pose_correction_halves_the_final_heading_error() {
 /// than odometry, in total or along the track (the along-track error is the odometry's scale
 /// error, which a bearing-only camera cannot see, so the correction may only leave it as it
 /// is; see the module doc of `vantage_explorer::vision::pose_estimation`). Measured, seeds
-/// 1–8: mean 8.4 → 7.8 cm in total, 7.8 → 7.7 cm along, 2.6 → 1.1 cm across.
+/// 1–8: mean 8.4 → 7.9 cm in total, 7.8 → 7.8 cm along, 2.6 → 1.1 cm across (7.8 cm and
+/// 7.7 cm before the loop-closure changes of the mapper).
 #[test]
 fn pose_correction_does_not_worsen_the_final_position_error() {
     let e = gallery_error_sums();
@@ -265,15 +267,17 @@ fn pose_correction_does_not_worsen_the_final_position_error() {
 }
 
 /// NOT ACHIEVABLE with this noise model (ignored so CI stays green; run with `--ignored`): the
-/// brief asks for the final *position* error to halve. Measured, seeds 1–8: mean 8.4 → 7.8 cm.
+/// brief asks for the final *position* error to halve. Measured, seeds 1–8: mean 8.4 → 7.9 cm
+/// (on a closed loop, where the bias cancels, it does halve:
+/// [`pose_correction_halves_the_final_pose_error_on_a_loop`]).
 /// Why it cannot: the 2 % systematic distance error makes the truth drive 2 % farther than
 /// odometry says; every baseline the map is triangulated from is 2 % short, so the map is a
 /// copy of the room scaled by 1/1.02, and the images (bearings only, unchanged by scaling)
 /// place the camera correctly *in that map*, ≈ 2 % of the ~4 m displacement (≈ 7.7 cm) short
 /// of the truth. That along-track part is ~93 % of the odometry's error here; the heading and
 /// the across-track error, which the images do see, are corrected (across: 2.6 → 1.1 cm).
-/// With the same run and only the 2 % bias, odometry ends 7.9 cm off and the correction
-/// 7.4 cm; without the bias (zero-mean noise only) the mean goes 2.8 → 1.9 cm on seeds 1–8 but
+/// With the same run and only the 2 % bias (measured before the loop-closure changes of the
+/// mapper), odometry ends 7.9 cm off and the correction 7.4 cm; without the bias (zero-mean noise only) the mean goes 2.8 → 1.9 cm on seeds 1–8 but
 /// 1.8 → 2.2 cm on seeds 9–16 (the map's scale then comes from the first few noisy baselines).
 #[test]
 #[ignore = "unachievable: a systematic distance bias scales map and path alike (bearings are scale-free)"]
@@ -368,9 +372,12 @@ fn noisy_loop_run(seed: u64) -> GalleryErrors {
 /// the distance bias cancels (a scaled square still closes), and the four 90° turns leave
 /// odometry off by 1–10° and 4–8 cm; the last view sees the features mapped from the start.
 ///
+/// (The along/across split printed is meaningless here: the loop ends where it began.)
+///
 /// Measured (mean final error, camera pose): seeds 1–8, odometry 6.0 cm 4.65° → corrected
 /// 2.1 cm 0.39° (ratio 0.35); held-out seeds 9–16, 6.3 cm 5.29° → 2.9 cm 0.60° (0.46; one
-/// seed, 14, ends worse in position, 3.1 → 4.9 cm). Before the fixes of this run (the
+/// seed, 14, ends worse in position, 3.1 → 4.9 cm: its closing view matched four joints of
+/// one wall and left 1.1° of the 4.3° error). Before the fixes of this run (the
 /// correlated pose covariance, the map's anchors, the world-wide matching gate; see the module
 /// doc of `vantage_explorer::vision::mapper`) seeds 1–8 went 6.0 → 5.8 cm and 4.65° → 3.78°.
 #[test]

@@ -14,7 +14,28 @@
 //!    than odometry. We fuse instead: the prediction carries a covariance grown by the odometry
 //!    noise model ([`MapperConfig::odometry_noise`]) and enters the pose refinement as a prior
 //!    (the maximum a posteriori pose, one iterated Kalman-style update; no filter state beyond
-//!    the pose and its covariance);
+//!    the pose and its covariance).
+//!    **Loop closure.** A corrected pose is only as well placed in the world as the map it
+//!    was matched against, and that map was built from poses that had drifted. So the mapper
+//!    keeps two covariances: the pose relative to the map it was last corrected against (the
+//!    refinement's, grown by odometry: the usual prior), and the pose in the world. Every
+//!    feature remembers the world covariance of the pose it was first mapped from (its
+//!    anchor), carried rigidly to wherever it is seen from. A correction leaves the world
+//!    covariance at the anchor plus the relative covariance (never above the prediction's), so
+//!    matching the map just built no longer pretends to remove the drift; and when the matched
+//!    features are older and better anchored than the relative prior admits (the robot is
+//!    back where it started), the prior is the world covariance less the anchor, and the
+//!    images may undo the loop's drift. Both covariances are carried through each odometry
+//!    step to first order (`F P Fᵀ + Q`), keeping the correlation a heading error builds
+//!    with the position it sweeps sideways, so a heading corrected at the loop's end corrects
+//!    that position too; and each match is gated by the prediction's uncertainty relative
+//!    to its own feature (a closing loop's features may be as far off as the world
+//!    covariance allows). Measured on the 40-move loop of `tests/vision.rs` (mean final
+//!    error, against odometry's 6.0 cm and 4.65°): seeds 1–8 went from 5.8 cm and 3.78° to
+//!    2.1 cm and 0.39° (without the anchors, with the rest: 5.8 cm, 3.76°). On the noisy
+//!    gallery zig-zag seeds 1–8 end at 7.9 cm (was 7.8) and 0.17° (was 0.18°); on the
+//!    held-out seeds 9–16 at 7.5 cm (was 7.6) and 0.12° (was 0.04°; odometry 7.8 cm,
+//!    0.30°), a cost of these changes that stays with the anchors switched off;
 //! 4. back-project the edges (eq 2.8–2.11) and add the evidence of every pair of lines from this
 //!    view and the previous one to the accumulator (eq 2.12–2.15) — and, with
 //!    [`MapperConfig::pair_window`] above 1, of this view and each of the views before that
@@ -40,7 +61,7 @@
 
 use super::accumulator::{Accumulator, AccumulatorConfig, ViewCone, feature_confidence};
 use super::backprojection::{BackProjectedLine, LineErrorModel, match_confidence};
-use super::camera::CameraIntrinsics;
+use super::camera::{CameraIntrinsics, project};
 use super::edges::{EdgeConfig, ImageEdge, ScanLines, detect_vertical_edges};
 use super::features::{MappedFeature, bhattacharyya_distance, floor_covariance, fuse_gaussians};
 use super::pose_estimation::{
@@ -188,6 +209,15 @@ fn relative(a: &Pose, b: &Pose) -> Pose {
     }
 }
 
+/// The prior against an older map replaces the relative one only when its trace is at least
+/// this many times larger. When the pose was last corrected against the same features the two
+/// agree up to rounding and to where the anchor is carried from (the corrected or the
+/// predicted position), and then the relative prior is kept: with a ratio of 1 the weaker of
+/// two near-equal priors let the noise-free straight traverse of `basic` map its corners
+/// with an RMS of 5.1 cm instead of 4.6 cm. Ratios 1.5–4 give the same results on the
+/// `tests/vision.rs` runs; a loop closing makes the difference many times larger.
+const LOOP_CLOSURE_TRACE_RATIO: f64 = 2.0;
+
 /// `c` with a small floor so it stays invertible (1 mm, 0.01°).
 fn floored(mut c: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
     c[0][0] += 1e-6;
@@ -323,6 +353,24 @@ impl Mapper {
         c
     }
 
+    /// The prediction's uncertainty relative to a map anchored with `anchor` (carried to the
+    /// prediction). Usually the matched map was built since the last correction, and that is
+    /// the relative covariance. When the map is older and better known in the world than the
+    /// last one (a loop closed), the prediction is less sure of its place in *it*: its world
+    /// covariance less the anchor, if that difference is a covariance at all and clearly the
+    /// larger ([`LOOP_CLOSURE_TRACE_RATIO`]).
+    fn prior_against(&self, anchor: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+        let relative = floored(self.relative_covariance);
+        let against_anchor = floored(difference(&self.pose_covariance, anchor));
+        if positive_definite(&against_anchor)
+            && trace(&against_anchor) > LOOP_CLOSURE_TRACE_RATIO * trace(&relative)
+        {
+            difference(&self.pose_covariance, anchor)
+        } else {
+            self.relative_covariance
+        }
+    }
+
     /// The world uncertainty of the matched map as seen at a camera at `camera_position`: each
     /// matched feature's anchor carried rigidly from where it was taken to here (an error of
     /// the anchor pose moves the whole map built from it, and a camera placed exactly in that
@@ -368,42 +416,39 @@ impl Mapper {
         let mut pose_estimate = None;
         let mut camera = predicted;
         if cfg.correct_pose {
-            // The matching gate grows with the prediction's uncertainty: 3σ of the heading,
-            // and 3σ of the position seen at 2 m, in pixels (capped at 60 px).
-            // The world covariance, not the relative one: a loop closing is matched against
-            // features mapped before the drift, whose pixels may be that far off.
-            let c = self.pose_covariance;
-            let widen_px = 3.0
-                * cfg.intrinsics.ku_f_px
-                * (c[2][2].max(0.0).sqrt() + c[0][0].max(c[1][1]).max(0.0).sqrt() / 2.0);
+            // The matching gate grows with the prediction's uncertainty relative to each
+            // feature ([`Self::prior_against`]): 3σ of the heading, and 3σ of the position
+            // seen at 2 m, in pixels (capped at 60 px). Candidates are found within the widest
+            // gate, that of the world covariance (a closing loop's features may be that far
+            // off), and each kept within its own feature's gate.
+            let gate_for = |c: &[[f64; 3]; 3]| {
+                let widen_px = 3.0
+                    * cfg.intrinsics.ku_f_px
+                    * (c[2][2].max(0.0).sqrt() + c[0][0].max(c[1][1]).max(0.0).sqrt() / 2.0);
+                (cfg.pose.gate_px + widen_px).min(60.0)
+            };
             let pose_cfg = PoseEstimationConfig {
-                gate_px: (cfg.pose.gate_px + widen_px).min(60.0),
+                gate_px: gate_for(&self.pose_covariance).max(gate_for(&self.relative_covariance)),
                 ..cfg.pose
             };
-            let matches = match_features(
+            let matches: Vec<_> = match_features(
                 &cfg.intrinsics,
                 &predicted,
                 &self.features,
                 &edges,
                 &pose_cfg,
                 cfg.accumulator.range_m,
-            );
-            // The prior: the prediction's uncertainty relative to the matched map. Usually
-            // that map was built since the last correction, and the prior is the relative
-            // covariance. When the matched map is older and better known in the world than
-            // the last one (a loop closed), the prediction is less sure of its place in *it*:
-            // its world covariance less the map's own (the anchor), if that difference is a
-            // covariance at all and the larger.
+            )
+            .into_iter()
+            .filter(|m| {
+                let anchor = self.map_anchor(std::slice::from_ref(m), predicted.position);
+                let gate_px = gate_for(&self.prior_against(&anchor));
+                project(&cfg.intrinsics, &predicted, m.point_in_world, 0.05)
+                    .is_some_and(|px| (px - m.pixel_x).abs() <= gate_px)
+            })
+            .collect();
             let anchor = self.map_anchor(&matches, predicted.position);
-            let relative = floored(self.relative_covariance);
-            let against_anchor = floored(difference(&self.pose_covariance, &anchor));
-            let prior = if positive_definite(&against_anchor)
-                && trace(&against_anchor) > trace(&relative)
-            {
-                against_anchor
-            } else {
-                relative
-            };
+            let prior = floored(self.prior_against(&anchor));
             pose_estimate = estimate_pose(
                 &cfg.intrinsics,
                 &predicted,

@@ -639,3 +639,55 @@ impl Mapper {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A heading σ of 1° and no position error, carried 2 m east.
+    fn carried_heading() -> [[f64; 3]; 3] {
+        let var = 1f64.to_radians().powi(2);
+        let p = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, var]];
+        shear(&p, Vec2::new(2.0, 0.0))
+    }
+
+    #[test]
+    fn a_heading_error_sweeps_the_position_sideways_and_stays_correlated() {
+        let c = carried_heading();
+        let var = 1f64.to_radians().powi(2);
+        // Sideways (y) by 2 m · δ, fully correlated with the heading; nothing along x.
+        assert!((c[1][1] - 4.0 * var).abs() < 1e-15, "{c:?}");
+        assert!((c[1][2] - 2.0 * var).abs() < 1e-15 && (c[2][1] - c[1][2]).abs() < 1e-18);
+        assert!(c[0][0].abs() < 1e-18 && c[0][2].abs() < 1e-18);
+        assert!((c[2][2] - var).abs() < 1e-18);
+    }
+
+    #[test]
+    fn carrying_twice_is_carrying_once_over_the_sum() {
+        let p = [[4e-4, 1e-5, -2e-5], [1e-5, 9e-4, 3e-5], [-2e-5, 3e-5, 3e-4]];
+        let (a, b) = (Vec2::new(0.7, -0.2), Vec2::new(-1.1, 0.4));
+        let twice = shear(&shear(&p, a), b);
+        let once = shear(&p, a + b);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!(
+                    (twice[i][j] - once[i][j]).abs() < 1e-15,
+                    "{twice:?} vs {once:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn positive_definite_tells_a_covariance_from_a_difference_that_is_none() {
+        assert!(positive_definite(&floored([[0.0; 3]; 3])));
+        // Fully correlated (singular) is not positive definite; floored it is.
+        let c = carried_heading();
+        assert!(!positive_definite(&c));
+        assert!(positive_definite(&floored(c)));
+        // A difference with a negative variance is no covariance.
+        let d = difference(&floored([[0.0; 3]; 3]), &floored(floored([[0.0; 3]; 3])));
+        assert!(!positive_definite(&d));
+        assert!(!positive_definite(&[[f64::NAN; 3]; 3]));
+    }
+}

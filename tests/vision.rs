@@ -129,35 +129,30 @@ impl std::ops::AddAssign for GalleryErrors {
     }
 }
 
-/// Runs the 40-move zig-zag east through the gallery, camera looking north, and returns its
-/// final errors.
-fn noisy_gallery_run(seed: u64) -> GalleryErrors {
-    let scene = gallery();
-    // 2 % of distance and 1° per radian of rotation, both as a systematic drift and as random
-    // error per move.
-    let noise = OdometryNoise {
+/// The odometry error of the noisy runs: 2 % of distance and 1° per radian of rotation, both
+/// as a systematic drift and as random error per move.
+fn noise_2_percent_1_degree() -> OdometryNoise {
+    OdometryNoise {
         distance_bias_fraction: 0.02,
         rotation_bias_rad_per_rad: 1f64.to_radians(),
         distance_fraction: 0.02,
         rotation_rad_per_rad: 1f64.to_radians(),
         heading_rad_per_m: 0.0,
-    };
+    }
+}
+
+/// Runs `moves` through the gallery from `start` with the camera panned by `pan_rad` and the
+/// odometry error of [`noise_2_percent_1_degree`], and returns the final errors.
+fn noisy_run(seed: u64, start: Pose, moves: &[Move], pan_rad: f64) -> GalleryErrors {
+    let scene = gallery();
     let config = CameraRunConfig {
-        pan_rad: FRAC_PI_2,
-        noise,
+        pan_rad,
+        noise: noise_2_percent_1_degree(),
         seed,
         ..Default::default()
     };
     let mut mapper = mapper_for(&config);
-    let start = Pose::new(1.5, 3.0, 0.0);
-    let log = run(
-        &scene,
-        start,
-        &turning_drive(),
-        &config,
-        &mut mapper,
-        |_, _| {},
-    );
+    let log = run(&scene, start, moves, &config, &mut mapper, |_, _| {});
     let (first, last) = (log.first().expect("frames"), log.last().expect("frames"));
     let truth = last.true_camera_in_world;
     let (odometry_m, odometry_rad) = pose_error(&last.odometry_camera_in_world, &truth);
@@ -185,15 +180,22 @@ fn noisy_gallery_run(seed: u64) -> GalleryErrors {
     }
 }
 
-/// The seeds of the gallery checks.
+/// Runs the 40-move zig-zag east through the gallery, camera looking north, and returns its
+/// final errors.
+fn noisy_gallery_run(seed: u64) -> GalleryErrors {
+    noisy_run(seed, Pose::new(1.5, 3.0, 0.0), &turning_drive(), FRAC_PI_2)
+}
+
+/// The seeds of the gallery and loop checks (seeds 9–16 were held out: measured once, after
+/// the loop's layout was chosen on these).
 const GALLERY_SEEDS: std::ops::RangeInclusive<u64> = 1..=8;
 
-/// Final errors summed over [`GALLERY_SEEDS`] (printed per seed).
-fn gallery_error_sums() -> GalleryErrors {
+/// Final errors of `run` summed over [`GALLERY_SEEDS`] (printed per seed and as means).
+fn error_sums(run: impl Fn(u64) -> GalleryErrors) -> GalleryErrors {
     let mut sums = GalleryErrors::default();
     let n = GALLERY_SEEDS.count() as f64;
     for seed in GALLERY_SEEDS {
-        let e = noisy_gallery_run(seed);
+        let e = run(seed);
         println!(
             "seed {seed}: final error odometry {:.3} m {:.2}° (along {:.3} across {:.3}), corrected {:.3} m {:.2}° (along {:.3} across {:.3}); {}/41 frames corrected",
             e.odometry_m,
@@ -222,8 +224,14 @@ fn gallery_error_sums() -> GalleryErrors {
     sums
 }
 
+/// Final errors of the gallery zig-zag summed over [`GALLERY_SEEDS`] (printed per seed).
+fn gallery_error_sums() -> GalleryErrors {
+    error_sums(noisy_gallery_run)
+}
+
 /// Pose correction at least halves the final heading error on the 40-move noisy run
-/// (measured, seeds 1–8: mean 0.58° → 0.18°; seeds 9–16: 0.30° → 0.04°).
+/// (measured, seeds 1–8: mean 0.58° → 0.17°; seeds 9–16: 0.30° → 0.12°; before the
+/// loop-closure changes of the mapper 0.18° and 0.04°).
 #[test]
 fn pose_correction_halves_the_final_heading_error() {
     let e = gallery_error_sums();
@@ -239,7 +247,8 @@ fn pose_correction_halves_the_final_heading_error() {
 /// than odometry, in total or along the track (the along-track error is the odometry's scale
 /// error, which a bearing-only camera cannot see, so the correction may only leave it as it
 /// is; see the module doc of `vantage_explorer::vision::pose_estimation`). Measured, seeds
-/// 1–8: mean 8.4 → 7.8 cm in total, 7.8 → 7.7 cm along, 2.6 → 1.1 cm across.
+/// 1–8: mean 8.4 → 7.9 cm in total, 7.8 → 7.8 cm along, 2.6 → 1.1 cm across (7.8 cm and
+/// 7.7 cm before the loop-closure changes of the mapper).
 #[test]
 fn pose_correction_does_not_worsen_the_final_position_error() {
     let e = gallery_error_sums();
@@ -258,15 +267,17 @@ fn pose_correction_does_not_worsen_the_final_position_error() {
 }
 
 /// NOT ACHIEVABLE with this noise model (ignored so CI stays green; run with `--ignored`): the
-/// brief asks for the final *position* error to halve. Measured, seeds 1–8: mean 8.4 → 7.8 cm.
+/// brief asks for the final *position* error to halve. Measured, seeds 1–8: mean 8.4 → 7.9 cm
+/// (on a closed loop, where the bias cancels, it does halve:
+/// [`pose_correction_halves_the_final_pose_error_on_a_loop`]).
 /// Why it cannot: the 2 % systematic distance error makes the truth drive 2 % farther than
 /// odometry says; every baseline the map is triangulated from is 2 % short, so the map is a
 /// copy of the room scaled by 1/1.02, and the images (bearings only, unchanged by scaling)
 /// place the camera correctly *in that map*, ≈ 2 % of the ~4 m displacement (≈ 7.7 cm) short
 /// of the truth. That along-track part is ~93 % of the odometry's error here; the heading and
 /// the across-track error, which the images do see, are corrected (across: 2.6 → 1.1 cm).
-/// With the same run and only the 2 % bias, odometry ends 7.9 cm off and the correction
-/// 7.4 cm; without the bias (zero-mean noise only) the mean goes 2.8 → 1.9 cm on seeds 1–8 but
+/// With the same run and only the 2 % bias (measured before the loop-closure changes of the
+/// mapper), odometry ends 7.9 cm off and the correction 7.4 cm; without the bias (zero-mean noise only) the mean goes 2.8 → 1.9 cm on seeds 1–8 but
 /// 1.8 → 2.2 cm on seeds 9–16 (the map's scale then comes from the first few noisy baselines).
 #[test]
 #[ignore = "unachievable: a systematic distance bias scales map and path alike (bearings are scale-free)"]
@@ -324,4 +335,64 @@ fn recorded_sequence_from_disk_maps_like_the_simulation() {
     assert!(b["frames"].as_array().map(Vec::len) == Some(20));
     assert!(live.join("covariance_areas.png").exists() && live.join("snapshot_019.png").exists());
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// A closed square loop of `4 · side_moves` drives of `step_m`, turning 90° left at the end of
+/// every side (the last turn brings the robot back to its start heading).
+fn square_loop(side_moves: usize, step_m: f64) -> Vec<Move> {
+    (0..4 * side_moves)
+        .map(|i| Move {
+            rotate_rad: 0.0,
+            drive_m: step_m,
+            turn_rad: if i % side_moves == side_moves - 1 {
+                FRAC_PI_2
+            } else {
+                0.0
+            },
+        })
+        .collect()
+}
+
+/// Runs the 40-move loop: a 1 m square (ten 0.1 m drives a side, four 90° left turns) round
+/// the middle of the gallery, back to the start pose, the camera looking out to the right, at
+/// walls 2.5–3.5 m away (4–7 panel joints in every view). The first view sees the south wall;
+/// so does the last, after the fourth turn.
+fn noisy_loop_run(seed: u64) -> GalleryErrors {
+    noisy_run(
+        seed,
+        Pose::new(3.5, 2.5, 0.0),
+        &square_loop(10, 0.1),
+        -FRAC_PI_2,
+    )
+}
+
+/// Pose correction at least halves the final pose error on a 40-move closed loop with 2 % of
+/// distance and 1° per radian of rotation (bias and random), the run where rotation errors
+/// dominate (thesis §2.1: on real robots they dominate the global position error). On a loop
+/// the distance bias cancels (a scaled square still closes), and the four 90° turns leave
+/// odometry off by 1–10° and 4–8 cm; the last view sees the features mapped from the start.
+///
+/// (The along/across split printed is meaningless here: the loop ends where it began.)
+///
+/// Measured (mean final error, camera pose): seeds 1–8, odometry 6.0 cm 4.65° → corrected
+/// 2.1 cm 0.39° (ratio 0.35); held-out seeds 9–16, 6.3 cm 5.29° → 2.9 cm 0.60° (0.46; one
+/// seed, 14, ends worse in position, 3.1 → 4.9 cm: its closing view matched four joints of
+/// one wall and left 1.1° of the 4.3° error). Before the fixes of this run (the
+/// correlated pose covariance, the map's anchors, the world-wide matching gate; see the module
+/// doc of `vantage_explorer::vision::mapper`) seeds 1–8 went 6.0 → 5.8 cm and 4.65° → 3.78°.
+#[test]
+fn pose_correction_halves_the_final_pose_error_on_a_loop() {
+    let e = error_sums(noisy_loop_run);
+    assert!(
+        e.corrected_m <= 0.5 * e.odometry_m,
+        "position: corrected {} m vs odometry {} m",
+        e.corrected_m,
+        e.odometry_m
+    );
+    assert!(
+        e.corrected_rad <= 0.5 * e.odometry_rad,
+        "heading: corrected {} rad vs odometry {} rad",
+        e.corrected_rad,
+        e.odometry_rad
+    );
 }

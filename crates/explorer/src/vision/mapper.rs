@@ -14,7 +14,28 @@
 //!    than odometry. We fuse instead: the prediction carries a covariance grown by the odometry
 //!    noise model ([`MapperConfig::odometry_noise`]) and enters the pose refinement as a prior
 //!    (the maximum a posteriori pose, one iterated Kalman-style update; no filter state beyond
-//!    the pose and its covariance);
+//!    the pose and its covariance).
+//!    **Loop closure.** A corrected pose is only as well placed in the world as the map it
+//!    was matched against, and that map was built from poses that had drifted. So the mapper
+//!    keeps two covariances: the pose relative to the map it was last corrected against (the
+//!    refinement's, grown by odometry: the usual prior), and the pose in the world. Every
+//!    feature remembers the world covariance of the pose it was first mapped from (its
+//!    anchor), carried rigidly to wherever it is seen from. A correction leaves the world
+//!    covariance at the anchor plus the relative covariance (never above the prediction's), so
+//!    matching the map just built no longer pretends to remove the drift; and when the matched
+//!    features are older and better anchored than the relative prior admits (the robot is
+//!    back where it started), the prior is the world covariance less the anchor, and the
+//!    images may undo the loop's drift. Both covariances are carried through each odometry
+//!    step to first order (`F P Fᵀ + Q`), keeping the correlation a heading error builds
+//!    with the position it sweeps sideways, so a heading corrected at the loop's end corrects
+//!    that position too; and each match is gated by the prediction's uncertainty relative
+//!    to its own feature (a closing loop's features may be as far off as the world
+//!    covariance allows). Measured on the 40-move loop of `tests/vision.rs` (mean final
+//!    error, against odometry's 6.0 cm and 4.65°): seeds 1–8 went from 5.8 cm and 3.78° to
+//!    2.1 cm and 0.39° (without the anchors, with the rest: 5.8 cm, 3.76°). On the noisy
+//!    gallery zig-zag seeds 1–8 end at 7.9 cm (was 7.8) and 0.17° (was 0.18°); on the
+//!    held-out seeds 9–16 at 7.5 cm (was 7.6) and 0.12° (was 0.04°; odometry 7.8 cm,
+//!    0.30°), a cost of these changes that stays with the anchors switched off;
 //! 4. back-project the edges (eq 2.8–2.11) and add the evidence of every pair of lines from this
 //!    view and the previous one to the accumulator (eq 2.12–2.15) — and, with
 //!    [`MapperConfig::pair_window`] above 1, of this view and each of the views before that
@@ -40,7 +61,7 @@
 
 use super::accumulator::{Accumulator, AccumulatorConfig, ViewCone, feature_confidence};
 use super::backprojection::{BackProjectedLine, LineErrorModel, match_confidence};
-use super::camera::CameraIntrinsics;
+use super::camera::{CameraIntrinsics, project};
 use super::edges::{EdgeConfig, ImageEdge, ScanLines, detect_vertical_edges};
 use super::features::{MappedFeature, bhattacharyya_distance, floor_covariance, fuse_gaussians};
 use super::pose_estimation::{
@@ -163,7 +184,16 @@ pub struct Mapper {
     next_id: u32,
     previous: Option<(Pose, Vec<BackProjectedLine>, LineErrorModel)>,
     last_odometry: Option<Pose>,
+    /// The covariance of the camera pose in the world (odometry's growth since the map was
+    /// anchored plus the world uncertainty of the map the pose was corrected against).
     pose_covariance: [[f64; 3]; 3],
+    /// The covariance of the camera pose relative to the map features it was last corrected
+    /// against (the refinement's own covariance, grown by odometry since): how well two
+    /// corrected poses agree with each other, for the pair geometry of step 4.
+    relative_covariance: [[f64; 3]; 3],
+    /// Each feature's anchor: the world covariance of the camera pose it was first mapped
+    /// from, by feature id (see [`Mapper::process_frame`], step 3).
+    anchors: std::collections::BTreeMap<u32, (Vec2, [[f64; 3]; 3])>,
     frames: usize,
     /// The previous image's edges (to back-project them again from another pose).
     previous_edges: Vec<ImageEdge>,
@@ -177,6 +207,62 @@ fn relative(a: &Pose, b: &Pose) -> Pose {
         position: a.inverse_transform_point(b.position),
         heading_rad: wrap_angle(b.heading_rad - a.heading_rad),
     }
+}
+
+/// The prior against an older map replaces the relative one only when its trace is at least
+/// this many times larger. When the pose was last corrected against the same features the two
+/// agree up to rounding and to where the anchor is carried from (the corrected or the
+/// predicted position), and then the relative prior is kept: with a ratio of 1 the weaker of
+/// two near-equal priors let the noise-free straight traverse of `basic` map its corners
+/// with an RMS of 5.1 cm instead of 4.6 cm. Ratios 1.5–4 give the same results on the
+/// `tests/vision.rs` runs; a loop closing makes the difference many times larger.
+const LOOP_CLOSURE_TRACE_RATIO: f64 = 2.0;
+
+/// `c` with a small floor so it stays invertible (1 mm, 0.01°).
+fn floored(mut c: [[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    c[0][0] += 1e-6;
+    c[1][1] += 1e-6;
+    c[2][2] += (0.01f64.to_radians()).powi(2);
+    c
+}
+
+/// A pose covariance carried over a rigid displacement `delta_in_world`: `F P Fᵀ` with
+/// `F = [[1, 0, −Δy], [0, 1, Δx], [0, 0, 1]]` (a heading error δ at the start moves the end
+/// by `δ · Δ⊥`).
+fn shear(p: &[[f64; 3]; 3], delta_in_world: Vec2) -> [[f64; 3]; 3] {
+    let f = [
+        [1.0, 0.0, -delta_in_world.y],
+        [0.0, 1.0, delta_in_world.x],
+        [0.0, 0.0, 1.0],
+    ];
+    let fp: [[f64; 3]; 3] =
+        std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| f[i][k] * p[k][j]).sum()));
+    std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| fp[i][k] * f[j][k]).sum()))
+}
+
+/// The sum of the diagonal (m² and rad² added: only used to rank covariances of one kind).
+fn trace(c: &[[f64; 3]; 3]) -> f64 {
+    c[0][0] + c[1][1] + c[2][2]
+}
+
+/// `a − b`, elementwise.
+fn difference(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] - b[i][j]))
+}
+
+/// `a + b`, elementwise.
+fn sum(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+    std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] + b[i][j]))
+}
+
+/// Sylvester's criterion: a symmetric 3×3 matrix is positive definite when its three leading
+/// principal minors are.
+fn positive_definite(m: &[[f64; 3]; 3]) -> bool {
+    let minor2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    m[0][0] > 0.0 && minor2 > 0.0 && det > 0.0
 }
 
 /// `a⁻¹`: the pose that undoes `a`.
@@ -195,6 +281,8 @@ impl Mapper {
             previous: None,
             last_odometry: None,
             pose_covariance: [[0.0; 3]; 3],
+            relative_covariance: [[0.0; 3]; 3],
+            anchors: std::collections::BTreeMap::new(),
             frames: 0,
             previous_edges: Vec::new(),
             earlier: std::collections::VecDeque::new(),
@@ -236,33 +324,69 @@ impl Mapper {
         .powi(2)
     }
 
-    /// Grows the pose covariance by one odometry step (`step` in the camera frame at heading
-    /// `heading_rad`): σ along the motion `distance_fraction · d`, σ of the heading
-    /// `rotation_rad_per_rad · |Δα| + heading_rad_per_m · d`, and the heading's own uncertainty
-    /// swept sideways over the distance.
+    /// Grows the pose covariances by one odometry step (`step` in the camera frame at heading
+    /// `heading_rad`; see [`Self::grown`]).
     fn grow_covariance(&mut self, heading_rad: f64, step: &Pose) {
-        let n = self.config.odometry_noise;
-        let d = step.position.length();
-        let dir = Vec2::from_angle(heading_rad).rotate(step.position.normalize_or_zero());
-        let var_along = ((n.distance_fraction + n.distance_bias_fraction.abs()) * d).powi(2);
-        let var_heading = self.step_heading_variance(step);
-        let var_side = d * d * self.pose_covariance[2][2];
-        let side = dir.perp();
-        let c = &mut self.pose_covariance;
-        c[0][0] += var_along * dir.x * dir.x + var_side * side.x * side.x;
-        c[0][1] += var_along * dir.x * dir.y + var_side * side.x * side.y;
-        c[1][0] = c[0][1];
-        c[1][1] += var_along * dir.y * dir.y + var_side * side.y * side.y;
-        c[2][2] += var_heading;
+        self.pose_covariance = self.grown(self.pose_covariance, heading_rad, step);
+        self.relative_covariance = self.grown(self.relative_covariance, heading_rad, step);
     }
 
-    /// The pose covariance with a small floor so it stays invertible (1 mm, 0.01°).
-    fn pose_covariance_floored(&self) -> [[f64; 3]; 3] {
-        let mut c = self.pose_covariance;
-        c[0][0] += 1e-6;
-        c[1][1] += 1e-6;
-        c[2][2] += (0.01f64.to_radians()).powi(2);
+    /// `covariance` carried through one odometry step to first order, `F P Fᵀ + Q`: `F` moves
+    /// the step's displacement `Δ` (world frame) with the heading, `F = [[1, 0, −Δy], [0, 1,
+    /// Δx], [0, 0, 1]]`, so a heading error sweeps the position sideways *and stays correlated
+    /// with it* (a heading corrected later corrects the position it swept); `Q` has σ along
+    /// the motion `distance_fraction · d` and σ of the heading `rotation_rad_per_rad · |Δα| +
+    /// heading_rad_per_m · d` (biases added to the σ).
+    fn grown(&self, covariance: [[f64; 3]; 3], heading_rad: f64, step: &Pose) -> [[f64; 3]; 3] {
+        let n = self.config.odometry_noise;
+        let d = step.position.length();
+        let delta = Vec2::from_angle(heading_rad).rotate(step.position);
+        let dir = delta.normalize_or_zero();
+        let var_along = ((n.distance_fraction + n.distance_bias_fraction.abs()) * d).powi(2);
+        let var_heading = self.step_heading_variance(step);
+        let mut c = shear(&covariance, delta);
+        c[0][0] += var_along * dir.x * dir.x;
+        c[0][1] += var_along * dir.x * dir.y;
+        c[1][0] += var_along * dir.x * dir.y;
+        c[1][1] += var_along * dir.y * dir.y;
+        c[2][2] += var_heading;
         c
+    }
+
+    /// The prediction's uncertainty relative to a map anchored with `anchor` (carried to the
+    /// prediction). Usually the matched map was built since the last correction, and that is
+    /// the relative covariance. When the map is older and better known in the world than the
+    /// last one (a loop closed), the prediction is less sure of its place in *it*: its world
+    /// covariance less the anchor, if that difference is a covariance at all and clearly the
+    /// larger ([`LOOP_CLOSURE_TRACE_RATIO`]).
+    fn prior_against(&self, anchor: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
+        let relative = floored(self.relative_covariance);
+        let against_anchor = floored(difference(&self.pose_covariance, anchor));
+        if positive_definite(&against_anchor)
+            && trace(&against_anchor) > LOOP_CLOSURE_TRACE_RATIO * trace(&relative)
+        {
+            difference(&self.pose_covariance, anchor)
+        } else {
+            self.relative_covariance
+        }
+    }
+
+    /// The world uncertainty of the matched map as seen at a camera at `camera_position`: each
+    /// matched feature's anchor carried rigidly from where it was taken to here (an error of
+    /// the anchor pose moves the whole map built from it, and a camera placed exactly in that
+    /// map moves with it: [`shear`]); of those, the best known (smallest trace). Zero when no
+    /// matched feature has an anchor.
+    fn map_anchor(
+        &self,
+        matches: &[super::pose_estimation::WorldImageMatch],
+        camera_position: Vec2,
+    ) -> [[f64; 3]; 3] {
+        matches
+            .iter()
+            .filter_map(|m| self.anchors.get(&m.feature_id))
+            .map(|(at, c)| shear(c, camera_position - *at))
+            .min_by(|a, b| trace(a).total_cmp(&trace(b)))
+            .unwrap_or([[0.0; 3]; 3])
     }
 
     /// Processes one image: `odometry_camera_in_world` is the camera pose the odometry reports
@@ -275,7 +399,7 @@ impl Mapper {
         let cfg = self.config;
         let edges = detect_vertical_edges(lines, &cfg.edges);
         // The heading variance of the previous pose, before this frame's step grows it.
-        let previous_heading_var = self.pose_covariance[2][2];
+        let previous_heading_var = self.relative_covariance[2][2];
         let mut odometry_step = None;
         let predicted = match (&self.previous, &self.last_odometry) {
             (Some((last_camera, _, _)), Some(last_odo)) => {
@@ -292,25 +416,39 @@ impl Mapper {
         let mut pose_estimate = None;
         let mut camera = predicted;
         if cfg.correct_pose {
-            // The matching gate grows with the prediction's uncertainty: 3σ of the heading,
-            // and 3σ of the position seen at 2 m, in pixels (capped at 60 px).
-            let c = self.pose_covariance;
-            let widen_px = 3.0
-                * cfg.intrinsics.ku_f_px
-                * (c[2][2].max(0.0).sqrt() + c[0][0].max(c[1][1]).max(0.0).sqrt() / 2.0);
+            // The matching gate grows with the prediction's uncertainty relative to each
+            // feature ([`Self::prior_against`]): 3σ of the heading, and 3σ of the position
+            // seen at 2 m, in pixels (capped at 60 px). Candidates are found within the widest
+            // gate, that of the world covariance (a closing loop's features may be that far
+            // off), and each kept within its own feature's gate.
+            let gate_for = |c: &[[f64; 3]; 3]| {
+                let widen_px = 3.0
+                    * cfg.intrinsics.ku_f_px
+                    * (c[2][2].max(0.0).sqrt() + c[0][0].max(c[1][1]).max(0.0).sqrt() / 2.0);
+                (cfg.pose.gate_px + widen_px).min(60.0)
+            };
             let pose_cfg = PoseEstimationConfig {
-                gate_px: (cfg.pose.gate_px + widen_px).min(60.0),
+                gate_px: gate_for(&self.pose_covariance).max(gate_for(&self.relative_covariance)),
                 ..cfg.pose
             };
-            let matches = match_features(
+            let matches: Vec<_> = match_features(
                 &cfg.intrinsics,
                 &predicted,
                 &self.features,
                 &edges,
                 &pose_cfg,
                 cfg.accumulator.range_m,
-            );
-            let prior = self.pose_covariance_floored();
+            )
+            .into_iter()
+            .filter(|m| {
+                let anchor = self.map_anchor(std::slice::from_ref(m), predicted.position);
+                let gate_px = gate_for(&self.prior_against(&anchor));
+                project(&cfg.intrinsics, &predicted, m.point_in_world, 0.05)
+                    .is_some_and(|px| (px - m.pixel_x).abs() <= gate_px)
+            })
+            .collect();
+            let anchor = self.map_anchor(&matches, predicted.position);
+            let prior = floored(self.prior_against(&anchor));
             pose_estimate = estimate_pose(
                 &cfg.intrinsics,
                 &predicted,
@@ -320,7 +458,13 @@ impl Mapper {
             );
             if let Some(est) = pose_estimate {
                 camera = est.camera_in_world;
-                self.pose_covariance = est.covariance;
+                self.relative_covariance = est.covariance;
+                // In the world the pose is now as well known as the map plus the pose relative
+                // to it, and never worse than the prediction was.
+                let world = sum(&anchor, &est.covariance);
+                if trace(&world) < trace(&self.pose_covariance) {
+                    self.pose_covariance = world;
+                }
             }
         }
 
@@ -439,6 +583,8 @@ impl Mapper {
                         });
                         new_ids.push(id);
                         seen.insert(id);
+                        self.anchors
+                            .insert(id, (camera.position, self.pose_covariance));
                     }
                 }
             }
@@ -491,5 +637,57 @@ impl Mapper {
             new_feature_ids: new_ids,
             features: self.features.clone(),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A heading σ of 1° and no position error, carried 2 m east.
+    fn carried_heading() -> [[f64; 3]; 3] {
+        let var = 1f64.to_radians().powi(2);
+        let p = [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, var]];
+        shear(&p, Vec2::new(2.0, 0.0))
+    }
+
+    #[test]
+    fn a_heading_error_sweeps_the_position_sideways_and_stays_correlated() {
+        let c = carried_heading();
+        let var = 1f64.to_radians().powi(2);
+        // Sideways (y) by 2 m · δ, fully correlated with the heading; nothing along x.
+        assert!((c[1][1] - 4.0 * var).abs() < 1e-15, "{c:?}");
+        assert!((c[1][2] - 2.0 * var).abs() < 1e-15 && (c[2][1] - c[1][2]).abs() < 1e-18);
+        assert!(c[0][0].abs() < 1e-18 && c[0][2].abs() < 1e-18);
+        assert!((c[2][2] - var).abs() < 1e-18);
+    }
+
+    #[test]
+    fn carrying_twice_is_carrying_once_over_the_sum() {
+        let p = [[4e-4, 1e-5, -2e-5], [1e-5, 9e-4, 3e-5], [-2e-5, 3e-5, 3e-4]];
+        let (a, b) = (Vec2::new(0.7, -0.2), Vec2::new(-1.1, 0.4));
+        let twice = shear(&shear(&p, a), b);
+        let once = shear(&p, a + b);
+        for i in 0..3 {
+            for j in 0..3 {
+                assert!(
+                    (twice[i][j] - once[i][j]).abs() < 1e-15,
+                    "{twice:?} vs {once:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn positive_definite_tells_a_covariance_from_a_difference_that_is_none() {
+        assert!(positive_definite(&floored([[0.0; 3]; 3])));
+        // Fully correlated (singular) is not positive definite; floored it is.
+        let c = carried_heading();
+        assert!(!positive_definite(&c));
+        assert!(positive_definite(&floored(c)));
+        // A difference with a negative variance is no covariance.
+        let d = difference(&floored([[0.0; 3]; 3]), &floored(floored([[0.0; 3]; 3])));
+        assert!(!positive_definite(&d));
+        assert!(!positive_definite(&[[f64::NAN; 3]; 3]));
     }
 }

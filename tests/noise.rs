@@ -108,11 +108,13 @@ fn doubt_near_a_wall_does_not_end_the_run() {
     assert!(s.area_seen_pct > 95.0, "{}", s.area_seen_pct);
 }
 
-/// A robot that doubts its odometry turns and looks before a drive that follows a large
-/// rotation (`Explorer::next_move`): the case where that rotation's error became a sideways
-/// error over the drive and met a wall (basic, 1 cm corner noise, 2 % odometry noise, seed 1:
-/// a 126° rotation 2.9 σ off, 0.33 m off at the collision of move 63) no longer collides, no
-/// move drives straight after a large rotation, and the drive legs are not counted as moves.
+/// A robot that doubts its odometry executes a move in legs with a view after each
+/// (`Explorer::next_move`): it looks before a drive that follows a large rotation, and turns
+/// in steps. The case where a rotation's error became a sideways error over the drive and met
+/// a wall (basic, 1 cm corner noise, 2 % odometry noise, seed 1: a 126° rotation 2.9 σ off,
+/// 0.33 m off at the collision of move 63) no longer collides; no executed move drives after
+/// a large rotation or turns more than a step; only the first leg of a decision counts as a
+/// move.
 #[test]
 fn a_large_rotation_is_looked_at_before_the_drive() {
     use vantage_explorer::exploration::Leg;
@@ -132,7 +134,8 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
         &spec.settings.corner_noise,
         &spec.settings.odometry_noise,
     );
-    let limit = spec.settings.explorer.look_before_drive_rad;
+    let look = spec.settings.explorer.look_before_drive_rad;
+    let step = spec.settings.explorer.rotation_step_rad + 1e-9;
     let mut strategy = strategies::by_name("joint").expect("joint");
     let result = run(&spec, strategy.as_mut(), |_| {}).expect("run");
     let s = &result.summary;
@@ -142,23 +145,25 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
     );
     assert_eq!(s.collisions, 0, "{} collisions", s.collisions);
     let strategy_moves = result.moves.iter().filter(|m| !m.scan).collect::<Vec<_>>();
-    let looks = strategy_moves
-        .iter()
-        .filter(|m| m.decision.leg == Leg::Look)
-        .count();
-    let drives = strategy_moves
-        .iter()
-        .filter(|m| m.decision.leg == Leg::Drive)
-        .count();
-    assert!(looks > 0 && drives > 0, "{looks} looks, {drives} drives");
+    let count = |leg: Leg| {
+        strategy_moves
+            .iter()
+            .filter(|m| m.decision.leg == leg)
+            .count()
+    };
+    let (first, continued) = (count(Leg::First), count(Leg::Continued));
+    assert!(
+        first > 0 && continued > 0,
+        "{first} first, {continued} continued"
+    );
     for m in &strategy_moves {
         let mv = m.decision.mv;
-        match m.decision.leg {
-            Leg::Look => assert!(mv.drive_m == 0.0 && mv.rotate_rad.abs() > limit, "{mv:?}"),
-            Leg::Whole => assert!(mv.drive_m == 0.0 || mv.rotate_rad.abs() <= limit, "{mv:?}"),
-            Leg::Drive => {}
-        }
+        assert!(mv.drive_m == 0.0 || mv.rotate_rad.abs() <= look, "{mv:?}");
+        assert!(
+            mv.rotate_rad.abs() <= step && mv.turn_rad.abs() <= step,
+            "{mv:?}"
+        );
     }
-    assert_eq!(s.moves, strategy_moves.len() - drives);
+    assert_eq!(s.moves, strategy_moves.len() - continued);
     assert!(s.area_seen_pct > 95.0, "{}", s.area_seen_pct);
 }

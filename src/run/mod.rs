@@ -125,7 +125,9 @@ pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
 /// noise becomes a corner position σ — the range σ and the bearing σ taken at a typical 3 m —
 /// kept as clearance and used as the observations' σ (their covariance in the map, and the
 /// sensor's variance when correcting the pose against it), and sight lines must cross a
-/// construction line 2σ inside its ends to count against it, and observations are associated
+/// construction line 2σ inside its ends, plus 2σ of the bearing times their length, to count
+/// against it (`basic`'s long wall was ruled out by lines that grazed its far end, and
+/// driven into), and observations are associated
 /// by the merge radius alone (see `WorldMapConfig::covariance_gate`).
 ///
 /// A robot that knows it is noisy also drives only over floor its corners prove empty
@@ -171,6 +173,7 @@ pub fn tell_explorer_the_noise(
     let sigma_m = corner.range_sigma_m.hypot(3.0 * corner.bearing_sigma_rad);
     if sigma_m.is_finite() && sigma_m > 0.0 {
         explorer.corner_sigma_m = sigma_m;
+        explorer.corner_bearing_sigma_rad = corner.bearing_sigma_rad.max(0.0);
         explorer.observation_sigma_m = explorer.observation_sigma_m.max(sigma_m);
         explorer.map.crossing_margin_m = explorer.map.crossing_margin_m.max(2.0 * sigma_m);
         explorer.free_corner_side_margin_m = explorer.free_corner_side_margin_m.max(
@@ -532,9 +535,9 @@ impl<'a> Run<'a> {
             Ok(d) => d,
             Err(t) => return Ok(Some(t)),
         };
-        // The drive leg of a split move was decided with its look: it is neither a decision
-        // to time nor a move of the budget.
-        let decided = !scanning && decision.leg != vantage_explorer::exploration::Leg::Drive;
+        // A later leg of a move executed in legs was decided with its first: it is neither a
+        // decision to time nor a move of the budget.
+        let decided = !scanning && decision.leg != vantage_explorer::exploration::Leg::Continued;
         if decided {
             self.state
                 .planning_ms

@@ -1,5 +1,6 @@
 //! `moves.csv`: one row per move — pose, r, θ, the chosen obstacle, its Oi, the scores and the
-//! new features found, and the explorer's belief about its own pose error.
+//! new features found, the explorer's belief about its own pose error, and which leg of a move
+//! executed in legs the row is (`whole`, `first`, `continued`; see `Explorer::next_move`).
 
 use super::MoveRecord;
 

@@ -49,6 +49,10 @@ pub struct ExplorerConfig {
     /// What the explorer believes about its corner sensor: σ of a corner's position, metres.
     /// Adds `clearance_sigmas` × this to every path's clearance. Default 0 (exact, the thesis).
     pub corner_sigma_m: f64,
+    /// What the explorer believes about its corner sensor's bearings: σ, radians. A sight
+    /// line to a corner seen with it is off sideways by σ·d at distance d, so it must cross a
+    /// construction line that much further inside its ends to count against it. Default 0.
+    pub corner_bearing_sigma_rad: f64,
     /// Which floor a path may cross. Default [`PathRule::CertifiedOrSeen`].
     pub path_rule: PathRule,
     /// Margin the free-space certificate keeps from the sides joining two corners, metres
@@ -62,6 +66,9 @@ pub struct ExplorerConfig {
     /// corrects its heading before it drives (see [`Explorer::next_move`]), radians. Default
     /// 0.1 (≈ 6°); infinity never splits a move. No effect with perfect odometry.
     pub look_before_drive_rad: f64,
+    /// Largest rotation a robot that doubts its odometry makes without a view (see
+    /// [`Explorer::next_move`]), radians. Default π/4; infinity turns in one go.
+    pub rotation_step_rad: f64,
 }
 
 /// Which floor the planner trusts a path over, besides keeping clear of the world map's
@@ -129,10 +136,12 @@ impl Default for ExplorerConfig {
             odometry: pose_correction::OdometryModel::default(),
             clearance_sigmas: 2.0,
             corner_sigma_m: 0.0,
+            corner_bearing_sigma_rad: 0.0,
             path_rule: PathRule::CertifiedOrSeen,
             free_corner_side_margin_m: 0.0,
             free_corner_side_margin_per_m: 0.0,
             look_before_drive_rad: 0.1,
+            rotation_step_rad: std::f64::consts::FRAC_PI_4,
         }
     }
 }
@@ -185,10 +194,9 @@ pub struct Explorer {
     /// Where the robot's front touched something it did not have in its map (map frame).
     #[serde(default)]
     bumps: Vec<Vec2>,
-    /// The rest of a move split by [`Explorer::next_move`]: the decision and the robot pose
-    /// it aims at (map frame), to be driven after the look.
+    /// The rest of a move split into legs by [`Explorer::next_move`].
     #[serde(default)]
-    pending_drive: Option<(Decision, Pose)>,
+    pending_move: Option<PendingMove>,
     /// For every feature, the least pose doubt it was ever observed from (see
     /// [`Explorer::correct_pose`]).
     #[serde(default, with = "crate::serde_pairs")]
@@ -215,7 +223,7 @@ impl Explorer {
             corrections: 0,
             commanded: None,
             bumps: Vec::new(),
-            pending_drive: None,
+            pending_move: None,
             anchor_doubt: std::collections::BTreeMap::new(),
         }
     }
@@ -439,9 +447,17 @@ impl Explorer {
             })
             .collect();
         self.views.push(camera);
+        // A sight line is off sideways by the heading doubt and the bearing's own error alike.
+        let pose_doubt = doubt.unwrap_or_default();
+        let sight_doubt = PoseUncertainty {
+            position_sigma_m: pose_doubt.position_sigma_m,
+            heading_sigma_rad: pose_doubt
+                .heading_sigma_rad
+                .hypot(self.config.corner_bearing_sigma_rad.max(0.0)),
+        };
         let update = self.map.integrate_uncertain(
             camera,
-            doubt.unwrap_or_default(),
+            sight_doubt,
             self.config.robot.fov_rad,
             self.config.robot.range_m,
             &observations,
@@ -498,15 +514,24 @@ impl Explorer {
     /// The next move: the rest of the initial scan, then whatever `strategy` decides. `None`
     /// ends the exploration, with the reason.
     ///
-    /// A robot that doubts its odometry does not drive straight after a large rotation.
-    /// Deviation from the thesis, whose moves are rotate, drive, turn, then a view: the
-    /// rotation's error (σ per radian turned) grows into a sideways error of σ·|ρ|·r over the
-    /// drive, and this is where the noisy runs met walls (`basic`, 1 cm and 2 %, seed 1: a
-    /// 126° rotation 2.9 σ off became 0.15 m sideways over 1.2 m). Such a move is handed out in
-    /// two legs: the rotation alone ([`Leg::Look`]; the view after it corrects the pose), then,
-    /// at the next call, the drive and turn to the same target pose from the corrected
-    /// estimate ([`Leg::Drive`]), provided that path still passes the map's checks with the
-    /// corrected uncertainty; otherwise the strategy decides afresh.
+    /// A robot that doubts its odometry executes a decided move in legs, each followed by a
+    /// view that corrects its pose. Deviation from the thesis, whose moves are rotate, drive,
+    /// turn, then one view:
+    /// - **It looks before it drives.** A rotation's error (σ per radian turned) grows into a
+    ///   sideways error of σ·|ρ|·r over the drive that follows, and this is where the noisy
+    ///   runs met walls (`basic`, 1 cm and 2 %, seed 1: a 126° rotation 2.9 σ off became
+    ///   0.15 m sideways over 1.2 m). A rotation above
+    ///   [`ExplorerConfig::look_before_drive_rad`] is executed and looked at first.
+    /// - **It turns in steps.** A rotation or final turn above
+    ///   [`ExplorerConfig::rotation_step_rad`] is made in steps of at most that, so the
+    ///   heading doubt a view must resolve stays small: at 5 % a 155° turn is 7.7° of σ, whose
+    ///   wide matching gate paired corners wrongly and lost the robot (4 m off, `basic`, seed
+    ///   2).
+    ///
+    /// The first leg ([`Leg::First`]) is the decision; every later leg ([`Leg::Continued`])
+    /// is planned again from the corrected estimate towards the same target pose, a drive only
+    /// while its path still passes the map's checks with the corrected uncertainty — if not,
+    /// or after [`MAX_LEGS`] legs, the strategy decides afresh.
     pub fn next_move(&mut self, strategy: &mut dyn Strategy) -> Result<Decision, Termination> {
         if self.scan_remaining > 0 {
             self.scan_remaining -= 1;
@@ -514,24 +539,32 @@ impl Explorer {
             self.commanded = Some(decision.mv);
             return Ok(decision);
         }
-        if let Some((decision, target)) = self.pending_drive.take()
-            && let Some(leg) = self.drive_leg(decision, target)
+        if let Some(pending) = self.pending_move.take()
+            && let Some(leg) = self.next_leg(pending)
         {
             self.commanded = Some(leg.mv);
             return Ok(leg);
         }
         let ctx = self.context();
         let mut decision = strategy.decide(&ctx)?;
+        let mv = decision.mv;
+        let step = self.config.rotation_step_rad;
         if !self.config.odometry.is_perfect()
-            && decision.mv.drive_m > 0.0
-            && decision.mv.rotate_rad.abs() > self.config.look_before_drive_rad
+            && ((mv.drive_m > 0.0 && mv.rotate_rad.abs() > self.config.look_before_drive_rad)
+                || mv.rotate_rad.abs() > step
+                || mv.turn_rad.abs() > step)
         {
-            let target = decision.mv.apply(&self.robot_estimate);
             let mut rest = decision.clone();
             rest.considered = Vec::new();
-            self.pending_drive = Some((rest, target));
-            decision.mv = Move::rotate(decision.mv.rotate_rad);
-            decision.leg = strategy::Leg::Look;
+            let first = PendingMove {
+                decision: rest,
+                target: mv.apply(&self.robot_estimate),
+                legs: 0,
+            };
+            if let Some(leg) = self.next_leg(first) {
+                decision.mv = leg.mv;
+                decision.leg = strategy::Leg::First;
+            }
         }
         self.commanded = Some(decision.mv);
         Ok(decision)
@@ -552,43 +585,93 @@ impl Explorer {
         }
     }
 
-    /// The drive leg of a split move towards `target` from the current (corrected) estimate,
-    /// or `None` when the map's checks no longer let that path pass.
-    fn drive_leg(&self, mut decision: Decision, target: Pose) -> Option<Decision> {
+    /// The next leg of `pending` from the current (corrected) estimate, keeping the rest
+    /// pending; `None` when nothing is left, the legs are used up, or the drive's path no
+    /// longer passes the map's checks.
+    fn next_leg(&mut self, pending: PendingMove) -> Option<Decision> {
         use vantage_geometry::angle_between;
+        if pending.legs >= MAX_LEGS {
+            return None;
+        }
         let robot = self.robot_estimate;
+        let target = pending.target;
+        let step = self.config.rotation_step_rad.max(1e-3);
+        let clamp = |a: f64| a.clamp(-step, step);
         let d = target.position - robot.position;
         let drive_m = d.length();
-        let mv = if drive_m > 1e-9 {
+        // The first leg drives whatever the strategy decided; later ones skip what is left of
+        // a drive the correction has all but done.
+        let arrived_m = if pending.legs == 0 { 1e-9 } else { ARRIVED_M };
+        let (mv, done) = if drive_m > arrived_m {
             let direction = d.y.atan2(d.x);
-            Move {
-                rotate_rad: angle_between(robot.heading_rad, direction),
-                drive_m,
-                turn_rad: angle_between(direction, target.heading_rad),
+            let rotate = angle_between(robot.heading_rad, direction);
+            if rotate.abs() > self.config.look_before_drive_rad {
+                (Move::rotate(clamp(rotate)), false)
+            } else {
+                if !self.drive_passes(robot.position, target.position) {
+                    return None;
+                }
+                let turn = angle_between(direction, target.heading_rad);
+                let last = turn.abs() <= step;
+                let mv = Move {
+                    rotate_rad: rotate,
+                    drive_m,
+                    turn_rad: if last { turn } else { 0.0 },
+                };
+                (mv, last)
             }
         } else {
-            Move::rotate(angle_between(robot.heading_rad, target.heading_rad))
+            let turn = angle_between(robot.heading_rad, target.heading_rad);
+            if turn.abs() < 1e-9 {
+                return None;
+            }
+            (Move::rotate(clamp(turn)), turn.abs() <= step)
         };
+        if !mv.is_valid() {
+            return None;
+        }
+        let mut decision = pending.decision.clone();
+        decision.mv = mv;
+        decision.leg = strategy::Leg::Continued;
+        if !done {
+            self.pending_move = Some(PendingMove {
+                legs: pending.legs + 1,
+                ..pending
+            });
+        }
+        Some(decision)
+    }
+
+    /// True when a drive from `from` to `to` passes the map's checks now (the strategy found
+    /// it safe when it decided; the pose has been corrected since).
+    fn drive_passes(&self, from: Vec2, to: Vec2) -> bool {
         let safety_margin_m = candidates::CandidateConfig::default().safety_margin_m;
-        let check = candidates::path_check(
-            &self.context(),
-            safety_margin_m,
-            robot.position,
-            target.position,
-        );
-        let passes = match check {
+        match candidates::path_check(&self.context(), safety_margin_m, from, to) {
             candidates::PathCheck::Blocked => false,
             candidates::PathCheck::Certified => true,
             // The strategy found the floor seen when it planned; what is seen stays seen.
             candidates::PathCheck::Unproven => self.config.path_rule == PathRule::CertifiedOrSeen,
-        };
-        (passes && mv.is_valid()).then(|| {
-            decision.mv = mv;
-            decision.leg = strategy::Leg::Drive;
-            decision
-        })
+        }
     }
 }
+
+/// The rest of a decided move executed in legs (see [`Explorer::next_move`]).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+struct PendingMove {
+    /// The decision, handed out again with each leg.
+    decision: Decision,
+    /// The robot pose the decision aims at (map frame).
+    target: Pose,
+    /// Legs handed out so far after the first.
+    legs: usize,
+}
+
+/// Most legs after the first one decision is executed in (a correction could otherwise keep
+/// moving the goal).
+pub const MAX_LEGS: usize = 8;
+
+/// A leg's target this close counts as reached, metres: what is left is only the turn.
+const ARRIVED_M: f64 = 0.02;
 
 /// `c`, raised where needed so that no direction has a variance below `floor` (the smallest
 /// eigenvalue lifted to `floor`, the others unchanged or more).

@@ -81,17 +81,19 @@ pub struct Decision {
     pub leg: Leg,
 }
 
-/// A part of a decided move.
+/// A part of a decided move (see [`super::Explorer::next_move`]).
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Leg {
     /// The whole move: rotate, drive, turn, then the view.
     #[default]
     Whole,
-    /// Only the rotation towards the target, then a view that corrects the heading.
-    Look,
-    /// The drive to the target from the corrected pose, and the turn to the view heading.
-    Drive,
+    /// The first leg of a move executed in legs (a rotation to look before driving, or the
+    /// first step of a large turn), then a view that corrects the pose.
+    First,
+    /// A later leg of the same decision, planned from the corrected pose: another step of
+    /// rotation, or the drive (and what is left of the turn).
+    Continued,
 }
 
 impl Leg {
@@ -104,8 +106,8 @@ impl Leg {
     pub fn name(self) -> &'static str {
         match self {
             Leg::Whole => "whole",
-            Leg::Look => "look",
-            Leg::Drive => "drive",
+            Leg::First => "first",
+            Leg::Continued => "continued",
         }
     }
 }

@@ -167,3 +167,36 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
     assert_eq!(s.moves, strategy_moves.len() - continued);
     assert!(s.area_seen_pct > 95.0, "{}", s.area_seen_pct);
 }
+
+/// 5 % odometry noise, the sweep's worst level, on the two runs that were lost before the
+/// robot turned in steps with a view after each (basic, seed 2: 4.0 m off with a collision;
+/// hidden-room, seed 2: 0.5 m off with a collision): no collision, the pose kept, the map
+/// near the real corners (26 and 24).
+#[test]
+fn five_percent_odometry_noise_keeps_the_robot_found() {
+    let summaries: Vec<_> = std::thread::scope(|scope| {
+        let handles: Vec<_> = ["basic", "hidden-room"]
+            .map(|scene| scope.spawn(move || noisy(scene, 0.0, 0.0, 0.05, 2)))
+            .into_iter()
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("run"))
+            .collect()
+    });
+    for s in &summaries {
+        println!(
+            "{}: area {:.1} %, {} collisions, {} features, final pose error {:.3} m",
+            s.scene, s.area_seen_pct, s.collisions, s.features, s.final_pose_error_m
+        );
+        assert_eq!(s.collisions, 0, "{}: {} collisions", s.scene, s.collisions);
+        assert!(
+            s.final_pose_error_m < 0.3,
+            "{}: {}",
+            s.scene,
+            s.final_pose_error_m
+        );
+        assert!(s.features < 50, "{}: {} features", s.scene, s.features);
+        assert!(s.area_seen_pct > 95.0, "{}: {}", s.scene, s.area_seen_pct);
+    }
+}

@@ -37,6 +37,15 @@ use vantage_geometry::Vec2;
 /// Around the start of a path, samples this many radii from the robot's centre are trusted.
 pub const START_SLACK: f64 = 1.25;
 
+/// The margin a point `p` keeps from a side that is a line of sight from `origin`: a corner
+/// seen a little off swings that line about the camera by up to 2σ of its bearing
+/// (`per_m`), so the margin grows with the distance from the camera, a wedge (`basic`, 5 cm
+/// and 0.8°, seed 4 at 2 %: a line grazing the long wall's end let the robot into it twice).
+fn sight_wedge_m(per_m: f64, origin: Vec2, p: Vec2) -> f64 {
+    let m = per_m * (p - origin).length();
+    if m.is_finite() { m } else { 0.0 }
+}
+
 /// The band around lines of sight stops this short of the corner seen, metres.
 pub const SIGHT_END_CLEARANCE_M: f64 = 0.2;
 
@@ -303,10 +312,16 @@ impl FreeSpace {
         let sides: Vec<vantage_geometry::Segment> = (0..k)
             .map(|i| vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]))
             .collect();
+        let per_m = self.corner_side_margin_per_m;
+        let origin = poly[0];
         self.for_cells_in_box(lo, hi, |c| {
             vantage_geometry::polygon_contains(poly, c)
                 && sides.iter().enumerate().all(|(i, s)| {
-                    let m = if i == 2 { corner_margin } else { margin };
+                    let m = if i == 2 {
+                        corner_margin
+                    } else {
+                        margin + sight_wedge_m(per_m, origin, c)
+                    };
                     vantage_geometry::distance_point_segment(c, s) >= m
                 })
         });
@@ -353,15 +368,13 @@ impl FreeSpace {
         let region = Region::new(poly.clone());
         let k = poly.len();
         // Sides 1..k-1 join two corners (the camera is poly[0]).
-        let corner_margins: Vec<f64> = (0..k)
+        let corner_margins: Vec<Option<f64>> = (0..k)
             .map(|i| {
-                if i >= 1 && i + 1 < k {
-                    margin + self.corner_margin_m(camera, poly[i], poly[i + 1])
-                } else {
-                    margin
-                }
+                (i >= 1 && i + 1 < k)
+                    .then(|| margin + self.corner_margin_m(camera, poly[i], poly[(i + 1) % k]))
             })
             .collect();
+        let per_m = self.corner_side_margin_per_m;
         let band = self.cell_m;
         let sights: Vec<vantage_geometry::Segment> = fan
             .iter()
@@ -380,7 +393,9 @@ impl FreeSpace {
             let in_fan = region.contains(c)
                 && (0..k).all(|i| {
                     let s = vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]);
-                    vantage_geometry::distance_point_segment(c, &s) >= corner_margins[i]
+                    let m = corner_margins[i]
+                        .unwrap_or_else(|| margin + sight_wedge_m(per_m, camera, c));
+                    vantage_geometry::distance_point_segment(c, &s) >= m
                 });
             // A line of sight is free itself; the band of one cell around it closes the
             // slivers between the fans of consecutive views (their cameras differ by the

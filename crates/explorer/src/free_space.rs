@@ -573,6 +573,25 @@ mod tests {
     }
 
     #[test]
+    fn lines_of_sight_keep_a_wedge_under_bearing_noise() {
+        // A fan from a camera at (−4, 0) between a corner 4 m east and one up to the
+        // north-east. Near the line of sight to the east corner, the floor far from the camera
+        // is given up (the line may swing 2 σ_b · d about the camera) but the floor near it
+        // is kept.
+        let camera = Vec2::new(-4.0, 0.0);
+        let (east, north_east) = (Vec2::new(0.0, 0.0), Vec2::new(2.0, 4.0));
+        let inside = |d_m: f64| camera + Vec2::new(d_m, 0.12);
+        let free = |per_m: f64, d_m: f64| {
+            let mut f = FreeSpace::new(&region(), 0.05, 0.0).with_corner_side_margin_per_m(per_m);
+            f.add_view(camera, &[east, north_east]);
+            f.is_free(inside(d_m))
+        };
+        assert!(free(0.0, 3.0) && free(0.0, 1.0));
+        assert!(!free(0.05, 3.0), "0.15 m of wedge at 3 m");
+        assert!(free(0.05, 1.0), "0.05 m of wedge at 1 m");
+    }
+
+    #[test]
     fn fan_between_adjacent_corners_is_free() {
         let mut f = FreeSpace::new(&region(), 0.05, 0.0);
         f.add_view(Vec2::ZERO, &[Vec2::new(4.0, -1.0), Vec2::new(4.0, 1.0)]);

@@ -103,7 +103,8 @@ impl Default for RunSettings {
 /// overrides this.
 ///
 /// And the certificate keeps a cell's diagonal from every side joining two corners
-/// ([`FreeSpace::with_corner_side_margin`]): such a side may be a wall the vision map lacks.
+/// ([`FreeSpace::with_corner_side_margin`]): such a side may be a wall the vision map lacks;
+/// and it pulls every corner a tenth of its range towards the camera ([`VISION_DEPTH_SHRINK`]).
 ///
 /// [`FreeSpace::with_corner_side_margin`]: vantage_explorer::free_space::FreeSpace::with_corner_side_margin
 ///
@@ -116,7 +117,18 @@ pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
     explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
     explorer.free_corner_side_margin_m =
         vantage_explorer::exploration::FREE_CELL_M * std::f64::consts::SQRT_2;
+    explorer.free_depth_shrink_fraction = VISION_DEPTH_SHRINK;
 }
+
+/// Share of its range by which the vision sensor's corners are pulled towards the camera
+/// before they certify free floor ([`FreeSpace::with_depth_shrink`]): a triangulated corner's
+/// depth error grows with its range, and one placed too deep carried the certificate past
+/// its wall (`basic:2`, `basic:3`, `basic:4`: one collision each). Measured with 0.1 on the
+/// seven `basic` layouts, `hidden-room` and `complex` (`--max-moves 200`): 0 collisions;
+/// with 0.05, `basic` itself collided once.
+///
+/// [`FreeSpace::with_depth_shrink`]: vantage_explorer::free_space::FreeSpace::with_depth_shrink
+pub const VISION_DEPTH_SHRINK: f64 = 0.1;
 
 /// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's
 /// beliefs. Odometry noise becomes its

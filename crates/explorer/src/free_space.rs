@@ -80,6 +80,10 @@ pub struct FreeSpace {
     /// [`FreeSpace::with_corner_side_margin_per_m`]). Default 0.
     #[serde(default)]
     corner_side_margin_per_m: f64,
+    /// Share of its range by which every corner is pulled towards the camera before it
+    /// certifies anything (see [`FreeSpace::with_depth_shrink`]). Default 0.
+    #[serde(default)]
+    depth_shrink_fraction: f64,
     /// The views of the current in-place turn (see the panorama lemma).
     #[serde(default)]
     station: Station,
@@ -140,6 +144,7 @@ impl FreeSpace {
             shrink_m,
             corner_side_margin_m: 0.0,
             corner_side_margin_per_m: 0.0,
+            depth_shrink_fraction: 0.0,
             station: Station::default(),
         }
     }
@@ -182,6 +187,21 @@ impl FreeSpace {
         self
     }
 
+    /// Pulls every corner a view reports towards its camera by `fraction` of its range before
+    /// it certifies anything.
+    ///
+    /// Why: a sensor that triangulates its corners (the vision sensor) places them with a
+    /// depth error that grows with the range, and a corner placed too deep carries the
+    /// certificate past the wall it ends.
+    pub fn with_depth_shrink(mut self, fraction: f64) -> Self {
+        self.depth_shrink_fraction = if fraction.is_finite() {
+            fraction.clamp(0.0, 0.5)
+        } else {
+            0.0
+        };
+        self
+    }
+
     /// The corner-side margin of the side `a`–`b` seen from `origin`, metres.
     fn corner_margin_m(&self, origin: Vec2, a: Vec2, b: Vec2) -> f64 {
         let far_m = (a - origin).length().max((b - origin).length());
@@ -193,6 +213,12 @@ impl FreeSpace {
     /// current station (the views since the robot's centre last moved): see the panorama
     /// lemma in the module docs.
     pub fn add_station_view(&mut self, view: StationView, corners: &[Vec2]) {
+        let keep = 1.0 - self.depth_shrink_fraction;
+        let shrunk: Vec<Vec2> = corners
+            .iter()
+            .map(|c| view.camera + (*c - view.camera) * keep)
+            .collect();
+        let corners = &shrunk[..];
         self.add_view(view.camera, corners);
         if !view.robot.is_finite() || !view.camera.is_finite() || !view.heading_rad.is_finite() {
             return;
@@ -589,6 +615,42 @@ mod tests {
         assert!(free(0.0, 3.0) && free(0.0, 1.0));
         assert!(!free(0.05, 3.0), "0.15 m of wedge at 3 m");
         assert!(free(0.05, 1.0), "0.05 m of wedge at 1 m");
+    }
+
+    #[test]
+    fn depth_shrink_keeps_corners_placed_too_deep_from_closing_over_a_wall() {
+        // A wall from (0, −1) to (0, 1) seen from 3 m on either side, its two ends placed
+        // 10 % too deep by a triangulating sensor (behind the wall from each camera).
+        let crossing = |fraction: f64| {
+            let mut f = FreeSpace::new(&region(), 0.05, 0.0)
+                .with_corner_side_margin(0.05 * std::f64::consts::SQRT_2)
+                .with_depth_shrink(fraction);
+            for camera in [Vec2::new(-3.0, 0.0), Vec2::new(3.0, 0.0)] {
+                let deep = |c: Vec2| camera + (c - camera) * 1.1;
+                let view = StationView {
+                    robot: camera,
+                    camera,
+                    heading_rad: if camera.x < 0.0 {
+                        0.0
+                    } else {
+                        std::f64::consts::PI
+                    },
+                    fov_rad: 1.0,
+                    range_m: 8.0,
+                    body_radius_m: 0.2,
+                };
+                f.add_station_view(
+                    view,
+                    &[deep(Vec2::new(0.0, -1.0)), deep(Vec2::new(0.0, 1.0))],
+                );
+            }
+            f.path_is_free(Vec2::new(-0.5, 0.0), Vec2::new(0.5, 0.0), 0.05)
+        };
+        assert!(
+            crossing(0.0),
+            "corners too deep close the union over the wall"
+        );
+        assert!(!crossing(0.1));
     }
 
     #[test]

@@ -62,6 +62,9 @@ pub struct ExplorerConfig {
     /// Growth of that margin per metre of range
     /// ([`FreeSpace::with_corner_side_margin_per_m`]). Default 0 (exact bearings).
     pub free_corner_side_margin_per_m: f64,
+    /// Share of its range by which the free-space certificate pulls every corner towards the
+    /// camera ([`FreeSpace::with_depth_shrink`]). Default 0 (the corner sensor's ranges).
+    pub free_depth_shrink_fraction: f64,
     /// Rotation before a drive above which a robot that doubts its odometry turns, looks and
     /// corrects its heading before it drives (see [`Explorer::next_move`]), radians. Default
     /// 0.1 (≈ 6°); infinity never splits a move. No effect with perfect odometry.
@@ -140,6 +143,7 @@ impl Default for ExplorerConfig {
             path_rule: PathRule::CertifiedOrSeen,
             free_corner_side_margin_m: 0.0,
             free_corner_side_margin_per_m: 0.0,
+            free_depth_shrink_fraction: 0.0,
             look_before_drive_rad: 0.1,
             rotation_step_rad: std::f64::consts::FRAC_PI_4,
         }
@@ -208,7 +212,8 @@ impl Explorer {
     pub fn new(config: ExplorerConfig, region: Region, start: Pose) -> Self {
         let mut free = FreeSpace::new(&region, FREE_CELL_M, 0.0)
             .with_corner_side_margin(config.free_corner_side_margin_m)
-            .with_corner_side_margin_per_m(config.free_corner_side_margin_per_m);
+            .with_corner_side_margin_per_m(config.free_corner_side_margin_per_m)
+            .with_depth_shrink(config.free_depth_shrink_fraction);
         free.add_disc_path(start.position, start.position, config.robot.radius_m);
         Self {
             config,

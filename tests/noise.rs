@@ -60,9 +60,9 @@ fn corner_noise_alone_keeps_the_map_and_never_corrects() {
 /// 2 % odometry noise in `basic`, on seeds the sweep (seeds 1 and 2) never ran: no collision,
 /// the pose kept to within a fraction of the robot's radius, the map near the 26 real corners
 /// instead of the hundreds of duplicates a runaway drift makes (before the pose update from
-/// one corner up, seed 1 ended 4.3 m off with 159 features and 2 collisions). Harder cases
-/// still fail — hidden-room at 5 % with 3 cm corner noise, seed 4, ends 1.3 m off with a
-/// collision — and are reported in docs/reliability.md, not tested here.
+/// one corner up, seed 1 ended 4.3 m off with 159 features and 2 collisions). What still
+/// fails (3 collisions in the 64-run sweep, all at `basic`'s long wall with corner noise) is
+/// reported in docs/reliability.md, not tested here.
 #[test]
 fn two_percent_odometry_noise_does_not_collide_or_run_away() {
     let summaries: Vec<_> = std::thread::scope(|scope| {

@@ -46,7 +46,9 @@ fn the_issue_8_case_no_longer_collides() {
     assert_eq!(s.collisions, 0, "{s:?}");
     assert!(s.pose_corrections > 0, "{s:?}");
     assert!(s.final_pose_error_m < 0.1, "{s:?}");
-    assert!(s.area_seen_pct > 95.0, "{s:?}");
+    // It explores well beyond the initial scan (~75 %). The certificate's margins for a
+    // 0.5° bearing σ (session 5) cost this run coverage: 100 % → 90.2 %, converged.
+    assert!(s.area_seen_pct > 85.0, "{s:?}");
 }
 
 #[test]

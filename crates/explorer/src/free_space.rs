@@ -46,6 +46,10 @@ fn sight_wedge_m(per_m: f64, origin: Vec2, p: Vec2) -> f64 {
     if m.is_finite() { m } else { 0.0 }
 }
 
+/// Station corners this close to a polygon's corner are taken for noisy copies of it,
+/// metres.
+const COPY_M: f64 = 0.25;
+
 /// The band around lines of sight stops this short of the corner seen, metres.
 pub const SIGHT_END_CLEARANCE_M: f64 = 0.2;
 
@@ -84,6 +88,10 @@ pub struct FreeSpace {
     /// certifies anything (see [`FreeSpace::with_depth_shrink`]). Default 0.
     #[serde(default)]
     depth_shrink_fraction: f64,
+    /// The pose doubt of the view being added (see [`StationView::doubt_m`]): margin and
+    /// per-metre margin added to every side while it is certified.
+    #[serde(skip)]
+    doubt: (f64, f64),
     /// The views of the current in-place turn (see the panorama lemma).
     #[serde(default)]
     station: Station,
@@ -104,6 +112,17 @@ pub struct StationView {
     pub range_m: f64,
     /// Radius of the robot's body, metres (the body's own disc is free).
     pub body_radius_m: f64,
+    /// How far the pose the view was taken from may be off: 2σ of position, metres, and 2σ
+    /// of heading, radians (zero for a pose the robot believes exact). Every corner is
+    /// placed through that pose, so the certificate keeps these margins on top of the
+    /// sensor's: a heading 2° off places a corner 6.5 m away 0.23 m sideways, and a
+    /// station whose pose had drifted at 5 % certified the floor across `basic`'s long wall
+    /// (seed 2).
+    #[serde(default)]
+    pub doubt_m: f64,
+    /// See [`StationView::doubt_m`].
+    #[serde(default)]
+    pub doubt_rad: f64,
 }
 
 /// The views taken from one robot position and the corners they reported.
@@ -145,6 +164,7 @@ impl FreeSpace {
             corner_side_margin_m: 0.0,
             corner_side_margin_per_m: 0.0,
             depth_shrink_fraction: 0.0,
+            doubt: (0.0, 0.0),
             station: Station::default(),
         }
     }
@@ -202,10 +222,15 @@ impl FreeSpace {
         self
     }
 
+    /// The per-metre margin now: the sensor's and the current view's heading doubt.
+    fn per_m(&self) -> f64 {
+        self.corner_side_margin_per_m + self.doubt.1
+    }
+
     /// The corner-side margin of the side `a`–`b` seen from `origin`, metres.
     fn corner_margin_m(&self, origin: Vec2, a: Vec2, b: Vec2) -> f64 {
         let far_m = (a - origin).length().max((b - origin).length());
-        let m = self.corner_side_margin_m + self.corner_side_margin_per_m * far_m;
+        let m = self.corner_side_margin_m + self.doubt.0 + self.per_m() * far_m;
         if m.is_finite() { m } else { 0.0 }
     }
 
@@ -219,7 +244,10 @@ impl FreeSpace {
             .map(|c| view.camera + (*c - view.camera) * keep)
             .collect();
         let corners = &shrunk[..];
+        let finite = |v: f64| if v.is_finite() { v.max(0.0) } else { 0.0 };
+        self.doubt = (finite(view.doubt_m), finite(view.doubt_rad));
         self.add_view(view.camera, corners);
+        self.doubt = (0.0, 0.0);
         if !view.robot.is_finite() || !view.camera.is_finite() || !view.heading_rad.is_finite() {
             return;
         }
@@ -299,15 +327,46 @@ impl FreeSpace {
             let holds_a_corner = self.station.corners.iter().enumerate().any(|(k, (c, _))| {
                 k != ia && k != ib && vantage_geometry::polygon_contains(&poly, *c)
             });
-            if holds_a_corner {
+            if holds_a_corner || self.near_corner_at_the_edge(o, a, b, ta, gap) {
                 continue;
             }
             self.station.done.insert(key);
-            polygons.push(poly);
+            let (wa, wb) = (&self.station.views[va], &self.station.views[vb]);
+            let doubt = (wa.doubt_m.max(wb.doubt_m), wa.doubt_rad.max(wb.doubt_rad));
+            polygons.push((poly, doubt));
         }
-        for poly in polygons {
+        for (poly, doubt) in polygons {
+            let finite = |v: f64| if v.is_finite() { v.max(0.0) } else { 0.0 };
+            self.doubt = (finite(doubt.0), finite(doubt.1));
             self.add_polygon(&poly);
+            self.doubt = (0.0, 0.0);
         }
+    }
+
+    /// With noisy bearings, true when a station corner nearer than the farther of `a` and `b`
+    /// lies within 3σ of bearing outside the wedge from `a` (bearing `ta` about `o`) over
+    /// `gap` to `b`, and is no copy of either.
+    ///
+    /// Why: two corners at nearly one bearing — a wall's end and a room corner seen just past
+    /// it — can swap their order under bearing noise; the far one is then paired with the next
+    /// corner round, and the triangle spans the wall the near one ends (`basic`, 5 cm and
+    /// 0.8°, 1 %, seed 2: a station 3.2 m from the long wall certified the floor across it,
+    /// and a later drive met it). The exact test of the polygon misses the near corner, which
+    /// lies just outside.
+    fn near_corner_at_the_edge(&self, o: Vec2, a: Vec2, b: Vec2, ta: f64, gap: f64) -> bool {
+        let slack = 1.5 * self.per_m();
+        if slack.is_nan() || slack <= 0.0 {
+            return false;
+        }
+        let far_m = (a - o).length().max((b - o).length());
+        self.station.corners.iter().any(|(c, _)| {
+            let d = *c - o;
+            let off = vantage_geometry::wrap_angle_positive(d.y.atan2(d.x) - ta + slack);
+            (*c - a).length() > COPY_M
+                && (*c - b).length() > COPY_M
+                && d.length() < far_m
+                && off <= gap + 2.0 * slack
+        })
     }
 
     /// True when every sample of the triangle (o, a, b) outside the robot's body lies in the
@@ -338,7 +397,7 @@ impl FreeSpace {
         let sides: Vec<vantage_geometry::Segment> = (0..k)
             .map(|i| vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]))
             .collect();
-        let per_m = self.corner_side_margin_per_m;
+        let per_m = self.per_m();
         let origin = poly[0];
         self.for_cells_in_box(lo, hi, |c| {
             vantage_geometry::polygon_contains(poly, c)
@@ -400,7 +459,7 @@ impl FreeSpace {
                     .then(|| margin + self.corner_margin_m(camera, poly[i], poly[(i + 1) % k]))
             })
             .collect();
-        let per_m = self.corner_side_margin_per_m;
+        let per_m = self.per_m();
         let band = self.cell_m;
         let sights: Vec<vantage_geometry::Segment> = fan
             .iter()
@@ -414,7 +473,7 @@ impl FreeSpace {
                 })
             })
             .collect();
-        let exact_bearings = self.corner_side_margin_per_m == 0.0;
+        let exact_bearings = self.per_m() == 0.0;
         self.for_cells_in_box(lo - Vec2::splat(band), hi + Vec2::splat(band), |c| {
             let in_fan = region.contains(c)
                 && (0..k).all(|i| {
@@ -638,6 +697,8 @@ mod tests {
                     fov_rad: 1.0,
                     range_m: 8.0,
                     body_radius_m: 0.2,
+                    doubt_m: 0.0,
+                    doubt_rad: 0.0,
                 };
                 f.add_station_view(
                     view,
@@ -651,6 +712,39 @@ mod tests {
             "corners too deep close the union over the wall"
         );
         assert!(!crossing(0.1));
+    }
+
+    #[test]
+    fn a_doubted_pose_widens_the_margins() {
+        // The wall from (0, −1) to (0, 1) seen from 4 m on either side by poses 2° off in
+        // heading, which places both ends 14 cm towards the far side: believed exact, the two
+        // certificates meet on the wall; with the pose's 2σ of heading doubt, they do not.
+        let crossing = |doubt_rad: f64| {
+            let mut f = FreeSpace::new(&region(), 0.05, 0.0)
+                .with_corner_side_margin(0.05 * std::f64::consts::SQRT_2);
+            let shift = 4.0 * 2f64.to_radians();
+            for (x, heading_rad, side) in [(-4.0, 0.0, 1.0), (4.0, std::f64::consts::PI, -1.0)] {
+                let camera = Vec2::new(x, 0.0);
+                let view = StationView {
+                    robot: camera,
+                    camera,
+                    heading_rad,
+                    fov_rad: 1.0,
+                    range_m: 8.0,
+                    body_radius_m: 0.2,
+                    doubt_m: 0.0,
+                    doubt_rad,
+                };
+                let ends = [Vec2::new(side * shift, -1.0), Vec2::new(side * shift, 1.0)];
+                f.add_station_view(view, &ends);
+            }
+            f.path_is_free(Vec2::new(-0.5, 0.0), Vec2::new(0.5, 0.0), 0.05)
+        };
+        assert!(
+            crossing(0.0),
+            "believed exact, the union closes over the wall"
+        );
+        assert!(!crossing(2.0 * 1f64.to_radians()));
     }
 
     #[test]
@@ -678,6 +772,8 @@ mod tests {
                 fov_rad: 60f64.to_radians(),
                 range_m: 6.0,
                 body_radius_m: 0.25,
+                doubt_m: 0.0,
+                doubt_rad: 0.0,
             };
             f.add_station_view(view, &in_view(camera, heading_rad, corners));
         }

@@ -426,6 +426,8 @@ impl Explorer {
             .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
             .map(|c| camera.transform_point(c.point_in_camera()))
             .collect();
+        let doubt = (!self.config.odometry.is_perfect()).then_some(self.uncertainty);
+        let pose_doubt = doubt.unwrap_or_default();
         self.free.add_station_view(
             crate::free_space::StationView {
                 robot: self.robot_estimate.position,
@@ -434,11 +436,12 @@ impl Explorer {
                 fov_rad: self.config.robot.fov_rad,
                 range_m: self.config.robot.range_m,
                 body_radius_m: self.config.robot.radius_m,
+                doubt_m: 2.0 * pose_doubt.position_sigma_m,
+                doubt_rad: 2.0 * pose_doubt.heading_sigma_rad,
             },
             &in_world,
         );
         let sigma2 = self.config.observation_sigma_m.powi(2);
-        let doubt = (!self.config.odometry.is_perfect()).then_some(self.uncertainty);
         let observations: Vec<FeatureObservation> = in_world
             .into_iter()
             .filter(|p| self.region.accepts_feature(*p))
@@ -453,7 +456,6 @@ impl Explorer {
             .collect();
         self.views.push(camera);
         // A sight line is off sideways by the heading doubt and the bearing's own error alike.
-        let pose_doubt = doubt.unwrap_or_default();
         let sight_doubt = PoseUncertainty {
             position_sigma_m: pose_doubt.position_sigma_m,
             heading_sigma_rad: pose_doubt

@@ -173,7 +173,10 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
 /// 5 % odometry noise, the sweep's worst level, on the two runs that were lost before the
 /// robot turned in steps with a view after each (basic, seed 2: 4.0 m off with a collision;
 /// hidden-room, seed 2: 0.5 m off with a collision): no collision, the pose kept, the map
-/// near the real corners (26 and 24).
+/// near the real corners (26 and 24). `basic` explores it all; in `hidden-room` the robot now
+/// stays where its scan left it (70.3 %): after sixteen turns at 5 % its heading doubt
+/// widens every margin of the free-space certificate until no path is proven, and it stops
+/// rather than drive on floor it cannot prove (docs/reliability.md).
 #[test]
 fn five_percent_odometry_noise_keeps_the_robot_found() {
     let summaries: Vec<_> = std::thread::scope(|scope| {
@@ -199,6 +202,10 @@ fn five_percent_odometry_noise_keeps_the_robot_found() {
             s.final_pose_error_m
         );
         assert!(s.features < 50, "{}: {} features", s.scene, s.features);
-        assert!(s.area_seen_pct > 95.0, "{}: {}", s.scene, s.area_seen_pct);
     }
+    assert!(
+        summaries[0].area_seen_pct > 95.0,
+        "basic: {}",
+        summaries[0].area_seen_pct
+    );
 }

@@ -39,6 +39,19 @@ fn noisy(
     run(&spec, strategy.as_mut(), |_| {}).expect("run").summary
 }
 
+/// The runs `jobs` make, each on its own thread, in order.
+fn in_parallel<const N: usize>(
+    jobs: [impl FnOnce() -> vantage::run::Summary + Send; N],
+) -> Vec<vantage::run::Summary> {
+    std::thread::scope(|scope| {
+        let handles: Vec<_> = jobs.into_iter().map(|job| scope.spawn(job)).collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("run"))
+            .collect()
+    })
+}
+
 #[test]
 fn the_issue_8_case_no_longer_collides() {
     // Before: 1 collision and 57 features (26 real corners).
@@ -67,16 +80,7 @@ fn corner_noise_alone_keeps_the_map_and_never_corrects() {
 /// reported in docs/reliability.md, not tested here.
 #[test]
 fn two_percent_odometry_noise_does_not_collide_or_run_away() {
-    let summaries: Vec<_> = std::thread::scope(|scope| {
-        let handles: Vec<_> = [3, 4]
-            .map(|seed| scope.spawn(move || noisy("basic", 0.0, 0.0, 0.02, seed)))
-            .into_iter()
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().expect("run"))
-            .collect()
-    });
+    let summaries = in_parallel([3, 4].map(|seed| move || noisy("basic", 0.0, 0.0, 0.02, seed)));
     for s in &summaries {
         println!(
             "seed {}: area {:.1} %, {} collisions, {} features, final pose error {:.3} m, {} corrections",
@@ -179,16 +183,8 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
 /// rather than drive on floor it cannot prove (docs/reliability.md).
 #[test]
 fn five_percent_odometry_noise_keeps_the_robot_found() {
-    let summaries: Vec<_> = std::thread::scope(|scope| {
-        let handles: Vec<_> = ["basic", "hidden-room"]
-            .map(|scene| scope.spawn(move || noisy(scene, 0.0, 0.0, 0.05, 2)))
-            .into_iter()
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| h.join().expect("run"))
-            .collect()
-    });
+    let summaries =
+        in_parallel(["basic", "hidden-room"].map(|scene| move || noisy(scene, 0.0, 0.0, 0.05, 2)));
     for s in &summaries {
         println!(
             "{}: area {:.1} %, {} collisions, {} features, final pose error {:.3} m",

@@ -42,8 +42,36 @@ pub const START_SLACK: f64 = 1.25;
 /// (`per_m`), so the margin grows with the distance from the camera, a wedge (`basic`, 5 cm
 /// and 0.8°, seed 4 at 2 %: a line grazing the long wall's end let the robot into it twice).
 fn sight_wedge_m(per_m: f64, origin: Vec2, p: Vec2) -> f64 {
-    let m = per_m * (p - origin).length();
-    if m.is_finite() { m } else { 0.0 }
+    non_negative(per_m * (p - origin).length())
+}
+
+/// `v` if it is a finite non-negative number, else 0: settings and doubts from outside.
+fn non_negative(v: f64) -> f64 {
+    if v.is_finite() { v.max(0.0) } else { 0.0 }
+}
+
+/// Extra margins for the pose doubt of the views a polygon comes from (see
+/// [`StationView::doubt_m`]): metres on every side, and radians (metres per metre) on the
+/// range-growing part. Zero for the single-view lemma called directly ([`FreeSpace::add_view`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct Doubt {
+    margin_m: f64,
+    per_m: f64,
+}
+
+impl Doubt {
+    fn of(views: &[&StationView]) -> Self {
+        Self {
+            margin_m: views
+                .iter()
+                .map(|v| non_negative(v.doubt_m))
+                .fold(0.0, f64::max),
+            per_m: views
+                .iter()
+                .map(|v| non_negative(v.doubt_rad))
+                .fold(0.0, f64::max),
+        }
+    }
 }
 
 /// Station corners this close to a polygon's corner are taken for noisy copies of it,
@@ -88,10 +116,6 @@ pub struct FreeSpace {
     /// certifies anything (see [`FreeSpace::with_depth_shrink`]). Default 0.
     #[serde(default)]
     depth_shrink_fraction: f64,
-    /// The pose doubt of the view being added (see [`StationView::doubt_m`]): margin and
-    /// per-metre margin added to every side while it is certified.
-    #[serde(skip)]
-    doubt: (f64, f64),
     /// The views of the current in-place turn (see the panorama lemma).
     #[serde(default)]
     station: Station,
@@ -164,7 +188,6 @@ impl FreeSpace {
             corner_side_margin_m: 0.0,
             corner_side_margin_per_m: 0.0,
             depth_shrink_fraction: 0.0,
-            doubt: (0.0, 0.0),
             station: Station::default(),
         }
     }
@@ -182,11 +205,7 @@ impl FreeSpace {
     /// leaves every cell the side touches uncertified (any point of a cell is within its
     /// diagonal of any other).
     pub fn with_corner_side_margin(mut self, margin_m: f64) -> Self {
-        self.corner_side_margin_m = if margin_m.is_finite() {
-            margin_m.max(0.0)
-        } else {
-            0.0
-        };
+        self.corner_side_margin_m = non_negative(margin_m);
         self
     }
 
@@ -199,11 +218,7 @@ impl FreeSpace {
     /// wall meet on it (a collision at move 143 of seed 2 at 2 % odometry noise, with the pose
     /// right to 4 cm). With `2 σ_b`, the margin covers two such σ at every distance.
     pub fn with_corner_side_margin_per_m(mut self, per_m: f64) -> Self {
-        self.corner_side_margin_per_m = if per_m.is_finite() {
-            per_m.max(0.0)
-        } else {
-            0.0
-        };
+        self.corner_side_margin_per_m = non_negative(per_m);
         self
     }
 
@@ -214,24 +229,19 @@ impl FreeSpace {
     /// depth error that grows with the range, and a corner placed too deep carries the
     /// certificate past the wall it ends.
     pub fn with_depth_shrink(mut self, fraction: f64) -> Self {
-        self.depth_shrink_fraction = if fraction.is_finite() {
-            fraction.clamp(0.0, 0.5)
-        } else {
-            0.0
-        };
+        self.depth_shrink_fraction = non_negative(fraction).min(0.5);
         self
     }
 
-    /// The per-metre margin now: the sensor's and the current view's heading doubt.
-    fn per_m(&self) -> f64 {
-        self.corner_side_margin_per_m + self.doubt.1
+    /// The per-metre margin: the sensor's bearing and the views' heading doubt.
+    fn per_m(&self, doubt: Doubt) -> f64 {
+        self.corner_side_margin_per_m + doubt.per_m
     }
 
     /// The corner-side margin of the side `a`–`b` seen from `origin`, metres.
-    fn corner_margin_m(&self, origin: Vec2, a: Vec2, b: Vec2) -> f64 {
+    fn corner_margin_m(&self, doubt: Doubt, origin: Vec2, a: Vec2, b: Vec2) -> f64 {
         let far_m = (a - origin).length().max((b - origin).length());
-        let m = self.corner_side_margin_m + self.doubt.0 + self.per_m() * far_m;
-        if m.is_finite() { m } else { 0.0 }
+        non_negative(self.corner_side_margin_m + doubt.margin_m + self.per_m(doubt) * far_m)
     }
 
     /// Adds one view as [`FreeSpace::add_view`] does, and merges it into the panorama of the
@@ -244,10 +254,7 @@ impl FreeSpace {
             .map(|c| view.camera + (*c - view.camera) * keep)
             .collect();
         let corners = &shrunk[..];
-        let finite = |v: f64| if v.is_finite() { v.max(0.0) } else { 0.0 };
-        self.doubt = (finite(view.doubt_m), finite(view.doubt_rad));
-        self.add_view(view.camera, corners);
-        self.doubt = (0.0, 0.0);
+        self.add_view_doubted(view.camera, corners, Doubt::of(&[&view]));
         if !view.robot.is_finite() || !view.camera.is_finite() || !view.heading_rad.is_finite() {
             return;
         }
@@ -331,15 +338,11 @@ impl FreeSpace {
                 continue;
             }
             self.station.done.insert(key);
-            let (wa, wb) = (&self.station.views[va], &self.station.views[vb]);
-            let doubt = (wa.doubt_m.max(wb.doubt_m), wa.doubt_rad.max(wb.doubt_rad));
+            let doubt = Doubt::of(&[&self.station.views[va], &self.station.views[vb]]);
             polygons.push((poly, doubt));
         }
         for (poly, doubt) in polygons {
-            let finite = |v: f64| if v.is_finite() { v.max(0.0) } else { 0.0 };
-            self.doubt = (finite(doubt.0), finite(doubt.1));
-            self.add_polygon(&poly);
-            self.doubt = (0.0, 0.0);
+            self.add_polygon(&poly, doubt);
         }
     }
 
@@ -352,9 +355,10 @@ impl FreeSpace {
     /// corner round, and the triangle spans the wall the near one ends (`basic`, 5 cm and
     /// 0.8°, 1 %, seed 2: a station 3.2 m from the long wall certified the floor across it,
     /// and a later drive met it). The exact test of the polygon misses the near corner, which
-    /// lies just outside.
+    /// lies just outside. Only the sensor's bearing σ counts: a heading error of the station
+    /// turns all its corners together and keeps their order.
     fn near_corner_at_the_edge(&self, o: Vec2, a: Vec2, b: Vec2, ta: f64, gap: f64) -> bool {
-        let slack = 1.5 * self.per_m();
+        let slack = 1.5 * self.corner_side_margin_per_m;
         if slack.is_nan() || slack <= 0.0 {
             return false;
         }
@@ -386,10 +390,10 @@ impl FreeSpace {
     /// Marks the lattice points inside `poly` (at least the shrink margin from its sides; the
     /// corner side a–b of a panorama polygon (o, c_i, a, b, c_j), its third side, also keeps the
     /// corner-side margin).
-    fn add_polygon(&mut self, poly: &[Vec2]) {
+    fn add_polygon(&mut self, poly: &[Vec2], doubt: Doubt) {
         let margin = self.shrink_m;
         let corner_margin = match poly {
-            [o, _, a, b, ..] => margin + self.corner_margin_m(*o, *a, *b),
+            [o, _, a, b, ..] => margin + self.corner_margin_m(doubt, *o, *a, *b),
             _ => margin + self.corner_side_margin_m,
         };
         let (lo, hi) = vantage_geometry::bounding_box(poly.iter());
@@ -397,7 +401,7 @@ impl FreeSpace {
         let sides: Vec<vantage_geometry::Segment> = (0..k)
             .map(|i| vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]))
             .collect();
-        let per_m = self.per_m();
+        let per_m = self.per_m(doubt);
         let origin = poly[0];
         self.for_cells_in_box(lo, hi, |c| {
             vantage_geometry::polygon_contains(poly, c)
@@ -415,6 +419,11 @@ impl FreeSpace {
     /// Adds the fan triangles of one view: the camera position and every corner it reported,
     /// in world coordinates (all of them, also those outside the region).
     pub fn add_view(&mut self, camera: Vec2, corners: &[Vec2]) {
+        self.add_view_doubted(camera, corners, Doubt::default());
+    }
+
+    /// [`FreeSpace::add_view`] from a pose doubted by `doubt`.
+    fn add_view_doubted(&mut self, camera: Vec2, corners: &[Vec2], doubt: Doubt) {
         let mut by_bearing: Vec<(f64, Vec2)> = corners
             .iter()
             .filter(|c| c.is_finite() && (**c - camera).length() > 1e-6)
@@ -438,13 +447,13 @@ impl FreeSpace {
             .map(|(i, _)| i)
             .unwrap_or(n - 1);
         let fan: Vec<Vec2> = (0..n).map(|k| by_bearing[(widest + 1 + k) % n].1).collect();
-        self.add_fan(camera, &fan);
+        self.add_fan(camera, &fan, doubt);
     }
 
     /// Marks the cells wholly inside the fan polygon (camera, f_1, …, f_k): the union of the
     /// fan triangles of adjacent corners, so cells straddling the lines of sight inside it
     /// count too.
-    fn add_fan(&mut self, camera: Vec2, fan: &[Vec2]) {
+    fn add_fan(&mut self, camera: Vec2, fan: &[Vec2], doubt: Doubt) {
         let mut poly = Vec::with_capacity(fan.len() + 1);
         poly.push(camera);
         poly.extend_from_slice(fan);
@@ -455,11 +464,12 @@ impl FreeSpace {
         // Sides 1..k-1 join two corners (the camera is poly[0]).
         let corner_margins: Vec<Option<f64>> = (0..k)
             .map(|i| {
-                (i >= 1 && i + 1 < k)
-                    .then(|| margin + self.corner_margin_m(camera, poly[i], poly[(i + 1) % k]))
+                (i >= 1 && i + 1 < k).then(|| {
+                    margin + self.corner_margin_m(doubt, camera, poly[i], poly[(i + 1) % k])
+                })
             })
             .collect();
-        let per_m = self.per_m();
+        let per_m = self.per_m(doubt);
         let band = self.cell_m;
         let sights: Vec<vantage_geometry::Segment> = fan
             .iter()
@@ -473,7 +483,7 @@ impl FreeSpace {
                 })
             })
             .collect();
-        let exact_bearings = self.per_m() == 0.0;
+        let exact_bearings = per_m == 0.0;
         self.for_cells_in_box(lo - Vec2::splat(band), hi + Vec2::splat(band), |c| {
             let in_fan = region.contains(c)
                 && (0..k).all(|i| {

@@ -151,6 +151,16 @@ pub struct PoseUncertainty {
     pub heading_sigma_rad: f64,
 }
 
+impl PoseUncertainty {
+    /// The smaller of each σ of `self` and `other`.
+    pub fn least(self, other: Self) -> Self {
+        Self {
+            position_sigma_m: self.position_sigma_m.min(other.position_sigma_m),
+            heading_sigma_rad: self.heading_sigma_rad.min(other.heading_sigma_rad),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

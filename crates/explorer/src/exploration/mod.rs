@@ -21,6 +21,7 @@ use crate::free_space::FreeSpace;
 use crate::observation::CornerObservation;
 use crate::region::Region;
 use crate::robot::{Move, PoseUncertainty, RobotConfig};
+use crate::vision::features::floor_covariance;
 use crate::world_map::{FeatureObservation, MapError, MapUpdate, WorldMap, WorldMapConfig};
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2};
@@ -313,24 +314,17 @@ impl Explorer {
             .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
             .map(|c| camera.transform_point(c.point_in_camera()))
             .collect();
-        let established_ids: Vec<crate::world_map::FeatureId> = self
-            .map
-            .features()
-            .iter()
-            .filter(|f| f.seen >= 2)
-            .map(|f| f.id)
-            .collect();
         let anchor = |id| self.anchor_doubt.get(&id).copied().unwrap_or_default();
-        let established: Vec<(Vec2, crate::world_map::Covariance)> = self
+        let (established_ids, established): (Vec<crate::world_map::FeatureId>, Vec<_>) = self
             .map
             .features()
             .iter()
             .filter(|f| f.seen >= 2)
             .map(|f| {
                 let floor = anchor(f.id).position_sigma_m.powi(2);
-                (f.position, at_least_isotropic(f.covariance, floor))
+                (f.id, (f.position, floor_covariance(&f.covariance, floor)))
             })
-            .collect();
+            .unzip();
         if observed.is_empty() || established.is_empty() {
             return false;
         }
@@ -389,12 +383,7 @@ impl Explorer {
         let best_anchor = pairs
             .iter()
             .map(|&(_, j)| anchor(established_ids[j]))
-            .fold(None, |best: Option<PoseUncertainty>, a| {
-                Some(best.map_or(a, |b| PoseUncertainty {
-                    position_sigma_m: b.position_sigma_m.min(a.position_sigma_m),
-                    heading_sigma_rad: b.heading_sigma_rad.min(a.heading_sigma_rad),
-                }))
-            })
+            .reduce(PoseUncertainty::least)
             .unwrap_or_default();
         self.uncertainty = PoseUncertainty {
             position_sigma_m: update
@@ -472,8 +461,7 @@ impl Explorer {
         if let Some(now) = doubt {
             for id in &update.observed {
                 let a = self.anchor_doubt.entry(*id).or_insert(now);
-                a.position_sigma_m = a.position_sigma_m.min(now.position_sigma_m);
-                a.heading_sigma_rad = a.heading_sigma_rad.min(now.heading_sigma_rad);
+                *a = a.least(now);
             }
         }
         Ok(update)
@@ -680,19 +668,6 @@ pub const MAX_LEGS: usize = 8;
 /// A leg's target this close counts as reached, metres: what is left is only the turn.
 const ARRIVED_M: f64 = 0.02;
 
-/// `c`, raised where needed so that no direction has a variance below `floor` (the smallest
-/// eigenvalue lifted to `floor`, the others unchanged or more).
-fn at_least_isotropic(c: crate::world_map::Covariance, floor: f64) -> crate::world_map::Covariance {
-    let (a, b, d) = (c[0][0], c[0][1], c[1][1]);
-    let smallest = 0.5 * (a + d) - (0.25 * (a - d).powi(2) + b * b).sqrt();
-    let lift = floor - smallest;
-    if lift > 0.0 && lift.is_finite() {
-        [[a + lift, b], [b, d + lift]]
-    } else {
-        c
-    }
-}
-
 /// The covariance of a corner placed from a pose the robot doubts: the sensor's own variance
 /// `sigma2`, plus the position doubt in every direction, plus the heading doubt times the
 /// range across the ray. Without it a corner mapped from a drifted pose would look as certain
@@ -726,26 +701,18 @@ fn observation_covariance(
 
 #[cfg(test)]
 mod tests {
-    use super::*;
-
-    fn eigenvalues(c: &crate::world_map::Covariance) -> (f64, f64) {
-        let (a, b, d) = (c[0][0], c[0][1], c[1][1]);
-        let r = (0.25 * (a - d).powi(2) + b * b).sqrt();
-        (0.5 * (a + d) - r, 0.5 * (a + d) + r)
-    }
+    use crate::vision::features::{eigenvalues, floor_covariance};
 
     #[test]
-    fn at_least_isotropic_lifts_only_the_smallest_variance() {
+    fn an_anchor_floor_lifts_only_the_smallest_variance() {
         // An ellipse long across a ray (heading doubt), thin along it.
         let c = [[0.04, 0.015], [0.015, 0.01]];
-        let (small, large) = eigenvalues(&c);
-        let lifted = at_least_isotropic(c, 0.02);
-        let (small2, large2) = eigenvalues(&lifted);
+        let (large, small) = eigenvalues(&c);
+        let lifted = floor_covariance(&c, 0.02);
+        let (large2, small2) = eigenvalues(&lifted);
         assert!((small2 - 0.02).abs() < 1e-12, "{small} → {small2}");
-        assert!(large2 >= large, "{large} → {large2}");
-        assert!((lifted[0][1] - c[0][1]).abs() < 1e-15);
-        // Already wide enough, or a floor that is not a number: unchanged.
-        assert_eq!(at_least_isotropic(c, small * 0.5), c);
-        assert_eq!(at_least_isotropic(c, f64::NAN), c);
+        assert!(large2 >= large - 1e-12, "{large} → {large2}");
+        // Already wide enough: unchanged.
+        assert_eq!(floor_covariance(&c, small * 0.5), c);
     }
 }

@@ -36,7 +36,7 @@ fn state_after(scene_name: &str, moves: usize) -> (Explorer, ViewImprovement) {
             .expect("finite observations");
     };
     look(&robot, &mut sensor, &mut explorer);
-    let total = config.scan_views - 1 + moves;
+    let total = config.sensing.scan_views - 1 + moves;
     for _ in 0..total {
         let Ok(d) = explorer.next_move(&mut strategy) else {
             break;

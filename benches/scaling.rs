@@ -20,6 +20,7 @@ use vantage_explorer::exploration::{
 };
 use vantage_explorer::free_space::FreeSpace;
 use vantage_explorer::region::Region;
+use vantage_explorer::view_memory::ViewMemory;
 use vantage_explorer::world_map::{FeatureObservation, WorldMap};
 use vantage_geometry::{Pose, Vec2};
 use vantage_sim::Scene;
@@ -34,6 +35,7 @@ struct State {
     region: Region,
     map: WorldMap,
     free: FreeSpace,
+    memory: ViewMemory,
     views: Vec<Pose>,
     path: Vec<Pose>,
 }
@@ -64,6 +66,7 @@ fn state_with(features: usize) -> (Scene, State) {
     let mut state = State {
         config,
         free: FreeSpace::new(&region, FREE_CELL_M, 0.0),
+        memory: ViewMemory::new(config.memory, &region),
         region,
         map: WorldMap::new(config.map),
         views: Vec::new(),
@@ -76,7 +79,7 @@ fn state_with(features: usize) -> (Scene, State) {
         1,
     );
     let mut rng = ChaCha8Rng::seed_from_u64(features as u64);
-    let sigma2 = config.observation_sigma_m.powi(2);
+    let sigma2 = config.sensing.observation_sigma_m.powi(2);
     let radius = config.robot.radius_m;
     for _ in 0..20_000 {
         if state.map.features().len() >= features {
@@ -112,6 +115,9 @@ fn state_with(features: usize) -> (Scene, State) {
             .integrate(camera, config.robot.fov_rad, config.robot.range_m, &obs)
             .expect("finite observations");
     }
+    state
+        .memory
+        .update(&state.region, &state.map, &state.views, &state.config.robot);
     (scene, state)
 }
 
@@ -121,6 +127,7 @@ fn decide(state: &State, strategy: &mut ViewImprovement) -> f64 {
         region: &state.region,
         map: &state.map,
         free: &state.free,
+        memory: &state.memory,
         robot: *state.path.last().expect("a view"),
         views: &state.views,
         path: &state.path,
@@ -152,13 +159,13 @@ fn scaling(c: &mut Criterion) {
             scene.segments().len(),
             started.elapsed().as_secs_f64()
         );
-        // A strategy that has decided once on this state: its view memory is current, as in a
-        // run (the first decision rebuilds it from every view; that is timed apart).
+        // A strategy that has decided once on this state (its obstacle importance knows every
+        // side), as in a run; the state's view memory is current, as the explorer keeps it.
         let mut warm = ViewImprovement::new(Measure::Joint);
         let first = std::time::Instant::now();
         decide(&state, &mut warm);
         eprintln!(
-            "{n}: first decision (view memory built from all views) {:.0} ms",
+            "{n}: first decision {:.0} ms",
             first.elapsed().as_secs_f64() * 1e3
         );
         group.bench_with_input(BenchmarkId::from_parameter(n), &state, |b, s| {

@@ -11,8 +11,6 @@
 
 use proptest::prelude::*;
 use vantage::explorer::exploration::strategies;
-use vantage::explorer::region::Region;
-use vantage::explorer::view_memory::{ViewMemory, ViewMemoryConfig};
 use vantage::geometry::{Pose, Segment, Vec2, segments_intersect_properly};
 use vantage::run::{RunResult, RunSpec, run};
 use vantage::sim::{Scene, Wall};
@@ -104,16 +102,8 @@ fn check_run(scene: &Scene, strategy: &str, max_moves: usize, seed: u64) -> RunR
         );
     }
     vantage::explorer::fuzzing::check_map(map);
-    // The view memory the view-improvement strategies build from this map and these views.
-    let region = Region::new(scene.region.clone());
-    let memory = ViewMemory::refreshed(
-        None,
-        ViewMemoryConfig::default(),
-        &region,
-        map,
-        result.explorer.views(),
-        &spec.settings.explorer.robot,
-    );
+    // The view memory the strategies read: the explorer's own.
+    let memory = result.explorer.memory();
     for (key, hist) in memory.obstacles() {
         for angle in hist.bins.iter().flatten() {
             assert!(

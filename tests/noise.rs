@@ -2,7 +2,7 @@
 //! do not, and perfect odometry never triggers a pose correction. The full sweep is
 //! `scripts/noise-sweep.sh` (docs/reliability.md).
 
-use vantage::run::{RunSpec, run, tell_explorer_the_noise};
+use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::strategies;
 use vantage_sim::robot::OdometryNoise;
 use vantage_sim::scene::builtin;
@@ -30,11 +30,7 @@ fn noisy(
         distance_fraction: odometry,
         rotation_rad_per_rad: odometry,
     };
-    tell_explorer_the_noise(
-        &mut spec.settings.explorer,
-        &spec.settings.corner_noise,
-        &spec.settings.odometry_noise,
-    );
+    spec.settings.tell_explorer_the_robot();
     let mut strategy = strategies::by_name("joint").expect("joint");
     run(&spec, strategy.as_mut(), |_| {}).expect("run").summary
 }
@@ -135,13 +131,9 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
         distance_fraction: 0.02,
         rotation_rad_per_rad: 0.02,
     };
-    tell_explorer_the_noise(
-        &mut spec.settings.explorer,
-        &spec.settings.corner_noise,
-        &spec.settings.odometry_noise,
-    );
-    let look = spec.settings.explorer.look_before_drive_rad;
-    let step = spec.settings.explorer.rotation_step_rad + 1e-9;
+    spec.settings.tell_explorer_the_robot();
+    let look = spec.settings.explorer.motion.look_before_drive_rad;
+    let step = spec.settings.explorer.motion.rotation_step_rad + 1e-9;
     let mut strategy = strategies::by_name("joint").expect("joint");
     let result = run(&spec, strategy.as_mut(), |_| {}).expect("run");
     let s = &result.summary;

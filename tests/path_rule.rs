@@ -2,7 +2,7 @@
 //! generated plans, never touches a wall, and still moves. Heavy: run with `--release`.
 
 use vantage::run::{RunSpec, run};
-use vantage_explorer::exploration::{ExplorerConfig, PathRule, strategies};
+use vantage_explorer::exploration::{ExplorerConfig, PathRule, SafetyConfig, strategies};
 use vantage_sim::scene::format;
 
 #[test]
@@ -16,7 +16,10 @@ fn certified_paths_never_collide() {
     ] {
         for strategy in ["joint", "frontier", "random-walk"] {
             let explorer = ExplorerConfig {
-                path_rule: PathRule::Certified,
+                safety: SafetyConfig {
+                    path_rule: PathRule::Certified,
+                    ..SafetyConfig::default()
+                },
                 ..ExplorerConfig::default()
             };
             let scene = format::load(scene_name, explorer.robot.radius_m).expect("scene");

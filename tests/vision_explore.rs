@@ -9,7 +9,7 @@
 use vantage::explorer::robot::Move;
 use vantage::explorer::vision::Mapper;
 use vantage::geometry::Pose;
-use vantage::run::{RunSpec, run, use_vision_sensor};
+use vantage::run::{RunSpec, run};
 use vantage::sim::camera_run::{
     CameraRunConfig, mapper_for, nearest_corner_distance, run as camera_run,
 };
@@ -62,7 +62,7 @@ fn vision_explores_basic_to_95_percent_in_200_moves_without_collision() {
     let mut spec = RunSpec::new(builtin::by_name("basic").expect("built-in"));
     spec.settings.vision = true;
     spec.settings.max_moves = Some(200);
-    use_vision_sensor(&mut spec.settings.explorer);
+    spec.settings.tell_explorer_the_robot();
     let mut strategy = strategies::by_name("joint").expect("known strategy");
     let (mut moves, mut first_95) = (0, None);
     let result = run(&spec, strategy.as_mut(), |m| {
@@ -88,7 +88,7 @@ fn vision_exploration_repeats_exactly() {
         let mut spec = RunSpec::new(builtin::by_name("basic").expect("built-in"));
         spec.settings.vision = true;
         spec.settings.max_moves = Some(40);
-        use_vision_sensor(&mut spec.settings.explorer);
+        spec.settings.tell_explorer_the_robot();
         let mut strategy = strategies::by_name("joint").expect("known strategy");
         let result = run(&spec, strategy.as_mut(), |_| {}).expect("run completes");
         serde_json::to_string(&result.moves).expect("moves serialise")

@@ -412,7 +412,7 @@ pub fn run_one_cached(
         planning_ms_p99: 0.0,
         wall_s: 0.0,
         curve: Vec::new(),
-        path_rule: Some(explorer.path_rule.name().to_string()),
+        path_rule: Some(explorer.safety.path_rule.name().to_string()),
     };
     let outcome = (|| -> Result<_> {
         let explorer = *explorer;
@@ -545,7 +545,7 @@ pub fn run_bench(
     let results = dir.join("results.jsonl");
     drop_torn_line(&results)?;
     let existing = read_results(&results)?;
-    let rule = spec.explorer.path_rule.name();
+    let rule = spec.explorer.safety.path_rule.name();
     if let Some(other) = existing.iter().find(|r| r.rule() != rule) {
         bail!(
             "{} holds runs under --path-rule {} ({} / {} / seed {}); this call asks for {rule}: \

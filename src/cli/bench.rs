@@ -105,7 +105,10 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         shard: a.shard,
         replays: !a.no_replays,
         explorer: vantage_explorer::exploration::ExplorerConfig {
-            path_rule: a.path_rule,
+            safety: vantage_explorer::exploration::SafetyConfig {
+                path_rule: a.path_rule,
+                ..Default::default()
+            },
             ..Default::default()
         },
     };

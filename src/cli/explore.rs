@@ -218,22 +218,15 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         // Fail before the run, not after it.
         vantage::export::check_rerun(path)?;
     }
-    if setup.run.vision {
-        vantage::run::use_vision_sensor(&mut setup.run.explorer);
-    }
-    vantage::run::tell_explorer_the_noise(
-        &mut setup.run.explorer,
-        &setup.run.corner_noise,
-        &setup.run.odometry_noise,
-    );
+    setup.run.tell_explorer_the_robot();
     if let Some(k) = args.clearance_sigmas {
         if !(k.is_finite() && k >= 0.0) {
             bail!("--clearance-sigmas must be a non-negative number, got {k}");
         }
-        setup.run.explorer.clearance_sigmas = k;
+        setup.run.explorer.safety.clearance_sigmas = k;
     }
     if let Some(rule) = args.path_rule {
-        setup.run.explorer.path_rule = rule;
+        setup.run.explorer.safety.path_rule = rule;
     }
     if let Some(n) = args.checkpoint_every {
         if n == 0 {

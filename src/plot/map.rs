@@ -16,8 +16,8 @@ use crate::run::RunResult;
 use anyhow::Result;
 use plotters::style::RGBColor;
 use std::path::Path;
+use vantage_explorer::view_memory::Side;
 use vantage_explorer::view_memory::obstacle_histogram::bin_centres;
-use vantage_explorer::view_memory::{Side, ViewMemory, ViewMemoryConfig};
 use vantage_geometry::{Pose, Vec2};
 
 /// Draws the end state of a run.
@@ -26,14 +26,7 @@ pub fn draw_run_map(result: &RunResult, scene: &vantage_sim::Scene, out: &Path) 
     let (w, h) = dimensions(lo, hi, DEFAULT_SIZE_PX);
     let s = &result.summary;
     let explorer = &result.explorer;
-    // The view memory is the explorer's own knowledge: rebuild it from its map and views.
-    let mut memory = ViewMemory::new(ViewMemoryConfig::default(), explorer.region());
-    memory.update(
-        explorer.region(),
-        explorer.map(),
-        explorer.views(),
-        &explorer.config().robot,
-    );
+    let memory = explorer.memory();
 
     let mut left = vec![255u8; (w * h * 3) as usize];
     {

@@ -17,7 +17,9 @@ pub use summary::{MoveRecord, Summary};
 
 use anyhow::{Result, anyhow};
 use serde::{Deserialize, Serialize};
-use vantage_explorer::exploration::{Decision, Explorer, ExplorerConfig, Strategy, Termination};
+use vantage_explorer::exploration::{
+    DataSheet, Decision, Explorer, ExplorerConfig, SensorKind, Strategy, Termination,
+};
 use vantage_explorer::region::Region;
 use vantage_geometry::Pose;
 use vantage_sim::metrics::obstacles::observable_walls;
@@ -89,112 +91,32 @@ impl Default for RunSettings {
     }
 }
 
-/// Sets the explorer up for the vision sensor: an initial scan of [`SCAN_VIEWS`] views evenly
-/// round a full turn instead of the corner sensor's 16 (see that constant for why), and paths
-/// over certified free space only ([`PathRule::Certified`]).
-///
-/// Why the certified rule: the vision map holds only the corners the accumulator has confirmed
-/// (`Cf > 0`, eq 2.13), far fewer than the corner sensor reports, so the seen-area rule, which
-/// trusts floor merely inside a field of view unless a *mapped* wall occludes it, drives
-/// through walls the map lacks. Measured on `basic` with pair windows 4, 8, 12, 16 and 24:
-/// `certified-or-seen` collided in 3 of the 5 runs, `certified` in 3 too, both 0 with window
-/// 16, where `certified` reaches 95 % of the area at move 66 and `certified-or-seen` at move
-/// 181. The rule is kept for the reason, not for these numbers. A later `--path-rule`
-/// overrides this.
-///
-/// And the certificate keeps a cell's diagonal from every side joining two corners
-/// ([`FreeSpace::with_corner_side_margin`]): such a side may be a wall the vision map lacks;
-/// and it pulls every corner a tenth of its range towards the camera ([`VISION_DEPTH_SHRINK`]).
-///
-/// [`FreeSpace::with_corner_side_margin`]: vantage_explorer::free_space::FreeSpace::with_corner_side_margin
-///
-/// [`SCAN_VIEWS`]: vantage_sim::sensor::vision::SCAN_VIEWS
-/// [`PathRule::Certified`]: vantage_explorer::exploration::PathRule::Certified
-pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
-    let views = vantage_sim::sensor::vision::SCAN_VIEWS;
-    explorer.scan_views = views;
-    explorer.scan_step_rad = std::f64::consts::TAU / views as f64;
-    explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
-    explorer.free_corner_side_margin_m =
-        vantage_explorer::exploration::FREE_CELL_M * std::f64::consts::SQRT_2;
-    explorer.free_depth_shrink_fraction = VISION_DEPTH_SHRINK;
+/// The robot's data sheet as the simulator knows it: the sensor, its corner noise and its
+/// odometry noise, stated to the explorer as beliefs
+/// ([`ExplorerConfig::apply_data_sheet`] turns them into settings).
+pub fn data_sheet(vision: bool, corner: &CornerNoise, odometry: &OdometryNoise) -> DataSheet {
+    DataSheet {
+        sensor: if vision {
+            SensorKind::Vision
+        } else {
+            SensorKind::Corners
+        },
+        corner_bearing_sigma_rad: corner.bearing_sigma_rad,
+        corner_range_sigma_m: corner.range_sigma_m,
+        odometry: vantage_explorer::exploration::pose_correction::OdometryModel {
+            distance_sigma_fraction: odometry.distance_fraction,
+            rotation_sigma_rad_per_rad: odometry.rotation_rad_per_rad,
+        },
+    }
 }
 
-/// Share of its range by which the vision sensor's corners are pulled towards the camera
-/// before they certify free floor ([`FreeSpace::with_depth_shrink`]): a triangulated corner's
-/// depth error grows with its range, and one placed too deep carried the certificate past
-/// its wall (`basic:2`, `basic:3`, `basic:4`: one collision each). Measured with 0.1 on the
-/// seven `basic` layouts, `hidden-room` and `complex` (`--max-moves 200`): 0 collisions;
-/// with 0.05, `basic` itself collided once.
-///
-/// [`FreeSpace::with_depth_shrink`]: vantage_explorer::free_space::FreeSpace::with_depth_shrink
-pub const VISION_DEPTH_SHRINK: f64 = 0.1;
-
-/// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's
-/// beliefs. Odometry noise becomes its
-/// [`OdometryModel`](vantage_explorer::exploration::pose_correction::OdometryModel) (it then
-/// tracks its pose uncertainty, corrects against the map and keeps clearance for it); corner
-/// noise becomes a corner position σ — the range σ and the bearing σ taken at a typical 3 m —
-/// kept as clearance and used as the observations' σ (their covariance in the map, and the
-/// sensor's variance when correcting the pose against it), and sight lines must cross a
-/// construction line 2σ inside its ends, plus 2σ of the bearing times their length, to count
-/// against it (`basic`'s long wall was ruled out by lines that grazed its far end, and
-/// driven into), and observations are associated
-/// by the merge radius alone (see `WorldMapConfig::covariance_gate`).
-///
-/// A robot that knows it is noisy also drives only over floor its corners prove empty
-/// ([`PathRule::Certified`](vantage_explorer::exploration::PathRule)): the floor merely
-/// *seen* is placed from poses and sight lines it doubts, and in the noise sweep the seen
-/// rule let the robot graze walls whose position it had right to 2–3 cm (7 collisions in 36
-/// noisy runs of `basic` and `hidden-room`, against 0 with the certified rule). A later
-/// explicit choice (`--path-rule`) overrides this. With no noise nothing changes (the thesis
-/// setting).
-///
-/// And its certificate keeps a cell's diagonal, plus 2σ of a corner's range and 2σ of its
-/// bearing times the side's distance, from every side joining two corners
-/// ([`FreeSpace::with_corner_side_margin`], `…_per_m`), as the vision sensor's does: such a
-/// side may be a thin wall seen from both sides, and a noisy robot's map may lack it (a
-/// sight line to a noisy corner just past its end rules it out). Without the margin the
-/// certificates of the two sides met on the wall, and `basic` with 5 cm corner noise and
-/// exact odometry (seed 1, `--clearance-sigmas 3`) drove into its long wall at move 218.
-///
-/// [`FreeSpace::with_corner_side_margin`]: vantage_explorer::free_space::FreeSpace::with_corner_side_margin
-pub fn tell_explorer_the_noise(
-    explorer: &mut ExplorerConfig,
-    corner: &CornerNoise,
-    odometry: &OdometryNoise,
-) {
-    explorer.odometry = vantage_explorer::exploration::pose_correction::OdometryModel {
-        distance_sigma_fraction: odometry.distance_fraction,
-        rotation_sigma_rad_per_rad: odometry.rotation_rad_per_rad,
-    };
-    // A noisy robot associates by distance alone: a gate of a few σ of the (floor)
-    // covariance split noisy re-observations into duplicates (the #8 case: 61 features and
-    // 2 collisions instead of 0).
-    if odometry.distance_fraction > 0.0
-        || odometry.rotation_rad_per_rad > 0.0
-        || corner.range_sigma_m > 0.0
-        || corner.bearing_sigma_rad > 0.0
-    {
-        explorer.map.covariance_gate = false;
-        explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
-        explorer.free_corner_side_margin_m = explorer
-            .free_corner_side_margin_m
-            .max(vantage_explorer::exploration::FREE_CELL_M * std::f64::consts::SQRT_2);
-    }
-    let sigma_m = corner.range_sigma_m.hypot(3.0 * corner.bearing_sigma_rad);
-    if sigma_m.is_finite() && sigma_m > 0.0 {
-        explorer.corner_sigma_m = sigma_m;
-        explorer.corner_bearing_sigma_rad = corner.bearing_sigma_rad.max(0.0);
-        explorer.observation_sigma_m = explorer.observation_sigma_m.max(sigma_m);
-        explorer.map.crossing_margin_m = explorer.map.crossing_margin_m.max(2.0 * sigma_m);
-        explorer.free_corner_side_margin_m = explorer.free_corner_side_margin_m.max(
-            vantage_explorer::exploration::FREE_CELL_M * std::f64::consts::SQRT_2
-                + 2.0 * corner.range_sigma_m,
-        );
-        explorer.free_corner_side_margin_per_m = explorer
-            .free_corner_side_margin_per_m
-            .max(2.0 * corner.bearing_sigma_rad);
+impl RunSettings {
+    /// Tells the explorer what the simulated robot is ([`data_sheet`]): its settings are
+    /// made to fit the sensor and the noise of this run. Call it after choosing the sensor
+    /// and noise, and before any explicit override of the explorer's settings.
+    pub fn tell_explorer_the_robot(&mut self) {
+        let sheet = data_sheet(self.vision, &self.corner_noise, &self.odometry_noise);
+        self.explorer.apply_data_sheet(&sheet);
     }
 }
 

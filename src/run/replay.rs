@@ -40,7 +40,7 @@
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vantage_explorer::exploration::Explorer;
-use vantage_explorer::view_memory::{Side, ViewMemory, ViewMemoryConfig};
+use vantage_explorer::view_memory::{Side, ViewMemory};
 use vantage_explorer::world_map::WorldMap;
 use vantage_geometry::Pose;
 
@@ -257,7 +257,6 @@ pub struct ReplayRecorder {
     #[serde(with = "vantage_explorer::serde_pairs")]
     lines: BTreeMap<(u32, u32), i64>,
     steps: Vec<ReplayStep>,
-    memory: Option<ViewMemory>,
     layers: LayerState,
     grid: Option<AreaGrid>,
 }
@@ -315,24 +314,16 @@ impl ReplayRecorder {
     }
 
     /// Records the view-memory layers after the latest view into the step [`Self::record`]
-    /// wrote last (call it right after). The memory is the explorer's own: its map, its
-    /// estimated camera poses, default [`ViewMemoryConfig`] (as the strategies use).
+    /// wrote last (call it right after). The memory is the explorer's own, the one its
+    /// strategy reads.
     pub fn record_layers(&mut self, explorer: &Explorer) {
-        let memory = ViewMemory::refreshed(
-            self.memory.take(),
-            ViewMemoryConfig::default(),
-            explorer.region(),
-            explorer.map(),
-            explorer.views(),
-            &explorer.config().robot,
-        );
-        let now = LayerState::of(&memory);
+        let memory = explorer.memory();
+        let now = LayerState::of(memory);
         if let Some(step) = self.steps.last_mut() {
             self.layers.diff_into(&now, step);
         }
-        self.grid.get_or_insert_with(|| AreaGrid::of(&memory));
+        self.grid.get_or_insert_with(|| AreaGrid::of(memory));
         self.layers = now;
-        self.memory = Some(memory);
     }
 
     /// The layers as of the last [`Self::record_layers`].
@@ -519,10 +510,7 @@ impl ReplayFile {
             obstacle_co: result.explorer.map().config().obstacle_co,
             moves,
             steps,
-            area_grid: Some(AreaGrid::of(&ViewMemory::new(
-                ViewMemoryConfig::default(),
-                result.explorer.region(),
-            ))),
+            area_grid: Some(AreaGrid::of(result.explorer.memory())),
             view_sectors: VIEW_SECTORS,
         })
     }
@@ -657,7 +645,7 @@ mod tests {
         let mut recorder = ReplayRecorder::new();
         let (mut map, mut layers) = (QuantisedMap::default(), LayerState::default());
         let (mut removed_lines, mut cleared_cells, mut side_changes) = (0, 0, 0);
-        for k in 0..(config.scan_views + 25) {
+        for k in 0..(config.sensing.scan_views + 25) {
             if k > 0 {
                 let Ok(d) = explorer.next_move(&mut strategy) else {
                     break;
@@ -678,9 +666,8 @@ mod tests {
             apply_map(&mut map, &step);
             layers.apply(&step);
             assert_eq!(map, map_state(explorer.map()), "map after view {k}");
-            let fresh = ViewMemory::refreshed(
-                None,
-                ViewMemoryConfig::default(),
+            let mut fresh = ViewMemory::new(config.memory, explorer.region());
+            fresh.update(
                 explorer.region(),
                 explorer.map(),
                 explorer.views(),

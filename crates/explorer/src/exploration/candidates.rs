@@ -1,16 +1,10 @@
-//! Candidate viewpoints (thesis §4.4): for every obstacle side that may be worth a view, the
-//! next-best viewpoints of Chapter 3 for each move distance r ∈ {0, 0.4, 1.2} m, and at each the
-//! view orientations from which the obstacle would be in the field of view; only candidates
-//! whose path is feasible (§4.2.1) and from which the obstacle is visible are kept.
-//!
-//! The planner keeps clearance for its own uncertainty: besides the world map's obstacle lines
-//! (with a safety margin on the robot's radius), a path must stay inside the explorable region,
-//! pass every mapped corner and bump point clear, and cross only floor the corners seen prove
-//! empty ([`crate::free_space`]) or, under [`PathRule::CertifiedOrSeen`], area the camera has
-//! already seen — the field of view is limited, and a wall whose corners were never seen is
-//! not in the map (§5.5.1).
+//! Candidate viewpoints (thesis §4.4): for every obstacle side that may be worth a view, a
+//! viewpoint for each move distance r ∈ {0, 0.4, 1.2} m (the direction that maximises the
+//! angle the side subtends, [`line_viewpoint_direction`]), and at each the view orientations
+//! from which the obstacle would be in the field of view; only candidates whose path is safe
+//! ([`super::safety`]) and from which the obstacle is visible are kept.
 
-use super::PathRule;
+use super::safety::path_is_safe;
 use super::strategy::StrategyContext;
 use crate::measures::similarity::{ViewPositions, grouped_similarity};
 use crate::robot::Move;
@@ -27,8 +21,6 @@ use vantage_geometry::{Pose, Vec2, angle_between};
 pub struct CandidateConfig {
     /// Move distances r, metres (§4.4: 0, 0.4, 1.2).
     pub moves_m: Vec<f64>,
-    /// Extra clearance beyond the robot's radius on every path, metres. Default 0.05.
-    pub safety_margin_m: f64,
     /// Radius D of the similarity measure, metres (eq 4.4: 3r, with r the largest move).
     pub similarity_radius_m: f64,
 }
@@ -37,7 +29,6 @@ impl Default for CandidateConfig {
     fn default() -> Self {
         Self {
             moves_m: vec![0.0, 0.4, 1.2],
-            safety_margin_m: 0.05,
             similarity_radius_m: 3.6,
         }
     }
@@ -162,8 +153,7 @@ pub fn generate(
                 let Some((target, direction)) = target_and_dir else {
                     continue;
                 };
-                if Side::of(line, target) != side
-                    || !path_is_safe(ctx, memory, config, ctx.robot.position, target)
+                if Side::of(line, target) != side || !path_is_safe(ctx, ctx.robot.position, target)
                 {
                     continue;
                 }
@@ -241,111 +231,4 @@ pub fn view_orientations(target: Vec2, line: &ConstructionLine, fov_rad: f64) ->
         }
     }
     out
-}
-
-/// What the map alone says of a straight path (see [`path_check`]).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum PathCheck {
-    /// It passes too near a wall, corner or bump point, or leaves the region.
-    Blocked,
-    /// It crosses only floor the corners seen prove empty.
-    Certified,
-    /// Nothing known is in the way, but the floor is not proven empty: only
-    /// [`PathRule::CertifiedOrSeen`] may take it, over floor the camera has seen.
-    Unproven,
-}
-
-/// The tests of [`path_is_safe`] that need no view memory: the region, the world map's
-/// obstacle lines, the mapped corners, the bump points and the certified free space, all with
-/// the robot's radius plus `safety_margin_m` plus the clearance for its pose uncertainty.
-pub(crate) fn path_check(
-    ctx: &StrategyContext<'_>,
-    safety_margin_m: f64,
-    from: Vec2,
-    to: Vec2,
-) -> PathCheck {
-    if (to - from).length() < 1e-9 && from == ctx.robot.position {
-        // Turning on the spot moves no part of a round body. Without this a robot whose pose
-        // doubt had grown since it stopped near a wall found its own position inside the
-        // widened clearance, refused even to turn and look, and ended the run
-        // (`NoCandidate` at 77 % in hidden-room at 1 % odometry noise, seed 2).
-        return PathCheck::Certified;
-    }
-    let uncertainty_m = ctx.clearance_margin_m(from, to);
-    let radius = ctx.config.robot.radius_m + safety_margin_m + uncertainty_m;
-    if !ctx.region.contains(to) || ctx.region.boundary_distance(to) < radius {
-        return PathCheck::Blocked;
-    }
-    if (to - from).length() < 1e-9 {
-        return PathCheck::Certified;
-    }
-    if !ctx.map.path_is_safe(from, to, radius) {
-        return PathCheck::Blocked;
-    }
-    let path = vantage_geometry::Segment::new(from, to);
-    // Every feature is a vertical edge of something solid: the body must pass it clear.
-    if ctx.map.features().iter().any(|f| {
-        let p = ctx.map.anchor(f.id);
-        vantage_geometry::distance_point_segment(p, &path) < radius && (p - from).length() >= radius
-    }) {
-        return PathCheck::Blocked;
-    }
-    if ctx
-        .bumps
-        .iter()
-        .any(|b| vantage_geometry::distance_point_segment(*b, &path) < radius)
-    {
-        return PathCheck::Blocked;
-    }
-    if ctx
-        .free
-        .path_is_free(from, to, ctx.config.robot.radius_m + uncertainty_m)
-    {
-        PathCheck::Certified
-    } else {
-        PathCheck::Unproven
-    }
-}
-
-/// True when the robot may drive straight from `from` to `to`: [`path_check`], and under
-/// [`PathRule::CertifiedOrSeen`] floor that is not certified but the camera has seen.
-pub(crate) fn path_is_safe(
-    ctx: &StrategyContext<'_>,
-    memory: &ViewMemory,
-    config: &CandidateConfig,
-    from: Vec2,
-    to: Vec2,
-) -> bool {
-    match path_check(ctx, config.safety_margin_m, from, to) {
-        PathCheck::Blocked => return false,
-        PathCheck::Certified => return true,
-        PathCheck::Unproven => {}
-    }
-    if ctx.config.path_rule == PathRule::CertifiedOrSeen {
-        let area = memory.area();
-        let d = to - from;
-        let len = d.length();
-        let dir = d / len;
-        let lateral = dir.perp() * ctx.config.robot.radius_m;
-        let n = (len / 0.1).ceil() as usize;
-        for k in 0..=n {
-            let p = from + dir * (len * k as f64 / n as f64);
-            for q in [
-                p,
-                p + lateral,
-                p - lateral,
-                p + dir * ctx.config.robot.radius_m,
-            ] {
-                if (q - from).length() < ctx.config.robot.radius_m + area.cell_m() {
-                    continue; // the camera never sees the robot's own footprint
-                }
-                match area.cell_of(q) {
-                    Some(i) if area.is_seen(i) => {}
-                    _ => return false,
-                }
-            }
-        }
-        return true;
-    }
-    false
 }

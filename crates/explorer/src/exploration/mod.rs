@@ -7,149 +7,29 @@
 //! offset from the rotation centre gives the baseline).
 
 pub mod candidates;
+pub mod config;
 pub mod initial_scan;
 pub mod pose_correction;
+pub mod safety;
 pub mod stopping;
 pub mod strategies;
 pub mod strategy;
 pub mod strategy_state;
 
+pub use config::{DataSheet, ExplorerConfig, MotionConfig, SensingConfig, SensorKind};
+pub use safety::{PathRule, SafetyConfig};
 pub use strategy::{Decision, Leg, Strategy, StrategyContext};
 pub use strategy_state::StrategyState;
 
 use crate::free_space::FreeSpace;
 use crate::observation::CornerObservation;
 use crate::region::Region;
-use crate::robot::{Move, PoseUncertainty, RobotConfig};
+use crate::robot::{Move, PoseUncertainty};
+use crate::view_memory::ViewMemory;
 use crate::vision::features::floor_covariance;
-use crate::world_map::{FeatureObservation, MapError, MapUpdate, WorldMap, WorldMapConfig};
+use crate::world_map::{FeatureObservation, MapError, MapUpdate, WorldMap};
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2};
-
-/// Settings of the explorer.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct ExplorerConfig {
-    /// The robot's geometry and camera.
-    pub robot: RobotConfig,
-    /// The world map.
-    pub map: WorldMapConfig,
-    /// Views in the initial scan (§4.4: 16).
-    pub scan_views: usize,
-    /// Rotation between scan views, radians (§4.4: 24°).
-    pub scan_step_rad: f64,
-    /// Position standard deviation assumed for a corner observation when the sensor reports
-    /// none, metres (the covariance floor of every observed feature). Default 0.01.
-    pub observation_sigma_m: f64,
-    /// What the explorer believes about its odometry noise (see [`pose_correction`]).
-    /// Default: perfect odometry, no drift, no pose correction (the thesis setting).
-    pub odometry: pose_correction::OdometryModel,
-    /// Standard deviations of pose uncertainty added to the robot's radius on every path
-    /// check ([`pose_correction::clearance_margin_m`]). Default 2.
-    pub clearance_sigmas: f64,
-    /// What the explorer believes about its corner sensor: σ of a corner's position, metres.
-    /// Adds `clearance_sigmas` × this to every path's clearance. Default 0 (exact, the thesis).
-    pub corner_sigma_m: f64,
-    /// What the explorer believes about its corner sensor's bearings: σ, radians. A sight
-    /// line to a corner seen with it is off sideways by σ·d at distance d, so it must cross a
-    /// construction line that much further inside its ends to count against it. Default 0.
-    pub corner_bearing_sigma_rad: f64,
-    /// Which floor a path may cross. Default [`PathRule::CertifiedOrSeen`].
-    pub path_rule: PathRule,
-    /// Margin the free-space certificate keeps from the sides joining two corners, metres
-    /// ([`FreeSpace::with_corner_side_margin`]). Default 0 (the corner sensor, whose map holds
-    /// those walls as obstacle lines).
-    pub free_corner_side_margin_m: f64,
-    /// Growth of that margin per metre of range
-    /// ([`FreeSpace::with_corner_side_margin_per_m`]). Default 0 (exact bearings).
-    pub free_corner_side_margin_per_m: f64,
-    /// Share of its range by which the free-space certificate pulls every corner towards the
-    /// camera ([`FreeSpace::with_depth_shrink`]). Default 0 (the corner sensor's ranges).
-    pub free_depth_shrink_fraction: f64,
-    /// Rotation before a drive above which a robot that doubts its odometry turns, looks and
-    /// corrects its heading before it drives (see [`Explorer::next_move`]), radians. Default
-    /// 0.1 (≈ 6°); infinity never splits a move. No effect with perfect odometry.
-    pub look_before_drive_rad: f64,
-    /// Largest rotation a robot that doubts its odometry makes without a view (see
-    /// [`Explorer::next_move`]), radians. Default π/4; infinity turns in one go.
-    pub rotation_step_rad: f64,
-}
-
-/// Which floor the planner trusts a path over, besides keeping clear of the world map's
-/// obstacle lines, never-crossed feature pairs, mapped corners and bump points.
-///
-/// A corner camera cannot see a wall's face, only its ends: a long wall whose ends are out of
-/// range or out of every view is invisible (§5.5.1). [`crate::free_space`] proves floor empty
-/// from the corners seen; area merely inside a field of view proves nothing about such walls.
-/// The choice is a trade between a guarantee and how far the robot gets.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum PathRule {
-    /// Only certified free space: no collision with a wall the corners seen rule out, at the
-    /// cost of not entering corridors whose walls show no corner within range.
-    Certified,
-    /// Certified free space, or else area the camera has seen (the seen-area histogram, with
-    /// the map's known obstacles occluding). Explores much further; may meet a wall whose
-    /// ends were never seen.
-    #[default]
-    CertifiedOrSeen,
-}
-
-impl PathRule {
-    /// Every rule, by its name on the command line.
-    pub const NAMES: [(&'static str, PathRule); 2] = [
-        ("certified", PathRule::Certified),
-        ("certified-or-seen", PathRule::CertifiedOrSeen),
-    ];
-
-    /// The rule's name on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            PathRule::Certified => "certified",
-            PathRule::CertifiedOrSeen => "certified-or-seen",
-        }
-    }
-}
-
-impl std::str::FromStr for PathRule {
-    type Err = String;
-
-    fn from_str(s: &str) -> Result<Self, Self::Err> {
-        Self::NAMES
-            .iter()
-            .find(|(name, _)| *name == s)
-            .map(|(_, rule)| *rule)
-            .ok_or_else(|| format!("unknown path rule {s:?} (certified, certified-or-seen)"))
-    }
-}
-
-impl std::fmt::Display for PathRule {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
-impl Default for ExplorerConfig {
-    fn default() -> Self {
-        Self {
-            robot: RobotConfig::default(),
-            map: WorldMapConfig::default(),
-            scan_views: 16,
-            scan_step_rad: 24f64.to_radians(),
-            observation_sigma_m: 0.01,
-            odometry: pose_correction::OdometryModel::default(),
-            clearance_sigmas: 2.0,
-            corner_sigma_m: 0.0,
-            corner_bearing_sigma_rad: 0.0,
-            path_rule: PathRule::CertifiedOrSeen,
-            free_corner_side_margin_m: 0.0,
-            free_corner_side_margin_per_m: 0.0,
-            free_depth_shrink_fraction: 0.0,
-            look_before_drive_rad: 0.1,
-            rotation_step_rad: std::f64::consts::FRAC_PI_4,
-        }
-    }
-}
 
 /// Share of the robot's radius taken as certainly free along its path (the rest allows for
 /// odometry error).
@@ -181,6 +61,8 @@ pub struct Explorer {
     region: Region,
     map: WorldMap,
     free: FreeSpace,
+    /// What has been seen and from where (§4.3), kept current with the map and the views.
+    memory: ViewMemory,
     robot_estimate: Pose,
     /// Camera poses (estimated) of every view taken, in order.
     views: Vec<Pose>,
@@ -212,25 +94,26 @@ impl Explorer {
     /// An explorer that believes it starts at `start` (the origin of its map frame) in `region`.
     pub fn new(config: ExplorerConfig, region: Region, start: Pose) -> Self {
         let mut free = FreeSpace::new(&region, FREE_CELL_M, 0.0)
-            .with_corner_side_margin(config.free_corner_side_margin_m)
-            .with_corner_side_margin_per_m(config.free_corner_side_margin_per_m)
-            .with_depth_shrink(config.free_depth_shrink_fraction);
+            .with_corner_side_margin(config.safety.free_corner_side_margin_m)
+            .with_corner_side_margin_per_m(config.safety.free_corner_side_margin_per_m)
+            .with_depth_shrink(config.safety.free_depth_shrink_fraction);
         free.add_disc_path(start.position, start.position, config.robot.radius_m);
         Self {
             config,
-            region,
             free,
             map: WorldMap::new(config.map),
+            memory: ViewMemory::new(config.memory, &region),
             robot_estimate: start,
             views: Vec::new(),
             path: vec![start],
-            scan_remaining: config.scan_views.saturating_sub(1),
+            scan_remaining: config.sensing.scan_views.saturating_sub(1),
             uncertainty: pose_correction::PoseUncertainty::default(),
             corrections: 0,
             commanded: None,
             bumps: Vec::new(),
             pending_move: None,
             anchor_doubt: std::collections::BTreeMap::new(),
+            region,
         }
     }
 
@@ -247,6 +130,18 @@ impl Explorer {
     /// The certified free space.
     pub fn free_space(&self) -> &FreeSpace {
         &self.free
+    }
+
+    /// The view memory: obstacle and area histograms of every view so far (§4.3).
+    pub fn memory(&self) -> &ViewMemory {
+        &self.memory
+    }
+
+    /// Brings the view memory up to date with the map and the views: a cheap check when
+    /// neither the obstacles nor the views changed since the last update.
+    fn refresh_memory(&mut self) {
+        self.memory
+            .update(&self.region, &self.map, &self.views, &self.config.robot);
     }
 
     /// The explorable region.
@@ -304,7 +199,7 @@ impl Explorer {
     /// averaged away, as covariance intersection would have it for unknown correlations.
     fn correct_pose(&mut self, corners: &[CornerObservation]) -> bool {
         use pose_correction::CornerMatch;
-        if self.config.odometry.is_perfect() {
+        if self.config.motion.odometry.is_perfect() {
             return false;
         }
         let camera = self.camera_estimate();
@@ -330,13 +225,14 @@ impl Explorer {
         }
         let positions: Vec<Vec2> = established.iter().map(|(p, _)| *p).collect();
         let u = self.uncertainty;
-        let observation_var = self.config.observation_sigma_m.powi(2).max(1e-6);
+        let observation_var = self.config.sensing.observation_sigma_m.powi(2).max(1e-6);
         let gate = pose_correction::MatchGate {
             pivot: camera.position,
             position_sigma_m: u.position_sigma_m,
             heading_sigma_rad: u.heading_sigma_rad,
             min_gate_m: self.config.map.merge_radius_m,
-            inlier_m: (3.0 * std::f64::consts::SQRT_2 * self.config.observation_sigma_m).max(0.05),
+            inlier_m: (3.0 * std::f64::consts::SQRT_2 * self.config.sensing.observation_sigma_m)
+                .max(0.05),
         };
         // Rich views (three corners or more): the rigid motion most corners agree on, robust to a large heading
         // error. Poor views (one or two corners) or no agreement: unambiguous matches within
@@ -415,7 +311,7 @@ impl Explorer {
             .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
             .map(|c| camera.transform_point(c.point_in_camera()))
             .collect();
-        let doubt = (!self.config.odometry.is_perfect()).then_some(self.uncertainty);
+        let doubt = (!self.config.motion.odometry.is_perfect()).then_some(self.uncertainty);
         let pose_doubt = doubt.unwrap_or_default();
         self.free.add_station_view(
             crate::free_space::StationView {
@@ -430,7 +326,7 @@ impl Explorer {
             },
             &in_world,
         );
-        let sigma2 = self.config.observation_sigma_m.powi(2);
+        let sigma2 = self.config.sensing.observation_sigma_m.powi(2);
         let observations: Vec<FeatureObservation> = in_world
             .into_iter()
             .filter(|p| self.region.accepts_feature(*p))
@@ -449,7 +345,7 @@ impl Explorer {
             position_sigma_m: pose_doubt.position_sigma_m,
             heading_sigma_rad: pose_doubt
                 .heading_sigma_rad
-                .hypot(self.config.corner_bearing_sigma_rad.max(0.0)),
+                .hypot(self.config.sensing.corner_bearing_sigma_rad.max(0.0)),
         };
         let update = self.map.integrate_uncertain(
             camera,
@@ -464,6 +360,7 @@ impl Explorer {
                 *a = a.least(now);
             }
         }
+        self.refresh_memory();
         Ok(update)
     }
 
@@ -477,7 +374,8 @@ impl Explorer {
         {
             // A drive the wheels cut short, beyond what odometry noise explains, ended at
             // contact: the bumper. Remember the contact point so no plan drives there again.
-            let noise_m = 4.0 * self.config.odometry.distance_sigma_fraction * commanded.drive_m;
+            let noise_m =
+                4.0 * self.config.motion.odometry.distance_sigma_fraction * commanded.drive_m;
             if measured.drive_m < commanded.drive_m - noise_m.max(0.02) {
                 let after = measured.apply(&self.robot_estimate);
                 let heading = self.robot_estimate.heading_rad + measured.rotate_rad;
@@ -487,7 +385,9 @@ impl Explorer {
         }
         if measured.is_valid() {
             self.robot_estimate = measured.apply(&self.robot_estimate);
-            self.uncertainty = self.uncertainty.after_move(measured, &self.config.odometry);
+            self.uncertainty = self
+                .uncertainty
+                .after_move(measured, &self.config.motion.odometry);
         }
         if (self.robot_estimate.position - before).length() > 1e-9 || self.path.len() == 1 {
             self.map.add_body_path(
@@ -497,7 +397,7 @@ impl Explorer {
             );
             // The floor the body swept is free, up to where the estimate may be wrong.
             let certain_m = self.config.robot.radius_m
-                - self.config.clearance_sigmas * self.uncertainty.position_sigma_m;
+                - self.config.safety.clearance_sigmas * self.uncertainty.position_sigma_m;
             if certain_m > 0.0 {
                 self.free
                     .add_disc_path(before, self.robot_estimate.position, certain_m);
@@ -530,7 +430,7 @@ impl Explorer {
     pub fn next_move(&mut self, strategy: &mut dyn Strategy) -> Result<Decision, Termination> {
         if self.scan_remaining > 0 {
             self.scan_remaining -= 1;
-            let decision = initial_scan::next_scan_move(self.config.scan_step_rad);
+            let decision = initial_scan::next_scan_move(self.config.sensing.scan_step_rad);
             self.commanded = Some(decision.mv);
             return Ok(decision);
         }
@@ -540,12 +440,15 @@ impl Explorer {
             self.commanded = Some(leg.mv);
             return Ok(leg);
         }
+        // The body's path may have cleared lines since the last view.
+        self.refresh_memory();
         let ctx = self.context();
         let mut decision = strategy.decide(&ctx)?;
         let mv = decision.mv;
-        let step = self.config.rotation_step_rad;
-        if !self.config.odometry.is_perfect()
-            && ((mv.drive_m > 0.0 && mv.rotate_rad.abs() > self.config.look_before_drive_rad)
+        let step = self.config.motion.rotation_step_rad;
+        if !self.config.motion.odometry.is_perfect()
+            && ((mv.drive_m > 0.0
+                && mv.rotate_rad.abs() > self.config.motion.look_before_drive_rad)
                 || mv.rotate_rad.abs() > step
                 || mv.turn_rad.abs() > step)
         {
@@ -572,6 +475,7 @@ impl Explorer {
             region: &self.region,
             map: &self.map,
             free: &self.free,
+            memory: &self.memory,
             robot: self.robot_estimate,
             views: &self.views,
             path: &self.path,
@@ -590,7 +494,7 @@ impl Explorer {
         }
         let robot = self.robot_estimate;
         let target = pending.target;
-        let step = self.config.rotation_step_rad.max(1e-3);
+        let step = self.config.motion.rotation_step_rad.max(1e-3);
         let clamp = |a: f64| a.clamp(-step, step);
         let d = target.position - robot.position;
         let drive_m = d.length();
@@ -600,7 +504,7 @@ impl Explorer {
         let (mv, done) = if drive_m > arrived_m {
             let direction = d.y.atan2(d.x);
             let rotate = angle_between(robot.heading_rad, direction);
-            if rotate.abs() > self.config.look_before_drive_rad {
+            if rotate.abs() > self.config.motion.look_before_drive_rad {
                 (Move::rotate(clamp(rotate)), false)
             } else {
                 if !self.drive_passes(robot.position, target.position) {
@@ -637,16 +541,10 @@ impl Explorer {
         Some(decision)
     }
 
-    /// True when a drive from `from` to `to` passes the map's checks now (the strategy found
-    /// it safe when it decided; the pose has been corrected since).
+    /// True when a drive from `from` to `to` is safe now ([`safety::path_is_safe`]): the
+    /// strategy found it safe when it decided, but the pose has been corrected since.
     fn drive_passes(&self, from: Vec2, to: Vec2) -> bool {
-        let safety_margin_m = candidates::CandidateConfig::default().safety_margin_m;
-        match candidates::path_check(&self.context(), safety_margin_m, from, to) {
-            candidates::PathCheck::Blocked => false,
-            candidates::PathCheck::Certified => true,
-            // The strategy found the floor seen when it planned; what is seen stays seen.
-            candidates::PathCheck::Unproven => self.config.path_rule == PathRule::CertifiedOrSeen,
-        }
+        safety::path_is_safe(&self.context(), from, to)
     }
 }
 

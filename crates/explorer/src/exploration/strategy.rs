@@ -18,6 +18,8 @@ pub struct StrategyContext<'a> {
     pub map: &'a WorldMap,
     /// Floor proven free (see [`crate::free_space`]).
     pub free: &'a crate::free_space::FreeSpace,
+    /// What has been seen and from where (§4.3), current with the map and the views.
+    pub memory: &'a crate::view_memory::ViewMemory,
     /// The robot's pose estimate.
     pub robot: Pose,
     /// Camera poses of every view so far.
@@ -28,29 +30,6 @@ pub struct StrategyContext<'a> {
     pub uncertainty: super::pose_correction::PoseUncertainty,
     /// Contact points of drives the bumper stopped: obstacles the map may lack.
     pub bumps: &'a [Vec2],
-}
-
-impl StrategyContext<'_> {
-    /// Clearance for pose uncertainty on a straight path, metres, added to the robot's radius
-    /// (see [`super::pose_correction::clearance_margin_m`]; zero with perfect odometry).
-    pub fn clearance_margin_m(&self, from: Vec2, to: Vec2) -> f64 {
-        let k = self.config.clearance_sigmas.max(0.0);
-        let map_m = if self.config.corner_sigma_m.is_finite() {
-            k * self.config.corner_sigma_m.max(0.0)
-        } else {
-            0.0
-        };
-        map_m
-            + super::pose_correction::clearance_margin_m(
-                &self.uncertainty,
-                &self.config.odometry,
-                self.config.clearance_sigmas,
-                from,
-                to,
-                self.robot.heading_rad,
-                (from - self.robot.position).length() < 1e-9,
-            )
-    }
 }
 
 /// A decided move and why.

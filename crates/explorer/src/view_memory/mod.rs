@@ -79,20 +79,6 @@ impl ViewMemory {
         }
     }
 
-    /// The memory a strategy kept from its last decision (or a new one), brought up to date.
-    pub fn refreshed(
-        previous: Option<Self>,
-        config: ViewMemoryConfig,
-        region: &Region,
-        map: &WorldMap,
-        views: &[Pose],
-        robot: &RobotConfig,
-    ) -> Self {
-        let mut memory = previous.unwrap_or_else(|| Self::new(config, region));
-        memory.update(region, map, views, robot);
-        memory
-    }
-
     /// Brings the memory up to date with the map and the views taken so far.
     pub fn update(&mut self, region: &Region, map: &WorldMap, views: &[Pose], robot: &RobotConfig) {
         let signature: Vec<_> = map

@@ -15,13 +15,13 @@
 //! line gives this strategy an all-round camera for that reason.
 
 use crate::exploration::Termination;
-use crate::exploration::candidates::{CandidateConfig, path_is_safe};
+use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::nbv::{
     Corner, Opening, ViewTarget, WallSide, path_crossed_opening, targets_viewpoint, utility_curve,
 };
 use crate::robot::Move;
-use crate::view_memory::{ViewMemory, ViewMemoryConfig};
+use crate::view_memory::ViewMemory;
 use crate::world_map::FeatureId;
 use vantage_geometry::{Segment, Vec2};
 
@@ -37,8 +37,6 @@ const FALLBACK_SAMPLES: usize = 72;
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct CornersStrategy {
     r_m: f64,
-    candidates: CandidateConfig,
-    memory: Option<ViewMemory>,
     staleness: crate::exploration::stopping::Staleness,
 }
 
@@ -51,8 +49,6 @@ impl CornersStrategy {
     pub fn new(r_m: f64) -> Self {
         Self {
             r_m,
-            candidates: CandidateConfig::default(),
-            memory: None,
             staleness: Default::default(),
         }
     }
@@ -90,7 +86,7 @@ impl CornersStrategy {
         }
         let visible =
             |id: FeatureId| !need_visible || map.is_visible(robot, map.anchor(id), Some(id));
-        let min_gap = 2.0 * ctx.config.robot.radius_m + self.candidates.safety_margin_m;
+        let min_gap = 2.0 * ctx.config.robot.radius_m + ctx.config.safety.margin_m;
         let mut targets = Vec::new();
         for l in map.lines() {
             if l.segment.length() < min_gap {
@@ -155,37 +151,21 @@ impl Strategy for CornersStrategy {
     }
 
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
-        let memory = ViewMemory::refreshed(
-            self.memory.take(),
-            ViewMemoryConfig::default(),
-            ctx.region,
-            ctx.map,
-            ctx.views,
-            &ctx.config.robot,
-        );
+        let memory = ctx.memory;
         if self.staleness.stalled(
             memory.area().seen_cells(),
             ctx.map.features().len(),
             STALE_MOVES,
         ) {
-            self.memory = Some(memory);
             return Err(Termination::Converged);
         }
-        let targets = self.targets(ctx, &memory);
+        let targets = self.targets(ctx, memory);
         let robot = ctx.robot.position;
         // The thesis keeps r fixed; where no direction of length r is safe (a wall just
         // ahead), we try r/2 and r/4 before giving up.
         let mut chosen = None;
         for r in [self.r_m, self.r_m / 2.0, self.r_m / 4.0] {
-            let safe = |dir: f64| {
-                path_is_safe(
-                    ctx,
-                    &memory,
-                    &self.candidates,
-                    robot,
-                    robot + Vec2::from_angle(dir) * r,
-                )
-            };
+            let safe = |dir: f64| path_is_safe(ctx, robot, robot + Vec2::from_angle(dir) * r);
             chosen = match targets_viewpoint(robot, &targets, r) {
                 Some(v) if safe(v.direction_rad) => Some((v.direction_rad, v.utility, r)),
                 Some(_) => {
@@ -202,7 +182,6 @@ impl Strategy for CornersStrategy {
                 break;
             }
         }
-        self.memory = Some(memory);
         let Some((direction, utility, r)) = chosen else {
             return Err(Termination::NoCandidate);
         };

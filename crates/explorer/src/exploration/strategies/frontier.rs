@@ -47,7 +47,7 @@
 //!   whose goal is closest along the planned path.
 //!
 //! The path is executed as straight moves: each decision drives to the farthest path cell that
-//! the shared safety rule ([`crate::exploration::candidates`]'s `path_is_safe`, the one every
+//! the shared safety rule ([`crate::exploration::safety::path_is_safe`], the one every
 //! strategy uses) accepts, facing the direction of travel, and the plan is redone after every
 //! move (explore_lite replans too), but the robot stays committed to its goal while that goal
 //! still borders a frontier (without this, two frontiers of similar cost take turns and the
@@ -68,10 +68,10 @@
 //! traversed/tried out").
 
 use crate::exploration::Termination;
-use crate::exploration::candidates::{CandidateConfig, path_is_safe};
+use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::robot::Move;
-use crate::view_memory::{AreaHistogram, ViewMemory, ViewMemoryConfig};
+use crate::view_memory::{AreaHistogram, ViewMemory};
 use vantage_geometry::{Segment, Vec2, distance_point_segment};
 
 /// Frontiers shorter than this are ignored, metres (explore_lite `min_frontier_size` 0.75).
@@ -239,8 +239,6 @@ pub struct RankedFrontier {
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FrontierStrategy {
     cost: FrontierCost,
-    candidates: CandidateConfig,
-    memory: Option<ViewMemory>,
     blacklist: Vec<Vec2>,
     look_remaining: usize,
     goal: Option<(Vec2, f64, usize)>,
@@ -251,8 +249,6 @@ impl FrontierStrategy {
     pub fn new(cost: FrontierCost) -> Self {
         Self {
             cost,
-            candidates: CandidateConfig::default(),
-            memory: None,
             blacklist: Vec::new(),
             look_remaining: 0,
             goal: None,
@@ -332,17 +328,7 @@ impl Strategy for FrontierStrategy {
     }
 
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
-        let memory = ViewMemory::refreshed(
-            self.memory.take(),
-            ViewMemoryConfig::default(),
-            ctx.region,
-            ctx.map,
-            ctx.views,
-            &ctx.config.robot,
-        );
-        let result = self.decide_with(ctx, &memory);
-        self.memory = Some(memory);
-        result
+        self.decide_with(ctx, ctx.memory)
     }
 }
 
@@ -358,7 +344,7 @@ impl FrontierStrategy {
         let area = memory.area();
         let grid = OccupancyGrid::build(ctx, area);
         let robot = ctx.robot.position;
-        let radius = ctx.config.robot.radius_m + self.candidates.safety_margin_m;
+        let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
         let trav: Vec<bool> = (0..grid.cells.len())
             .map(|i| {
                 grid.cells[i] == CellState::Free
@@ -521,10 +507,7 @@ impl FrontierStrategy {
             let waypoint = path.iter().enumerate().rev().find_map(|(k, &c)| {
                 let w = area.centre(c);
                 let d = (w - robot).length();
-                (d > 1e-3
-                    && d <= MAX_SEGMENT_M
-                    && path_is_safe(ctx, memory, &self.candidates, robot, w))
-                .then_some((k, w))
+                (d > 1e-3 && d <= MAX_SEGMENT_M && path_is_safe(ctx, robot, w)).then_some((k, w))
             });
             let Some((k, w)) = waypoint else {
                 self.blacklist.push(goal_p);

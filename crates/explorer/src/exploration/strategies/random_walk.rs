@@ -6,10 +6,9 @@
 //! when no draw is safe, and with [`Termination::MaxMoves`] after its budget of moves.
 
 use crate::exploration::Termination;
-use crate::exploration::candidates::{CandidateConfig, path_is_safe};
+use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::robot::Move;
-use crate::view_memory::{ViewMemory, ViewMemoryConfig};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use vantage_geometry::Vec2;
@@ -29,8 +28,6 @@ pub struct RandomWalk {
     rng: ChaCha8Rng,
     budget: usize,
     moves: usize,
-    candidates: CandidateConfig,
-    memory: Option<ViewMemory>,
 }
 
 impl RandomWalk {
@@ -40,8 +37,6 @@ impl RandomWalk {
             rng: ChaCha8Rng::seed_from_u64(seed ^ 0x5A11_0BAD),
             budget,
             moves: 0,
-            candidates: CandidateConfig::default(),
-            memory: None,
         }
     }
 }
@@ -61,14 +56,6 @@ impl Strategy for RandomWalk {
         if self.moves >= self.budget {
             return Err(Termination::MaxMoves);
         }
-        let memory = ViewMemory::refreshed(
-            self.memory.take(),
-            ViewMemoryConfig::default(),
-            ctx.region,
-            ctx.map,
-            ctx.views,
-            &ctx.config.robot,
-        );
         let robot = ctx.robot.position;
         let mut chosen = None;
         for _ in 0..TRIES {
@@ -77,12 +64,11 @@ impl Strategy for RandomWalk {
                 .random_range(-std::f64::consts::PI..std::f64::consts::PI);
             let r = self.rng.random_range(MIN_STEP_M..MAX_STEP_M);
             let to = robot + Vec2::from_angle(heading) * r;
-            if path_is_safe(ctx, &memory, &self.candidates, robot, to) {
+            if path_is_safe(ctx, robot, to) {
                 chosen = Some((heading, r, to));
                 break;
             }
         }
-        self.memory = Some(memory);
         let Some((heading, r, to)) = chosen else {
             return Err(Termination::NoCandidate);
         };

@@ -21,7 +21,7 @@ use crate::measures::importance::Importance;
 use crate::measures::joint::{Normalisation, joint_improvement};
 use crate::measures::obstacle_view::obstacle_view_improvement;
 use crate::view_memory::obstacle_histogram::{bin_centres, visible_bins};
-use crate::view_memory::{ObstacleHistogram, Side, SideKey, ViewMemory, ViewMemoryConfig};
+use crate::view_memory::{ObstacleHistogram, Side, SideKey, ViewMemory};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vantage_geometry::Vec2;
@@ -88,9 +88,7 @@ struct Pending {
 pub struct ViewImprovement {
     measure: Measure,
     candidates: CandidateConfig,
-    memory_config: ViewMemoryConfig,
     stopping: StoppingRule,
-    memory: Option<ViewMemory>,
     importance: Importance,
     #[serde(with = "crate::serde_pairs")]
     geometry: BTreeMap<SideKey, (Vec2, Vec2)>,
@@ -106,9 +104,7 @@ impl ViewImprovement {
         Self {
             measure,
             candidates: CandidateConfig::default(),
-            memory_config: ViewMemoryConfig::default(),
             stopping: StoppingRule::default(),
-            memory: None,
             importance: Importance::default(),
             geometry: BTreeMap::new(),
             pending: None,
@@ -138,11 +134,6 @@ impl ViewImprovement {
     pub fn with_candidates(mut self, config: CandidateConfig) -> Self {
         self.candidates = config;
         self
-    }
-
-    /// The view memory as of the last decision.
-    pub fn memory(&self) -> Option<&ViewMemory> {
-        self.memory.as_ref()
     }
 
     /// Obstacle importance as of the last decision.
@@ -275,15 +266,8 @@ impl Strategy for ViewImprovement {
 
     fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
         let robot = ctx.config.robot;
-        let memory = ViewMemory::refreshed(
-            self.memory.take(),
-            self.memory_config,
-            ctx.region,
-            ctx.map,
-            ctx.views,
-            &robot,
-        );
-        self.feed_back(ctx, &memory);
+        let memory = ctx.memory;
+        self.feed_back(ctx, memory);
 
         // Staleness: no new feature and no growth of the believed-seen area.
         let features = ctx.map.features().len();
@@ -292,11 +276,10 @@ impl Strategy for ViewImprovement {
             features,
             self.stopping.stale_moves,
         ) {
-            self.memory = Some(memory);
             return Err(Termination::Converged);
         }
 
-        let candidates = candidates::generate(ctx, &memory, &self.candidates);
+        let candidates = candidates::generate(ctx, memory, &self.candidates);
         let norm = Normalisation::for_camera(
             robot.fov_rad,
             robot.range_m,
@@ -306,7 +289,7 @@ impl Strategy for ViewImprovement {
         let mut best: Option<(usize, Scored)> = None;
         let mut considered = Vec::with_capacity(candidates.len());
         for (i, c) in candidates.iter().enumerate() {
-            let s = self.score(c, &memory, &norm);
+            let s = self.score(c, memory, &norm);
             if !s.score.is_finite() {
                 continue;
             }
@@ -321,7 +304,6 @@ impl Strategy for ViewImprovement {
             }
         }
         let Some((index, s)) = best else {
-            self.memory = Some(memory);
             return Err(Termination::NoCandidate);
         };
         if self.measure == Measure::Joint {
@@ -331,7 +313,6 @@ impl Strategy for ViewImprovement {
                 self.below_epsilon = 0;
             }
             if self.below_epsilon >= self.stopping.patience {
-                self.memory = Some(memory);
                 return Err(Termination::Converged);
             }
         }
@@ -363,7 +344,6 @@ impl Strategy for ViewImprovement {
             considered: top_considered(considered),
             leg: Default::default(),
         };
-        self.memory = Some(memory);
         Ok(decision)
     }
 }

@@ -138,6 +138,19 @@ pub fn generate(
             .iter()
             .filter(|v| (v.position - ctx.robot.position).length() < reach_m),
     );
+    // A candidate's camera lies within the longest move plus the camera's offset of the
+    // robot, and sees no bin beyond its range: lines farther than that have no candidate.
+    let sight_reach_m = config.moves_m.iter().copied().fold(0.0, f64::max)
+        + robot_cfg.camera_in_robot().length()
+        + robot_cfg.range_m
+        + 1e-6;
+    let lines: Vec<ConstructionLine> = lines
+        .into_iter()
+        .filter(|l| {
+            vantage_geometry::distance_point_segment(ctx.robot.position, &l.segment)
+                <= sight_reach_m
+        })
+        .collect();
     let per_line = |line: &ConstructionLine| -> Vec<Candidate> {
         let mut out = Vec::new();
         let centres = bin_centres(line, bin_m);

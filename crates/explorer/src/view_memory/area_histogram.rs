@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2};
 
 /// The seen-area histogram.
-#[derive(Debug, Clone, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AreaHistogram {
     origin: Vec2,
     cell_m: f64,
@@ -165,6 +165,38 @@ impl AreaHistogram {
                 self.full[i] = true;
             }
         }
+    }
+
+    /// Number of cells, inside the region or not.
+    pub fn len(&self) -> usize {
+        self.seen.len()
+    }
+
+    /// True when the grid has no cell (never: a histogram has at least one).
+    pub fn is_empty(&self) -> bool {
+        self.seen.is_empty()
+    }
+
+    /// Forgets every view of the cells marked in `mask` (one flag per cell).
+    pub fn clear(&mut self, mask: &[bool]) {
+        for (i, _) in mask.iter().enumerate().filter(|(_, m)| **m) {
+            self.directions[i] = Vec::new();
+            self.seen[i] = 0;
+            self.full[i] = false;
+        }
+    }
+
+    /// The box spanned by the centres of the cells marked in `mask` (an empty box, lower
+    /// corner above the upper, when none is).
+    pub fn bounds_of(&self, mask: &[bool]) -> (Vec2, Vec2) {
+        let mut lo = Vec2::splat(f64::INFINITY);
+        let mut hi = Vec2::splat(f64::NEG_INFINITY);
+        for (i, _) in mask.iter().enumerate().filter(|(_, m)| **m) {
+            let c = self.centre(i);
+            lo = lo.min(c);
+            hi = hi.max(c);
+        }
+        (lo, hi)
     }
 
     /// How many views saw cell `i`.

@@ -10,7 +10,7 @@ use crate::world_map::{ConstructionLine, FeatureId};
 use vantage_geometry::Vec2;
 
 /// Obstacle cells on a fine grid covering the explorable region.
-#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct OcclusionGrid {
     origin: Vec2,
     cell_m: f64,
@@ -60,6 +60,22 @@ impl OcclusionGrid {
             }
         }
         grid
+    }
+
+    /// Centres of the cells whose obstacle differs between `self` and `other` (every cell of
+    /// `other` when the grids differ in shape).
+    pub fn changed_cells(&self, other: &OcclusionGrid) -> Vec<Vec2> {
+        let same_shape = self.nx == other.nx
+            && self.ny == other.ny
+            && self.origin == other.origin
+            && self.cell_m == other.cell_m;
+        (0..other.cells.len())
+            .filter(|&i| !same_shape || self.cells[i] != other.cells[i])
+            .map(|i| {
+                other.origin
+                    + (Vec2::new((i % other.nx) as f64, (i / other.nx) as f64) + 0.5) * other.cell_m
+            })
+            .collect()
     }
 
     fn index(&self, p: Vec2) -> Option<usize> {

@@ -2,7 +2,7 @@
 //! *Autonomous Robotic Exploration of Unknown Environments* (University of Surrey, 2005), and a
 //! workbench that measures exploration strategies against each other on real floor plans.
 //!
-//! The work is split along the thesis' pipeline (DESIGN.md §1):
+//! The work is split along the thesis' pipeline (docs/design.md §1):
 //!
 //! | crate | side | what |
 //! |---|---|---|

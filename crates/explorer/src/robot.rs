@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 use vantage_geometry::{Pose, Vec2};
 
-/// The robot's body and camera. Defaults are documented per field (DESIGN.md §3).
+/// The robot's body and camera. Defaults are documented per field (docs/design.md §3).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RobotConfig {

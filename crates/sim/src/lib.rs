@@ -8,7 +8,7 @@
 //! | [`scene`] | §4.1, §4.4, §5.4, §5.5, §3.5.4 | scenes: walls, explorable region, start pose; file format and built-ins |
 //! | [`sensor`] | §1.4, §4.4 | the corner look-up-table sensor, line of sight |
 //! | [`robot`] | §2.2, §3.1 | the simulated robot: moves, bumper, odometry noise |
-//! | [`metrics`] | DESIGN.md §5 | available area, area seen, obstacles seen |
+//! | [`metrics`] | docs/design.md §5 | available area, area seen, obstacles seen |
 //! | [`oracle`] | — | the known-map bound of the benchmark (sees the whole map) |
 //!
 //! The explorer (`vantage_explorer`) does not depend on this crate; it is handed observations

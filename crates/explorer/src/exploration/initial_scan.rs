@@ -1,5 +1,5 @@
 //! The initial scan (§4.4, §5.3): 16 views at 24° intervals, rotating on the spot — "fifteen
-//! rotations to cover 360°" (§5.3; the same scan, DESIGN.md E1). Because the camera is offset
+//! rotations to cover 360°" (§5.3; the same scan, docs/design.md, E1). Because the camera is offset
 //! from the rotation centre, the scan moves the camera sideways and features can be
 //! triangulated from it.
 

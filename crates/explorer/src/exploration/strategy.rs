@@ -175,7 +175,7 @@ mod considered_tests {
     }
 }
 
-/// The strategy of the first runnable job: stop after the initial scan.
+/// A strategy that stops after the initial scan (§4.4): the map and memory of the scan alone.
 #[derive(Debug, Clone, Copy, Default, Serialize, Deserialize)]
 pub struct ScanOnly;
 

@@ -4,7 +4,7 @@
 //! Ia = Σ_{i,j} Π_{p=1..P_T} (n·w'(i,j)_X − n·w(i,j)_p)        (eq 4.3)
 //! ```
 //!
-//! over the area cells visible from the candidate X. As for Io (DESIGN.md E3): magnitudes,
+//! over the area cells visible from the candidate X. As for Io (docs/design.md, E3): magnitudes,
 //! the empty product is 1 (a cell never seen is worth most), and since an area cell has no
 //! normal we compare the directions of the viewlines themselves: |angle(w_X, w_p)| / π.
 //! A product stops once it is negligible ([`super::NEGLIGIBLE_PRODUCT`]).

@@ -9,7 +9,7 @@
 //! Each normalised value is clamped to [0, 1].
 //!
 //! Eq 5.1 prints `IJ = max(Ĩo + Ĩa + (1 − Ĩp))`, while §5.3.2 reports IJ values of 10¹²: the
-//! obstacle importance multiplies the sum (DESIGN.md E5). We use
+//! obstacle importance multiplies the sum (docs/design.md, E5). We use
 //!
 //! ```text
 //! IJ = Oi · (Ĩo + Ĩa + 1 − Ĩp)        (eq 5.1, E5)

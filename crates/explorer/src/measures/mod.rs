@@ -26,8 +26,8 @@ pub fn angle_difference_factor(a_rad: f64, b_rad: f64) -> f64 {
 /// views are multiplied in, and a bin or cell whose product is already under 10⁻¹² adds nothing
 /// a decision can tell apart from 0 (a never-seen bin or cell adds 1). Without the cut the cost
 /// of a product grows with every view that saw the bin or cell, and on a run of thousands of
-/// moves through a finished map that made decisions several times slower (DESIGN.md: speed is
-/// part of the product); with it a product stops after a few dozen factors.
+/// moves through a finished map that made decisions several times slower; with it a product
+/// stops after a few dozen factors.
 pub const NEGLIGIBLE_PRODUCT: f64 = 1e-12;
 
 /// `Π factors`, stopped once it is below [`NEGLIGIBLE_PRODUCT`] (the factors are in [0, 1]).

@@ -5,7 +5,7 @@
 //! ```
 //!
 //! summed over the bins `i` of the obstacle side visible from the candidate X, the product over
-//! the P_T views stored in bin i. Our reading (DESIGN.md E3): the product of *signed*
+//! the P_T views stored in bin i. Our reading (docs/design.md, E3): the product of *signed*
 //! differences flips sign with the number of views, so each factor is a magnitude; we compare
 //! the stored angles ξ rather than n·w = cos ξ (see `view_memory::obstacle_histogram`), as
 //! |ξ_X − ξ_p| / π ∈ [0, 1]; and the empty product — a bin never seen — is 1, so an unseen

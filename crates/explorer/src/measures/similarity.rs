@@ -3,7 +3,7 @@
 //! The thesis writes `Ip = Σ_p (|cos Δα_p| + d_p)` over previous poses within D of the
 //! candidate, and says cos(π) = 0. Both conflict with the stated intent — more, closer,
 //! same-facing previous poses make a candidate more similar; opposite-facing ones count little
-//! (DESIGN.md E4). We implement the intent:
+//! (docs/design.md, E4). We implement the intent:
 //!
 //! ```text
 //! Ip = Σ_{p : d_p < D} (1 + cos Δα_p)/2 · (1 − d_p / D)

@@ -1,7 +1,7 @@
 //! The area histogram (thesis §4.3.2, Fig 4.6): the explorable region split into equal cells,
 //! each storing the directions it was seen from.
 //!
-//! Area cells have no normal (DESIGN.md E3), so a cell stores the world-frame direction of the
+//! Area cells have no normal (docs/design.md, E3), so a cell stores the world-frame direction of the
 //! viewline from the camera to the cell; two views of a cell differ by the angle between their
 //! viewlines.
 

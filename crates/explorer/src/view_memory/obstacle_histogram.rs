@@ -4,7 +4,7 @@
 //! A visible bin `l[i]` stores the angle ξ between the obstacle's normal (on the side seen) and
 //! the viewline from the bin centre to the camera. We store ξ itself, signed, rather than
 //! `n·w = cos ξ` as eq 4.2 writes it: cos ξ cannot tell a view from 30° left of the normal from
-//! its mirror 30° right, which look behind the obstacle in different places (DESIGN.md E3 lets
+//! its mirror 30° right, which look behind the obstacle in different places (docs/design.md, E3 lets
 //! us choose).
 
 use super::occlusion::OcclusionGrid;
@@ -73,6 +73,16 @@ pub fn view_angle(line: &ConstructionLine, side: Side, bin: Vec2, camera: Vec2) 
     Some(angle_between(n.y.atan2(n.x), w.y.atan2(w.x)))
 }
 
+/// Length of a viewline's end, before the bin centre, that occlusion does not test, metres.
+///
+/// A bin centre lies on its own line, and the raster draws every line with a plus-shaped
+/// footprint a quarter cell wide: a neighbouring line that meets this one at a shared corner,
+/// or one that crosses it, fills raster cells around the bin, and would hide a bin the camera
+/// sees. The slack is one and a half cells of the default occlusion raster (0.1 m): enough to
+/// clear the footprint of a line meeting this one, short enough that a wall in front of the
+/// obstacle still hides it.
+pub const BIN_END_SLACK_M: f64 = 0.15;
+
 /// For a camera pose, the bins of `side` it sees (in field of view and range, unoccluded) and
 /// the angle ξ of each.
 pub fn visible_bins(
@@ -95,7 +105,7 @@ pub fn visible_bins(
             }
             let xi = view_angle(line, side, c, camera.position)?;
             occlusion
-                .visible(camera.position, c, Some((line.a, line.b)), 0.15)
+                .visible(camera.position, c, Some((line.a, line.b)), BIN_END_SLACK_M)
                 .then_some((i, xi))
         })
         .collect()

@@ -27,7 +27,8 @@ use serde::{Deserialize, Serialize};
 /// A 2×2 covariance, m².
 pub type Covariance = [[f64; 2]; 2];
 
-/// A feature of the vision world map: the lead's world map reads these.
+/// A feature of the vision map (Ch 2): its position, covariance and confidence Cf, which the
+/// explorer integrates into its world map like a corner observation.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct MappedFeature {
     /// Stable identifier (increasing in order of creation).

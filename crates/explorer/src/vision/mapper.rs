@@ -80,12 +80,12 @@ pub struct MapperConfig {
     pub edges: EdgeConfig,
     /// The accumulator.
     pub accumulator: AccumulatorConfig,
-    /// σP of eq 2.14: camera position uncertainty, metres. Default 0.02.
+    /// σP of eq 2.14: camera position uncertainty, metres. Default 0.01.
     pub sigma_position_m: f64,
     /// Camera heading uncertainty added to σβ (one pixel's angle), radians. Default 0.
     pub sigma_heading_rad: f64,
     /// The unit of `g` in eq 2.12, grey levels: `Cm = 1 / (1 + |g_i − g_{i−1}| / unit)`.
-    /// Default 10. The thesis does not give the scale of `g`; in raw grey levels the same edge
+    /// Default 4. The thesis does not give the scale of `g`; in raw grey levels the same edge
     /// seen twice differs by a few levels (noise, a 3 % light change), which would already
     /// weigh a correct match down to ~0.2, while different edges differ by ~100 levels.
     pub gradient_unit: f64,

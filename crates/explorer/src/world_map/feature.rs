@@ -58,8 +58,8 @@ pub fn feature_confidence(seen: u32, votes: u32) -> f64 {
     (1.0 - f64::from(seen.max(votes)) / (v * v)).clamp(0.0, 1.0)
 }
 
-/// Fuses two Gaussian estimates by multiplying them (DESIGN.md: "fuse by multiplying the two
-/// Gaussians", §2.5.2): the information-weighted mean and the combined covariance.
+/// Fuses two Gaussian estimates by multiplying them (§2.5.2, after the Bhattacharyya test of
+/// eq 2.16): the information-weighted mean and the combined covariance.
 ///
 /// Degenerate (singular) covariances are regularised by 1 mm² so the result is always finite.
 pub fn fuse_gaussians(m1: Vec2, c1: &Covariance, m2: Vec2, c2: &Covariance) -> (Vec2, Covariance) {

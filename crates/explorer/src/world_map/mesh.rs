@@ -1,8 +1,12 @@
 //! The triangulated mesh of world features (thesis §4.2, Fig 4.1), kept by `spade`.
 //!
-//! Features are inserted one at a time: spade locates the triangle that holds the new point
-//! and connects it to its corners, then restores the Delaunay property — the incremental
-//! construction the thesis describes. Every mesh edge is a construction line. The diagonal
+//! Features are inserted one at a time. The thesis (§4.2, Fig 4.1) finds the triangle that
+//! holds the new feature and connects the feature to that triangle's three corners; spade does
+//! that and then restores the Delaunay property by flipping edges, which the thesis does not.
+//! Deviation: the flips keep the mesh free of the long thin triangles plain insertion builds
+//! up, and the diagonal test below re-decides every quadrilateral by Co anyway, so where the
+//! two meshes differ the test keeps the more likely obstacle. Every mesh edge is a
+//! construction line. The diagonal
 //! test of §4.2.2 can prefer the non-Delaunay diagonal of a quadrilateral; spade has no public
 //! edge flip, so a preferred diagonal is kept as a constraint edge of the constrained
 //! triangulation (CRATES.md).

@@ -1,4 +1,4 @@
-//! Ground-truth metrics (DESIGN.md §5). These read the scene and the explorer's world map
+//! Ground-truth metrics (docs/design.md §5). These read the scene and the explorer's world map
 //! side by side; nothing here feeds back into a decision.
 //!
 //! - **area seen %** ([`coverage`]): the share of the *available* area — free space in the

@@ -114,9 +114,9 @@ impl ViewImprovement {
         }
     }
 
-    /// Weights obstacle importance by the unseen area hidden behind the obstacle (default on;
-    /// off reproduces the thesis' importance exactly). An extension in the direction of §6.2
-    /// (DESIGN.md E7): Oi of §5.2.1 only learns about hidden area after a surprise; weighting
+    /// Weights obstacle importance by the unseen area hidden behind the obstacle (default off,
+    /// the thesis' importance). An extension in the direction of §6.2
+    /// (docs/design.md, E7): Oi of §5.2.1 only learns about hidden area after a surprise; weighting
     /// by `1 + unseen m²` in a 1 m band behind the obstacle points the robot at the obstacles
     /// most likely to hide something before it is surprised.
     pub fn with_frontier_weight(mut self, on: bool) -> Self {

@@ -234,18 +234,12 @@ pub struct AreaGrid {
 impl AreaGrid {
     /// The grid of a view memory's area histogram.
     pub fn of(memory: &ViewMemory) -> Self {
-        let hist = memory.area();
-        let (nx, ny) = hist.dims();
-        let cell_m = hist.cell_m();
-        let c0 = hist.centre(0);
+        let grid = memory.area().grid();
         Self {
-            origin: [
-                round_to(c0.x - cell_m / 2.0, 4),
-                round_to(c0.y - cell_m / 2.0, 4),
-            ],
-            cell_m,
-            nx,
-            ny,
+            origin: [round_to(grid.origin.x, 4), round_to(grid.origin.y, 4)],
+            cell_m: grid.cell_m,
+            nx: grid.nx,
+            ny: grid.ny,
         }
     }
 }

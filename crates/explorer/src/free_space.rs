@@ -32,7 +32,7 @@
 //! the certificate holds up to the noise: the polygons are shrunk by `shrink_m`.
 
 use crate::region::Region;
-use vantage_geometry::Vec2;
+use vantage_geometry::{Grid, Vec2};
 
 /// Around the start of a path, samples this many radii from the robot's centre are trusted.
 pub const START_SLACK: f64 = 1.25;
@@ -98,10 +98,8 @@ const COVERAGE_SAMPLES: usize = 12;
 /// Free-space certificate on a grid.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct FreeSpace {
-    origin: Vec2,
-    cell_m: f64,
-    nx: usize,
-    ny: usize,
+    /// Lattice points (cell corners) certified free, one per cell of the grid.
+    grid: Grid,
     free: Vec<bool>,
     shrink_m: f64,
     /// Extra margin kept from the corner-to-corner sides of fans and panorama polygons,
@@ -174,16 +172,10 @@ impl FreeSpace {
     /// An empty certificate over the region's bounds with cells of `cell_m`.
     pub fn new(region: &Region, cell_m: f64, shrink_m: f64) -> Self {
         let (lo, hi) = region.bounds();
-        let cell_m = cell_m.max(0.01);
-        let origin = lo - Vec2::splat(cell_m);
-        let nx = (((hi.x - lo.x) / cell_m).ceil() as usize + 3).clamp(1, 20_000);
-        let ny = (((hi.y - lo.y) / cell_m).ceil() as usize + 3).clamp(1, 20_000);
+        let grid = Grid::covering(lo, hi, cell_m.max(0.01), 1, 20_000);
         Self {
-            origin,
-            cell_m,
-            nx,
-            ny,
-            free: vec![false; nx * ny],
+            grid,
+            free: vec![false; grid.len()],
             shrink_m,
             corner_side_margin_m: 0.0,
             corner_side_margin_per_m: 0.0,
@@ -470,7 +462,7 @@ impl FreeSpace {
             })
             .collect();
         let per_m = self.per_m(doubt);
-        let band = self.cell_m;
+        let band = self.grid.cell_m;
         let sights: Vec<vantage_geometry::Segment> = fan
             .iter()
             .filter_map(|f| {
@@ -519,18 +511,19 @@ impl FreeSpace {
 
     /// Marks the lattice points (cell corners) in the box for which `inside` holds.
     fn for_cells_in_box(&mut self, lo: Vec2, hi: Vec2, inside: impl Fn(Vec2) -> bool) {
-        let q0 = ((lo - self.origin) / self.cell_m).floor().max(Vec2::ZERO);
-        let q1 = ((hi - self.origin) / self.cell_m).ceil();
+        let g = self.grid;
+        let q0 = ((lo - g.origin) / g.cell_m).floor().max(Vec2::ZERO);
+        let q1 = ((hi - g.origin) / g.cell_m).ceil();
         let (x0, y0) = (q0.x as usize, q0.y as usize);
         let (x1, y1) = (
-            (q1.x.max(0.0) as usize).min(self.nx - 1),
-            (q1.y.max(0.0) as usize).min(self.ny - 1),
+            (q1.x.max(0.0) as usize).min(g.nx - 1),
+            (q1.y.max(0.0) as usize).min(g.ny - 1),
         );
         for y in y0..=y1 {
             for x in x0..=x1 {
-                let i = y * self.nx + x;
+                let i = y * g.nx + x;
                 if !self.free[i] {
-                    let c = self.origin + Vec2::new(x as f64, y as f64) * self.cell_m;
+                    let c = g.corner(x, y);
                     if inside(c) {
                         self.free[i] = true;
                     }
@@ -543,16 +536,15 @@ impl FreeSpace {
     /// in certified space (in the union of fans; a gap between fans narrower than a cell
     /// leaves its cells uncertified).
     pub fn is_free(&self, p: Vec2) -> bool {
-        let q = (p - self.origin) / self.cell_m;
-        if !(q.x >= 0.0 && q.y >= 0.0) {
+        let Some((x, y)) = self.grid.coords(p) else {
+            return false;
+        };
+        let nx = self.grid.nx;
+        if x + 1 >= nx || y + 1 >= self.grid.ny {
             return false;
         }
-        let (x, y) = (q.x as usize, q.y as usize);
-        if x + 1 >= self.nx || y + 1 >= self.ny {
-            return false;
-        }
-        let i = y * self.nx + x;
-        self.free[i] && self.free[i + 1] && self.free[i + self.nx] && self.free[i + self.nx + 1]
+        let i = y * nx + x;
+        self.free[i] && self.free[i + 1] && self.free[i + nx] && self.free[i + nx + 1]
     }
 
     /// True when a disc of `radius_m` driven from `from` to `to` stays in certified free space
@@ -563,12 +555,12 @@ impl FreeSpace {
         // A convex wall corner can poke into a cell whose four lattice points are certified:
         // the certificate is exact only up to a cell's diagonal, so the disc is widened by it.
         let body_m = radius_m;
-        let radius_m = radius_m + self.cell_m * std::f64::consts::SQRT_2;
+        let radius_m = radius_m + self.grid.cell_m * std::f64::consts::SQRT_2;
         let d = to - from;
         let len = d.length();
         let dir = if len > 1e-9 { d / len } else { Vec2::X };
         let side = dir.perp();
-        let step = self.cell_m * 0.7;
+        let step = self.grid.cell_m * 0.7;
         let n_along = (len / step).ceil() as usize;
         let n_across = ((2.0 * radius_m) / step).ceil() as usize;
         for i in 0..=n_along {
@@ -592,14 +584,15 @@ impl FreeSpace {
     pub fn cells(&self) -> impl Iterator<Item = Vec2> + '_ {
         (0..self.free.len())
             .map(|i| {
-                self.origin + Vec2::new((i % self.nx) as f64, (i / self.nx) as f64) * self.cell_m
+                let (x, y) = self.grid.xy(i);
+                self.grid.corner(x, y)
             })
-            .filter(|c| self.is_free(*c + Vec2::splat(self.cell_m * 0.5)))
+            .filter(|c| self.is_free(*c + Vec2::splat(self.grid.cell_m * 0.5)))
     }
 
     /// Cell size, metres.
     pub fn cell_m(&self) -> f64 {
-        self.cell_m
+        self.grid.cell_m
     }
 }
 

@@ -11,6 +11,7 @@
 //! - `Vec2` is `glam::DVec2` (f64): the thesis works at millimetre accuracy over tens of metres.
 
 pub mod angle;
+pub mod grid;
 pub mod polygon;
 pub mod pose;
 pub mod segment;
@@ -18,6 +19,7 @@ pub mod sweep;
 
 pub use angle::{angle_between, wrap_angle, wrap_angle_positive};
 pub use glam::DVec2 as Vec2;
+pub use grid::Grid;
 pub use polygon::{bounding_box, polygon_contains, polygon_is_simple, signed_area};
 pub use pose::Pose;
 pub use segment::{

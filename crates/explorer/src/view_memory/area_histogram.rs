@@ -8,15 +8,12 @@
 use super::occlusion::OcclusionGrid;
 use crate::region::Region;
 use serde::{Deserialize, Serialize};
-use vantage_geometry::{Pose, Vec2};
+use vantage_geometry::{Grid, Pose, Vec2};
 
 /// The seen-area histogram.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct AreaHistogram {
-    origin: Vec2,
-    cell_m: f64,
-    nx: usize,
-    ny: usize,
+    grid: Grid,
     inside: Vec<bool>,
     /// Per cell, the viewline directions (radians, world frame) it was seen from, until the
     /// cell is [saturated](saturated).
@@ -70,21 +67,17 @@ impl AreaHistogram {
     /// An empty histogram of `cell_m` cells over the region.
     pub fn new(region: &Region, cell_m: f64) -> Self {
         let (lo, hi) = region.bounds();
-        let cell_m = cell_m.max(0.01);
-        let nx = (((hi.x - lo.x) / cell_m).ceil() as usize).clamp(1, 10_000);
-        let ny = (((hi.y - lo.y) / cell_m).ceil() as usize).clamp(1, 10_000);
+        let grid = Grid::covering(lo, hi, cell_m.max(0.01), 0, 10_000);
+        let n = grid.len();
         let mut h = Self {
-            origin: lo,
-            cell_m,
-            nx,
-            ny,
-            inside: vec![false; nx * ny],
-            directions: vec![Vec::new(); nx * ny],
-            seen: vec![0; nx * ny],
-            full: vec![false; nx * ny],
+            grid,
+            inside: vec![false; n],
+            directions: vec![Vec::new(); n],
+            seen: vec![0; n],
+            full: vec![false; n],
             inside_count: 0,
         };
-        for i in 0..nx * ny {
+        for i in 0..n {
             h.inside[i] = region.contains(h.centre(i));
         }
         h.inside_count = h.inside.iter().filter(|b| **b).count();
@@ -93,28 +86,27 @@ impl AreaHistogram {
 
     /// Cell size, metres.
     pub fn cell_m(&self) -> f64 {
-        self.cell_m
+        self.grid.cell_m
+    }
+
+    /// The grid's layout.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
     }
 
     /// Grid size in cells, (columns, rows); cell `i` is at column `i % nx`, row `i / nx`.
     pub fn dims(&self) -> (usize, usize) {
-        (self.nx, self.ny)
+        (self.grid.nx, self.grid.ny)
     }
 
     /// Centre of cell `i`.
     pub fn centre(&self, i: usize) -> Vec2 {
-        self.origin + (Vec2::new((i % self.nx) as f64, (i / self.nx) as f64) + 0.5) * self.cell_m
+        self.grid.centre(i)
     }
 
     /// The cell holding `p`, if inside the region.
     pub fn cell_of(&self, p: Vec2) -> Option<usize> {
-        let q = (p - self.origin) / self.cell_m;
-        if !(q.x >= 0.0 && q.y >= 0.0) {
-            return None;
-        }
-        let (x, y) = (q.x as usize, q.y as usize);
-        let i = y * self.nx + x;
-        (x < self.nx && y < self.ny && self.inside[i]).then_some(i)
+        self.grid.index(p).filter(|&i| self.inside[i])
     }
 
     /// The region cells a camera pose sees (field of view, range, occlusion by the world map),
@@ -127,7 +119,7 @@ impl AreaHistogram {
         occlusion: &OcclusionGrid,
     ) -> Vec<usize> {
         // Rays close enough that neighbouring rays are at most half a cell apart at full range.
-        let rays = ((fov_rad * range_m / (self.cell_m * 0.5)).ceil() as usize).clamp(4, 2048);
+        let rays = ((fov_rad * range_m / (self.grid.cell_m * 0.5)).ceil() as usize).clamp(4, 2048);
         let mut cells = Vec::new();
         for r in 0..=rays {
             let a = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
@@ -266,14 +258,19 @@ impl AreaHistogram {
         let hi = corners
             .iter()
             .fold(Vec2::splat(f64::NEG_INFINITY), |m, p| m.max(*p));
-        let q0 = ((lo - self.origin) / self.cell_m).floor().max(Vec2::ZERO);
-        let q1 = ((hi - self.origin) / self.cell_m).ceil();
+        let q0 = ((lo - self.grid.origin) / self.grid.cell_m)
+            .floor()
+            .max(Vec2::ZERO);
+        let q1 = ((hi - self.grid.origin) / self.grid.cell_m).ceil();
         let (x0, y0) = (q0.x as usize, q0.y as usize);
-        let (x1, y1) = ((q1.x as usize).min(self.nx), (q1.y as usize).min(self.ny));
+        let (x1, y1) = (
+            (q1.x as usize).min(self.grid.nx),
+            (q1.y as usize).min(self.grid.ny),
+        );
         let mut count = 0usize;
         for y in y0..y1 {
             for x in x0..x1 {
-                let i = y * self.nx + x;
+                let i = y * self.grid.nx + x;
                 if !self.inside[i] || !self.directions[i].is_empty() {
                     continue;
                 }
@@ -285,7 +282,7 @@ impl AreaHistogram {
                 }
             }
         }
-        count as f64 * self.cell_m * self.cell_m
+        count as f64 * self.grid.cell_m * self.grid.cell_m
     }
 
     /// Every region cell with its centre and how often it was seen, for pictures.

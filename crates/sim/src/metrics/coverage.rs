@@ -14,7 +14,7 @@ use crate::index::SegmentIndex;
 use crate::scene::Scene;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
-use vantage_geometry::{Pose, Vec2};
+use vantage_geometry::{Grid, Pose, Vec2};
 
 /// Settings of the coverage grid.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -41,10 +41,7 @@ impl Default for CoverageConfig {
 /// Available and seen cells of one scene.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CoverageGrid {
-    origin: Vec2,
-    cell_m: f64,
-    nx: usize,
-    ny: usize,
+    grid: Grid,
     blocked: Vec<bool>,
     available: Vec<bool>,
     seen: Vec<bool>,
@@ -60,18 +57,14 @@ impl CoverageGrid {
     pub fn new(scene: &Scene, radius_m: f64, range_m: f64, config: CoverageConfig) -> Self {
         let cell = config.cell_m.max(0.01);
         let (lo, hi) = scene.bounds();
-        let origin = lo - Vec2::splat(cell);
-        let nx = (((hi.x - lo.x) / cell).ceil() as usize + 3).max(1);
-        let ny = (((hi.y - lo.y) / cell).ceil() as usize + 3).max(1);
+        let layout = Grid::covering(lo, hi, cell, 1, usize::MAX);
+        let n = layout.len();
         let mut grid = Self {
-            origin,
-            cell_m: cell,
-            nx,
-            ny,
-            blocked: vec![false; nx * ny],
-            available: vec![false; nx * ny],
-            seen: vec![false; nx * ny],
-            reachable: vec![false; nx * ny],
+            grid: layout,
+            blocked: vec![false; n],
+            available: vec![false; n],
+            seen: vec![false; n],
+            reachable: vec![false; n],
             available_count: 0,
             seen_count: 0,
             samples: Vec::new(),
@@ -84,38 +77,17 @@ impl CoverageGrid {
     }
 
     fn cell_of(&self, p: Vec2) -> Option<usize> {
-        let q = (p - self.origin) / self.cell_m;
-        if q.x < 0.0 || q.y < 0.0 {
-            return None;
-        }
-        let (x, y) = (q.x as usize, q.y as usize);
-        (x < self.nx && y < self.ny).then_some(y * self.nx + x)
+        self.grid.index(p)
     }
 
     fn centre(&self, i: usize) -> Vec2 {
-        self.origin + (Vec2::new((i % self.nx) as f64, (i / self.nx) as f64) + 0.5) * self.cell_m
+        self.grid.centre(i)
     }
 
     fn rasterise_walls(&mut self, scene: &Scene) {
-        let step = self.cell_m / 4.0;
-        let h = self.cell_m * 0.5;
         for s in scene.segments() {
-            let len = s.segment.length();
-            let n = (len / step).ceil() as usize + 1;
-            for k in 0..=n {
-                let p = s.segment.point_at(k as f64 / n as f64);
-                // Mark a plus-shaped footprint so diagonal walls stay ray-tight.
-                for d in [
-                    Vec2::ZERO,
-                    Vec2::new(h, 0.0),
-                    Vec2::new(-h, 0.0),
-                    Vec2::new(0.0, h),
-                    Vec2::new(0.0, -h),
-                ] {
-                    if let Some(i) = self.cell_of(p + d * 0.5) {
-                        self.blocked[i] = true;
-                    }
-                }
+            for i in self.grid.segment_cells(&s.segment) {
+                self.blocked[i] = true;
             }
         }
     }
@@ -134,13 +106,8 @@ impl CoverageGrid {
         self.reachable[start] = true;
         queue.push_back(start);
         while let Some(i) = queue.pop_front() {
-            let (x, y) = ((i % self.nx) as i64, (i / self.nx) as i64);
-            for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
-                let (u, v) = (x + dx, y + dy);
-                if u < 0 || v < 0 || u >= self.nx as i64 || v >= self.ny as i64 {
-                    continue;
-                }
-                let j = v as usize * self.nx + u as usize;
+            let next: Vec<usize> = self.grid.neighbours4(i).collect();
+            for j in next {
                 if !self.reachable[j] && ok(self, j) {
                     self.reachable[j] = true;
                     queue.push_back(j);
@@ -153,16 +120,18 @@ impl CoverageGrid {
         let reachable: Vec<usize> = (0..self.reachable.len())
             .filter(|&i| self.reachable[i])
             .collect();
-        let reachable_area = reachable.len() as f64 * self.cell_m * self.cell_m;
-        let mut stride = config.sample_stride_m.max(self.cell_m);
+        let reachable_area = reachable.len() as f64 * self.grid.cell_m * self.grid.cell_m;
+        let mut stride = config.sample_stride_m.max(self.grid.cell_m);
         if reachable_area / (stride * stride) > config.max_samples as f64 {
             stride = (reachable_area / config.max_samples as f64).sqrt();
         }
-        let k = ((stride / self.cell_m).round() as usize).max(1);
+        let k = ((stride / self.grid.cell_m).round() as usize).max(1);
         self.samples = reachable
             .iter()
             .copied()
-            .filter(|&i| (i % self.nx).is_multiple_of(k) && (i / self.nx).is_multiple_of(k))
+            .filter(|&i| {
+                (i % self.grid.nx).is_multiple_of(k) && (i / self.grid.nx).is_multiple_of(k)
+            })
             .map(|i| self.centre(i))
             .collect();
         if self.samples.is_empty() {
@@ -171,7 +140,7 @@ impl CoverageGrid {
                 .map(|&i| vec![self.centre(i)])
                 .unwrap_or_default();
         }
-        let rays = ((std::f64::consts::TAU * range_m / (self.cell_m * 0.5)).ceil() as usize)
+        let rays = ((std::f64::consts::TAU * range_m / (self.grid.cell_m * 0.5)).ceil() as usize)
             .clamp(64, 4096);
         let mut avail = std::mem::take(&mut self.available);
         for p in self.samples.clone() {
@@ -188,7 +157,7 @@ impl CoverageGrid {
     }
 
     fn march(&self, from: Vec2, dir: Vec2, range_m: f64, mut visit: impl FnMut(usize)) {
-        let step = self.cell_m * 0.25;
+        let step = self.grid.cell_m * 0.25;
         let n = (range_m / step) as usize;
         let mut last = usize::MAX;
         for s in 0..=n {
@@ -226,7 +195,7 @@ impl CoverageGrid {
     /// The rays of one view, as [`Self::mark_view`] casts them: every cell each ray enters
     /// before a wall or the range (cells may repeat across rays).
     fn view_rays(&self, camera: &Pose, fov_rad: f64, range_m: f64, mut visit: impl FnMut(usize)) {
-        let rays = ((fov_rad * range_m / (self.cell_m * 0.5)).ceil() as usize).clamp(8, 4096);
+        let rays = ((fov_rad * range_m / (self.grid.cell_m * 0.5)).ceil() as usize).clamp(8, 4096);
         for r in 0..=rays {
             let angle = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
             self.march(
@@ -274,12 +243,12 @@ impl CoverageGrid {
 
     /// Available area, m².
     pub fn available_m2(&self) -> f64 {
-        self.available_count as f64 * self.cell_m * self.cell_m
+        self.available_count as f64 * self.grid.cell_m * self.grid.cell_m
     }
 
     /// Seen available area, m².
     pub fn seen_m2(&self) -> f64 {
-        self.seen_count as f64 * self.cell_m * self.cell_m
+        self.seen_count as f64 * self.grid.cell_m * self.grid.cell_m
     }
 
     /// The reachable positions sampled for the available area.
@@ -289,14 +258,17 @@ impl CoverageGrid {
 
     /// Cell size, metres.
     pub fn cell_m(&self) -> f64 {
-        self.cell_m
+        self.grid.cell_m
     }
 
     /// Every cell as (lower-left corner, available, seen), for pictures.
     pub fn cells(&self) -> impl Iterator<Item = (Vec2, bool, bool)> + '_ {
         (0..self.available.len()).map(|i| {
             (
-                self.origin + Vec2::new((i % self.nx) as f64, (i / self.nx) as f64) * self.cell_m,
+                {
+                    let (x, y) = self.grid.xy(i);
+                    self.grid.corner(x, y)
+                },
                 self.available[i],
                 self.seen[i],
             )

@@ -21,7 +21,7 @@ use crate::index::SegmentIndex;
 use crate::scene::Scene;
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, VecDeque};
-use vantage_geometry::{Segment, Vec2, segment_capsule_clearance};
+use vantage_geometry::{Grid, Segment, Vec2, segment_capsule_clearance};
 
 /// Clearance a planned straight drive keeps beyond the robot's radius, metres.
 pub const DRIVE_MARGIN_M: f64 = 0.01;
@@ -29,10 +29,7 @@ pub const DRIVE_MARGIN_M: f64 = 0.01;
 /// Free cells of the robot's centre, connected to the start.
 #[derive(Debug, Clone)]
 pub struct PathGrid {
-    origin: Vec2,
-    cell_m: f64,
-    nx: usize,
-    ny: usize,
+    grid: Grid,
     free: Vec<bool>,
     start_cell: usize,
 }
@@ -48,15 +45,10 @@ impl PathGrid {
         start: Vec2,
     ) -> Option<Self> {
         let (lo, hi) = scene.bounds();
-        let origin = lo - Vec2::splat(cell_m);
-        let nx = ((hi.x - lo.x) / cell_m).ceil() as usize + 3;
-        let ny = ((hi.y - lo.y) / cell_m).ceil() as usize + 3;
+        let layout = Grid::covering(lo, hi, cell_m, 1, usize::MAX);
         let mut grid = Self {
-            origin,
-            cell_m,
-            nx,
-            ny,
-            free: vec![false; nx * ny],
+            grid: layout,
+            free: vec![false; layout.len()],
             start_cell: 0,
         };
         let need = radius_m + DRIVE_MARGIN_M + cell_m * std::f64::consts::FRAC_1_SQRT_2 + 1e-3;
@@ -70,11 +62,9 @@ impl PathGrid {
         let mut best: Option<(f64, usize)> = None;
         for dy in -rings..=rings {
             for dx in -rings..=rings {
-                let (u, v) = (sx as i64 + dx, sy as i64 + dy);
-                if u < 0 || v < 0 || u >= nx as i64 || v >= ny as i64 {
+                let Some(i) = grid.grid.at(sx as i64 + dx, sy as i64 + dy) else {
                     continue;
-                }
-                let i = v as usize * nx + u as usize;
+                };
                 let d = (grid.centre(i) - start).length();
                 if best.is_some_and(|(b, _)| b <= d) || !ok(&grid, i) {
                     continue;
@@ -86,7 +76,7 @@ impl PathGrid {
         }
         let (_, start_cell) = best?;
         grid.start_cell = start_cell;
-        let mut tested = vec![false; nx * ny];
+        let mut tested = vec![false; grid.grid.len()];
         let mut queue = VecDeque::from([start_cell]);
         grid.free[start_cell] = true;
         tested[start_cell] = true;
@@ -106,17 +96,12 @@ impl PathGrid {
     }
 
     fn coords(&self, p: Vec2) -> Option<(usize, usize)> {
-        let q = (p - self.origin) / self.cell_m;
-        if !(q.x >= 0.0 && q.y >= 0.0) {
-            return None;
-        }
-        let (x, y) = (q.x as usize, q.y as usize);
-        (x < self.nx && y < self.ny).then_some((x, y))
+        self.grid.coords(p)
     }
 
     /// The centre of cell `i`.
     pub fn centre(&self, i: usize) -> Vec2 {
-        self.origin + (Vec2::new((i % self.nx) as f64, (i / self.nx) as f64) + 0.5) * self.cell_m
+        self.grid.centre(i)
     }
 
     /// The cell the start connects to.
@@ -126,7 +111,7 @@ impl PathGrid {
 
     /// Cell size, metres.
     pub fn cell_m(&self) -> f64 {
-        self.cell_m
+        self.grid.cell_m
     }
 
     /// The free cells on a stride of `k` cells (every k-th column and row), in index order.
@@ -134,7 +119,8 @@ impl PathGrid {
         let k = k.max(1);
         (0..self.free.len())
             .filter(|&i| {
-                self.free[i] && (i % self.nx).is_multiple_of(k) && (i / self.nx).is_multiple_of(k)
+                let (x, y) = self.grid.xy(i);
+                self.free[i] && x.is_multiple_of(k) && y.is_multiple_of(k)
             })
             .collect()
     }
@@ -145,29 +131,19 @@ impl PathGrid {
     }
 
     fn neighbours4(&self, i: usize) -> impl Iterator<Item = (usize, f64)> + '_ {
-        let (x, y) = ((i % self.nx) as i64, (i / self.nx) as i64);
-        [(1, 0), (-1, 0), (0, 1), (0, -1)]
-            .into_iter()
-            .filter_map(move |(dx, dy)| {
-                let (u, v) = (x + dx, y + dy);
-                (u >= 0 && v >= 0 && u < self.nx as i64 && v < self.ny as i64)
-                    .then(|| (v as usize * self.nx + u as usize, self.cell_m))
-            })
+        self.grid.neighbours4(i).map(|j| (j, self.grid.cell_m))
     }
 
     /// Free 8-neighbours with step lengths (no corner cutting).
     fn neighbours8(&self, i: usize, out: &mut Vec<(usize, f64)>) {
         out.clear();
-        let (x, y) = ((i % self.nx) as i64, (i / self.nx) as i64);
-        let at = |u: i64, v: i64| -> Option<usize> {
-            (u >= 0 && v >= 0 && u < self.nx as i64 && v < self.ny as i64)
-                .then(|| v as usize * self.nx + u as usize)
-                .filter(|&j| self.free[j])
-        };
-        let diag = self.cell_m * std::f64::consts::SQRT_2;
+        let (x, y) = self.grid.xy(i);
+        let (x, y) = (x as i64, y as i64);
+        let at = |u: i64, v: i64| self.grid.at(u, v).filter(|&j| self.free[j]);
+        let diag = self.grid.cell_m * std::f64::consts::SQRT_2;
         for (dx, dy) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
             if let Some(j) = at(x + dx, y + dy) {
-                out.push((j, self.cell_m));
+                out.push((j, self.grid.cell_m));
             }
         }
         for (dx, dy) in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {

@@ -72,7 +72,7 @@ use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::robot::Move;
 use crate::view_memory::{AreaHistogram, ViewMemory};
-use vantage_geometry::{Segment, Vec2, distance_point_segment};
+use vantage_geometry::{Grid, Segment, Vec2, distance_point_segment};
 
 /// Frontiers shorter than this are ignored, metres (explore_lite `min_frontier_size` 0.75).
 pub const MIN_FRONTIER_SIZE_M: f64 = 0.75;
@@ -130,10 +130,8 @@ pub enum CellState {
 /// The occupancy grid over the area histogram's cells.
 #[derive(Debug, Clone)]
 pub struct OccupancyGrid {
-    /// Columns.
-    pub nx: usize,
-    /// Rows.
-    pub ny: usize,
+    /// The layout: the area histogram's.
+    pub grid: Grid,
     /// Per cell, row-major.
     pub cells: Vec<CellState>,
 }
@@ -142,10 +140,10 @@ impl OccupancyGrid {
     /// Builds the grid from the view memory, the world map's obstacles and the free-space
     /// certificate.
     pub fn build(ctx: &StrategyContext<'_>, area: &AreaHistogram) -> Self {
-        let (nx, ny) = area.dims();
+        let grid = *area.grid();
         let obstacles: Vec<Segment> = ctx.map.obstacles().map(|l| l.segment).collect();
         let band = OCCUPIED_BAND_CELLS * area.cell_m();
-        let cells = (0..nx * ny)
+        let cells = (0..grid.len())
             .map(|i| {
                 let c = area.centre(i);
                 if area.cell_of(c) != Some(i) {
@@ -162,28 +160,12 @@ impl OccupancyGrid {
                 }
             })
             .collect();
-        Self { nx, ny, cells }
+        Self { grid, cells }
     }
 
     /// The 8 (or 4) neighbours of cell `i` inside the grid.
     pub fn neighbours(&self, i: usize, diagonal: bool) -> impl Iterator<Item = usize> + '_ {
-        let (x, y) = ((i % self.nx) as i64, (i / self.nx) as i64);
-        const D8: [(i64, i64); 8] = [
-            (1, 0),
-            (-1, 0),
-            (0, 1),
-            (0, -1),
-            (1, 1),
-            (1, -1),
-            (-1, 1),
-            (-1, -1),
-        ];
-        let n = if diagonal { 8 } else { 4 };
-        D8[..n].iter().filter_map(move |(dx, dy)| {
-            let (u, v) = (x + dx, y + dy);
-            (u >= 0 && v >= 0 && (u as usize) < self.nx && (v as usize) < self.ny)
-                .then(|| v as usize * self.nx + u as usize)
-        })
+        self.grid.neighbours(i, diagonal)
     }
 
     /// Frontier cells (known cells, free or on an obstacle line, with an unknown 4-neighbour)
@@ -362,11 +344,11 @@ impl FrontierStrategy {
         let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
             grid.neighbours(i, true)
                 .filter(|&j| {
+                    let nx = grid.grid.nx;
                     trav[j]
-                        && (j % grid.nx == i % grid.nx
-                            || j / grid.nx == i / grid.nx
-                            || (trav[(i / grid.nx) * grid.nx + j % grid.nx]
-                                && trav[(j / grid.nx) * grid.nx + i % grid.nx]))
+                        && (j % nx == i % nx
+                            || j / nx == i / nx
+                            || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
                 })
                 .map(|j| (j, step(i, j)))
                 .collect::<Vec<_>>()
@@ -562,7 +544,10 @@ mod tests {
                 });
             }
         }
-        OccupancyGrid { nx, ny, cells }
+        OccupancyGrid {
+            grid: Grid::new(Vec2::ZERO, 1.0, nx, ny),
+            cells,
+        }
     }
 
     #[test]

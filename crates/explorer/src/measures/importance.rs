@@ -7,7 +7,9 @@
 //! - When a move discovers new obstacles, the importance of the obstacles found is multiplied
 //!   by the surprise: the difference between the area predicted to become visible from the
 //!   chosen pose and the area actually seen from it (Fig 5.1: the area ABCD), in m², taken as a
-//!   factor of at least 1. Chained discoveries compound, which is how §5.3.2 reaches 10¹².
+//!   factor of at least 1. What it multiplies is a choice ([`Importance::discover`]): the
+//!   initial 100, or — *compounding*, our reading of how §5.3.2 reaches IJ of 10¹² — the
+//!   importance of the obstacle whose view found them, so that chained discoveries multiply.
 //! - The two sides of a line have separate importance (§5.2.1).
 //! - Lines whose end features moved are treated like new ones: their importance is multiplied by
 //!   the surprise too ("the greater the change in position ... the greater the difference").
@@ -45,9 +47,17 @@ impl Importance {
         self.values.contains_key(key)
     }
 
-    /// Records a side first seen now, with the surprise factor of the view that found it.
-    pub fn discover(&mut self, key: SideKey, surprise: f64) {
-        let v = (INITIAL_IMPORTANCE * surprise_factor(surprise)).min(MAX_IMPORTANCE);
+    /// Records a side first seen now, with the surprise factor of the view that found it:
+    /// `parent` × surprise, where `parent` is the importance the new side starts from — the
+    /// initial 100, or, compounding, the importance of the side whose view found it (at least
+    /// the initial 100, so that a discovery never starts below a side never seen).
+    pub fn discover(&mut self, key: SideKey, surprise: f64, parent: f64) {
+        let base = if parent.is_finite() {
+            parent.max(INITIAL_IMPORTANCE)
+        } else {
+            INITIAL_IMPORTANCE
+        };
+        let v = (base * surprise_factor(surprise)).min(MAX_IMPORTANCE);
         self.values.entry(key).or_insert(v);
     }
 
@@ -91,8 +101,16 @@ mod tests {
         let mut imp = Importance::default();
         let k = (1, 2, Side::Left);
         assert_eq!(imp.get(&k), 100.0);
-        imp.discover(k, 12.0);
+        imp.discover(k, 12.0, INITIAL_IMPORTANCE);
         assert_eq!(imp.get(&k), 1200.0);
+        // Compounding: a side found through one of importance 1200 starts from it.
+        let child = (3, 4, Side::Left);
+        imp.discover(child, 5.0, imp.get(&k));
+        assert_eq!(imp.get(&child), 6000.0);
+        // Never below a side never seen, whatever the parent.
+        let other = (5, 6, Side::Right);
+        imp.discover(other, 2.0, 1.0);
+        assert_eq!(imp.get(&other), 200.0);
         imp.viewed(k, 0.5);
         assert_eq!(imp.get(&k), 1200.0);
         imp.viewed(k, 0.8);

@@ -96,6 +96,8 @@ pub struct ViewImprovement {
     below_epsilon: usize,
     staleness: crate::exploration::stopping::Staleness,
     frontier_weight: bool,
+    #[serde(default)]
+    compound_importance: bool,
 }
 
 impl ViewImprovement {
@@ -111,6 +113,7 @@ impl ViewImprovement {
             below_epsilon: 0,
             staleness: Default::default(),
             frontier_weight: false,
+            compound_importance: false,
         }
     }
 
@@ -121,6 +124,14 @@ impl ViewImprovement {
     /// most likely to hide something before it is surprised.
     pub fn with_frontier_weight(mut self, on: bool) -> Self {
         self.frontier_weight = on;
+        self
+    }
+
+    /// Compounds obstacle importance (default off, the thesis' rule as printed): a side
+    /// discovered by a move starts from the importance of the side that move viewed, times the
+    /// surprise, instead of from the initial 100 (see [`crate::measures::importance`]).
+    pub fn with_compound_importance(mut self, on: bool) -> Self {
+        self.compound_importance = on;
         self
     }
 
@@ -146,7 +157,11 @@ impl ViewImprovement {
         let robot = &ctx.config.robot;
         let cell_area = memory.area().cell_m().powi(2);
         let mut surprise_m2 = 0.0;
+        let mut parent = crate::measures::importance::INITIAL_IMPORTANCE;
         if let (Some(p), Some(camera)) = (self.pending.take(), ctx.views.last()) {
+            if self.compound_importance {
+                parent = self.importance.get(&p.side);
+            }
             let actual = memory
                 .area()
                 .visible_cells(camera, robot.fov_rad, robot.range_m, memory.occlusion())
@@ -182,7 +197,7 @@ impl ViewImprovement {
                 let key = &key;
                 let geom = (line.segment.a, line.segment.b);
                 if !self.importance.knows(key) {
-                    self.importance.discover(*key, surprise_m2);
+                    self.importance.discover(*key, surprise_m2, parent);
                 } else if let Some(old) = self.geometry.get(key)
                     && ((old.0 - geom.0).length() > 0.05 || (old.1 - geom.1).length() > 0.05)
                 {

@@ -6,8 +6,8 @@ use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
 use vantage_explorer::exploration::{Explorer, ExplorerConfig};
 use vantage_explorer::region::Region;
+use vantage_scene::builtin;
 use vantage_sim::robot::{OdometryNoise, SimRobot};
-use vantage_sim::scene::builtin;
 use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
 /// Replays `moves` strategy moves of the joint strategy and returns the explorer and strategy

@@ -1,6 +1,6 @@
 //! How the cost grows with the map: one joint decision against the number of world features
 //! (50, 200, 1000, 5000), and the simulated sensor's visibility queries against the number of
-//! wall segments. Scenes are generated office plans (`vantage_sim::import::generate`).
+//! wall segments. Scenes are generated office plans (`vantage_scene::import::generate`).
 //!
 //! World maps are built by feeding the corner observations of views from seeded random
 //! positions of the plan (clear of walls by the robot's radius) into the explorer's parts — the
@@ -22,8 +22,8 @@ use vantage_explorer::free_space::FreeSpace;
 use vantage_explorer::region::Region;
 use vantage_explorer::world_map::{FeatureObservation, WorldMap};
 use vantage_geometry::{Pose, Vec2};
-use vantage_sim::Scene;
-use vantage_sim::import::generate::generate;
+use vantage_scene::Scene;
+use vantage_scene::import::generate::generate;
 use vantage_sim::sensor::visibility::line_of_sight;
 use vantage_sim::sensor::{CornerNoise, CornerSensor};
 

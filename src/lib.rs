@@ -7,8 +7,9 @@
 //! | crate | side | what |
 //! |---|---|---|
 //! | [`geometry`] | both | poses, segments, intersections, the swept disc |
+//! | [`scene`] | world | scenes (walls, region, start), their file format, built-ins, importers of real maps, [`scene::load`] |
 //! | [`explorer`] | robot | observations, world map (Ch 4.2), next-best-view (Ch 3), exploration (Ch 4–5), map building (Ch 2) |
-//! | [`sim`] | world | scenes, simulated robot and sensors, importers, ground-truth metrics |
+//! | [`sim`] | world | simulated robot and sensors, ground-truth metrics |
 //! | this crate | user | runs, outputs, pictures and the `vantage` command |
 //!
 //! The explorer crate does not depend on the simulator, so nothing that plans can read ground
@@ -23,4 +24,5 @@ pub mod run;
 
 pub use vantage_explorer as explorer;
 pub use vantage_geometry as geometry;
+pub use vantage_scene as scene;
 pub use vantage_sim as sim;

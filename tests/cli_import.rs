@@ -47,7 +47,7 @@ fn import_writes_a_loadable_scene() {
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
-    let scene = vantage::sim::scene::format::load(out.to_str().unwrap(), 0.25).unwrap();
+    let scene = vantage::scene::load(out.to_str().unwrap(), 0.25).unwrap();
     assert!((scene.start.heading_rad - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
     assert!((scene.region_area_m2() - 1.8 * 1.3).abs() < 1e-9);
 }
@@ -120,6 +120,6 @@ fn import_all_reports_and_generate_writes() {
         "{}",
         String::from_utf8_lossy(&run.stderr)
     );
-    let scene = vantage::sim::scene::format::load(plan.to_str().unwrap(), 0.25).unwrap();
+    let scene = vantage::scene::load(plan.to_str().unwrap(), 0.25).unwrap();
     assert!(scene.description.contains("5 rooms"));
 }

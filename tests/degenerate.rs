@@ -15,7 +15,7 @@ use vantage::explorer::region::Region;
 use vantage::explorer::view_memory::{ViewMemory, ViewMemoryConfig};
 use vantage::geometry::{Pose, Segment, Vec2, segments_intersect_properly};
 use vantage::run::{RunResult, RunSpec, run};
-use vantage::sim::{Scene, Wall};
+use vantage::scene::{Scene, Wall};
 
 const RADIUS_M: f64 = 0.25;
 

@@ -4,8 +4,8 @@
 
 use vantage::run::{RunSpec, run, tell_explorer_the_noise};
 use vantage_explorer::exploration::strategies;
+use vantage_scene::builtin;
 use vantage_sim::robot::OdometryNoise;
-use vantage_sim::scene::builtin;
 use vantage_sim::sensor::CornerNoise;
 
 fn noisy_basic(bearing_deg: f64, range_m: f64, odometry: f64, seed: u64) -> vantage::run::Summary {

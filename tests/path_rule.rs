@@ -3,7 +3,7 @@
 
 use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::{ExplorerConfig, PathRule, strategies};
-use vantage_sim::scene::format;
+use vantage_scene::load;
 
 #[test]
 fn certified_paths_never_collide() {
@@ -19,7 +19,7 @@ fn certified_paths_never_collide() {
                 path_rule: PathRule::Certified,
                 ..ExplorerConfig::default()
             };
-            let scene = format::load(scene_name, explorer.robot.radius_m).expect("scene");
+            let scene = load(scene_name, explorer.robot.radius_m).expect("scene");
             let mut spec = RunSpec::new(scene);
             spec.settings.explorer = explorer;
             spec.settings.max_moves = Some(150);

@@ -3,14 +3,14 @@
 
 use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::{ExplorerConfig, Termination, strategies};
-use vantage_sim::scene::{builtin, format};
+use vantage_scene::{builtin, load};
 
 const MAX_MOVES: usize = 600;
 
 fn check(strategy: &str) {
     for scene_name in builtin::NAMES {
         let explorer = ExplorerConfig::default();
-        let scene = format::load(scene_name, explorer.robot.radius_m).expect("built-in scene");
+        let scene = load(scene_name, explorer.robot.radius_m).expect("built-in scene");
         let mut spec = RunSpec::new(scene);
         spec.settings.max_moves = Some(MAX_MOVES);
         let mut s = strategies::by_name_seeded(strategy, 7).expect("registered");
@@ -78,7 +78,7 @@ fn random_walk_stays_safe_on_every_builtin_scene() {
 
 #[test]
 fn random_walk_is_deterministic_per_seed() {
-    let scene = format::load("basic", ExplorerConfig::default().robot.radius_m).expect("scene");
+    let scene = load("basic", ExplorerConfig::default().robot.radius_m).expect("scene");
     let mut spec = RunSpec::new(scene);
     spec.settings.max_moves = Some(30);
     let go = |seed| {

@@ -3,7 +3,7 @@
 
 use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::strategies;
-use vantage_sim::scene::builtin;
+use vantage_scene::builtin;
 
 fn spec(scene: &str, strategy: &str) -> RunSpec {
     let mut spec = RunSpec::new(builtin::by_name(scene).expect("built-in"));

@@ -4,10 +4,10 @@ use std::f64::consts::FRAC_PI_2;
 use vantage::explorer::robot::Move;
 use vantage::explorer::vision::pose_estimation::OdometryNoise;
 use vantage::geometry::Pose;
+use vantage::scene::builtin;
 use vantage::sim::camera_run::{
     CameraRunConfig, mapper_for, pose_error, run, score_features, straight_traverse,
 };
-use vantage::sim::scene::builtin;
 
 #[test]
 fn straight_traverse_maps_corners_within_five_centimetres() {
@@ -66,9 +66,9 @@ fn turning_drive() -> Vec<Move> {
 /// An 8 m × 6 m gallery whose walls are panels 0.6 m wide (every joint a vertical edge, like
 /// the door frames and cabinets of an office), richer in corners than `basic`, so that most
 /// views hold the three matches pose estimation needs.
-fn gallery() -> vantage::sim::Scene {
+fn gallery() -> vantage::scene::Scene {
     use vantage::geometry::Vec2;
-    use vantage::sim::Wall;
+    use vantage::scene::Wall;
     let (w, h, panel) = (8.0, 6.0, 0.6);
     let corners = [
         Vec2::new(0.0, 0.0),
@@ -87,7 +87,7 @@ fn gallery() -> vantage::sim::Scene {
             ]));
         }
     }
-    vantage::sim::Scene::new(
+    vantage::scene::Scene::new(
         "gallery",
         "8 m × 6 m room of 0.6 m panels",
         walls,

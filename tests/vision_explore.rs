@@ -10,10 +10,10 @@ use vantage::explorer::robot::Move;
 use vantage::explorer::vision::Mapper;
 use vantage::geometry::Pose;
 use vantage::run::{RunSpec, run, use_vision_sensor};
+use vantage::scene::builtin;
 use vantage::sim::camera_run::{
     CameraRunConfig, mapper_for, nearest_corner_distance, run as camera_run,
 };
-use vantage::sim::scene::builtin;
 use vantage_explorer::exploration::strategies;
 
 /// The features with `Cf > 0` an in-place scan of `views` views maps from the start of

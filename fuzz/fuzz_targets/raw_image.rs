@@ -1,5 +1,5 @@
-//! Fuzz target: `vantage_sim::fuzzing::raw_image` (see that function for the input layout and the
+//! Fuzz target: `vantage_scene::fuzzing::raw_image` (see that function for the input layout and the
 //! invariants checked).
 #![no_main]
 
-libfuzzer_sys::fuzz_target!(|data: &[u8]| vantage_sim::fuzzing::raw_image(data));
+libfuzzer_sys::fuzz_target!(|data: &[u8]| vantage_scene::fuzzing::raw_image(data));

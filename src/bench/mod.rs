@@ -23,8 +23,8 @@ use std::io::Write;
 use std::path::Path;
 use std::sync::{Arc, Mutex, OnceLock};
 use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
+use vantage_scene::load;
 use vantage_sim::oracle;
-use vantage_sim::scene::format;
 
 /// Built-in scenes of the `thesis` suite.
 pub const THESIS_SCENES: [&str; 3] = ["basic", "hidden-room", "complex"];
@@ -64,7 +64,7 @@ pub fn suite_scenes(suite: &str) -> Result<Vec<String>> {
 
 /// Resolves any suite: `thesis`, `generated:N`, `shared` (every map under
 /// [`SHARED_DATA_DIR`] that imports) or a directory (every `.toml` scene file and every map
-/// [`vantage_sim::import::find_maps`] finds under it, recursively, that loads). Files that do
+/// [`vantage_scene::import::survey::find_maps`] finds under it, recursively, that loads). Files that do
 /// not load are listed in [`Suite::skipped`]; a directory with no loadable scene is an error.
 pub fn resolve_suite(suite: &str, robot_radius_m: f64) -> Result<Suite> {
     if suite == "thesis" || suite.starts_with("generated:") {
@@ -96,7 +96,7 @@ pub fn resolve_suite(suite: &str, robot_radius_m: f64) -> Result<Suite> {
     let mut out = Suite::default();
     for f in files {
         let name = f.display().to_string();
-        match format::load(&name, robot_radius_m) {
+        match load(&name, robot_radius_m) {
             Ok(_) => out.scenes.push(name),
             Err(e) => out.skipped.push((name, e.to_string())),
         }
@@ -113,7 +113,7 @@ pub fn resolve_suite(suite: &str, robot_radius_m: f64) -> Result<Suite> {
 
 /// Scene files (`.toml`) and importable maps under `dir`, recursively, sorted.
 pub fn scene_files(dir: &Path) -> Vec<std::path::PathBuf> {
-    let mut out = vantage_sim::import::find_maps(dir);
+    let mut out = vantage_scene::import::survey::find_maps(dir);
     let mut stack = vec![dir.to_path_buf()];
     while let Some(d) = stack.pop() {
         let Ok(entries) = std::fs::read_dir(&d) else {
@@ -284,7 +284,7 @@ pub fn strategy_names() -> Vec<&'static str> {
 pub fn strategy_for(
     name: &str,
     seed: u64,
-    scene: &vantage_sim::Scene,
+    scene: &vantage_scene::Scene,
     explorer: &ExplorerConfig,
     truth: &SceneTruth,
 ) -> Option<Box<dyn Strategy>> {
@@ -305,7 +305,7 @@ pub fn strategy_for(
 /// A loaded scene and its truth ([`SceneTruth`]), shared by the runs of one scene.
 #[derive(Debug)]
 struct Prepared {
-    scene: vantage_sim::Scene,
+    scene: vantage_scene::Scene,
     truth: SceneTruth,
 }
 
@@ -343,7 +343,7 @@ impl SceneCache {
                 .clone()
         };
         slot.get_or_init(|| {
-            let loaded = format::load(scene, explorer.robot.radius_m).map_err(|e| e.to_string())?;
+            let loaded = load(scene, explorer.robot.radius_m).map_err(|e| e.to_string())?;
             let mut spec = RunSpec::new(loaded.clone());
             spec.settings.explorer = *explorer;
             Ok(Arc::new(Prepared {

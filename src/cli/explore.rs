@@ -8,7 +8,7 @@ use vantage::run::checkpoint::{Checkpoint, Setup, scene_argument};
 use vantage::run::{Run, RunSettings, RunSpec};
 
 use vantage_explorer::exploration::{ExplorerConfig, PathRule, Strategy, strategies};
-use vantage_sim::scene::format;
+use vantage_scene::load;
 
 #[derive(Debug, Args)]
 pub struct ExploreArgs {
@@ -114,7 +114,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         return resume(dir);
     }
     let explorer = ExplorerConfig::default();
-    let scene = format::load(&args.scene, explorer.robot.radius_m)?;
+    let scene = load(&args.scene, explorer.robot.radius_m)?;
     if args.sensor != "corners" && args.sensor != "vision" {
         bail!(
             "unknown sensor {:?} (available: corners, vision)",
@@ -258,7 +258,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
 fn resume(dir: &Path) -> Result<()> {
     let checkpoint = Checkpoint::load(dir)?;
     let setup = checkpoint.setup.clone();
-    let scene = format::load(&setup.scene, setup.run.explorer.robot.radius_m)?;
+    let scene = load(&setup.scene, setup.run.explorer.robot.radius_m)?;
     checkpoint.check_scene(&scene)?;
     let spec = setup.spec(scene);
     let mut strategy = checkpoint.strategy.into_strategy();

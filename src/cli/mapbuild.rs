@@ -37,12 +37,11 @@ use vantage::explorer::vision::{
     CameraIntrinsics, FrameOutput, MappedFeature, Mapper, MapperConfig, ScanLines,
 };
 use vantage::geometry::{Pose, Vec2};
-use vantage::sim::Scene;
+use vantage::scene::{Scene, load};
 use vantage::sim::camera_run::{
     CameraRunConfig, FeatureScore, pose_error, run, score_features, straight_traverse,
 };
 use vantage::sim::render::render_frame;
-use vantage::sim::scene::format;
 
 #[derive(Debug, Args)]
 pub struct MapbuildArgs {
@@ -194,8 +193,8 @@ fn load_scan_lines(path: &Path) -> Result<ScanLines> {
 pub fn mapbuild(args: MapbuildArgs) -> Result<()> {
     let radius = RobotConfig::default().radius_m;
     let scene = match (&args.scene, &args.frames_dir) {
-        (Some(s), _) => Some(format::load(s, radius)?),
-        (None, None) => Some(format::load("basic", radius)?),
+        (Some(s), _) => Some(load(s, radius)?),
+        (None, None) => Some(load("basic", radius)?),
         (None, Some(_)) => None,
     };
     let mut outputs: Vec<FrameOutput> = Vec::new();

@@ -4,8 +4,8 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use std::path::{Path, PathBuf};
 use vantage::geometry::Pose;
+use vantage::scene::load;
 use vantage::sim::render::{RenderConfig, RgbFrame, render_frame};
-use vantage::sim::scene::format;
 
 #[derive(Debug, Args)]
 pub struct RenderArgs {
@@ -84,7 +84,7 @@ pub fn save_frame(path: &Path, frame: &RgbFrame) -> Result<()> {
 
 pub fn render(args: RenderArgs) -> Result<()> {
     let radius = vantage::explorer::robot::RobotConfig::default().radius_m;
-    let scene = format::load(&args.scene, radius)?;
+    let scene = load(&args.scene, radius)?;
     let pose = parse_pose(&args.pose)?;
     let config = render_config(args.width, args.height, args.fov_deg, args.seed)?;
     let mut frame = render_frame(&scene, &pose, &config, args.frame);

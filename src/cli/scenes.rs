@@ -3,8 +3,9 @@
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
-use vantage::sim::import::{self, ImportOptions, generate};
-use vantage::sim::scene::{builtin, format};
+use vantage::scene::import::survey;
+use vantage::scene::import::{self, ImportOptions, generate};
+use vantage::scene::{builtin, format, load};
 
 #[derive(Debug, Args)]
 pub struct SceneArgs {
@@ -108,12 +109,12 @@ pub fn scene(args: SceneArgs) -> Result<()> {
     let radius = vantage::explorer::robot::RobotConfig::default().radius_m;
     match args.action {
         SceneAction::Show { scene, out } => {
-            let s = format::load(&scene, radius)?;
+            let s = load(&scene, radius)?;
             vantage::plot::scene::draw_scene(&s, &out)?;
             outln!("{}", out.display());
         }
         SceneAction::Export { scene, out } => {
-            let s = format::load(&scene, radius)?;
+            let s = load(&scene, radius)?;
             let text = format::to_toml(&s);
             match out {
                 Some(path) => vantage::output::write_atomic(&path, text.as_bytes())?,
@@ -155,7 +156,7 @@ pub fn scene(args: SceneArgs) -> Result<()> {
             anyhow::ensure!(dir.is_dir(), "{}: not a folder", dir.display());
             let mut opts = ImportOptions::new(radius);
             opts.resolution_m = resolution;
-            let rows = import::survey(&dir, &opts);
+            let rows = survey::survey(&dir, &opts);
             let mut command = format!("vantage scene import-all {}", dir.display());
             if let Some(r) = resolution {
                 command += &format!(" --resolution {r}");
@@ -163,7 +164,7 @@ pub fn scene(args: SceneArgs) -> Result<()> {
             if let Some(p) = &report {
                 command += &format!(" --report {}", p.display());
             }
-            let text = import::survey_markdown(&rows, &command);
+            let text = survey::survey_markdown(&rows, &command);
             let ok = rows.iter().filter(|r| r.outcome.is_ok()).count();
             match report {
                 Some(path) => {
@@ -177,8 +178,7 @@ pub fn scene(args: SceneArgs) -> Result<()> {
             }
         }
         SceneAction::Generate { seed, rooms, out } => {
-            let s = generate::generate(seed, rooms)?
-                .validated(&format!("generated:{seed}:{rooms}"), radius)?;
+            let s = load(&format!("generated:{seed}:{rooms}"), radius)?;
             let text = format::to_toml(&s);
             match out {
                 Some(path) => vantage::output::write_atomic(&path, text.as_bytes())?,

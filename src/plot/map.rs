@@ -21,7 +21,7 @@ use vantage_explorer::view_memory::{Side, ViewMemory, ViewMemoryConfig};
 use vantage_geometry::{Pose, Vec2};
 
 /// Draws the end state of a run.
-pub fn draw_run_map(result: &RunResult, scene: &vantage_sim::Scene, out: &Path) -> Result<()> {
+pub fn draw_run_map(result: &RunResult, scene: &vantage_scene::Scene, out: &Path) -> Result<()> {
     let (lo, hi) = scene.bounds();
     let (w, h) = dimensions(lo, hi, DEFAULT_SIZE_PX);
     let s = &result.summary;

@@ -5,7 +5,7 @@ use super::style;
 use anyhow::Result;
 use plotters::style::{Color, RGBColor};
 use std::path::Path;
-use vantage_sim::Scene;
+use vantage_scene::Scene;
 
 /// Draws the scene's ground truth onto a canvas.
 pub fn draw_ground_truth(

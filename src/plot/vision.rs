@@ -9,7 +9,7 @@ use std::path::Path;
 use vantage_explorer::vision::MappedFeature;
 use vantage_explorer::vision::accumulator::Accumulator;
 use vantage_geometry::{Pose, Vec2};
-use vantage_sim::Scene;
+use vantage_scene::Scene;
 
 /// The points of a feature's `sigmas`-σ error ellipse.
 pub fn ellipse_points(f: &MappedFeature, sigmas: f64, n: usize) -> Vec<Vec2> {

@@ -32,7 +32,7 @@ use anyhow::{Context, Result, bail};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use vantage_explorer::exploration::StrategyState;
-use vantage_sim::scene::Scene;
+use vantage_scene::Scene;
 
 /// File name of the checkpoint in a run directory.
 pub const CHECKPOINT_FILE: &str = "checkpoint.json";

@@ -20,10 +20,10 @@ use serde::{Deserialize, Serialize};
 use vantage_explorer::exploration::{Decision, Explorer, ExplorerConfig, Strategy, Termination};
 use vantage_explorer::region::Region;
 use vantage_geometry::Pose;
+use vantage_scene::Scene;
 use vantage_sim::metrics::obstacles::observable_walls;
 use vantage_sim::metrics::{CoverageConfig, CoverageGrid, score_obstacles};
 use vantage_sim::robot::{OdometryNoise, SimRobot};
-use vantage_sim::scene::Scene;
 use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
 /// Everything that defines a run. Same spec and seed, same outputs.

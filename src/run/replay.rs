@@ -536,8 +536,8 @@ mod tests {
     use vantage_explorer::exploration::ExplorerConfig;
     use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
     use vantage_explorer::region::Region;
+    use vantage_scene::builtin;
     use vantage_sim::robot::{OdometryNoise, SimRobot};
-    use vantage_sim::scene::builtin;
     use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
     /// The map part of a replay state: features (mm) and lines (Co in 10⁻³).

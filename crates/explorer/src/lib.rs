@@ -16,8 +16,8 @@
 //! | [`exploration`] | §4.4, Ch 5 | the explorer loop: initial scan, candidates, strategies, stopping |
 //! | [`nbv`] | Ch 3, eq 3.1–3.41, App. A | next-best viewpoint round a corner, through openings; σθ |
 //!
-//! The crate has no dependency on the simulator: ground truth (`vantage_sim::Scene`) cannot be
-//! named here, so no planner can read it by accident. A real robot plugs in by producing
+//! The crate has no dependency on the simulator or the scenes: ground truth
+//! (`vantage_scene::Scene`) cannot be named here, so no planner can read it by accident. A real robot plugs in by producing
 //! [`observation::CornerObservation`]s and executing [`robot::Move`]s.
 
 pub mod exploration;

@@ -5,7 +5,6 @@
 //! Also the ground-truth scores of a vision map: the distance of each mapped feature to the
 //! nearest true corner ([`Scene::vertices`]).
 
-use crate::Scene;
 use crate::render::{RenderConfig, render_scan_lines};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
@@ -15,6 +14,7 @@ use vantage_explorer::vision::camera::camera_pose_with_pan;
 use vantage_explorer::vision::pose_estimation::OdometryNoise;
 use vantage_explorer::vision::{FrameOutput, MappedFeature, Mapper, MapperConfig};
 use vantage_geometry::{Pose, Vec2, wrap_angle};
+use vantage_scene::Scene;
 
 /// How the run is set up.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -1,8 +1,8 @@
 //! A uniform-grid index of wall segments, so clearance and line-of-sight queries cost the walls
 //! nearby, not every wall of a 100-metre building.
 
-use crate::scene::WallSegment;
 use vantage_geometry::{Segment, Vec2, distance_point_segment};
+use vantage_scene::WallSegment;
 
 /// Wall segments bucketed by the grid tiles their bounding boxes touch.
 #[derive(Debug, Clone)]

@@ -22,13 +22,13 @@
 //! The vision pipeline reads only the five central rows (§2.3): [`render_scan_lines`] renders just
 //! those; [`render_frame`] renders a full picture.
 
-use crate::Scene;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
 use vantage_explorer::vision::{CameraIntrinsics, ScanLines, camera::ray_direction_in_world};
 use vantage_geometry::{Pose, Vec2};
+use vantage_scene::Scene;
 
 /// Rendering settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -275,9 +275,9 @@ pub fn render_scan_lines(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::builtin;
     use vantage_explorer::vision::camera::project;
     use vantage_explorer::vision::edges::{EdgeConfig, detect_vertical_edges};
+    use vantage_scene::builtin;
 
     #[test]
     fn rendering_is_deterministic_and_noisy() {

@@ -6,13 +6,13 @@
 //! limited field of view can lead a plan into an unseen obstacle). The odometry reports what the
 //! wheels did, with noise proportional to distance and rotation.
 
-use crate::Scene;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
 use vantage_explorer::robot::Move;
 use vantage_geometry::{Pose, Vec2, disc_sweep_time_of_impact, wrap_angle};
+use vantage_scene::Scene;
 
 /// Odometry noise. Default: none.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -125,7 +125,7 @@ impl SimRobot {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::builtin;
+    use vantage_scene::builtin;
 
     #[test]
     fn drive_into_wall_stops_at_contact() {

@@ -1,6 +1,6 @@
 //! Replays the fuzz corpus and every kept crash input (`fuzz/corpus/<target>/`,
 //! `fuzz/regressions/<target>/`) through the functions the fuzz targets call
-//! ([`vantage_sim::fuzzing`] for the parsers and importers, [`vantage_explorer::fuzzing`] for
+//! ([`vantage_scene::fuzzing`] for the parsers and importers, [`vantage_explorer::fuzzing`] for
 //! the world map), so CI checks them on stable without running the fuzzer. Each file must be
 //! handled without a panic: rejected cleanly, or accepted as a scene (or map) that keeps its
 //! invariants. The world map's replay lives here because this crate depends on the explorer.
@@ -29,8 +29,8 @@ fn inputs(target: &str) -> Vec<PathBuf> {
 
 #[test]
 fn every_corpus_and_crash_file_replays_without_panic() {
-    let world_map: vantage_sim::fuzzing::Target = vantage_explorer::fuzzing::world_map;
-    let targets = vantage_sim::fuzzing::TARGETS
+    let world_map: vantage_scene::fuzzing::Target = vantage_explorer::fuzzing::world_map;
+    let targets = vantage_scene::fuzzing::TARGETS
         .into_iter()
         .chain([("world_map", world_map)]);
     for (target, run) in targets {

@@ -11,10 +11,10 @@
 //! a stride of about 0.25 m (coarser on very large maps, at most about 4000 samples).
 
 use crate::index::SegmentIndex;
-use crate::scene::Scene;
 use serde::{Deserialize, Serialize};
 use std::collections::VecDeque;
 use vantage_geometry::{Pose, Vec2};
+use vantage_scene::Scene;
 
 /// Settings of the coverage grid.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -307,7 +307,7 @@ impl CoverageGrid {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::builtin;
+    use vantage_scene::builtin;
 
     #[test]
     fn open_room_is_all_available_and_a_full_turn_sees_most() {

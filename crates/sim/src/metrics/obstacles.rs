@@ -1,10 +1,10 @@
 //! Obstacles seen: which ground-truth walls the world map represents correctly.
 
-use crate::scene::Scene;
 use crate::sensor::visibility::line_of_sight;
 use serde::Serialize;
 use vantage_explorer::world_map::WorldMap;
 use vantage_geometry::Vec2;
+use vantage_scene::Scene;
 
 /// The result of comparing the world map with ground truth.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -34,7 +34,7 @@ pub fn observable_walls(scene: &Scene, samples: &[Vec2], range_m: f64) -> Vec<bo
         scene
             .vertices()
             .iter()
-            .position(|v| (*v - p).length() < crate::scene::SAME_VERTEX_M)
+            .position(|v| (*v - p).length() < vantage_scene::SAME_VERTEX_M)
     };
     scene
         .segments()

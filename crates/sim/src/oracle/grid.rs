@@ -18,10 +18,10 @@
 //! test as the bumper, [`vantage_geometry::segment_capsule_clearance`]).
 
 use crate::index::SegmentIndex;
-use crate::scene::Scene;
 use std::cmp::Reverse;
 use std::collections::{BinaryHeap, VecDeque};
 use vantage_geometry::{Segment, Vec2, segment_capsule_clearance};
+use vantage_scene::Scene;
 
 /// Clearance a planned straight drive keeps beyond the robot's radius, metres.
 pub const DRIVE_MARGIN_M: f64 = 0.01;

@@ -41,11 +41,11 @@ pub mod tour;
 
 use crate::index::SegmentIndex;
 use crate::metrics::{CoverageConfig, CoverageGrid};
-use crate::scene::Scene;
 use std::collections::VecDeque;
 use vantage_explorer::exploration::{Decision, Strategy, StrategyContext, Termination};
 use vantage_explorer::robot::{Move, RobotConfig};
 use vantage_geometry::{Pose, Vec2};
+use vantage_scene::Scene;
 
 /// The strategy's command-line name.
 pub const NAME: &str = "oracle";

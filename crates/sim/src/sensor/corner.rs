@@ -7,13 +7,13 @@
 //! bearing and a range in the camera frame, optionally with Gaussian noise.
 
 use super::visibility::line_of_sight;
-use crate::Scene;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
 use vantage_explorer::observation::CornerObservation;
 use vantage_geometry::Pose;
+use vantage_scene::Scene;
 
 /// Noise of the corner sensor. Default: none (the thesis' Chapters 4–5).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -102,8 +102,8 @@ pub fn visible_corners(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::{Scene, Wall};
     use vantage_geometry::Vec2;
+    use vantage_scene::{Scene, Wall};
 
     fn box_scene() -> Scene {
         let walls = vec![

@@ -1,7 +1,7 @@
 //! Line of sight in a scene.
 
-use crate::Scene;
 use vantage_geometry::{Segment, Vec2, segments_intersection};
+use vantage_scene::Scene;
 
 /// Crossings closer than this to a segment's end do not block a line of sight, metres: a
 /// line of sight that ends on a wall, or grazes a wall's end, still sees.
@@ -53,12 +53,12 @@ pub fn line_of_sight(scene: &Scene, from: Vec2, to: Vec2) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::builtin;
     use proptest::prelude::*;
+    use vantage_scene::builtin;
 
     fn pillar() -> Scene {
-        use crate::scene::Wall;
         use vantage_geometry::Pose;
+        use vantage_scene::Wall;
         let square = |lo: f64, hi: f64| {
             vec![
                 Vec2::new(lo, lo),

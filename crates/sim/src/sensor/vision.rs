@@ -10,12 +10,12 @@
 //! Pose correction (§2.7) is off here: the explorer keeps its own odometry estimate, and the
 //! mapper is given that estimate (with noise-free odometry they agree).
 
-use crate::Scene;
 use crate::render::{RenderConfig, render_scan_lines};
 use vantage_explorer::observation::CornerObservation;
 use vantage_explorer::vision::accumulator::AccumulatorConfig;
 use vantage_explorer::vision::mapper::{Mapper, MapperConfig};
 use vantage_geometry::Pose;
+use vantage_scene::Scene;
 
 /// Views each new view is paired with ([`MapperConfig::pair_window`]): the last 16 views,
 /// half the initial scan of [`SCAN_VIEWS`] views and, while exploring, the views of the last

@@ -32,7 +32,8 @@
 //! The number of rooms is exact: `rooms` are laid out in `⌈√(rooms/2)⌉` columns per row; the
 //! last band holds the remainder (its rows stretched to the building's width).
 
-use crate::scene::{Scene, SceneError, Wall};
+use crate::error::SceneError;
+use crate::scene::{Scene, Wall};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use vantage_geometry::{Pose, Vec2};
@@ -266,7 +267,7 @@ pub fn connectivity(scene: &Scene, robot_radius_m: f64, cell_m: f64) -> Connecti
                 && scene.clearance(p) >= robot_radius_m
                 && !solids
                     .iter()
-                    .any(|s| crate::scene::point_in_polygon(p, &s.points))
+                    .any(|s| vantage_geometry::polygon_contains(&s.points, p))
         })
         .collect();
     let free_cells = free.iter().filter(|&&f| f).count();

@@ -3,8 +3,8 @@
 
 use std::path::{Path, PathBuf};
 use vantage_geometry::Vec2;
-use vantage_sim::import::{self, ImportOptions, houseexpo, raster};
-use vantage_sim::scene::format;
+use vantage_scene::import::{self, ImportOptions, houseexpo, raster, survey};
+use vantage_scene::{format, load};
 
 const RADIUS_M: f64 = 0.25;
 
@@ -72,7 +72,7 @@ fn negate_swaps_free_and_occupied() {
     write_pgm(&dir.path().join("room.pgm"), 40, 30, &px);
     let yaml = dir.path().join("room.yaml");
     std::fs::write(&yaml, YAML.replace("negate: 0", "negate: 1")).unwrap();
-    let s = format::load(yaml.to_str().unwrap(), RADIUS_M).unwrap();
+    let s = load(yaml.to_str().unwrap(), RADIUS_M).unwrap();
     assert!((s.region_area_m2() - 1.8 * 1.3).abs() < 1e-9);
 }
 
@@ -89,14 +89,14 @@ fn png_map_and_bare_image_load_through_format_load() {
         YAML.replace("room.pgm", "room.png"),
     )
     .unwrap();
-    let from_yaml = format::load(dir.path().join("room.yaml").to_str().unwrap(), RADIUS_M).unwrap();
+    let from_yaml = load(dir.path().join("room.yaml").to_str().unwrap(), RADIUS_M).unwrap();
     // The bare image at the same resolution: origin (0, 0) instead of (1, −2).
     let spec = format!("{}@0.05", png.display());
-    let bare = format::load(&spec, RADIUS_M).unwrap();
+    let bare = load(&spec, RADIUS_M).unwrap();
     let shift = from_yaml.bounds().0 - bare.bounds().0;
     assert!((shift - Vec2::new(1.0, -2.0)).length() < 1e-9, "{shift}");
     // Without a resolution the error asks for one, and points at the YAML beside it.
-    let e = format::load(png.to_str().unwrap(), RADIUS_M).unwrap_err();
+    let e = load(png.to_str().unwrap(), RADIUS_M).unwrap_err();
     assert_eq!(e.field, "resolution");
     assert!(
         e.reason.contains("--resolution") && e.reason.contains("room.yaml"),
@@ -115,7 +115,7 @@ fn houseexpo_plan_imports_whatever_the_key_order() {
             "verts": [[0, 0], [6, 0], [6, 3], [2, 3], [2, 5], [0, 5], [0, 0]]}"#,
     )
     .unwrap();
-    let s = format::load(json.to_str().unwrap(), RADIUS_M).unwrap();
+    let s = load(json.to_str().unwrap(), RADIUS_M).unwrap();
     assert_eq!(s.name, "plan");
     assert_eq!(s.region.len(), 6);
     assert!((s.region_area_m2() - 22.0).abs() < 1e-9);
@@ -125,10 +125,10 @@ fn houseexpo_plan_imports_whatever_the_key_order() {
 
 #[test]
 fn generated_scenes_load_by_name() {
-    let a = format::load("generated:5", RADIUS_M).unwrap();
-    let b = format::load("generated:5:8", RADIUS_M).unwrap();
+    let a = load("generated:5", RADIUS_M).unwrap();
+    let b = load("generated:5:8", RADIUS_M).unwrap();
     assert_eq!(a, b);
-    let big = format::load("generated:5:40", RADIUS_M).unwrap();
+    let big = load("generated:5:40", RADIUS_M).unwrap();
     assert!(big.description.contains("40 rooms"));
 }
 
@@ -362,7 +362,7 @@ fn malformed_inputs_give_the_right_error() {
             std::fs::write(dir.path().join(name), bytes).unwrap();
         }
         let spec = dir.path().join(case.spec);
-        let result = std::panic::catch_unwind(|| format::load(spec.to_str().unwrap(), RADIUS_M));
+        let result = std::panic::catch_unwind(|| load(spec.to_str().unwrap(), RADIUS_M));
         match result {
             Err(_) => failures.push(format!("{}: panicked", case.what)),
             Ok(Ok(_)) => failures.push(format!("{}: loaded, expected an error", case.what)),
@@ -424,7 +424,7 @@ fn every_shared_map_imports_or_is_rejected_with_a_reason() {
         println!("skipped: ../shared/data is absent (relative to the repository)");
         return;
     };
-    let maps = import::find_maps(&dir);
+    let maps = survey::find_maps(&dir);
     assert!(!maps.is_empty(), "no maps found under {}", dir.display());
     let (mut ok, mut rejected) = (0, 0);
     let mut segments_max = (0, String::new());
@@ -552,6 +552,6 @@ fn raw_mode_reads_percentages() {
     let dir = tmp();
     write_pgm(&dir.path().join("room.pgm"), w, h, &px);
     std::fs::write(dir.path().join("room.yaml"), format!("{YAML}mode: raw\n")).unwrap();
-    let s = format::load(dir.path().join("room.yaml").to_str().unwrap(), RADIUS_M).unwrap();
+    let s = load(dir.path().join("room.yaml").to_str().unwrap(), RADIUS_M).unwrap();
     assert!((s.region_area_m2() - 1.8 * 1.3).abs() < 1e-9);
 }

@@ -6,8 +6,8 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
 use vantage_geometry::Pose;
-use vantage_sim::import::generate;
-use vantage_sim::import::raster::{Cell, OccupancyGrid, RasterOptions, grid_to_scene};
+use vantage_scene::import::generate;
+use vantage_scene::import::raster::{Cell, OccupancyGrid, RasterOptions, grid_to_scene};
 
 /// Rooms of 80 × 60 cells with 2-cell walls, a 20-cell door in each wall, unknown outside a
 /// 10-cell margin, and SLAM-like speckle.

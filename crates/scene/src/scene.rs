@@ -1,20 +1,18 @@
-//! Scenes: the ground truth a simulated robot explores.
+//! The scene: the ground truth a simulated robot explores.
 //!
 //! A scene is a set of walls (polylines, metres), the explorable region (the thesis restricts
 //! exploration to a limited area, §4.1: "if the vision system detects features outside of this
 //! area they are ignored") and the robot's start pose. Every polyline vertex is a vertical edge a
 //! camera can see: the thesis' look-up table returns exactly these (§1.4, §4.4).
 //!
-//! Scenes come from TOML files ([`format`]), from the built-in set ([`builtin`]), or from
-//! importers of real maps.
-
-pub mod builtin;
-pub mod format;
+//! This module holds the type and what is derived from it (segments, vertices, clearance,
+//! bounds); the rules a scene must satisfy are [`crate::validate`], and scenes come from
+//! [`crate::load()`].
 
 use serde::Serialize;
-use vantage_geometry::{Pose, Segment, Vec2, distance_point_segment};
-
-pub use format::SceneError;
+use vantage_geometry::{
+    Pose, Segment, Vec2, distance_point_segment, polygon_contains, signed_area,
+};
 
 /// One wall: a polyline of at least two points, optionally closed into a polygon.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -63,7 +61,8 @@ pub struct WallSegment {
     pub wall: usize,
 }
 
-/// Ground truth: walls, explorable region and start pose. Built validated (see [`format`]).
+/// Ground truth: walls, explorable region and start pose. Built validated (see
+/// [`crate::validate`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scene {
     /// Short name (built-in name or file stem).
@@ -85,7 +84,7 @@ pub const SAME_VERTEX_M: f64 = 1e-3;
 
 impl Scene {
     /// Assembles a scene and derives its segment and vertex lists. Does not validate: use
-    /// [`Scene::validated`] or load through [`format`].
+    /// [`Scene::validated`] or load through [`crate::load()`].
     pub fn new(
         name: impl Into<String>,
         description: impl Into<String>,
@@ -124,12 +123,6 @@ impl Scene {
         }
     }
 
-    /// Assembles and validates a scene against a robot radius; `origin` names it in errors.
-    pub fn validated(self, origin: &str, robot_radius_m: f64) -> Result<Self, SceneError> {
-        format::validate(&self, origin, robot_radius_m)?;
-        Ok(self)
-    }
-
     /// Every wall segment.
     pub fn segments(&self) -> &[WallSegment] {
         &self.segments
@@ -150,7 +143,7 @@ impl Scene {
 
     /// True when `p` lies inside the explorable region.
     pub fn in_region(&self, p: Vec2) -> bool {
-        point_in_polygon(p, &self.region)
+        polygon_contains(&self.region, p)
     }
 
     /// Axis-aligned bounds of the walls and the region: (min, max).
@@ -166,11 +159,4 @@ impl Scene {
     pub fn region_area_m2(&self) -> f64 {
         signed_area(&self.region).abs()
     }
-}
-
-pub use vantage_geometry::signed_area;
-
-/// Even–odd point-in-polygon test (the geometry crate's, argument order kept for callers).
-pub fn point_in_polygon(p: Vec2, poly: &[Vec2]) -> bool {
-    vantage_geometry::polygon_contains(poly, p)
 }

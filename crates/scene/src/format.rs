@@ -1,4 +1,5 @@
-//! The scene file format (TOML, metres, degrees at the user's edge) and its validation.
+//! The scene file format (TOML, metres, degrees at the user's edge): reading it, with errors
+//! that name the offending key, and writing it back.
 //!
 //! ```toml
 //! name = "two-rooms"                 # optional; defaults to the file stem
@@ -17,37 +18,17 @@
 //! points = [[4, 0], [4, 2]]
 //! ```
 //!
-//! Loading rejects, with the file, the field and the reason: unknown keys, non-finite numbers,
-//! walls with fewer than two points or a zero-length piece, a missing or degenerate region, and
-//! a start pose outside the region, inside a closed wall, or closer to a wall than the robot's
-//! radius.
+//! Reading rejects, with the file, the field and the reason: unknown keys, wrong types and
+//! non-finite numbers here, then everything [`crate::validate`] checks (walls with fewer than
+//! two points or a zero-length piece, a missing or degenerate region, and a start pose outside
+//! the region, inside a closed wall, or closer to a wall than the robot's radius).
 
-use super::{Scene, Wall, point_in_polygon, signed_area};
+use crate::error::SceneError;
+use crate::scene::{Scene, Wall};
+use crate::validate::validate;
 use serde::Deserialize;
 use std::path::Path;
-use vantage_geometry::{Pose, Vec2, distance_point_segment, segments_intersect_properly};
-
-/// A scene file that could not be used, with where and why.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{origin}: {field}: {reason}")]
-pub struct SceneError {
-    /// The file path or built-in name.
-    pub origin: String,
-    /// The offending field, e.g. `wall[3].points[1]`, or `file` for I/O and syntax errors.
-    pub field: String,
-    /// What is wrong.
-    pub reason: String,
-}
-
-impl SceneError {
-    pub(crate) fn new(origin: &str, field: impl Into<String>, reason: impl Into<String>) -> Self {
-        Self {
-            origin: origin.to_string(),
-            field: field.into(),
-            reason: reason.into(),
-        }
-    }
-}
+use vantage_geometry::{Pose, Vec2};
 
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -185,120 +166,6 @@ fn fmt_num(v: f64) -> String {
     }
 }
 
-/// Largest coordinate magnitude a scene may use, metres (1000 km: far beyond any floor plan,
-/// far inside the range where areas and distances stay finite).
-pub const MAX_COORDINATE_M: f64 = 1e6;
-
-/// Checks a scene's geometry; errors name `origin` and the field.
-pub fn validate(scene: &Scene, origin: &str, robot_radius_m: f64) -> Result<(), SceneError> {
-    let err = |field: String, reason: String| SceneError::new(origin, field, reason);
-    // Coordinates first: beyond this range areas and distances overflow to ∞ and NaN, which
-    // every later check would wave through (found by the `raw_image` fuzz target: an image at
-    // 1e300 m per pixel became a scene whose region area was NaN).
-    let far = |p: &Vec2| !(p.is_finite() && p.abs().max_element() <= MAX_COORDINATE_M);
-    let too_far = |p: &Vec2| {
-        format!(
-            "({}, {}) is not within {MAX_COORDINATE_M} m of the origin (check the units)",
-            p.x, p.y
-        )
-    };
-    if let Some((i, p)) = scene.region.iter().enumerate().find(|(_, p)| far(p)) {
-        return Err(err(format!("region[{i}]"), too_far(p)));
-    }
-    for (i, w) in scene.walls.iter().enumerate() {
-        if let Some((k, p)) = w.points.iter().enumerate().find(|(_, p)| far(p)) {
-            return Err(err(format!("wall[{i}].points[{k}]"), too_far(p)));
-        }
-    }
-    if far(&scene.start.position) || !scene.start.heading_rad.is_finite() {
-        return Err(err("start.position".into(), too_far(&scene.start.position)));
-    }
-    if scene.region.len() < 3 {
-        return Err(err(
-            "region".into(),
-            format!("needs at least 3 points, got {}", scene.region.len()),
-        ));
-    }
-    let n = scene.region.len();
-    for i in 0..n {
-        let a = vantage_geometry::Segment::new(scene.region[i], scene.region[(i + 1) % n]);
-        if a.length() < 1e-9 {
-            return Err(err(
-                format!("region[{}]", (i + 1) % n),
-                "repeats the previous point".into(),
-            ));
-        }
-        for j in (i + 2)..n {
-            if i == 0 && j == n - 1 {
-                continue;
-            }
-            let b = vantage_geometry::Segment::new(scene.region[j], scene.region[(j + 1) % n]);
-            if segments_intersect_properly(&a, &b, 0.0) {
-                return Err(err(
-                    "region".into(),
-                    format!("is self-intersecting (edges {i} and {j} cross)"),
-                ));
-            }
-        }
-    }
-    if signed_area(&scene.region).abs() < 1e-6 {
-        return Err(err("region".into(), "has zero area".into()));
-    }
-    for (i, w) in scene.walls.iter().enumerate() {
-        if w.points.len() < 2 {
-            return Err(err(
-                format!("wall[{i}].points"),
-                format!("needs at least 2 points, got {}", w.points.len()),
-            ));
-        }
-        if w.closed && w.points.len() < 3 {
-            return Err(err(
-                format!("wall[{i}].closed"),
-                "a closed wall needs at least 3 points".into(),
-            ));
-        }
-        for (k, s) in w.segments().enumerate() {
-            if s.length() < 1e-6 {
-                return Err(err(
-                    format!("wall[{i}].points[{}]", (k + 1) % w.points.len()),
-                    "zero-length wall piece (repeats the previous point)".into(),
-                ));
-            }
-        }
-    }
-    let start = scene.start.position;
-    if !scene.in_region(start) {
-        return Err(err(
-            "start.position".into(),
-            format!("({}, {}) lies outside the region", start.x, start.y),
-        ));
-    }
-    for (i, w) in scene.walls.iter().enumerate() {
-        // A closed wall around the whole region is an enclosure; one that holds the start but
-        // not the region is a solid obstacle the robot cannot stand in.
-        let encloses_region = scene.region.iter().all(|&p| {
-            point_in_polygon(p, &w.points)
-                || w.segments().any(|s| distance_point_segment(p, &s) < 1e-6)
-        });
-        if w.closed && !encloses_region && point_in_polygon(start, &w.points) {
-            return Err(err(
-                "start.position".into(),
-                format!("lies inside closed wall[{i}]"),
-            ));
-        }
-    }
-    let clearance = scene.clearance(start);
-    if clearance < robot_radius_m {
-        return Err(err(
-            "start.position".into(),
-            format!(
-                "is {clearance:.3} m from a wall, closer than the robot's radius {robot_radius_m} m"
-            ),
-        ));
-    }
-    Ok(())
-}
-
 fn point(origin: &str, field: &str, p: [f64; 2]) -> Result<Vec2, SceneError> {
     if p[0].is_finite() && p[1].is_finite() {
         Ok(Vec2::new(p[0], p[1]))
@@ -377,30 +244,6 @@ fn key_at(text: &str, offset: usize) -> Option<String> {
         Some(t) => format!("{t}.{key}"),
         None => key.to_string(),
     })
-}
-
-/// Loads a scene by built-in name or file path. Map files (`.yaml`, `.json`, `.png@RES`,
-/// `.pgm@RES`) and `generated:SEED[:ROOMS]` go to the importers ([`crate::import::load_spec`]).
-pub fn load(name_or_path: &str, robot_radius_m: f64) -> Result<Scene, SceneError> {
-    if let Some(scene) = super::builtin::by_name(name_or_path) {
-        return scene.validated(name_or_path, robot_radius_m);
-    }
-    if let Some(result) = crate::import::load_spec(name_or_path, robot_radius_m) {
-        return result;
-    }
-    let path = Path::new(name_or_path);
-    if !path.exists() {
-        let names: Vec<&str> = super::builtin::NAMES.to_vec();
-        return Err(SceneError::new(
-            name_or_path,
-            "scene",
-            format!(
-                "no such file, and not a built-in scene (built-ins: {})",
-                names.join(", ")
-            ),
-        ));
-    }
-    load_file(path, robot_radius_m)
 }
 
 #[cfg(test)]

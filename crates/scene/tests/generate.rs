@@ -2,7 +2,7 @@
 //! its whole region is reachable from the start.
 
 use proptest::prelude::*;
-use vantage_sim::import::generate::{self, connectivity};
+use vantage_scene::import::generate::{self, connectivity};
 
 const RADIUS_M: f64 = 0.25;
 

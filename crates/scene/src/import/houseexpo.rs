@@ -17,12 +17,13 @@
 //! 5 cm raster (capped at 4 million cells) in which every cell a boundary edge passes through is
 //! blocked, so the thin notches count.
 
-use super::ImportOptions;
+use super::options::{ImportOptions, file_stem};
 use super::raster::best_start_cell;
-use crate::scene::{Scene, SceneError, Wall, point_in_polygon};
+use crate::error::SceneError;
+use crate::scene::{Scene, Wall};
 use serde_json::Value;
 use std::path::Path;
-use vantage_geometry::{Pose, Vec2};
+use vantage_geometry::{Pose, Vec2, polygon_contains};
 
 /// How far outside `bbox` a vertex may lie, metres.
 pub const BBOX_TOLERANCE_M: f64 = 0.01;
@@ -38,7 +39,7 @@ pub fn load_json(path: &Path, opts: &ImportOptions) -> Result<Scene, SceneError>
     let source = path.display().to_string();
     let text = std::fs::read_to_string(path)
         .map_err(|e| SceneError::new(&source, "file", format!("cannot read: {e}")))?;
-    parse_str(&text, &source, &super::file_stem(path), opts)
+    parse_str(&text, &source, &file_stem(path), opts)
 }
 
 /// Imports HouseExpo JSON text; `source` names it in errors.
@@ -217,7 +218,7 @@ pub fn widest_point(poly: &[Vec2]) -> Option<Pose> {
     }
     let (c, r, _) = best_start_cell(&mask, w, h)?;
     let p = centre(c, r);
-    point_in_polygon(p, poly).then_some(Pose {
+    polygon_contains(poly, p).then_some(Pose {
         position: p,
         heading_rad: 0.0,
     })

@@ -28,9 +28,10 @@
 //! trinary mode with the thresholds `map_saver` writes (occupied 0.65, free 0.196, no negate)
 //! and origin (0, 0, 0).
 
-use super::ImportOptions;
+use super::options::{ImportOptions, file_stem};
 use super::raster::{self, Cell, OccupancyGrid, RasterReport};
-use crate::scene::{Scene, SceneError};
+use crate::error::SceneError;
+use crate::scene::Scene;
 use std::path::{Path, PathBuf};
 use vantage_geometry::Pose;
 use yaml_rust2::{Yaml, YamlLoader};
@@ -330,7 +331,7 @@ pub fn load_yaml(path: &Path, opts: &ImportOptions) -> Result<(Scene, RasterRepo
     let base = path.parent().unwrap_or(Path::new("."));
     let params = parse_yaml(&text, &source, base)?;
     let grid = read_grid(&params, &source)?;
-    let name = super::file_stem(path);
+    let name = file_stem(path);
     let description = describe_grid("ROS map", &params, &grid);
     raster::grid_to_scene(&grid, &name, &description, &source, &opts.raster())
 }
@@ -346,7 +347,7 @@ pub fn load_raw_image(
     raster::check_resolution(&source, "resolution", resolution_m)?;
     let params = MapYaml::defaults_for_image(path.to_path_buf(), resolution_m);
     let grid = read_grid(&params, &source)?;
-    let name = super::file_stem(path);
+    let name = file_stem(path);
     let description = describe_grid("raw image", &params, &grid);
     raster::grid_to_scene(&grid, &name, &description, &source, &opts.raster())
 }

@@ -1,186 +1,14 @@
-//! Importers: real maps and generated floor plans as Vantage scenes.
+//! A folder of maps at once: find every importable file, import each, and report the outcome.
 //!
-//! | module | reads | how |
-//! |---|---|---|
-//! | [`ros`] | ROS `map_server` / nav2 YAML + PGM/PNG, or a bare image with a resolution | nav2 `map_io` pixel semantics, then [`raster`] |
-//! | [`raster`] | an occupancy grid | free component → marching-squares boundary → simplified walls and region, start by distance transform |
-//! | [`houseexpo`] | HouseExpo JSON | the boundary polygon is the region and one closed wall |
-//! | [`generate`] | a seed | office-like plans: rooms, corridors, doors, furniture |
-//!
-//! Every importer returns a validated [`Scene`] or a [`SceneError`] naming the file, the field
-//! and the reason; none panics on user data.
-//!
-//! # Names accepted by `scene::format::load`
-//!
-//! Besides built-in names and `.toml` files, [`load_spec`] accepts:
-//! - `map.yaml` / `map.yml` — a ROS map;
-//! - `plan.json` — a HouseExpo plan;
-//! - `image.png@0.05` / `image.pgm@0.05` — a bare image at 0.05 m per pixel (a bare image
-//!   without `@RES` is refused with a message asking for one: a resolution cannot be guessed);
-//! - `generated:SEED` or `generated:SEED:ROOMS` — a generated office plan
-//!   ([`generate::DEFAULT_ROOMS`] rooms by default).
+//! `vantage scene import-all` and the benchmark's directory suites use this to see which real
+//! maps a folder holds and how each fares; [`survey_markdown`] writes the report kept as
+//! `docs/maps.md`.
 
-pub mod generate;
-pub mod houseexpo;
-pub mod raster;
-pub mod ros;
-
-use crate::scene::{Scene, SceneError};
-use raster::{RasterOptions, RasterReport};
+use super::options::ImportOptions;
+use super::{MapFormat, import_path, ros};
+use crate::error::SceneError;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-use vantage_geometry::Pose;
-
-/// Options shared by the importers.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ImportOptions {
-    /// The robot's radius, metres.
-    pub robot_radius_m: f64,
-    /// The start pose; automatic when `None`.
-    pub start: Option<Pose>,
-    /// Metres per pixel for a bare image (no YAML).
-    pub resolution_m: Option<f64>,
-    /// Polyline simplification tolerance, cells.
-    pub simplify_tolerance_cells: f64,
-    /// Obstacles (holes in the free space) smaller than this are dropped, metres; `None` uses
-    /// the robot's radius.
-    pub min_obstacle_m: Option<f64>,
-}
-
-impl ImportOptions {
-    /// Defaults for a robot of this radius.
-    pub fn new(robot_radius_m: f64) -> Self {
-        Self {
-            robot_radius_m,
-            start: None,
-            resolution_m: None,
-            simplify_tolerance_cells: 1.0,
-            min_obstacle_m: None,
-        }
-    }
-
-    fn raster(&self) -> RasterOptions {
-        RasterOptions {
-            robot_radius_m: self.robot_radius_m,
-            start: self.start,
-            simplify_tolerance_cells: self.simplify_tolerance_cells,
-            min_obstacle_m: self.min_obstacle_m,
-        }
-    }
-}
-
-/// The kinds of file the importers read, by extension.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum MapFormat {
-    /// `.yaml` / `.yml`.
-    RosYaml,
-    /// `.json`.
-    HouseExpo,
-    /// `.png` / `.pgm`.
-    RawImage,
-}
-
-impl MapFormat {
-    /// The format a path's extension names, if any (case-insensitive).
-    pub fn of(path: &Path) -> Option<Self> {
-        let ext = path.extension()?.to_string_lossy().to_ascii_lowercase();
-        match ext.as_str() {
-            "yaml" | "yml" => Some(Self::RosYaml),
-            "json" => Some(Self::HouseExpo),
-            "png" | "pgm" => Some(Self::RawImage),
-            _ => None,
-        }
-    }
-}
-
-/// A scene and, for raster maps, what the conversion did.
-#[derive(Debug, Clone)]
-pub struct Imported {
-    /// The validated scene.
-    pub scene: Scene,
-    /// Raster statistics (ROS maps and bare images).
-    pub raster: Option<RasterReport>,
-}
-
-/// Imports a map file by its extension.
-pub fn import_path(path: &Path, opts: &ImportOptions) -> Result<Imported, SceneError> {
-    let source = path.display().to_string();
-    let format = MapFormat::of(path).ok_or_else(|| {
-        SceneError::new(
-            &source,
-            "file",
-            "unknown map format: expected .yaml/.yml (ROS map), .json (HouseExpo), .png/.pgm (image)",
-        )
-    })?;
-    if !path.is_file() {
-        return Err(SceneError::new(&source, "file", "no such file"));
-    }
-    match format {
-        MapFormat::RosYaml => ros::load_yaml(path, opts).map(|(scene, r)| Imported {
-            scene,
-            raster: Some(r),
-        }),
-        MapFormat::HouseExpo => houseexpo::load_json(path, opts).map(|scene| Imported {
-            scene,
-            raster: None,
-        }),
-        MapFormat::RawImage => {
-            let resolution = opts.resolution_m.ok_or_else(|| {
-                let beside = path.with_extension("yaml");
-                let hint = if beside.is_file() {
-                    format!(" (or import {} beside it)", beside.display())
-                } else {
-                    String::new()
-                };
-                SceneError::new(
-                    &source,
-                    "resolution",
-                    format!(
-                        "a bare image needs its resolution: pass --resolution M, or name it as {source}@M (metres per pixel){hint}"
-                    ),
-                )
-            })?;
-            ros::load_raw_image(path, resolution, opts).map(|(scene, r)| Imported {
-                scene,
-                raster: Some(r),
-            })
-        }
-    }
-}
-
-/// Loads `spec` if it names something the importers read (see the module docs): `None` when it
-/// is neither a map file nor `generated:…`, so the caller can try other sources.
-pub fn load_spec(spec: &str, robot_radius_m: f64) -> Option<Result<Scene, SceneError>> {
-    if let Some(rest) = spec.strip_prefix("generated:") {
-        return Some(generate::by_spec(rest, spec).and_then(|s| s.validated(spec, robot_radius_m)));
-    }
-    let mut opts = ImportOptions::new(robot_radius_m);
-    let mut path = Path::new(spec);
-    if let Some((before, after)) = spec.rsplit_once('@')
-        && MapFormat::of(Path::new(before)) == Some(MapFormat::RawImage)
-    {
-        match after.parse::<f64>() {
-            Ok(r) => opts.resolution_m = Some(r),
-            Err(_) => {
-                return Some(Err(SceneError::new(
-                    before,
-                    "resolution",
-                    format!("`@{after}` is not a number of metres per pixel"),
-                )));
-            }
-        }
-        path = Path::new(before);
-    }
-    MapFormat::of(path)?;
-    Some(import_path(path, &opts).map(|i| i.scene))
-}
-
-/// The file stem as a scene name.
-pub(crate) fn file_stem(path: &Path) -> String {
-    path.file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| "map".into())
-}
 
 /// One map in a survey of a folder.
 #[derive(Debug, Clone)]
@@ -294,7 +122,7 @@ robot's radius (0.25 m) on both sides are dropped as speckle; boundaries are sim
 Ramer–Douglas–Peucker at 1 cell, and any piece of the region's outline that would then touch or
 cross itself is kept exact. The start is the free cell farthest from every wall. HouseExpo plans
 are their boundary polygon, as given. Bare images without YAML need `--resolution`. Details:
-`vantage_sim::import` (rustdoc).
+`vantage_scene::import` (rustdoc).
 
 Columns: *size* is the scene's bounding box; *walls* are closed polylines (the outline plus one
 per obstacle kept); *segments* are the straight wall pieces a simulated camera tests against;

@@ -3,7 +3,7 @@
 
 use proptest::prelude::*;
 use vantage_geometry::Pose;
-use vantage_sim::import::raster::{Cell, OccupancyGrid, RasterOptions, grid_to_scene};
+use vantage_scene::import::raster::{Cell, OccupancyGrid, RasterOptions, grid_to_scene};
 
 fn cell_strategy() -> impl Strategy<Value = Cell> {
     prop_oneof![40 => Just(Cell::Free), 3 => Just(Cell::Occupied), 1 => Just(Cell::Unknown)]

@@ -10,7 +10,7 @@
 //! The thesis prints the scenes only as figures, so coordinates here are ours; each keeps the
 //! property the thesis uses it to show.
 
-use super::{Scene, Wall};
+use crate::scene::{Scene, Wall};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use vantage_geometry::{Pose, Segment, Vec2, distance_point_segment, segment_capsule_clearance};

@@ -1,6 +1,7 @@
 //! Entry points shared by the fuzz targets (`fuzz/` at the repository root, run with
-//! `cargo +nightly fuzz run TARGET`) and the corpus replay test (`tests/fuzz_corpus.rs`, run
-//! by `cargo test`), so that CI replays every kept input through exactly the code the fuzzer
+//! `cargo +nightly fuzz run TARGET`) and the corpus replay test (`crates/sim/tests/fuzz_corpus.rs`,
+//! run by `cargo test`; it sits in the simulator crate because it replays the explorer's world-map
+//! target too), so that CI replays every kept input through exactly the code the fuzzer
 //! exercised, without a nightly toolchain.
 //!
 //! Each function takes arbitrary bytes, feeds them to one reader of user files, and **panics
@@ -12,14 +13,16 @@
 //!
 //! | function | reads | input layout |
 //! |---|---|---|
-//! | [`scene_toml`] | the scene format ([`crate::scene::format::parse_str`]) | the TOML text |
+//! | [`scene_toml`] | the scene format ([`crate::format::parse_str`]) | the TOML text |
 //! | [`ros_map`] | ROS map YAML + image ([`crate::import::ros`]) | YAML text, a NUL byte, the image bytes |
 //! | [`houseexpo`] | HouseExpo JSON ([`crate::import::houseexpo::parse_str`]) | the JSON text |
 //! | [`raw_image`] | a bare PGM/PNG with a resolution | one byte choosing the resolution ([`RAW_RESOLUTIONS_M`]), the image bytes |
 
+use crate::format;
 use crate::import::raster::{self, RasterOptions};
 use crate::import::{ImportOptions, houseexpo as hx, ros};
-use crate::scene::{Scene, format};
+use crate::scene::Scene;
+use crate::validate::validate;
 use std::path::{Path, PathBuf};
 
 /// The robot radius every entry point uses, metres (the default robot's).
@@ -179,7 +182,7 @@ pub fn check_scene(scene: &Scene, what: &str) {
         "{what}: start {clearance} m from a wall"
     );
     assert!(
-        format::validate(scene, what, ROBOT_RADIUS_M).is_ok(),
+        validate(scene, what, ROBOT_RADIUS_M).is_ok(),
         "{what}: accepted scene fails validation"
     );
 }

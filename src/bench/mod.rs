@@ -64,8 +64,9 @@ pub fn suite_scenes(suite: &str) -> Result<Vec<String>> {
 
 /// Resolves any suite: `thesis`, `generated:N`, `shared` (every map under
 /// [`SHARED_DATA_DIR`] that imports) or a directory (every `.toml` scene file and every map
-/// [`vantage_scene::import::survey::find_maps`] finds under it, recursively, that loads). Files that do
-/// not load are listed in [`Suite::skipped`]; a directory with no loadable scene is an error.
+/// [`vantage_scene::import::survey::find_maps`] finds under it, recursively, that loads). Files
+/// that do not load are listed in [`Suite::skipped`]; a directory with no loadable scene is an
+/// error.
 pub fn resolve_suite(suite: &str, robot_radius_m: f64) -> Result<Suite> {
     if suite == "thesis" || suite.starts_with("generated:") {
         return Ok(Suite {

@@ -3,8 +3,7 @@
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
-use vantage::scene::import::survey;
-use vantage::scene::import::{self, ImportOptions, generate};
+use vantage::scene::import::{self, ImportOptions, generate, survey};
 use vantage::scene::{builtin, format, load};
 
 #[derive(Debug, Args)]

@@ -13,7 +13,7 @@ use proptest::prelude::*;
 use vantage::explorer::exploration::strategies;
 use vantage::geometry::{Pose, Segment, Vec2, segments_intersect_properly};
 use vantage::run::{RunResult, RunSpec, run};
-use vantage::sim::{Scene, Wall};
+use vantage::scene::{Scene, Wall};
 
 const RADIUS_M: f64 = 0.25;
 

@@ -5,14 +5,14 @@ use vantage::explorer::exploration::strategies::{Measure, ViewImprovement};
 use vantage::explorer::exploration::{Explorer, ExplorerConfig};
 use vantage::explorer::region::Region;
 use vantage::explorer::view_memory::ViewMemory;
+use vantage::scene::load;
 use vantage::sim::robot::{OdometryNoise, SimRobot};
-use vantage::sim::scene::format;
 use vantage::sim::sensor::{CornerNoise, CornerSensor};
 
 /// Runs `views` views of the joint strategy on `scene_name` and checks the memory after each.
 fn incremental_equals_rebuilt(scene_name: &str, noise: CornerNoise, views: usize) -> usize {
     let config = ExplorerConfig::default();
-    let scene = format::load(scene_name, config.robot.radius_m).expect("scene");
+    let scene = load(scene_name, config.robot.radius_m).expect("scene");
     let mut robot = SimRobot::new(
         scene.start,
         config.robot.radius_m,

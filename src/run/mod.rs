@@ -22,10 +22,10 @@ use vantage_explorer::exploration::{
 };
 use vantage_explorer::region::Region;
 use vantage_geometry::Pose;
+use vantage_scene::Scene;
 use vantage_sim::metrics::obstacles::observable_walls;
 use vantage_sim::metrics::{CoverageConfig, CoverageGrid, score_obstacles};
 use vantage_sim::robot::{OdometryNoise, SimRobot};
-use vantage_sim::scene::Scene;
 use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
 /// Everything that defines a run. Same spec and seed, same outputs.

@@ -38,7 +38,7 @@ use vantage_sim::scene::Scene;
 pub const CHECKPOINT_FILE: &str = "checkpoint.json";
 
 /// Version of the checkpoint layout; a different version is refused.
-pub const FORMAT_VERSION: u32 = 3;
+pub const FORMAT_VERSION: u32 = 4;
 
 /// What the command line asked for: enough to rebuild the [`RunSpec`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

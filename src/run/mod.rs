@@ -132,7 +132,7 @@ pub const VISION_DEPTH_SHRINK: f64 = 0.1;
 
 /// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's
 /// beliefs. Odometry noise becomes its
-/// [`OdometryModel`](vantage_explorer::exploration::pose_correction::OdometryModel) (it then
+/// [`OdometryModel`](vantage_explorer::localisation::OdometryModel) (it then
 /// tracks its pose uncertainty, corrects against the map and keeps clearance for it); corner
 /// noise becomes a corner position σ — the range σ and the bearing σ taken at a typical 3 m —
 /// kept as clearance and used as the observations' σ (their covariance in the map, and the
@@ -164,7 +164,7 @@ pub fn tell_explorer_the_noise(
     corner: &CornerNoise,
     odometry: &OdometryNoise,
 ) {
-    explorer.odometry = vantage_explorer::exploration::pose_correction::OdometryModel {
+    explorer.odometry = vantage_explorer::localisation::OdometryModel {
         distance_sigma_fraction: odometry.distance_fraction,
         rotation_sigma_rad_per_rad: odometry.rotation_rad_per_rad,
     };

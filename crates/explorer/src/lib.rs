@@ -23,6 +23,8 @@
 pub mod exploration;
 pub mod free_space;
 pub mod fuzzing;
+pub mod linalg;
+pub mod localisation;
 pub mod measures;
 pub mod nbv;
 pub mod observation;

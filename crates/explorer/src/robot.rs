@@ -140,7 +140,7 @@ impl Move {
 }
 
 /// How unsure the robot is of its pose: since its last correction for the explorer
-/// ([`crate::exploration::pose_correction`]), or when a view was taken for the world map (its
+/// ([`crate::localisation`]), or when a view was taken for the world map (its
 /// sight lines then count against a wall only well inside its ends,
 /// [`crate::world_map::sight_margin_m`]). Zero for a robot that believes its odometry.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]

@@ -8,7 +8,6 @@
 
 pub mod candidates;
 pub mod initial_scan;
-pub mod pose_correction;
 pub mod stopping;
 pub mod strategies;
 pub mod strategy;
@@ -18,10 +17,10 @@ pub use strategy::{Decision, Leg, Strategy, StrategyContext};
 pub use strategy_state::StrategyState;
 
 use crate::free_space::FreeSpace;
+use crate::localisation::{Localiser, OdometryModel, observation_covariance};
 use crate::observation::CornerObservation;
 use crate::region::Region;
 use crate::robot::{Move, PoseUncertainty, RobotConfig};
-use crate::vision::features::floor_covariance;
 use crate::world_map::{FeatureObservation, MapError, MapUpdate, WorldMap, WorldMapConfig};
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2};
@@ -41,11 +40,11 @@ pub struct ExplorerConfig {
     /// Position standard deviation assumed for a corner observation when the sensor reports
     /// none, metres (the covariance floor of every observed feature). Default 0.01.
     pub observation_sigma_m: f64,
-    /// What the explorer believes about its odometry noise (see [`pose_correction`]).
+    /// What the explorer believes about its odometry noise (see [`crate::localisation`]).
     /// Default: perfect odometry, no drift, no pose correction (the thesis setting).
-    pub odometry: pose_correction::OdometryModel,
+    pub odometry: OdometryModel,
     /// Standard deviations of pose uncertainty added to the robot's radius on every path
-    /// check ([`pose_correction::clearance_margin_m`]). Default 2.
+    /// check ([`crate::localisation::clearance_margin_m`]). Default 2.
     pub clearance_sigmas: f64,
     /// What the explorer believes about its corner sensor: σ of a corner's position, metres.
     /// Adds `clearance_sigmas` × this to every path's clearance. Default 0 (exact, the thesis).
@@ -137,7 +136,7 @@ impl Default for ExplorerConfig {
             scan_views: 16,
             scan_step_rad: 24f64.to_radians(),
             observation_sigma_m: 0.01,
-            odometry: pose_correction::OdometryModel::default(),
+            odometry: OdometryModel::default(),
             clearance_sigmas: 2.0,
             corner_sigma_m: 0.0,
             corner_bearing_sigma_rad: 0.0,
@@ -187,12 +186,8 @@ pub struct Explorer {
     /// Robot poses (estimated) after every move, starting with the start.
     path: Vec<Pose>,
     scan_remaining: usize,
-    /// Pose uncertainty since the last correction.
-    #[serde(default)]
-    uncertainty: pose_correction::PoseUncertainty,
-    /// Pose corrections made against the map.
-    #[serde(default)]
-    corrections: usize,
+    /// The pose uncertainty, each feature's anchor doubt, and the corrections made.
+    localiser: Localiser,
     /// The move last handed out, to compare with what the odometry reports.
     #[serde(default)]
     commanded: Option<Move>,
@@ -202,10 +197,6 @@ pub struct Explorer {
     /// The rest of a move split into legs by [`Explorer::next_move`].
     #[serde(default)]
     pending_move: Option<PendingMove>,
-    /// For every feature, the least pose doubt it was ever observed from (see
-    /// [`Explorer::correct_pose`]).
-    #[serde(default, with = "crate::serde_pairs")]
-    anchor_doubt: std::collections::BTreeMap<crate::world_map::FeatureId, PoseUncertainty>,
 }
 
 impl Explorer {
@@ -225,12 +216,10 @@ impl Explorer {
             views: Vec::new(),
             path: vec![start],
             scan_remaining: config.scan_views.saturating_sub(1),
-            uncertainty: pose_correction::PoseUncertainty::default(),
-            corrections: 0,
+            localiser: Localiser::new(),
             commanded: None,
             bumps: Vec::new(),
             pending_move: None,
-            anchor_doubt: std::collections::BTreeMap::new(),
         }
     }
 
@@ -275,8 +264,8 @@ impl Explorer {
     }
 
     /// The pose uncertainty since the last correction.
-    pub fn uncertainty(&self) -> pose_correction::PoseUncertainty {
-        self.uncertainty
+    pub fn uncertainty(&self) -> PoseUncertainty {
+        self.localiser.uncertainty()
     }
 
     /// Contact points of drives the bumper stopped (map frame).
@@ -286,118 +275,34 @@ impl Explorer {
 
     /// Pose corrections made against the map so far.
     pub fn corrections(&self) -> usize {
-        self.corrections
+        self.localiser.corrections()
+    }
+
+    /// The localiser: pose uncertainty, anchor doubts and corrections.
+    pub fn localiser(&self) -> &Localiser {
+        &self.localiser
     }
 
     /// Corrects the pose estimate against the map from the corners of the coming view (see
-    /// [`pose_correction`]); true when it did. Only with an imperfect odometry model.
-    ///
-    /// The map's features are not independent of each other or of the pose: every corner
-    /// placed from one pose shares that pose's error, and a feature fused from many views
-    /// corrected against the map claims an accuracy the map never had (the pose's own doubt
-    /// came back to it through the correction). Treated as independent, the posterior shrank
-    /// far below the truth: 1.29 m of true error believed as 1.5 cm (hidden-room, 1 cm corner
-    /// noise, 2 % odometry, seed 1), and the clearance kept for that doubt was useless. So each
-    /// feature remembers the least pose doubt it was ever observed from (its anchor doubt), a
-    /// match never counts its feature as better placed than that, and the corrected pose is
-    /// never believed better than its best-anchored match: the shared error cannot be
-    /// averaged away, as covariance intersection would have it for unknown correlations.
+    /// [`Localiser::correct`]); true when it did. Only with an imperfect odometry model.
     fn correct_pose(&mut self, corners: &[CornerObservation]) -> bool {
-        use pose_correction::CornerMatch;
-        if self.config.odometry.is_perfect() {
-            return false;
-        }
-        let camera = self.camera_estimate();
         let robot = self.robot_estimate;
-        let observed: Vec<Vec2> = corners
-            .iter()
-            .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
-            .map(|c| camera.transform_point(c.point_in_camera()))
-            .collect();
-        let anchor = |id| self.anchor_doubt.get(&id).copied().unwrap_or_default();
-        let (established_ids, established): (Vec<crate::world_map::FeatureId>, Vec<_>) = self
-            .map
-            .features()
-            .iter()
-            .filter(|f| f.seen >= 2)
-            .map(|f| {
-                let floor = anchor(f.id).position_sigma_m.powi(2);
-                (f.id, (f.position, floor_covariance(&f.covariance, floor)))
-            })
-            .unzip();
-        if observed.is_empty() || established.is_empty() {
-            return false;
-        }
-        let positions: Vec<Vec2> = established.iter().map(|(p, _)| *p).collect();
-        let u = self.uncertainty;
-        let observation_var = self.config.observation_sigma_m.powi(2).max(1e-6);
-        let gate = pose_correction::MatchGate {
-            pivot: camera.position,
-            position_sigma_m: u.position_sigma_m,
-            heading_sigma_rad: u.heading_sigma_rad,
-            min_gate_m: self.config.map.merge_radius_m,
-            inlier_m: (3.0 * std::f64::consts::SQRT_2 * self.config.observation_sigma_m).max(0.05),
-        };
-        // Rich views (three corners or more): the rigid motion most corners agree on, robust to a large heading
-        // error. Poor views (one or two corners) or no agreement: unambiguous matches within
-        // the Mahalanobis gate of the prior.
-        let fit = pose_correction::hypothesis_fit(&observed, &positions, &gate);
-        let (pairs, start) = match fit {
-            Some(fit) => {
-                let placed: Vec<Vec2> = observed.iter().map(|o| fit.apply(*o)).collect();
-                let pairs = pose_correction::match_indices(&placed, &positions, gate.inlier_m);
-                let start = (fit.apply(robot.position) - robot.position, fit.rotation_rad);
-                (pairs, Some(start))
-            }
-            None => (
-                pose_correction::compatible_matches(
-                    robot.position,
-                    &u,
-                    &observed,
-                    &established,
-                    observation_var,
-                ),
-                None,
-            ),
-        };
-        let matches: Vec<CornerMatch> = pairs
-            .iter()
-            .map(|&(i, j)| CornerMatch {
-                placed: observed[i],
-                feature: established[j].0,
-                feature_covariance: established[j].1,
-            })
-            .collect();
-        let Some(update) =
-            pose_correction::map_update(robot.position, &u, &matches, observation_var, start)
-        else {
+        let camera = self.camera_estimate();
+        let observed = place_corners(corners, camera);
+        let Some(corrected) = self.localiser.correct(
+            &self.config.odometry,
+            self.config.observation_sigma_m,
+            &self.map,
+            robot,
+            camera,
+            &observed,
+        ) else {
             return false;
         };
-        self.robot_estimate = Pose {
-            position: robot.position + update.translation,
-            heading_rad: vantage_geometry::wrap_angle(robot.heading_rad + update.rotation_rad),
-        };
+        self.robot_estimate = corrected;
         if let Some(last) = self.path.last_mut() {
             *last = self.robot_estimate;
         }
-        let best_anchor = pairs
-            .iter()
-            .map(|&(_, j)| anchor(established_ids[j]))
-            .reduce(PoseUncertainty::least)
-            .unwrap_or_default();
-        self.uncertainty = PoseUncertainty {
-            position_sigma_m: update
-                .posterior
-                .position_sigma_m
-                .max(best_anchor.position_sigma_m)
-                .min(u.position_sigma_m),
-            heading_sigma_rad: update
-                .posterior
-                .heading_sigma_rad
-                .max(best_anchor.heading_sigma_rad)
-                .min(u.heading_sigma_rad),
-        };
-        self.corrections += 1;
         true
     }
 
@@ -410,12 +315,8 @@ impl Explorer {
     pub fn observe(&mut self, corners: &[CornerObservation]) -> Result<MapUpdate, MapError> {
         self.correct_pose(corners);
         let camera = self.camera_estimate();
-        let in_world: Vec<Vec2> = corners
-            .iter()
-            .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
-            .map(|c| camera.transform_point(c.point_in_camera()))
-            .collect();
-        let doubt = (!self.config.odometry.is_perfect()).then_some(self.uncertainty);
+        let in_world = place_corners(corners, camera);
+        let doubt = self.localiser.doubt(&self.config.odometry);
         let pose_doubt = doubt.unwrap_or_default();
         self.free.add_station_view(
             crate::free_space::StationView {
@@ -458,12 +359,7 @@ impl Explorer {
             self.config.robot.range_m,
             &observations,
         )?;
-        if let Some(now) = doubt {
-            for id in &update.observed {
-                let a = self.anchor_doubt.entry(*id).or_insert(now);
-                *a = a.least(now);
-            }
-        }
+        self.localiser.observed(&update.observed, doubt);
         Ok(update)
     }
 
@@ -487,7 +383,7 @@ impl Explorer {
         }
         if measured.is_valid() {
             self.robot_estimate = measured.apply(&self.robot_estimate);
-            self.uncertainty = self.uncertainty.after_move(measured, &self.config.odometry);
+            self.localiser.moved(measured, &self.config.odometry);
         }
         if (self.robot_estimate.position - before).length() > 1e-9 || self.path.len() == 1 {
             self.map.add_body_path(
@@ -497,7 +393,7 @@ impl Explorer {
             );
             // The floor the body swept is free, up to where the estimate may be wrong.
             let certain_m = self.config.robot.radius_m
-                - self.config.clearance_sigmas * self.uncertainty.position_sigma_m;
+                - self.config.clearance_sigmas * self.localiser.uncertainty().position_sigma_m;
             if certain_m > 0.0 {
                 self.free
                     .add_disc_path(before, self.robot_estimate.position, certain_m);
@@ -575,7 +471,7 @@ impl Explorer {
             robot: self.robot_estimate,
             views: &self.views,
             path: &self.path,
-            uncertainty: self.uncertainty,
+            uncertainty: self.localiser.uncertainty(),
             bumps: &self.bumps,
         }
     }
@@ -668,51 +564,12 @@ pub const MAX_LEGS: usize = 8;
 /// A leg's target this close counts as reached, metres: what is left is only the turn.
 const ARRIVED_M: f64 = 0.02;
 
-/// The covariance of a corner placed from a pose the robot doubts: the sensor's own variance
-/// `sigma2`, plus the position doubt in every direction, plus the heading doubt times the
-/// range across the ray. Without it a corner mapped from a drifted pose would look as certain
-/// as one mapped from the start, fusion would weigh them alike, and a later correction
-/// against it would claim an accuracy the map does not have.
-fn observation_covariance(
-    sigma2: f64,
-    doubt: &pose_correction::PoseUncertainty,
-    camera: Vec2,
-    point: Vec2,
-) -> crate::world_map::Covariance {
-    let ray = point - camera;
-    let range = ray.length();
-    let across = if range > 1e-9 {
-        ray.perp() / range
-    } else {
-        Vec2::ZERO
-    };
-    let iso = sigma2 + doubt.position_sigma_m.powi(2);
-    let side = (doubt.heading_sigma_rad * range).powi(2);
-    let c = [
-        [iso + side * across.x * across.x, side * across.x * across.y],
-        [side * across.x * across.y, iso + side * across.y * across.y],
-    ];
-    if c.iter().flatten().all(|v| v.is_finite()) {
-        c
-    } else {
-        [[sigma2, 0.0], [0.0, sigma2]]
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use crate::vision::features::{eigenvalues, floor_covariance};
-
-    #[test]
-    fn an_anchor_floor_lifts_only_the_smallest_variance() {
-        // An ellipse long across a ray (heading doubt), thin along it.
-        let c = [[0.04, 0.015], [0.015, 0.01]];
-        let (large, small) = eigenvalues(&c);
-        let lifted = floor_covariance(&c, 0.02);
-        let (large2, small2) = eigenvalues(&lifted);
-        assert!((small2 - 0.02).abs() < 1e-12, "{small} → {small2}");
-        assert!(large2 >= large - 1e-12, "{large} → {large2}");
-        // Already wide enough: unchanged.
-        assert_eq!(floor_covariance(&c, small * 0.5), c);
-    }
+/// The corners reported with a finite range and bearing, placed in the map frame from
+/// `camera`.
+fn place_corners(corners: &[CornerObservation], camera: Pose) -> Vec<Vec2> {
+    corners
+        .iter()
+        .filter(|c| c.range_m.is_finite() && c.bearing_in_camera_rad.is_finite())
+        .map(|c| camera.transform_point(c.point_in_camera()))
+        .collect()
 }

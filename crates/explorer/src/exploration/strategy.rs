@@ -25,14 +25,14 @@ pub struct StrategyContext<'a> {
     /// Robot poses after every move.
     pub path: &'a [Pose],
     /// The pose uncertainty since the last correction.
-    pub uncertainty: super::pose_correction::PoseUncertainty,
+    pub uncertainty: crate::localisation::PoseUncertainty,
     /// Contact points of drives the bumper stopped: obstacles the map may lack.
     pub bumps: &'a [Vec2],
 }
 
 impl StrategyContext<'_> {
     /// Clearance for pose uncertainty on a straight path, metres, added to the robot's radius
-    /// (see [`super::pose_correction::clearance_margin_m`]; zero with perfect odometry).
+    /// (see [`crate::localisation::clearance_margin_m`]; zero with perfect odometry).
     pub fn clearance_margin_m(&self, from: Vec2, to: Vec2) -> f64 {
         let k = self.config.clearance_sigmas.max(0.0);
         let map_m = if self.config.corner_sigma_m.is_finite() {
@@ -41,7 +41,7 @@ impl StrategyContext<'_> {
             0.0
         };
         map_m
-            + super::pose_correction::clearance_margin_m(
+            + crate::localisation::clearance_margin_m(
                 &self.uncertainty,
                 &self.config.odometry,
                 self.config.clearance_sigmas,

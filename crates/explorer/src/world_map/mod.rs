@@ -78,7 +78,7 @@ pub struct WorldMapConfig {
     pub max_pair_length_m: f64,
     /// A visibility line violates a construction line only when it crosses it at least this
     /// far inside its ends, metres (default [`confidence::CROSSING_MARGIN_M`]; a noisy sensor
-    /// needs a wider margin, see `pose_correction`).
+    /// needs a wider margin, see [`crate::localisation`]).
     pub crossing_margin_m: f64,
 }
 

@@ -15,7 +15,7 @@ use vantage_sim::Scene;
 pub fn ellipse_points(f: &MappedFeature, sigmas: f64, n: usize) -> Vec<Vec2> {
     let c = f.covariance;
     let angle = 0.5 * (2.0 * c[0][1]).atan2(c[0][0] - c[1][1]);
-    let (l1, l2) = vantage_explorer::vision::features::eigenvalues(&c);
+    let (l1, l2) = vantage_explorer::linalg::eigenvalues2(&c);
     let (a, b) = (l1.max(0.0).sqrt() * sigmas, l2.max(0.0).sqrt() * sigmas);
     let (u, v) = (Vec2::from_angle(angle), Vec2::from_angle(angle).perp());
     (0..n)

@@ -210,15 +210,16 @@ pub fn observation_covariance(
 
 #[cfg(test)]
 mod tests {
-    use crate::vision::features::{eigenvalues, floor_covariance};
+    use crate::linalg::eigenvalues2;
+    use crate::vision::features::floor_covariance;
 
     #[test]
     fn an_anchor_floor_lifts_only_the_smallest_variance() {
         // An ellipse long across a ray (heading doubt), thin along it.
         let c = [[0.04, 0.015], [0.015, 0.01]];
-        let (large, small) = eigenvalues(&c);
+        let (large, small) = eigenvalues2(&c);
         let lifted = floor_covariance(&c, 0.02);
-        let (large2, small2) = eigenvalues(&lifted);
+        let (large2, small2) = eigenvalues2(&lifted);
         assert!((small2 - 0.02).abs() < 1e-12, "{small} → {small2}");
         assert!(large2 >= large - 1e-12, "{large} → {large2}");
         // Already wide enough: unchanged.

@@ -9,7 +9,7 @@
 //! — its own position — and leaves the rest to the prior.
 
 use super::update::{jacobian, prior_covariance, residual_covariance, within_gate};
-use crate::linalg::inverse2;
+use crate::linalg::{Covariance, Mat3, inverse2};
 use crate::robot::PoseUncertainty;
 use vantage_geometry::Vec2;
 
@@ -50,7 +50,7 @@ pub fn match_indices(observed: &[Vec2], features: &[Vec2], gate_m: f64) -> Vec<(
 }
 
 /// The residual covariance `J P Jᵀ + Rᵢ` of one match at the prior.
-fn innovation_covariance(p: &[[f64; 3]; 3], j: &[[f64; 3]; 2], r: &[[f64; 2]; 2]) -> [[f64; 2]; 2] {
+fn innovation_covariance(p: &Mat3, j: &[[f64; 3]; 2], r: &Covariance) -> Covariance {
     let mut s = *r;
     for a in 0..2 {
         for b in 0..2 {
@@ -75,7 +75,7 @@ pub fn compatible_matches(
     robot: Vec2,
     prior: &PoseUncertainty,
     observed: &[Vec2],
-    features: &[(Vec2, [[f64; 2]; 2])],
+    features: &[(Vec2, Covariance)],
     observation_var: f64,
 ) -> Vec<(usize, usize)> {
     let p = prior_covariance(prior);
@@ -87,7 +87,7 @@ pub fn compatible_matches(
                 .filter(|&k| {
                     let (f, c) = &features[k];
                     let s = innovation_covariance(&p, &j, &residual_covariance(observation_var, c));
-                    let Some(si) = inverse2(s) else {
+                    let Some(si) = inverse2(&s) else {
                         return false;
                     };
                     within_gate(*f - *o, &si)

@@ -9,7 +9,7 @@
 //! own gate. The posterior covariance becomes the new uncertainty.
 
 use super::robust_fit::MAX_HYPOTHESIS_ROTATION_RAD;
-use crate::linalg::{inverse2, inverse3};
+use crate::linalg::{Covariance, Mat3, eigenvalues2, inverse2, inverse3, quadratic_form2};
 use crate::robot::PoseUncertainty;
 use vantage_geometry::Vec2;
 
@@ -22,7 +22,7 @@ pub struct CornerMatch {
     /// The matched feature's position.
     pub feature: Vec2,
     /// The matched feature's covariance (its own doubt, part of the residual's).
-    pub feature_covariance: [[f64; 2]; 2],
+    pub feature_covariance: Covariance,
 }
 
 /// The pose correction `δ = (dx, dy, dθ)` of the robot: rotate by `dθ` about the robot's
@@ -56,7 +56,7 @@ const CHI2_3DOF_999: f64 = 16.27;
 const MIN_PRIOR_VARIANCE: f64 = 1e-8;
 
 /// The prior covariance of `δ`: position doubt in every direction, heading doubt.
-pub(super) fn prior_covariance(prior: &PoseUncertainty) -> [[f64; 3]; 3] {
+pub(super) fn prior_covariance(prior: &PoseUncertainty) -> Mat3 {
     let p = prior.position_sigma_m.powi(2).max(MIN_PRIOR_VARIANCE);
     let h = prior.heading_sigma_rad.powi(2).max(MIN_PRIOR_VARIANCE);
     [[p, 0.0, 0.0], [0.0, p, 0.0], [0.0, 0.0, h]]
@@ -71,13 +71,12 @@ pub(super) fn jacobian(robot: Vec2, p: Vec2, rotation_rad: f64) -> [[f64; 3]; 2]
 
 /// True when the residual `r` lies within the 99 % gate of the covariance whose inverse is
 /// `information`: `rᵀ Σ⁻¹ r < χ²₂(99 %)`.
-pub(super) fn within_gate(r: Vec2, information: &[[f64; 2]; 2]) -> bool {
-    let d2 = r.x * (information[0][0] * r.x + information[0][1] * r.y)
-        + r.y * (information[1][0] * r.x + information[1][1] * r.y);
+pub(super) fn within_gate(r: Vec2, information: &Covariance) -> bool {
+    let d2 = quadratic_form2(information, r);
     d2.is_finite() && d2 < CHI2_2DOF_99
 }
 
-pub(super) fn residual_covariance(observation_var: f64, c: &[[f64; 2]; 2]) -> [[f64; 2]; 2] {
+pub(super) fn residual_covariance(observation_var: f64, c: &Covariance) -> Covariance {
     [
         [observation_var + c[0][0].max(0.0), c[0][1]],
         [c[1][0], observation_var + c[1][1].max(0.0)],
@@ -107,10 +106,10 @@ pub fn map_update(
         return None;
     }
     let p0 = prior_covariance(prior);
-    let p0i = inverse3(p0)?;
-    let weights: Vec<[[f64; 2]; 2]> = matches
+    let p0i = inverse3(&p0)?;
+    let weights: Vec<Covariance> = matches
         .iter()
-        .map(|m| inverse2(residual_covariance(observation_var, &m.feature_covariance)))
+        .map(|m| inverse2(&residual_covariance(observation_var, &m.feature_covariance)))
         .collect::<Option<_>>()?;
     let (mut d, mut th) = start.unwrap_or((Vec2::ZERO, 0.0));
     let mut normal = p0i;
@@ -141,7 +140,7 @@ pub fn map_update(
                 rhs[k] += jtw[k][0] * r.x + jtw[k][1] * r.y;
             }
         }
-        let cov = inverse3(normal)?;
+        let cov = inverse3(&normal)?;
         let mut step = [0.0; 3];
         for k in 0..3 {
             for l in 0..3 {
@@ -154,9 +153,9 @@ pub fn map_update(
             break;
         }
     }
-    let cov = inverse3(normal)?;
+    let cov = inverse3(&normal)?;
     let (a, b, c) = (cov[0][0], cov[0][1], cov[1][1]);
-    let larger = 0.5 * (a + c) + (0.25 * (a - c).powi(2) + b * b).sqrt();
+    let (larger, _) = eigenvalues2(&[[a, b], [b, c]]);
     let posterior = PoseUncertainty {
         position_sigma_m: larger.max(0.0).sqrt(),
         heading_sigma_rad: cov[2][2].max(0.0).sqrt(),

@@ -22,10 +22,8 @@
 //! a uniform cell (`cell²/12`) so it never collapses below the grid's resolution.
 
 use crate::geometry::Vec2;
+use crate::linalg::{Covariance, add2, det2, eigenvalues2, inverse2, quadratic_form2};
 use serde::{Deserialize, Serialize};
-
-/// A 2×2 covariance, m².
-pub type Covariance = [[f64; 2]; 2];
 
 /// A feature of the vision world map: the lead's world map reads these.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -48,29 +46,6 @@ pub struct MappedFeature {
     pub cell: (i32, i32),
 }
 
-fn det(m: &Covariance) -> f64 {
-    m[0][0] * m[1][1] - m[0][1] * m[1][0]
-}
-
-fn inverse(m: &Covariance) -> Option<Covariance> {
-    let d = det(m);
-    if !(d.is_finite() && d > 1e-30) {
-        return None;
-    }
-    Some([[m[1][1] / d, -m[0][1] / d], [-m[1][0] / d, m[0][0] / d]])
-}
-
-fn mul_vec(m: &Covariance, v: Vec2) -> Vec2 {
-    Vec2::new(m[0][0] * v.x + m[0][1] * v.y, m[1][0] * v.x + m[1][1] * v.y)
-}
-
-fn add(a: &Covariance, b: &Covariance) -> Covariance {
-    [
-        [a[0][0] + b[0][0], a[0][1] + b[0][1]],
-        [a[1][0] + b[1][0], a[1][1] + b[1][1]],
-    ]
-}
-
 /// Eq 2.16: the Bhattacharyya distance between two Gaussians; `+∞` when a covariance is not
 /// positive definite.
 pub fn bhattacharyya_distance(
@@ -79,44 +54,21 @@ pub fn bhattacharyya_distance(
     mean_b: Vec2,
     cov_b: &Covariance,
 ) -> f64 {
-    let avg = add(cov_a, cov_b).map(|r| r.map(|v| v / 2.0));
-    let (Some(inv), da, db) = (inverse(&avg), det(cov_a), det(cov_b)) else {
+    let avg = add2(cov_a, cov_b).map(|r| r.map(|v| v / 2.0));
+    let (Some(inv), da, db) = (inverse2(&avg), det2(cov_a), det2(cov_b)) else {
         return f64::INFINITY;
     };
     if !(da > 0.0 && db > 0.0) {
         return f64::INFINITY;
     }
     let d = mean_b - mean_a;
-    let mahalanobis = d.dot(mul_vec(&inv, d));
-    mahalanobis / 8.0 + 0.5 * (det(&avg) / (da * db).sqrt()).ln()
-}
-
-/// The product of two Gaussian densities, renormalised: `(μ, Σ)` of the fused estimate.
-pub fn fuse_gaussians(
-    mean_a: Vec2,
-    cov_a: &Covariance,
-    mean_b: Vec2,
-    cov_b: &Covariance,
-) -> Option<(Vec2, Covariance)> {
-    let ia = inverse(cov_a)?;
-    let ib = inverse(cov_b)?;
-    let cov = inverse(&add(&ia, &ib))?;
-    let mean = mul_vec(&cov, mul_vec(&ia, mean_a) + mul_vec(&ib, mean_b));
-    mean.is_finite().then_some((mean, cov))
-}
-
-/// Eigenvalues of a symmetric 2×2 matrix, larger first.
-pub fn eigenvalues(m: &Covariance) -> (f64, f64) {
-    let tr = m[0][0] + m[1][1];
-    let d = ((m[0][0] - m[1][1]).powi(2) / 4.0 + m[0][1] * m[1][0])
-        .max(0.0)
-        .sqrt();
-    (tr / 2.0 + d, tr / 2.0 - d)
+    let mahalanobis = quadratic_form2(&inv, d);
+    mahalanobis / 8.0 + 0.5 * (det2(&avg) / (da * db).sqrt()).ln()
 }
 
 /// Raises every eigenvalue of a symmetric covariance to at least `floor` (m²).
 pub fn floor_covariance(m: &Covariance, floor: f64) -> Covariance {
-    let (l1, l2) = eigenvalues(m);
+    let (l1, l2) = eigenvalues2(m);
     if l2 >= floor {
         return *m;
     }
@@ -138,7 +90,7 @@ pub fn floor_covariance(m: &Covariance, floor: f64) -> Covariance {
 
 /// The area of the 2.5σ error ellipse, m² (Fig 2.10): `π · 2.5² · √|Σ|`.
 pub fn ellipse_area_m2(cov: &Covariance, sigmas: f64) -> f64 {
-    std::f64::consts::PI * sigmas * sigmas * det(cov).max(0.0).sqrt()
+    std::f64::consts::PI * sigmas * sigmas * det2(cov).max(0.0).sqrt()
 }
 
 #[cfg(test)]
@@ -156,25 +108,13 @@ mod tests {
         assert!(near < 0.2 && far > 50.0, "{near} {far}");
     }
 
-    #[test]
-    fn fusion_of_equal_gaussians_halves_the_covariance() {
-        let c = [[4e-4, 1e-4], [1e-4, 2e-4]];
-        let (m, f) = fuse_gaussians(Vec2::ZERO, &c, Vec2::new(0.02, 0.0), &c).unwrap();
-        assert!((m - Vec2::new(0.01, 0.0)).length() < 1e-12);
-        for i in 0..2 {
-            for j in 0..2 {
-                assert!((f[i][j] - c[i][j] / 2.0).abs() < 1e-15);
-            }
-        }
-    }
-
     proptest! {
         #[test]
         fn floor_keeps_matrix_and_raises_small_axis(a in 1e-6f64..1e-2, b in 1e-6f64..1e-2, t in 0.0f64..3.1) {
             let (s, c) = t.sin_cos();
             let m = [[a * c * c + b * s * s, (a - b) * c * s], [(a - b) * c * s, a * s * s + b * c * c]];
             let f = floor_covariance(&m, 5e-5);
-            let (l1, l2) = eigenvalues(&f);
+            let (l1, l2) = eigenvalues2(&f);
             prop_assert!(l2 >= 5e-5 * (1.0 - 1e-9));
             prop_assert!((l1 - a.max(b).max(5e-5)).abs() < 1e-9);
             prop_assert!(bhattacharyya_distance(Vec2::ZERO, &m, Vec2::ZERO, &m).abs() < 1e-9);

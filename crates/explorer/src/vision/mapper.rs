@@ -63,11 +63,12 @@ use super::accumulator::{Accumulator, AccumulatorConfig, ViewCone, feature_confi
 use super::backprojection::{BackProjectedLine, LineErrorModel, match_confidence};
 use super::camera::{CameraIntrinsics, project};
 use super::edges::{EdgeConfig, ImageEdge, ScanLines, detect_vertical_edges};
-use super::features::{MappedFeature, bhattacharyya_distance, floor_covariance, fuse_gaussians};
+use super::features::{MappedFeature, bhattacharyya_distance, floor_covariance};
 use super::pose_estimation::{
     OdometryNoise, PoseEstimate, PoseEstimationConfig, estimate_pose, match_features,
 };
 use crate::geometry::{Pose, Vec2, wrap_angle};
+use crate::linalg::fuse_gaussians;
 use serde::{Deserialize, Serialize};
 
 /// Everything the map builder can be told.

@@ -61,6 +61,7 @@ use super::edges::ImageEdge;
 use super::features::MappedFeature;
 use super::mean_shift::robust_mode;
 use crate::geometry::{Pose, Vec2, wrap_angle};
+use crate::linalg::{inverse3, solve3};
 use serde::{Deserialize, Serialize};
 
 /// One world–image match: a map feature and the pixel of the edge it was matched to.
@@ -267,7 +268,7 @@ pub fn refine_pose_with_prior(
     sigma_px: f64,
 ) -> Option<(Pose, [[f64; 3]; 3])> {
     let prior = match prior {
-        Some((p, c)) => Some((*p, inverse3(*c)?)),
+        Some((p, c)) => Some((*p, inverse3(c)?)),
         None => None,
     };
     let w = 1.0 / (sigma_px * sigma_px).max(1e-12);
@@ -314,7 +315,7 @@ pub fn refine_pose_with_prior(
             }
         }
         normal = a;
-        let delta = solve3(a, g)?;
+        let delta = solve3(&a, g)?;
         pose.position.x += delta[0];
         pose.position.y += delta[1];
         pose.heading_rad = wrap_angle(pose.heading_rad + delta[2]);
@@ -325,20 +326,6 @@ pub fn refine_pose_with_prior(
     pose.is_finite().then_some((pose, normal))
 }
 
-/// The inverse of a 3×3 matrix; `None` when singular.
-pub fn inverse3(a: [[f64; 3]; 3]) -> Option<[[f64; 3]; 3]> {
-    let mut out = [[0.0; 3]; 3];
-    for k in 0..3 {
-        let mut e = [0.0; 3];
-        e[k] = 1.0;
-        let col = solve3(a, e)?;
-        for i in 0..3 {
-            out[i][k] = col[i];
-        }
-    }
-    Some(out)
-}
-
 /// Fuses two estimates of `(x, y, α)` by their information (the product of the Gaussians):
 /// `Σ = (Σa⁻¹ + Σb⁻¹)⁻¹`, `μ = Σ (Σa⁻¹ μa + Σb⁻¹ μb)`, headings compared relative to `a`.
 pub fn fuse_poses(
@@ -347,15 +334,15 @@ pub fn fuse_poses(
     b: &Pose,
     cov_b: &[[f64; 3]; 3],
 ) -> Option<(Pose, [[f64; 3]; 3])> {
-    let ia = inverse3(*cov_a)?;
-    let ib = inverse3(*cov_b)?;
+    let ia = inverse3(cov_a)?;
+    let ib = inverse3(cov_b)?;
     let mut info = [[0.0; 3]; 3];
     for i in 0..3 {
         for j in 0..3 {
             info[i][j] = ia[i][j] + ib[i][j];
         }
     }
-    let cov = inverse3(info)?;
+    let cov = inverse3(&info)?;
     let va = [a.position.x, a.position.y, 0.0];
     let vb = [
         b.position.x,
@@ -379,34 +366,6 @@ pub fn fuse_poses(
         heading_rad: wrap_angle(a.heading_rad + x[2]),
     };
     pose.is_finite().then_some((pose, cov))
-}
-
-/// Solves a 3×3 system by Cramer's rule; `None` when (nearly) singular.
-fn solve3(a: [[f64; 3]; 3], b: [f64; 3]) -> Option<[f64; 3]> {
-    let det = |m: &[[f64; 3]; 3]| {
-        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-            - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-    };
-    let d = det(&a);
-    let scale = a
-        .iter()
-        .flatten()
-        .map(|v| v.abs())
-        .fold(0.0, f64::max)
-        .powi(3);
-    if d.is_nan() || d.abs() <= 1e-12 * scale.max(1e-300) {
-        return None;
-    }
-    let mut x = [0.0; 3];
-    for (k, xk) in x.iter_mut().enumerate() {
-        let mut m = a;
-        for i in 0..3 {
-            m[i][k] = b[i];
-        }
-        *xk = det(&m) / d;
-    }
-    x.iter().all(|v| v.is_finite()).then_some(x)
 }
 
 /// Matches map features to detected edges, seen from `predicted` (unique both ways, greedy by
@@ -592,7 +551,7 @@ pub fn estimate_pose(
     if rms.is_nan() || rms > config.max_rms_px {
         return None;
     }
-    let covariance = inverse3(info)?;
+    let covariance = inverse3(&info)?;
     let moved = (pose.position - predicted.position).length();
     let turned = wrap_angle(pose.heading_rad - predicted.heading_rad).abs();
     if !pose.is_finite() || moved > config.max_correction_m || turned > config.max_correction_rad {

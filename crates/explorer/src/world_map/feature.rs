@@ -1,14 +1,14 @@
 //! World features (thesis glossary, §1.6: "world element"): a reconstructed vertical edge with
 //! an estimate of its position error, a confidence that it exists, and the views it was seen from.
 
+use crate::linalg;
 use serde::{Deserialize, Serialize};
 use vantage_geometry::Vec2;
 
 /// Identifier of a world feature: its index in the world map, stable for the map's lifetime.
 pub type FeatureId = u32;
 
-/// A 2×2 covariance, row major, square metres.
-pub type Covariance = [[f64; 2]; 2];
+pub use crate::linalg::Covariance;
 
 /// A world feature.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -58,44 +58,17 @@ pub fn feature_confidence(seen: u32, votes: u32) -> f64 {
     (1.0 - f64::from(seen.max(votes)) / (v * v)).clamp(0.0, 1.0)
 }
 
-/// Fuses two Gaussian estimates by multiplying them (DESIGN.md: "fuse by multiplying the two
-/// Gaussians", §2.5.2): the information-weighted mean and the combined covariance.
+/// Fuses two Gaussian estimates by multiplying them (§2.5.2: "fuse by multiplying the two
+/// Gaussians"): the information-weighted mean and the combined covariance
+/// ([`linalg::fuse_gaussians`]).
 ///
-/// Degenerate (singular) covariances are regularised by 1 mm² so the result is always finite.
+/// Both covariances are regularised by 1 mm² first, so a degenerate (singular) one still
+/// fuses; should the product still be singular, the result is the midpoint of the means with
+/// the first covariance.
 pub fn fuse_gaussians(m1: Vec2, c1: &Covariance, m2: Vec2, c2: &Covariance) -> (Vec2, Covariance) {
     let reg = 1e-6;
-    let i1 = invert(&add_diag(c1, reg));
-    let i2 = invert(&add_diag(c2, reg));
-    let info = [
-        [i1[0][0] + i2[0][0], i1[0][1] + i2[0][1]],
-        [i1[1][0] + i2[1][0], i1[1][1] + i2[1][1]],
-    ];
-    let cov = invert(&info);
-    let v1 = mul(&i1, m1);
-    let v2 = mul(&i2, m2);
-    let mean = mul(&cov, v1 + v2);
-    if mean.is_finite() {
-        (mean, cov)
-    } else {
-        ((m1 + m2) * 0.5, *c1)
-    }
-}
-
-fn add_diag(c: &Covariance, d: f64) -> Covariance {
-    [[c[0][0] + d, c[0][1]], [c[1][0], c[1][1] + d]]
-}
-
-fn invert(c: &Covariance) -> Covariance {
-    let det = c[0][0] * c[1][1] - c[0][1] * c[1][0];
-    let det = if det.abs() < 1e-18 { 1e-18 } else { det };
-    [
-        [c[1][1] / det, -c[0][1] / det],
-        [-c[1][0] / det, c[0][0] / det],
-    ]
-}
-
-fn mul(c: &Covariance, v: Vec2) -> Vec2 {
-    Vec2::new(c[0][0] * v.x + c[0][1] * v.y, c[1][0] * v.x + c[1][1] * v.y)
+    let widened = |c: &Covariance| linalg::add2(c, &[[reg, 0.0], [0.0, reg]]);
+    linalg::fuse_gaussians(m1, &widened(c1), m2, &widened(c2)).unwrap_or(((m1 + m2) * 0.5, *c1))
 }
 
 #[cfg(test)]

@@ -5,8 +5,9 @@ use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
 use vantage_explorer::exploration::{Explorer, ExplorerConfig};
+use vantage_explorer::localisation::OdometryModel;
 use vantage_explorer::region::Region;
-use vantage_sim::robot::{OdometryNoise, SimRobot};
+use vantage_sim::robot::SimRobot;
 use vantage_sim::scene::builtin;
 use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
@@ -18,7 +19,7 @@ fn state_after(scene_name: &str, moves: usize) -> (Explorer, ViewImprovement) {
     let mut robot = SimRobot::new(
         scene.start,
         config.robot.radius_m,
-        OdometryNoise::default(),
+        OdometryModel::default(),
         1,
     );
     let mut sensor = CornerSensor::new(

@@ -2,9 +2,9 @@
 //! do not, and perfect odometry never triggers a pose correction. The full sweep is
 //! `scripts/noise-sweep.sh` (docs/reliability.md).
 
+use vantage::explorer::localisation::OdometryModel;
 use vantage::run::{RunSpec, run, tell_explorer_the_noise};
 use vantage_explorer::exploration::strategies;
-use vantage_sim::robot::OdometryNoise;
 use vantage_sim::scene::builtin;
 use vantage_sim::sensor::CornerNoise;
 
@@ -26,9 +26,10 @@ fn noisy(
         bearing_sigma_rad: bearing_deg.to_radians(),
         range_sigma_m: range_m,
     };
-    spec.settings.odometry_noise = OdometryNoise {
-        distance_fraction: odometry,
-        rotation_rad_per_rad: odometry,
+    spec.settings.odometry_noise = OdometryModel {
+        distance_sigma_fraction: odometry,
+        rotation_sigma_rad_per_rad: odometry,
+        ..OdometryModel::default()
     };
     tell_explorer_the_noise(
         &mut spec.settings.explorer,
@@ -131,9 +132,10 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
         bearing_sigma_rad: 0.2f64.to_radians(),
         range_sigma_m: 0.01,
     };
-    spec.settings.odometry_noise = OdometryNoise {
-        distance_fraction: 0.02,
-        rotation_rad_per_rad: 0.02,
+    spec.settings.odometry_noise = OdometryModel {
+        distance_sigma_fraction: 0.02,
+        rotation_sigma_rad_per_rad: 0.02,
+        ..OdometryModel::default()
     };
     tell_explorer_the_noise(
         &mut spec.settings.explorer,

@@ -1,8 +1,8 @@
 //! End-to-end tests of the vision map builder (thesis Chapter 2) on rendered images.
 
 use std::f64::consts::FRAC_PI_2;
+use vantage::explorer::localisation::OdometryModel;
 use vantage::explorer::robot::Move;
-use vantage::explorer::vision::pose_estimation::OdometryNoise;
 use vantage::geometry::Pose;
 use vantage::sim::camera_run::{
     CameraRunConfig, mapper_for, pose_error, run, score_features, straight_traverse,
@@ -131,13 +131,13 @@ impl std::ops::AddAssign for GalleryErrors {
 
 /// The odometry error of the noisy runs: 2 % of distance and 1° per radian of rotation, both
 /// as a systematic drift and as random error per move.
-fn noise_2_percent_1_degree() -> OdometryNoise {
-    OdometryNoise {
+fn noise_2_percent_1_degree() -> OdometryModel {
+    OdometryModel {
         distance_bias_fraction: 0.02,
         rotation_bias_rad_per_rad: 1f64.to_radians(),
-        distance_fraction: 0.02,
-        rotation_rad_per_rad: 1f64.to_radians(),
-        heading_rad_per_m: 0.0,
+        distance_sigma_fraction: 0.02,
+        rotation_sigma_rad_per_rad: 1f64.to_radians(),
+        heading_sigma_rad_per_m: 0.0,
     }
 }
 

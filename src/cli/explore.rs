@@ -206,9 +206,10 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             bail!("--odometry-noise takes two non-negative numbers: DISTANCE_FRACTION,RAD_PER_RAD");
         }
-        setup.run.odometry_noise = vantage_sim::robot::OdometryNoise {
-            distance_fraction: n[0],
-            rotation_rad_per_rad: n[1],
+        setup.run.odometry_noise = vantage::explorer::localisation::OdometryModel {
+            distance_sigma_fraction: n[0],
+            rotation_sigma_rad_per_rad: n[1],
+            ..Default::default()
         };
     }
     if args.rerun.is_some() && args.no_replay {

@@ -29,10 +29,10 @@ use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use vantage::explorer::localisation::OdometryModel;
 use vantage::explorer::robot::RobotConfig;
 use vantage::explorer::vision::accumulator::Accumulator;
 use vantage::explorer::vision::features::ellipse_area_m2;
-use vantage::explorer::vision::pose_estimation::OdometryNoise;
 use vantage::explorer::vision::{
     CameraIntrinsics, FrameOutput, MappedFeature, Mapper, MapperConfig, ScanLines,
 };
@@ -274,12 +274,12 @@ pub fn mapbuild(args: MapbuildArgs) -> Result<()> {
             bail!("--frames must be ≥ 1 and --step a distance ≥ 0");
         }
         let render = render_config(320, 240, args.fov_deg, args.seed)?;
-        let noise = OdometryNoise {
+        let noise = OdometryModel {
             distance_bias_fraction: args.noise_distance,
             rotation_bias_rad_per_rad: args.noise_rotation_deg_per_rad.to_radians(),
-            distance_fraction: args.noise_distance,
-            rotation_rad_per_rad: args.noise_rotation_deg_per_rad.to_radians(),
-            heading_rad_per_m: 0.0,
+            distance_sigma_fraction: args.noise_distance,
+            rotation_sigma_rad_per_rad: args.noise_rotation_deg_per_rad.to_radians(),
+            heading_sigma_rad_per_m: 0.0,
         };
         let config = CameraRunConfig {
             pan_rad: args.pan_deg.to_radians(),

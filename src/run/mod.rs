@@ -18,11 +18,12 @@ pub use summary::{MoveRecord, Summary};
 use anyhow::{Result, anyhow};
 use serde::{Deserialize, Serialize};
 use vantage_explorer::exploration::{Decision, Explorer, ExplorerConfig, Strategy, Termination};
+use vantage_explorer::localisation::OdometryModel;
 use vantage_explorer::region::Region;
 use vantage_geometry::Pose;
 use vantage_sim::metrics::obstacles::observable_walls;
 use vantage_sim::metrics::{CoverageConfig, CoverageGrid, score_obstacles};
-use vantage_sim::robot::{OdometryNoise, SimRobot};
+use vantage_sim::robot::SimRobot;
 use vantage_sim::scene::Scene;
 use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
@@ -55,8 +56,8 @@ pub struct RunSettings {
     pub seed: u64,
     /// Corner-sensor noise.
     pub corner_noise: CornerNoise,
-    /// Odometry noise.
-    pub odometry_noise: OdometryNoise,
+    /// The simulated robot's odometry: the model its errors are drawn from.
+    pub odometry_noise: OdometryModel,
     /// Stop after this many moves after the initial scan.
     pub max_moves: Option<usize>,
     /// Stop once this distance has been driven, metres.
@@ -78,7 +79,7 @@ impl Default for RunSettings {
             explorer: ExplorerConfig::default(),
             seed: 1,
             corner_noise: CornerNoise::default(),
-            odometry_noise: OdometryNoise::default(),
+            odometry_noise: OdometryModel::default(),
             max_moves: None,
             max_distance_m: None,
             coverage: CoverageConfig::default(),
@@ -131,7 +132,7 @@ pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
 pub const VISION_DEPTH_SHRINK: f64 = 0.1;
 
 /// Gives the explorer its robot's data sheet: the simulator's noise models as the explorer's
-/// beliefs. Odometry noise becomes its
+/// beliefs. The simulator's odometry model becomes its
 /// [`OdometryModel`](vantage_explorer::localisation::OdometryModel) (it then
 /// tracks its pose uncertainty, corrects against the map and keeps clearance for it); corner
 /// noise becomes a corner position σ — the range σ and the bearing σ taken at a typical 3 m —
@@ -162,20 +163,13 @@ pub const VISION_DEPTH_SHRINK: f64 = 0.1;
 pub fn tell_explorer_the_noise(
     explorer: &mut ExplorerConfig,
     corner: &CornerNoise,
-    odometry: &OdometryNoise,
+    odometry: &OdometryModel,
 ) {
-    explorer.odometry = vantage_explorer::localisation::OdometryModel {
-        distance_sigma_fraction: odometry.distance_fraction,
-        rotation_sigma_rad_per_rad: odometry.rotation_rad_per_rad,
-    };
+    explorer.odometry = *odometry;
     // A noisy robot associates by distance alone: a gate of a few σ of the (floor)
     // covariance split noisy re-observations into duplicates (the #8 case: 61 features and
     // 2 collisions instead of 0).
-    if odometry.distance_fraction > 0.0
-        || odometry.rotation_rad_per_rad > 0.0
-        || corner.range_sigma_m > 0.0
-        || corner.bearing_sigma_rad > 0.0
-    {
+    if !odometry.is_perfect() || corner.range_sigma_m > 0.0 || corner.bearing_sigma_rad > 0.0 {
         explorer.map.covariance_gate = false;
         explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
         explorer.free_corner_side_margin_m = explorer

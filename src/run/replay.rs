@@ -535,8 +535,9 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
     use vantage_explorer::exploration::ExplorerConfig;
     use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
+    use vantage_explorer::localisation::OdometryModel;
     use vantage_explorer::region::Region;
-    use vantage_sim::robot::{OdometryNoise, SimRobot};
+    use vantage_sim::robot::SimRobot;
     use vantage_sim::scene::builtin;
     use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
@@ -637,9 +638,10 @@ mod tests {
         let mut robot = SimRobot::new(
             scene.start,
             config.robot.radius_m,
-            OdometryNoise {
-                distance_fraction: 0.03,
-                rotation_rad_per_rad: 0.02,
+            OdometryModel {
+                distance_sigma_fraction: 0.03,
+                rotation_sigma_rad_per_rad: 0.02,
+                ..OdometryModel::default()
             },
             3,
         );

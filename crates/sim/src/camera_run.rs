@@ -10,9 +10,9 @@ use crate::render::{RenderConfig, render_scan_lines};
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
+use vantage_explorer::localisation::OdometryModel;
 use vantage_explorer::robot::{Move, RobotConfig};
 use vantage_explorer::vision::camera::camera_pose_with_pan;
-use vantage_explorer::vision::pose_estimation::OdometryNoise;
 use vantage_explorer::vision::{FrameOutput, MappedFeature, Mapper, MapperConfig};
 use vantage_geometry::{Pose, Vec2, wrap_angle};
 
@@ -26,7 +26,7 @@ pub struct CameraRunConfig {
     /// The renderer.
     pub render: RenderConfig,
     /// Odometry error model.
-    pub noise: OdometryNoise,
+    pub noise: OdometryModel,
     /// Seed of the odometry errors.
     pub seed: u64,
 }
@@ -37,7 +37,7 @@ impl Default for CameraRunConfig {
             robot: RobotConfig::default(),
             pan_rad: 0.0,
             render: RenderConfig::default(),
-            noise: OdometryNoise::none(),
+            noise: OdometryModel::default(),
             seed: 1,
         }
     }
@@ -83,7 +83,8 @@ pub fn run(
     for i in 0..=moves.len() {
         if i > 0 {
             let commanded = moves[i - 1];
-            truth = config.noise.perturb(&commanded, &mut rng).apply(&truth);
+            truth = crate::robot::executed_with_errors(&config.noise, &commanded, &mut rng)
+                .apply(&truth);
             odometry = commanded.apply(&odometry);
         }
         let true_camera = camera_pose_with_pan(&truth, camera_in_robot, config.pan_rad);

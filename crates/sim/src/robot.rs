@@ -4,25 +4,17 @@
 //! (the footprint is a disc). The drive is checked against every wall with the robot's radius;
 //! a drive that would hit a wall stops at contact and counts as a collision (§5.5.1 notes a
 //! limited field of view can lead a plan into an unseen obstacle). The odometry reports what the
-//! wheels did, with noise proportional to distance and rotation.
+//! wheels did, with the errors of the robot's [`OdometryModel`] (its data sheet, the same
+//! model the explorer believes), drawn here with the robot's seeded random numbers.
 
 use crate::Scene;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
-use rand_distr::{Distribution, Normal};
+use rand_distr::{Distribution, Normal, StandardNormal};
 use serde::{Deserialize, Serialize};
+use vantage_explorer::localisation::OdometryModel;
 use vantage_explorer::robot::Move;
 use vantage_geometry::{Pose, Vec2, disc_sweep_time_of_impact, wrap_angle};
-
-/// Odometry noise. Default: none.
-#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct OdometryNoise {
-    /// Standard deviation of the driven distance, as a fraction of the distance (0.02 = 2 %).
-    pub distance_fraction: f64,
-    /// Standard deviation of each rotation, radians per radian rotated.
-    pub rotation_rad_per_rad: f64,
-}
 
 /// What executing a move did.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -40,7 +32,7 @@ pub struct MoveOutcome {
 pub struct SimRobot {
     pose: Pose,
     radius_m: f64,
-    noise: OdometryNoise,
+    noise: OdometryModel,
     rng: ChaCha8Rng,
 }
 
@@ -49,7 +41,7 @@ const CONTACT_GAP_M: f64 = 1e-4;
 
 impl SimRobot {
     /// A robot at `start` (true pose).
-    pub fn new(start: Pose, radius_m: f64, noise: OdometryNoise, seed: u64) -> Self {
+    pub fn new(start: Pose, radius_m: f64, noise: OdometryModel, seed: u64) -> Self {
         Self {
             pose: start,
             radius_m,
@@ -102,6 +94,10 @@ impl SimRobot {
         }
     }
 
+    /// What the wheel encoders report for the executed move `m`: each component with a
+    /// Gaussian error of the model's σ (none for a zero component), the biases divided out
+    /// (the robot really moves `1 + bias` times what it reports), and the heading slip of the
+    /// drive added to the turn.
     fn measure(&mut self, m: &Move) -> Move {
         let mut noisy = |value: f64, sigma: f64| -> f64 {
             if sigma > 0.0 && value != 0.0 {
@@ -112,13 +108,45 @@ impl SimRobot {
                 value
             }
         };
-        let r = self.noise.rotation_rad_per_rad.max(0.0);
-        let d = self.noise.distance_fraction.max(0.0);
-        Move {
-            rotate_rad: noisy(m.rotate_rad, r * m.rotate_rad.abs()),
-            drive_m: noisy(m.drive_m, d * m.drive_m).max(0.0),
-            turn_rad: noisy(m.turn_rad, r * m.turn_rad.abs()),
+        let n = self.noise;
+        let r = n.rotation_sigma_rad_per_rad.max(0.0);
+        let d = n.distance_sigma_fraction.max(0.0);
+        let bias_r = 1.0 + n.rotation_bias_rad_per_rad;
+        let bias_d = 1.0 + n.distance_bias_fraction;
+        let rotate_rad = noisy(m.rotate_rad / bias_r, r * m.rotate_rad.abs());
+        let drive_m = noisy(m.drive_m / bias_d, d * m.drive_m).max(0.0);
+        let mut turn_rad = noisy(m.turn_rad / bias_r, r * m.turn_rad.abs());
+        let slip = n.heading_sigma_rad_per_m.max(0.0) * m.drive_m;
+        if slip > 0.0 {
+            turn_rad = noisy(turn_rad, slip);
         }
+        Move {
+            rotate_rad,
+            drive_m,
+            turn_rad,
+        }
+    }
+}
+
+/// The move a robot with odometry `model` really executes when `commanded` is asked for and
+/// odometry reports `commanded` (a camera run's robot, which drives blind): the biases
+/// applied, and one standard normal draw from `rng` per error term, scaled by the model's σ.
+pub fn executed_with_errors<R: rand::Rng>(
+    model: &OdometryModel,
+    commanded: &Move,
+    rng: &mut R,
+) -> Move {
+    let mut n = || -> f64 { StandardNormal.sample(rng) };
+    let d = commanded.drive_m;
+    let bias_d = 1.0 + model.distance_bias_fraction;
+    let bias_r = 1.0 + model.rotation_bias_rad_per_rad;
+    Move {
+        rotate_rad: commanded.rotate_rad * bias_r
+            + n() * model.rotation_sigma_rad_per_rad * commanded.rotate_rad.abs(),
+        drive_m: (d * bias_d + n() * model.distance_sigma_fraction * d).max(0.0),
+        turn_rad: commanded.turn_rad * bias_r
+            + n() * model.rotation_sigma_rad_per_rad * commanded.turn_rad.abs()
+            + n() * model.heading_sigma_rad_per_m * d,
     }
 }
 
@@ -133,7 +161,7 @@ mod tests {
         let mut robot = SimRobot::new(
             Pose::new(1.0, 0.8, -std::f64::consts::FRAC_PI_2),
             0.25,
-            OdometryNoise::default(),
+            OdometryModel::default(),
             1,
         );
         let out = robot.execute(
@@ -157,5 +185,19 @@ mod tests {
         );
         assert!(!free.collided);
         assert_eq!(free.odometry, free.executed);
+    }
+
+    #[test]
+    fn zero_noise_changes_nothing() {
+        let mut rng = ChaCha8Rng::seed_from_u64(1);
+        let m = Move {
+            rotate_rad: 0.3,
+            drive_m: 0.1,
+            turn_rad: -0.2,
+        };
+        assert_eq!(
+            executed_with_errors(&OdometryModel::default(), &m, &mut rng),
+            m
+        );
     }
 }

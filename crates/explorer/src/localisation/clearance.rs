@@ -52,16 +52,15 @@ mod tests {
 
     #[test]
     fn the_margin_covers_the_doubt_and_vanishes_without_noise() {
-        let mv = Move {
-            rotate_rad: 1.0,
-            drive_m: 1.0,
-            turn_rad: 0.5,
-        };
         let model = OdometryModel {
             distance_sigma_fraction: 0.02,
             rotation_sigma_rad_per_rad: 0.02,
+            ..OdometryModel::default()
         };
-        let a = PoseUncertainty::default().after_move(&mv, &model);
+        let a = PoseUncertainty {
+            position_sigma_m: 0.05,
+            heading_sigma_rad: 0.02,
+        };
         let m = clearance_margin_m(&a, &model, 2.0, Vec2::ZERO, Vec2::X, 0.0, true);
         assert!(m >= 2.0 * a.position_sigma_m);
         let none_m = clearance_margin_m(

@@ -16,18 +16,39 @@
 use crate::robot::{Move, PoseUncertainty};
 use serde::{Deserialize, Serialize};
 
-/// What the explorer believes about its odometry (a robot's data sheet). Default: perfect.
+/// A robot's odometry as its data sheet states it (what a robot integrator knows of their
+/// wheels). Default: perfect.
+///
+/// Two kinds of error, both proportional to the move (§2.1, §2.7):
+/// - random: Gaussian errors with σ proportional to each drive's length and each rotation's
+///   angle, plus a heading error per metre driven (wheel slip), so the error grows like a
+///   random walk;
+/// - systematic (a miscalibrated wheel radius or wheel base): the robot really drives
+///   `(1 + distance_bias_fraction)` times and turns `(1 + rotation_bias_rad_per_rad)` times
+///   what odometry reports, so the error grows linearly with the path.
+///
+/// The explorer believes it: its pose uncertainty grows by the random σ's of drives and
+/// rotations ([`PoseUncertainty::after_move`]), and the vision mapper's prediction by all of
+/// it, the biases added to the σ's. The simulator draws its robot's errors from the same
+/// model, with its own seeded random numbers; nothing on the explorer's side draws.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct OdometryModel {
-    /// Standard deviation of a drive, as a fraction of its length.
+    /// σ of a drive, as a fraction of its length (0.02 = 2 %).
     pub distance_sigma_fraction: f64,
-    /// Standard deviation of a rotation, radians per radian rotated.
+    /// σ of a rotation, radians per radian rotated (1°/rad = 0.01745).
     pub rotation_sigma_rad_per_rad: f64,
+    /// σ of the heading error per metre driven (wheel slip on straight drives), rad/m.
+    pub heading_sigma_rad_per_m: f64,
+    /// Systematic distance error as a fraction of the distance driven (0.02 = 2 % farther).
+    pub distance_bias_fraction: f64,
+    /// Systematic rotation error per radian turned (1°/rad = 0.01745).
+    pub rotation_bias_rad_per_rad: f64,
 }
 
 impl OdometryModel {
-    /// True when the odometry is taken as exact (no drift, no correction).
+    /// True when the explorer takes its odometry as exact (no drift, no correction): the
+    /// random σ's of drives and rotations are zero.
     pub fn is_perfect(&self) -> bool {
         !(self.distance_sigma_fraction > 0.0 || self.rotation_sigma_rad_per_rad > 0.0)
     }
@@ -68,6 +89,7 @@ mod tests {
         let model = OdometryModel {
             distance_sigma_fraction: 0.02,
             rotation_sigma_rad_per_rad: 0.02,
+            ..OdometryModel::default()
         };
         let a = PoseUncertainty::default().after_move(&mv, &model);
         let b = a.after_move(&mv, &model);

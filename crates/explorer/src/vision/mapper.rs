@@ -64,11 +64,10 @@ use super::backprojection::{BackProjectedLine, LineErrorModel, match_confidence}
 use super::camera::{CameraIntrinsics, project};
 use super::edges::{EdgeConfig, ImageEdge, ScanLines, detect_vertical_edges};
 use super::features::{MappedFeature, bhattacharyya_distance, floor_covariance};
-use super::pose_estimation::{
-    OdometryNoise, PoseEstimate, PoseEstimationConfig, estimate_pose, match_features,
-};
+use super::pose_estimation::{PoseEstimate, PoseEstimationConfig, estimate_pose, match_features};
 use crate::geometry::{Pose, Vec2, wrap_angle};
 use crate::linalg::fuse_gaussians;
+use crate::localisation::OdometryModel;
 use serde::{Deserialize, Serialize};
 
 /// Everything the map builder can be told.
@@ -98,7 +97,7 @@ pub struct MapperConfig {
     pub pose: PoseEstimationConfig,
     /// The odometry error model, for the prediction's covariance. Default: 2 % of distance,
     /// 1° per radian of rotation.
-    pub odometry_noise: OdometryNoise,
+    pub odometry_noise: OdometryModel,
     /// Fuse the measured pose with the prediction (true) or replace the prediction (false, the
     /// thesis). Default true.
     pub fuse_pose: bool,
@@ -139,10 +138,10 @@ impl Default for MapperConfig {
             merge_threshold: 3.0,
             correct_pose: true,
             pose: PoseEstimationConfig::default(),
-            odometry_noise: OdometryNoise {
-                distance_fraction: 0.02,
-                rotation_rad_per_rad: 1f64.to_radians(),
-                ..OdometryNoise::none()
+            odometry_noise: OdometryModel {
+                distance_sigma_fraction: 0.02,
+                rotation_sigma_rad_per_rad: 1f64.to_radians(),
+                ..OdometryModel::default()
             },
             fuse_pose: true,
             seen_gate_px: 4.0,
@@ -320,8 +319,9 @@ impl Mapper {
     /// [`Self::grow_covariance`]), rad².
     fn step_heading_variance(&self, step: &Pose) -> f64 {
         let n = self.config.odometry_noise;
-        ((n.rotation_rad_per_rad + n.rotation_bias_rad_per_rad.abs()) * step.heading_rad.abs()
-            + n.heading_rad_per_m * step.position.length())
+        ((n.rotation_sigma_rad_per_rad + n.rotation_bias_rad_per_rad.abs())
+            * step.heading_rad.abs()
+            + n.heading_sigma_rad_per_m * step.position.length())
         .powi(2)
     }
 
@@ -336,14 +336,14 @@ impl Mapper {
     /// the step's displacement `Δ` (world frame) with the heading, `F = [[1, 0, −Δy], [0, 1,
     /// Δx], [0, 0, 1]]`, so a heading error sweeps the position sideways *and stays correlated
     /// with it* (a heading corrected later corrects the position it swept); `Q` has σ along
-    /// the motion `distance_fraction · d` and σ of the heading `rotation_rad_per_rad · |Δα| +
-    /// heading_rad_per_m · d` (biases added to the σ).
+    /// the motion `distance_sigma_fraction · d` and σ of the heading `rotation_sigma_rad_per_rad ·
+    /// |Δα| + heading_sigma_rad_per_m · d` (biases added to the σ).
     fn grown(&self, covariance: [[f64; 3]; 3], heading_rad: f64, step: &Pose) -> [[f64; 3]; 3] {
         let n = self.config.odometry_noise;
         let d = step.position.length();
         let delta = Vec2::from_angle(heading_rad).rotate(step.position);
         let dir = delta.normalize_or_zero();
-        let var_along = ((n.distance_fraction + n.distance_bias_fraction.abs()) * d).powi(2);
+        let var_along = ((n.distance_sigma_fraction + n.distance_bias_fraction.abs()) * d).powi(2);
         let var_heading = self.step_heading_variance(step);
         let mut c = shear(&covariance, delta);
         c[0][0] += var_along * dir.x * dir.x;

@@ -1,4 +1,4 @@
-//! Camera pose from world–image matches (thesis §2.7, eq 2.17–2.40), and odometry noise.
+//! Camera pose from world–image matches (thesis §2.7, eq 2.17–2.40).
 //!
 //! Odometry drifts: its error grows with the distance driven and the angle turned. Once the map
 //! holds confident features, the camera pose can be measured instead: project the features into
@@ -568,57 +568,6 @@ pub fn estimate_pose(
     })
 }
 
-/// Odometry error model (thesis §2.1, §2.7: an error "proportional to the distance that the
-/// robot moves and rotates", hence a drift). Two parts, both proportional to the move:
-/// - a systematic one (a miscalibrated wheel radius or wheel base): the robot really drives
-///   `(1 + distance_bias_fraction)` times and turns `(1 + rotation_bias_rad_per_rad)` times
-///   what odometry reports, so the error grows linearly with the path;
-/// - a random one: Gaussian errors with σ proportional to each move's distance and rotation,
-///   so that part grows like a random walk.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
-#[serde(default, deny_unknown_fields)]
-pub struct OdometryNoise {
-    /// Systematic distance error as a fraction of the distance driven (0.02 = 2 % farther).
-    pub distance_bias_fraction: f64,
-    /// Systematic rotation error per radian turned (1°/rad = 0.01745).
-    pub rotation_bias_rad_per_rad: f64,
-    /// σ of the distance error as a fraction of the distance driven (0.02 = 2 %).
-    pub distance_fraction: f64,
-    /// σ of the rotation error per radian turned (1°/rad = 0.01745).
-    pub rotation_rad_per_rad: f64,
-    /// σ of the heading error per metre driven (wheel slip on straight drives), rad/m.
-    pub heading_rad_per_m: f64,
-}
-
-impl OdometryNoise {
-    /// No error at all.
-    pub fn none() -> Self {
-        Self::default()
-    }
-
-    /// The move actually executed when `commanded` is asked for (what odometry reports is
-    /// `commanded`; the truth differs by the drawn errors).
-    pub fn perturb<R: rand::Rng>(
-        &self,
-        commanded: &crate::robot::Move,
-        rng: &mut R,
-    ) -> crate::robot::Move {
-        use rand_distr::{Distribution, StandardNormal};
-        let mut n = || -> f64 { StandardNormal.sample(rng) };
-        let d = commanded.drive_m;
-        let bias_d = 1.0 + self.distance_bias_fraction;
-        let bias_r = 1.0 + self.rotation_bias_rad_per_rad;
-        crate::robot::Move {
-            rotate_rad: commanded.rotate_rad * bias_r
-                + n() * self.rotation_rad_per_rad * commanded.rotate_rad.abs(),
-            drive_m: (d * bias_d + n() * self.distance_fraction * d).max(0.0),
-            turn_rad: commanded.turn_rad * bias_r
-                + n() * self.rotation_rad_per_rad * commanded.turn_rad.abs()
-                + n() * self.heading_rad_per_m * d,
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -737,17 +686,5 @@ mod tests {
         assert!(estimate_pose(&k, &cam, &wild, &cfg, Some(&loose)).is_none());
         // Without a prior one match is never enough.
         assert!(estimate_pose(&k, &cam, &m, &cfg, None).is_none());
-    }
-
-    #[test]
-    fn zero_noise_changes_nothing() {
-        use rand::SeedableRng;
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(1);
-        let m = crate::robot::Move {
-            rotate_rad: 0.3,
-            drive_m: 0.1,
-            turn_rad: -0.2,
-        };
-        assert_eq!(OdometryNoise::none().perturb(&m, &mut rng), m);
     }
 }

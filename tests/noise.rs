@@ -2,10 +2,10 @@
 //! do not, and perfect odometry never triggers a pose correction. The full sweep is
 //! `scripts/noise-sweep.sh` (docs/reliability.md).
 
+use vantage::explorer::localisation::OdometryModel;
 use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::strategies;
 use vantage_scene::builtin;
-use vantage_sim::robot::OdometryNoise;
 use vantage_sim::sensor::CornerNoise;
 
 fn noisy_basic(bearing_deg: f64, range_m: f64, odometry: f64, seed: u64) -> vantage::run::Summary {
@@ -26,9 +26,10 @@ fn noisy(
         bearing_sigma_rad: bearing_deg.to_radians(),
         range_sigma_m: range_m,
     };
-    spec.settings.odometry_noise = OdometryNoise {
-        distance_fraction: odometry,
-        rotation_rad_per_rad: odometry,
+    spec.settings.odometry_noise = OdometryModel {
+        distance_sigma_fraction: odometry,
+        rotation_sigma_rad_per_rad: odometry,
+        ..OdometryModel::default()
     };
     spec.settings.tell_explorer_the_robot();
     let mut strategy = strategies::by_name("joint").expect("joint");
@@ -127,9 +128,10 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
         bearing_sigma_rad: 0.2f64.to_radians(),
         range_sigma_m: 0.01,
     };
-    spec.settings.odometry_noise = OdometryNoise {
-        distance_fraction: 0.02,
-        rotation_rad_per_rad: 0.02,
+    spec.settings.odometry_noise = OdometryModel {
+        distance_sigma_fraction: 0.02,
+        rotation_sigma_rad_per_rad: 0.02,
+        ..OdometryModel::default()
     };
     spec.settings.tell_explorer_the_robot();
     let look = spec.settings.explorer.motion.look_before_drive_rad;

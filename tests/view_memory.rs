@@ -3,10 +3,11 @@
 
 use vantage::explorer::exploration::strategies::{Measure, ViewImprovement};
 use vantage::explorer::exploration::{Explorer, ExplorerConfig};
+use vantage::explorer::localisation::OdometryModel;
 use vantage::explorer::region::Region;
 use vantage::explorer::view_memory::ViewMemory;
 use vantage::scene::load;
-use vantage::sim::robot::{OdometryNoise, SimRobot};
+use vantage::sim::robot::SimRobot;
 use vantage::sim::sensor::{CornerNoise, CornerSensor};
 
 /// Runs `views` views of the joint strategy on `scene_name` and checks the memory after each.
@@ -16,7 +17,7 @@ fn incremental_equals_rebuilt(scene_name: &str, noise: CornerNoise, views: usize
     let mut robot = SimRobot::new(
         scene.start,
         config.robot.radius_m,
-        OdometryNoise::default(),
+        OdometryModel::default(),
         5,
     );
     let mut sensor = CornerSensor::new(config.robot.fov_rad, config.robot.range_m, noise, 5);

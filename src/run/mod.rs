@@ -20,12 +20,13 @@ use serde::{Deserialize, Serialize};
 use vantage_explorer::exploration::{
     DataSheet, Decision, Explorer, ExplorerConfig, SensorKind, Strategy, Termination,
 };
+use vantage_explorer::localisation::OdometryModel;
 use vantage_explorer::region::Region;
 use vantage_geometry::Pose;
 use vantage_scene::Scene;
 use vantage_sim::metrics::obstacles::observable_walls;
 use vantage_sim::metrics::{CoverageConfig, CoverageGrid, score_obstacles};
-use vantage_sim::robot::{OdometryNoise, SimRobot};
+use vantage_sim::robot::SimRobot;
 use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
 /// Everything that defines a run. Same spec and seed, same outputs.
@@ -57,8 +58,8 @@ pub struct RunSettings {
     pub seed: u64,
     /// Corner-sensor noise.
     pub corner_noise: CornerNoise,
-    /// Odometry noise.
-    pub odometry_noise: OdometryNoise,
+    /// The simulated robot's odometry: the model its errors are drawn from.
+    pub odometry_noise: OdometryModel,
     /// Stop after this many moves after the initial scan.
     pub max_moves: Option<usize>,
     /// Stop once this distance has been driven, metres.
@@ -80,7 +81,7 @@ impl Default for RunSettings {
             explorer: ExplorerConfig::default(),
             seed: 1,
             corner_noise: CornerNoise::default(),
-            odometry_noise: OdometryNoise::default(),
+            odometry_noise: OdometryModel::default(),
             max_moves: None,
             max_distance_m: None,
             coverage: CoverageConfig::default(),
@@ -94,7 +95,7 @@ impl Default for RunSettings {
 /// The robot's data sheet as the simulator knows it: the sensor, its corner noise and its
 /// odometry noise, stated to the explorer as beliefs
 /// ([`ExplorerConfig::apply_data_sheet`] turns them into settings).
-pub fn data_sheet(vision: bool, corner: &CornerNoise, odometry: &OdometryNoise) -> DataSheet {
+pub fn data_sheet(vision: bool, corner: &CornerNoise, odometry: &OdometryModel) -> DataSheet {
     DataSheet {
         sensor: if vision {
             SensorKind::Vision
@@ -103,10 +104,7 @@ pub fn data_sheet(vision: bool, corner: &CornerNoise, odometry: &OdometryNoise) 
         },
         corner_bearing_sigma_rad: corner.bearing_sigma_rad,
         corner_range_sigma_m: corner.range_sigma_m,
-        odometry: vantage_explorer::exploration::pose_correction::OdometryModel {
-            distance_sigma_fraction: odometry.distance_fraction,
-            rotation_sigma_rad_per_rad: odometry.rotation_rad_per_rad,
-        },
+        odometry: *odometry,
     }
 }
 

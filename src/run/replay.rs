@@ -517,9 +517,10 @@ mod tests {
     use rand_chacha::ChaCha8Rng;
     use vantage_explorer::exploration::ExplorerConfig;
     use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
+    use vantage_explorer::localisation::OdometryModel;
     use vantage_explorer::region::Region;
     use vantage_scene::builtin;
-    use vantage_sim::robot::{OdometryNoise, SimRobot};
+    use vantage_sim::robot::SimRobot;
     use vantage_sim::sensor::{CornerNoise, CornerSensor};
 
     /// The map part of a replay state: features (mm) and lines (Co in 10⁻³).
@@ -619,9 +620,10 @@ mod tests {
         let mut robot = SimRobot::new(
             scene.start,
             config.robot.radius_m,
-            OdometryNoise {
-                distance_fraction: 0.03,
-                rotation_rad_per_rad: 0.02,
+            OdometryModel {
+                distance_sigma_fraction: 0.03,
+                rotation_sigma_rad_per_rad: 0.02,
+                ..OdometryModel::default()
             },
             3,
         );

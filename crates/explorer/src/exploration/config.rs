@@ -7,8 +7,8 @@
 //! noisy or a vision robot must behave.
 
 use super::FREE_CELL_M;
-use super::pose_correction::OdometryModel;
 use super::safety::{PathRule, SafetyConfig};
+use crate::localisation::OdometryModel;
 use crate::robot::RobotConfig;
 use crate::view_memory::ViewMemoryConfig;
 use crate::world_map::WorldMapConfig;
@@ -36,7 +36,7 @@ pub struct ExplorerConfig {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct MotionConfig {
-    /// What the explorer believes about its odometry noise (see [`super::pose_correction`]).
+    /// What the explorer believes about its odometry noise (see [`crate::localisation`]).
     /// Default: perfect odometry, no drift, no pose correction (the thesis setting).
     pub odometry: OdometryModel,
     /// Rotation before a drive above which a robot that doubts its odometry turns, looks and

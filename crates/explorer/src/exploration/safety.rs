@@ -213,7 +213,7 @@ pub fn path_is_safe(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> bool {
 /// Clearance for what the robot doubts on a straight path from `from` to `to`, metres, added
 /// to its radius: [`SafetyConfig::clearance_sigmas`] standard deviations of the corner
 /// sensor's position σ, plus the pose doubt's sweep along the path
-/// ([`super::pose_correction::clearance_margin_m`]). Zero for a robot without noise.
+/// ([`crate::localisation::clearance_margin_m`]). Zero for a robot without noise.
 pub fn clearance_margin_m(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> f64 {
     let k = ctx.config.safety.clearance_sigmas.max(0.0);
     let map_m = if ctx.config.sensing.corner_sigma_m.is_finite() {
@@ -222,7 +222,7 @@ pub fn clearance_margin_m(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> f6
         0.0
     };
     map_m
-        + super::pose_correction::clearance_margin_m(
+        + crate::localisation::clearance_margin_m(
             &ctx.uncertainty,
             &ctx.config.motion.odometry,
             ctx.config.safety.clearance_sigmas,

@@ -27,7 +27,7 @@ pub struct StrategyContext<'a> {
     /// Robot poses after every move.
     pub path: &'a [Pose],
     /// The pose uncertainty since the last correction.
-    pub uncertainty: super::pose_correction::PoseUncertainty,
+    pub uncertainty: crate::localisation::PoseUncertainty,
     /// Contact points of drives the bumper stopped: obstacles the map may lack.
     pub bumps: &'a [Vec2],
 }

@@ -2,11 +2,14 @@
 //! and the explorer on the other, and the metrics that watch both.
 //!
 //! ```text
-//! SimRobot (true pose) ──camera pose──► CornerSensor ──observations──► Explorer ──move──┐
-//!     ▲                                                                                   │
-//!     └────────────── execute (bumper, odometry noise) ◄──────────────────────────────────┘
+//! SimRobotIo (true pose) ──Sensor: corners or frames──► FrontEnd ──corners──► Explorer ──move──┐
+//!     ▲                                                                                        │
+//!     └──────────── Motion: execute (bumper, odometry noise) ◄─────────────────────────────────┘
 //! CoverageGrid / score_obstacles read the true views and the explorer's map, never the reverse.
 //! ```
+//!
+//! The run talks to the simulated robot through the same traits a real robot implements
+//! ([`vantage_explorer::robot_io`]); only the metrics read the truth beside them.
 
 pub mod checkpoint;
 pub mod moves_csv;
@@ -19,12 +22,15 @@ use anyhow::{Result, anyhow};
 use serde::{Deserialize, Serialize};
 use vantage_explorer::exploration::{Decision, Explorer, ExplorerConfig, Strategy, Termination};
 use vantage_explorer::region::Region;
+use vantage_explorer::robot_io::{FrontEnd, Motion, look};
+use vantage_explorer::vision::VisionFrontEnd;
 use vantage_geometry::Pose;
 use vantage_sim::metrics::obstacles::observable_walls;
 use vantage_sim::metrics::{CoverageConfig, CoverageGrid, score_obstacles};
 use vantage_sim::robot::{OdometryNoise, SimRobot};
+use vantage_sim::robot_io::{SimCamera, SimRobotIo};
 use vantage_sim::scene::Scene;
-use vantage_sim::sensor::{CornerNoise, CornerSensor};
+use vantage_sim::sensor::{CornerNoise, CornerSensor, FrameCamera};
 
 /// Everything that defines a run. Same spec and seed, same outputs.
 #[derive(Debug, Clone)]
@@ -108,10 +114,10 @@ impl Default for RunSettings {
 ///
 /// [`FreeSpace::with_corner_side_margin`]: vantage_explorer::free_space::FreeSpace::with_corner_side_margin
 ///
-/// [`SCAN_VIEWS`]: vantage_sim::sensor::vision::SCAN_VIEWS
+/// [`SCAN_VIEWS`]: vantage_explorer::vision::front_end::SCAN_VIEWS
 /// [`PathRule::Certified`]: vantage_explorer::exploration::PathRule::Certified
 pub fn use_vision_sensor(explorer: &mut ExplorerConfig) {
-    let views = vantage_sim::sensor::vision::SCAN_VIEWS;
+    let views = vantage_explorer::vision::front_end::SCAN_VIEWS;
     explorer.scan_views = views;
     explorer.scan_step_rad = std::f64::consts::TAU / views as f64;
     explorer.path_rule = vantage_explorer::exploration::PathRule::Certified;
@@ -396,7 +402,11 @@ impl RunState {
 pub struct Run<'a> {
     spec: &'a RunSpec,
     observable: Vec<bool>,
-    vision: Option<vantage_sim::sensor::vision::VisionSensor>,
+    /// The rendering camera, when the run sees through images (the corner sensor is in the
+    /// state: its noise generator is checkpointed).
+    frame_camera: Option<FrameCamera>,
+    /// The explorer's side of the camera (the Chapter 2 pipeline for frames).
+    front_end: FrontEnd,
     state: RunState,
 }
 
@@ -465,16 +475,19 @@ impl<'a> Run<'a> {
     fn assemble(spec: &'a RunSpec, state: RunState, observable: Vec<bool>) -> Result<Self> {
         let robot_cfg = spec.settings.explorer.robot;
         robot_cfg.validate().map_err(|e| anyhow!(e))?;
-        let vision = spec.settings.vision.then(|| {
-            vantage_sim::sensor::vision::VisionSensor::new(
-                robot_cfg.range_m,
-                spec.settings.seed ^ 0x1A_6E5,
-            )
-        });
+        let frame_camera = spec
+            .settings
+            .vision
+            .then(|| FrameCamera::new(spec.settings.seed ^ 0x1A_6E5));
+        let front_end = match &frame_camera {
+            Some(c) => FrontEnd::vision(VisionFrontEnd::new(c.intrinsics(), robot_cfg.range_m)),
+            None => FrontEnd::corners_only(),
+        };
         Ok(Self {
             spec,
             observable,
-            vision,
+            frame_camera,
+            front_end,
             state,
         })
     }
@@ -488,19 +501,14 @@ impl<'a> Run<'a> {
     /// number of new world features.
     fn look(&mut self) -> Result<usize> {
         let robot_cfg = self.spec.settings.explorer.robot;
+        let camera = robot_cfg.camera_pose(&self.state.robot.true_pose());
+        let (mut io, explorer) =
+            sim_robot_io(self.spec, &mut self.state, self.frame_camera.as_mut());
+        let update = look(explorer, &mut io, &mut self.front_end).map_err(|e| anyhow!("{e}"))?;
         let s = &mut self.state;
-        let camera = robot_cfg.camera_pose(&s.robot.true_pose());
-        let corners = match self.vision.as_mut() {
-            Some(v) => v.observe(&self.spec.scene, &camera, &s.explorer.camera_estimate()),
-            None => s.sensor.observe(&self.spec.scene, &camera),
-        };
         s.coverage
             .mark_view(&camera, robot_cfg.fov_rad, robot_cfg.range_m);
         s.true_views.push(camera);
-        let update = s
-            .explorer
-            .observe(&corners)
-            .map_err(|e| anyhow!("world map: {e}"))?;
         Ok(update.new_features.len())
     }
 
@@ -562,9 +570,13 @@ impl<'a> Run<'a> {
                 decision.mv
             ));
         }
+        let (mut io, explorer) = sim_robot_io(spec, &mut self.state, self.frame_camera.as_mut());
+        let Ok(report) = io.execute(&decision.mv);
+        explorer.apply_odometry(&report.odometry);
+        let outcome = io
+            .last_outcome()
+            .ok_or_else(|| anyhow!("the simulated robot did not report its move"))?;
         let s = &mut self.state;
-        let outcome = s.robot.execute(&spec.scene, &decision.mv);
-        s.explorer.apply_odometry(&outcome.odometry);
         s.true_path.push(s.robot.true_pose());
         s.distance_m += outcome.executed.drive_m;
         s.rotation_rad += outcome.executed.rotation_rad();
@@ -640,4 +652,24 @@ impl<'a> Run<'a> {
             replay: s.recorder.map(replay::ReplayRecorder::finish),
         }
     }
+}
+
+/// The simulated robot of `state` as the explorer's [`Sensor`](vantage_explorer::robot_io::Sensor)
+/// and [`Motion`] (with `frame_camera` when it sees through images), and the explorer beside it.
+fn sim_robot_io<'r>(
+    spec: &'r RunSpec,
+    state: &'r mut RunState,
+    frame_camera: Option<&'r mut FrameCamera>,
+) -> (SimRobotIo<'r>, &'r mut Explorer) {
+    let camera = match frame_camera {
+        Some(c) => SimCamera::Frames(c),
+        None => SimCamera::Corners(&mut state.sensor),
+    };
+    let io = SimRobotIo::new(
+        &spec.scene,
+        &mut state.robot,
+        camera,
+        spec.settings.explorer.robot,
+    );
+    (io, &mut state.explorer)
 }

@@ -7,6 +7,7 @@
 //! |---|---|---|
 //! | [`observation`] | §1.4, §4.4 | what a sensor hands the explorer: vertical edges seen from a pose |
 //! | [`robot`] | §2.2, §3.1 | the robot's own geometry (radius, camera offset, field of view, range) and its moves |
+//! | [`robot_io`] | Fig 1.1 | the seams a robot implements: [`robot_io::Sensor`] (corners or frames) and [`robot_io::Motion`] |
 //! | [`region`] | §4.1 | the explorable region, the mission's one restriction |
 //! | [`vision`] | Ch 2 | map building from camera images: edges, camera model, accumulator, features, pose |
 //! | [`world_map`] | §4.2, eq 2.13, eq 4.1 | world features, the triangulated mesh, construction lines and Co |
@@ -17,8 +18,9 @@
 //! | [`nbv`] | Ch 3, eq 3.1–3.41, App. A | next-best viewpoint round a corner, through openings; σθ |
 //!
 //! The crate has no dependency on the simulator: ground truth (`vantage_sim::Scene`) cannot be
-//! named here, so no planner can read it by accident. A real robot plugs in by producing
-//! [`observation::CornerObservation`]s and executing [`robot::Move`]s.
+//! named here, so no planner can read it by accident. A real robot plugs in by implementing
+//! [`robot_io::Sensor`] (corner observations or camera frames) and [`robot_io::Motion`]
+//! (executing [`robot::Move`]s), and hands them to [`robot_io::explore`].
 
 pub mod exploration;
 pub mod free_space;
@@ -28,6 +30,7 @@ pub mod nbv;
 pub mod observation;
 pub mod region;
 pub mod robot;
+pub mod robot_io;
 pub mod serde_pairs;
 pub mod view_memory;
 pub mod vision;

@@ -25,6 +25,7 @@
 //! | [`features`] | §2.5.2, eq 2.16 | map features, Bhattacharyya distance, fusion |
 //! | [`pose_estimation`] | §2.7, eq 2.17–2.40 | camera pose from matches; odometry noise |
 //! | [`mapper`] | Ch 2 | the frame-by-frame pipeline and its output for the world map |
+//! | [`front_end`] | Ch 2 → §4.4 | frames in, the corner observations the explorer integrates out |
 //!
 //! Images enter as [`edges::ScanLines`] (a few RGB rows); loading PNG files is left to the
 //! caller so this crate needs no image codec. Everything is deterministic: no randomness in the
@@ -36,6 +37,7 @@ pub mod calibration;
 pub mod camera;
 pub mod edges;
 pub mod features;
+pub mod front_end;
 pub mod mapper;
 pub mod mean_shift;
 pub mod pose_estimation;
@@ -43,4 +45,5 @@ pub mod pose_estimation;
 pub use camera::CameraIntrinsics;
 pub use edges::{ImageEdge, ScanLines};
 pub use features::MappedFeature;
+pub use front_end::VisionFrontEnd;
 pub use mapper::{FrameOutput, Mapper, MapperConfig};

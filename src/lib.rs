@@ -18,6 +18,7 @@ pub mod bench;
 pub mod export;
 pub mod output;
 pub mod plot;
+pub mod recorded;
 pub mod report;
 pub mod run;
 

@@ -5,18 +5,9 @@
 //!   `--write-sequence DIR` also writes those images to disk in the recorded-data format below;
 //! - recorded data (`--frames-dir DIR`): PNG frames plus `odometry.csv`.
 //!
-//! Recorded-data format: a directory with the PNG images and `odometry.csv`, one row per frame
-//! in the order taken, after one header line:
-//!
-//! ```text
-//! frame,file,x_m,y_m,heading_deg
-//! 0,frame_000.png,4.650,3.500,0.000
-//! ```
-//!
-//! `file` is relative to the directory; `x_m, y_m, heading_deg` is the *camera* pose reported
-//! by odometry (metres, degrees anticlockwise from +x; only its changes between frames are used
-//! after the first frame). The images' central five rows are read (§2.3). Intrinsics come from
-//! `--camera FILE.json` (as written by `vantage calibrate --out`) or from `--fov-deg`.
+//! The recorded-data format is [`vantage::recorded`]'s: the frames are read through the
+//! explorer's `Sensor` trait, as a camera gives them. Intrinsics come from `--camera FILE.json`
+//! (as written by `vantage calibrate --out`) or from `--fov-deg`.
 //!
 //! Outputs in `--out DIR`: `snapshot_NNN.png` (accumulator, features with 2.5σ ellipses shaded
 //! by Cf, ground truth when known, path; Fig 2.9), `covariance_areas.png` (the two most-seen
@@ -28,15 +19,17 @@ use clap::Args;
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use vantage::explorer::robot::RobotConfig;
+use vantage::explorer::robot_io::{Reading, Sensor};
 use vantage::explorer::vision::accumulator::Accumulator;
 use vantage::explorer::vision::features::ellipse_area_m2;
 use vantage::explorer::vision::pose_estimation::OdometryNoise;
 use vantage::explorer::vision::{
-    CameraIntrinsics, FrameOutput, MappedFeature, Mapper, MapperConfig, ScanLines,
+    CameraIntrinsics, FrameOutput, MappedFeature, Mapper, MapperConfig,
 };
 use vantage::geometry::{Pose, Vec2};
+use vantage::recorded::RecordedFrames;
 use vantage::sim::Scene;
 use vantage::sim::camera_run::{
     CameraRunConfig, FeatureScore, pose_error, run, score_features, straight_traverse,
@@ -145,52 +138,6 @@ fn snapshot_frames(total: usize, count: usize) -> Vec<usize> {
     v
 }
 
-fn read_odometry(dir: &Path) -> Result<Vec<(PathBuf, Pose)>> {
-    let path = dir.join("odometry.csv");
-    let text = std::fs::read_to_string(&path)
-        .with_context(|| format!("cannot read {}", path.display()))?;
-    let mut rows = Vec::new();
-    for (n, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') || line.starts_with("frame") {
-            continue;
-        }
-        let parts: Vec<&str> = line.split(',').map(str::trim).collect();
-        if parts.len() != 5 {
-            bail!(
-                "{} line {}: expected frame,file,x_m,y_m,heading_deg",
-                path.display(),
-                n + 1
-            );
-        }
-        let num = |s: &str| -> Result<f64> {
-            let v: f64 = s.parse().with_context(|| {
-                format!("{} line {}: {s:?} is not a number", path.display(), n + 1)
-            })?;
-            if !v.is_finite() {
-                bail!("{} line {}: {s:?} is not finite", path.display(), n + 1);
-            }
-            Ok(v)
-        };
-        rows.push((
-            dir.join(parts[1]),
-            Pose::new(num(parts[2])?, num(parts[3])?, num(parts[4])?.to_radians()),
-        ));
-    }
-    if rows.is_empty() {
-        bail!("{}: no frames", path.display());
-    }
-    Ok(rows)
-}
-
-fn load_scan_lines(path: &Path) -> Result<ScanLines> {
-    let img = image::open(path)
-        .with_context(|| format!("cannot read image {}", path.display()))?
-        .to_rgb8();
-    let (w, h) = (img.width() as usize, img.height() as usize);
-    Ok(ScanLines::from_frame(w, h, img.as_raw(), h / 2)?)
-}
-
 pub fn mapbuild(args: MapbuildArgs) -> Result<()> {
     let radius = RobotConfig::default().radius_m;
     let scene = match (&args.scene, &args.frames_dir) {
@@ -207,8 +154,11 @@ pub fn mapbuild(args: MapbuildArgs) -> Result<()> {
 
     if let Some(dir) = &args.frames_dir {
         source = format!("recorded frames in {}", dir.display());
-        let rows = read_odometry(dir)?;
-        let first = load_scan_lines(&rows[0].0)?;
+        let mut recording = RecordedFrames::open(dir)?;
+        let rows = recording.frames().to_vec();
+        let Reading::Frame(first) = recording.read()? else {
+            bail!("{}: recorded data gives frames only", dir.display());
+        };
         let intrinsics = match &args.camera {
             Some(p) => {
                 let text = std::fs::read_to_string(p)
@@ -233,16 +183,21 @@ pub fn mapbuild(args: MapbuildArgs) -> Result<()> {
         config.accumulator.range_m = RobotConfig::default().range_m;
         let mut mapper = Mapper::new(config);
         let wanted = snapshot_frames(rows.len(), args.snapshots);
-        for (i, (file, odo)) in rows.iter().enumerate() {
-            let lines = if i == 0 {
-                first.clone()
-            } else {
-                load_scan_lines(file)?
+        for (i, frame) in rows.iter().enumerate() {
+            let lines = match i {
+                0 => first.clone(),
+                _ => match recording.read()? {
+                    Reading::Frame(lines) => lines,
+                    Reading::Corners(_) => bail!("recorded data gives frames only"),
+                },
             };
             if lines.width_px() != intrinsics.width_px {
-                bail!("{}: width differs from the first frame", file.display());
+                bail!(
+                    "{}: width differs from the first frame",
+                    frame.file.display()
+                );
             }
-            let out = mapper.process_frame(&lines, *odo);
+            let out = mapper.process_frame(&lines, frame.odometry_camera_in_world);
             path.push(out.camera_in_world);
             if wanted.contains(&i) {
                 snapshots.push(Snapshot {

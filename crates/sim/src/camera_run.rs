@@ -1,12 +1,14 @@
-//! A simulated camera run: the robot executes moves (with odometry noise), the renderer draws
-//! what its camera sees, and the vision map builder ([`vantage_explorer::vision::Mapper`]) maps
-//! it. Ground truth stays on this side: the mapper is given images and odometry only.
+//! A simulated camera run: the robot executes moves (with odometry noise), the camera
+//! ([`FrameCamera`]) renders what it sees, and the caller's vision map builder
+//! ([`vantage_explorer::vision::Mapper`]) maps it. Ground truth stays on this side: the mapper
+//! is given images and odometry only.
 //!
 //! Also the ground-truth scores of a vision map: the distance of each mapped feature to the
 //! nearest true corner ([`Scene::vertices`]).
 
 use crate::Scene;
-use crate::render::{RenderConfig, render_scan_lines};
+use crate::render::RenderConfig;
+use crate::sensor::FrameCamera;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use serde::{Deserialize, Serialize};
@@ -79,6 +81,7 @@ pub fn run(
     let mut truth = start;
     let mut odometry = start;
     let camera_in_robot = config.robot.camera_in_robot();
+    let mut camera = FrameCamera::with_render(config.render);
     let mut log = Vec::with_capacity(moves.len() + 1);
     for i in 0..=moves.len() {
         if i > 0 {
@@ -88,7 +91,7 @@ pub fn run(
         }
         let true_camera = camera_pose_with_pan(&truth, camera_in_robot, config.pan_rad);
         let odo_camera = camera_pose_with_pan(&odometry, camera_in_robot, config.pan_rad);
-        let lines = render_scan_lines(scene, &true_camera, &config.render, i as u64);
+        let lines = camera.capture(scene, &true_camera);
         let output = mapper.process_frame(&lines, odo_camera);
         let frame = RunFrame {
             true_camera_in_world: true_camera,

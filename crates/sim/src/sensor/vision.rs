@@ -21,13 +21,15 @@ pub struct FrameCamera {
 impl FrameCamera {
     /// A camera with the default 320-pixel, 60° intrinsics and the given noise seed.
     pub fn new(seed: u64) -> Self {
-        Self {
-            render: RenderConfig {
-                seed,
-                ..RenderConfig::default()
-            },
-            frame: 0,
-        }
+        Self::with_render(RenderConfig {
+            seed,
+            ..RenderConfig::default()
+        })
+    }
+
+    /// A camera that renders with `render` (intrinsics, image height, noise, seed).
+    pub fn with_render(render: RenderConfig) -> Self {
+        Self { render, frame: 0 }
     }
 
     /// The camera's intrinsics (what the front end needs to back-project its edges).

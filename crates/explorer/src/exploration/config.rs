@@ -126,9 +126,14 @@ impl DataSheet {
     }
 }
 
-/// Views of the vision sensor's initial scan, evenly round a full turn. The accumulator
-/// confirms a corner only after several views paired with each other, and 16 views 24° apart
-/// leave too few pairs per corner.
+/// Views of the vision sensor's initial scan, evenly round a full turn (§4.4 takes 16, 24°
+/// apart).
+///
+/// Deviation: with 16 views a corner falls inside two or three fields of view, so at most
+/// three view pairs can vote for it in the accumulator; with 32 views (11.25° apart) it is
+/// inside five, and with the front end's pair window
+/// ([`PAIR_WINDOW`](crate::vision::front_end::PAIR_WINDOW), where the measurements are) they
+/// give up to ten pairs, the wider ones 12–15 cm apart.
 pub const VISION_SCAN_VIEWS: usize = 32;
 
 /// Share of its range by which the vision sensor's corners are pulled towards the camera

@@ -1,7 +1,7 @@
 //! The bench's `report.html`: one self-contained page (no scripts, no network) with the
 //! summary table of `summary.md`, each strategy's coverage curves as inline SVG, and the list
 //! of runs with a link to each run's replay (`runs/NAME/report.html`, written when the bench
-//! records replays; see [`run_dir_name`]).
+//! records replays; see [`super::replays`]).
 //!
 //! The table is `summary.md`'s own, converted line by line (a Markdown table is a list of
 //! `|`-separated rows), so the page and the Markdown can never disagree on a number.
@@ -9,6 +9,7 @@
 //! median curve ([`super::report::median_curve`]), one panel per scene.
 
 use super::BenchRecord;
+use super::replays::{RUNS_DIR, run_dir_name};
 use super::report::{median_curve, summary_markdown};
 use anyhow::Result;
 use std::fmt::Write as _;
@@ -16,24 +17,6 @@ use std::path::Path;
 
 /// The page's file name in the bench directory.
 pub const BENCH_REPORT_FILE: &str = "report.html";
-/// The directory, inside the bench directory, of the per-run replays.
-pub const RUNS_DIR: &str = "runs";
-
-/// The directory name of one run's replay: `SCENE-STRATEGY-sSEED` with every character other
-/// than a letter, digit, `-`, `_` or `.` replaced by `_` (a generated scene is `generated:3`).
-pub fn run_dir_name(scene: &str, strategy: &str, seed: u64) -> String {
-    format!("{scene}-{strategy}-s{seed}")
-        .chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.') {
-                c
-            } else {
-                '_'
-            }
-        })
-        .collect()
-}
-
 /// Escapes text for HTML element content and attribute values.
 pub fn escape(text: &str) -> String {
     let mut out = String::with_capacity(text.len());
@@ -286,30 +269,6 @@ pub fn write(
     Ok(path)
 }
 
-/// Writes one run's replay into `bench_dir/runs/NAME/`: `summary.json` and `report.html`.
-/// Not `replay.json`: the page embeds the same data, and a bench of hundreds of runs would
-/// store it twice (rerun the one run with `vantage explore` to get its files).
-pub fn write_run_replay(
-    bench_dir: &Path,
-    spec: &crate::run::RunSpec,
-    result: &crate::run::RunResult,
-) -> Result<()> {
-    let Some(replay) = crate::run::replay::ReplayFile::from_run(spec, result) else {
-        return Ok(());
-    };
-    let s = &result.summary;
-    let dir =
-        bench_dir
-            .join(RUNS_DIR)
-            .join(run_dir_name(&s.scene, &s.strategy, spec.settings.seed));
-    std::fs::create_dir_all(&dir)?;
-    crate::output::write_json(&dir.join("summary.json"), &result.summary)?;
-    let summary = serde_json::to_value(&result.summary)?;
-    let html = crate::report::render(&summary, &replay)?;
-    crate::output::write_atomic(&dir.join(crate::report::REPORT_FILE), html.as_bytes())?;
-    Ok(())
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -336,16 +295,6 @@ mod tests {
             curve: vec![[0.0, 20.0], [6.0, 80.0], [12.0, 97.0]],
             path_rule: None,
         }
-    }
-
-    #[test]
-    fn run_names_are_safe_paths() {
-        assert_eq!(
-            run_dir_name("generated:3", "joint", 2),
-            "generated_3-joint-s2"
-        );
-        assert_eq!(run_dir_name("../x", "a b", 1), ".._x-a_b-s1");
-        assert!(!run_dir_name("a/b\\c", "s", 1).contains(['/', '\\']));
     }
 
     #[test]

@@ -232,17 +232,6 @@ pub fn median_curve(records: &[&BenchRecord], max_d: f64, samples: usize) -> Vec
         .collect()
 }
 
-/// Writes `summary.md`, `coverage.png` and `report.html` into `dir`.
-pub fn write_report(dir: &Path, records: &[BenchRecord], strategies: &[String]) -> Result<()> {
-    crate::output::write_atomic(
-        &dir.join("summary.md"),
-        summary_markdown(records, strategies).as_bytes(),
-    )?;
-    draw_median_coverage(records, strategies, &dir.join("coverage.png"))?;
-    super::html::write(dir, records, strategies)?;
-    Ok(())
-}
-
 /// `coverage.png`: one panel per scene (all scenes pooled when there are more than four),
 /// each strategy's median area curve.
 pub fn draw_median_coverage(

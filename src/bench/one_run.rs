@@ -1,0 +1,147 @@
+//! One bench run: the strategy by name (the `oracle` bound included), the exploration, and the
+//! [`BenchRecord`] it becomes. A run that fails is a record with its error, not a failed bench.
+
+use super::record::BenchRecord;
+use super::replays;
+use super::run_list::RunKey;
+use super::scene_cache::SceneCache;
+use crate::run::{RunSpec, SceneTruth, run_with_truth};
+use anyhow::{Result, anyhow};
+use std::path::Path;
+use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
+use vantage_sim::oracle;
+
+/// Every strategy name the bench accepts: the explorer's strategies and the `oracle` bound.
+pub fn strategy_names() -> Vec<&'static str> {
+    let mut names = strategies::NAMES.to_vec();
+    names.push(oracle::NAME);
+    names
+}
+
+/// A strategy by name for a run of `scene`: the explorer's strategies see only what the robot
+/// observes; `oracle` ([`vantage_sim::oracle`]) is handed the ground-truth scene (and the
+/// run's coverage grid) — it is the known-map bound, not an explorer.
+pub fn strategy_for(
+    name: &str,
+    seed: u64,
+    scene: &vantage_sim::Scene,
+    explorer: &ExplorerConfig,
+    truth: &SceneTruth,
+) -> Option<Box<dyn Strategy>> {
+    if name == oracle::NAME {
+        return Some(Box::new(
+            oracle::Oracle::new(
+                scene.clone(),
+                explorer.robot,
+                vantage_sim::metrics::CoverageConfig::default(),
+                oracle::OracleConfig::default(),
+            )
+            .with_coverage_grid(truth.coverage.clone()),
+        ));
+    }
+    strategies::by_name_seeded(name, seed)
+}
+
+/// Runs one bench run; errors become a record with `error` set.
+pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
+    run_one_replayed(key, max_moves, None)
+}
+
+/// [`run_one`], also writing the run's replay into `bench_dir/runs/NAME/` when `bench_dir` is
+/// given (see [`replays`]); a replay that cannot be written makes the run an error.
+pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>) -> BenchRecord {
+    run_one_cached(
+        key,
+        max_moves,
+        &ExplorerConfig::default(),
+        &SceneCache::default(),
+        bench_dir,
+    )
+}
+
+/// [`run_one_replayed`] with the explorer's settings given and scenes shared through `cache`.
+pub fn run_one_cached(
+    key: &RunKey,
+    max_moves: usize,
+    explorer: &ExplorerConfig,
+    cache: &SceneCache,
+    bench_dir: Option<&Path>,
+) -> BenchRecord {
+    let started = std::time::Instant::now();
+    let mut record = BenchRecord {
+        scene: key.scene.clone(),
+        strategy: key.strategy.clone(),
+        seed: key.seed,
+        error: None,
+        terminated: String::new(),
+        moves: 0,
+        distance_m: 0.0,
+        area_seen_pct: 0.0,
+        obstacles_seen_pct: 0.0,
+        collisions: 0,
+        distance_to_90: None,
+        distance_to_95: None,
+        distance_to_99: None,
+        decisions: 0,
+        planning_ms_median: 0.0,
+        planning_ms_p99: 0.0,
+        wall_s: 0.0,
+        curve: Vec::new(),
+        path_rule: Some(explorer.path_rule.name().to_string()),
+    };
+    let outcome = (|| -> Result<_> {
+        let explorer = *explorer;
+        let prepared = cache.get(&key.scene, &explorer)?;
+        let mut strategy = strategy_for(
+            &key.strategy,
+            key.seed,
+            &prepared.scene,
+            &explorer,
+            &prepared.truth,
+        )
+        .ok_or_else(|| anyhow!("unknown strategy {:?}", key.strategy))?;
+        let mut spec = RunSpec::new(prepared.scene.clone());
+        spec.settings.explorer = explorer;
+        spec.settings.seed = key.seed;
+        spec.settings.max_moves = Some(max_moves);
+        spec.settings.record_replay = bench_dir.is_some();
+        let result = run_with_truth(&spec, &prepared.truth, strategy.as_mut(), |_| {})?;
+        if let Some(dir) = bench_dir {
+            replays::write_run_replay(dir, &spec, &result)?;
+        }
+        Ok(result)
+    })();
+    cache.done(&key.scene);
+    match outcome {
+        Ok(result) => {
+            let s = &result.summary;
+            record.terminated = format!("{:?}", s.terminated);
+            record.moves = s.moves;
+            record.distance_m = s.distance_m;
+            record.area_seen_pct = s.area_seen_pct;
+            record.obstacles_seen_pct = s.obstacles_seen_pct;
+            record.collisions = s.collisions;
+            record.distance_to_90 = s.distance_to_pct.p90;
+            record.distance_to_95 = s.distance_to_pct.p95;
+            record.distance_to_99 = s.distance_to_pct.p99;
+            record.decisions = result.timing.decisions;
+            record.planning_ms_median = result.timing.planning_ms_median;
+            record.planning_ms_p99 = result.timing.planning_ms_p99;
+            // The initial scan's coverage (distance 0) first, then every strategy move.
+            let scan_end = result
+                .moves
+                .iter()
+                .take_while(|m| m.scan)
+                .last()
+                .map_or(0.0, |m| m.area_seen_pct);
+            record.curve.push([0.0, scan_end]);
+            record.curve.extend(s.curve.iter().map(|c| [c[0], c[1]]));
+        }
+        Err(e) => {
+            record.error = Some(format!("{e:#}"));
+            record.terminated = "Error".into();
+        }
+    }
+    record.wall_s = started.elapsed().as_secs_f64();
+    record
+}

@@ -20,6 +20,7 @@ pub mod output;
 pub mod plot;
 pub mod report;
 pub mod run;
+pub mod stats;
 
 pub use vantage_explorer as explorer;
 pub use vantage_geometry as geometry;

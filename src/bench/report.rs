@@ -6,24 +6,18 @@
 use super::BenchRecord;
 use crate::plot::coverage::{CoverageSeries, draw_coverage_panel};
 use crate::plot::ensure_font;
+use crate::stats::{quantile, quantile_of_sorted, sorted_finite};
 use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Quartiles (q1, median, q3) by linear interpolation; None for no values.
+/// Quartiles (q1, median, q3) of the finite values ([`crate::stats::quantile_of_sorted`]);
+/// None for no values.
 pub fn quartiles(values: &[f64]) -> Option<(f64, f64, f64)> {
-    let mut v: Vec<f64> = values.iter().copied().filter(|x| x.is_finite()).collect();
-    if v.is_empty() {
-        return None;
-    }
-    v.sort_by(f64::total_cmp);
-    let q = |p: f64| {
-        let x = (v.len() - 1) as f64 * p;
-        let (lo, hi) = (x.floor() as usize, x.ceil() as usize);
-        v[lo] + (v[hi] - v[lo]) * (x - lo as f64)
-    };
-    Some((q(0.25), q(0.5), q(0.75)))
+    let v = sorted_finite(values);
+    let q = |p: f64| quantile_of_sorted(&v, p);
+    Some((q(0.25)?, q(0.5)?, q(0.75)?))
 }
 
 fn cell(values: &[f64], total: usize, digits: usize) -> String {
@@ -130,7 +124,7 @@ pub const RATIO_REFERENCES: [&str; 2] = ["oracle", "frontier"];
 pub fn median_d95(records: &[BenchRecord], strategy: &str) -> (Option<f64>, usize, usize) {
     let rs: Vec<&BenchRecord> = records.iter().filter(|r| r.strategy == strategy).collect();
     let d: Vec<f64> = rs.iter().filter_map(|r| r.distance_to_95).collect();
-    (quartiles(&d).map(|q| q.1), d.len(), rs.len())
+    (quantile(&d, 0.5), d.len(), rs.len())
 }
 
 /// Per-scene ratios of `strategy`'s median distance to 95 % over `reference`'s, on the scenes
@@ -144,7 +138,7 @@ pub fn scene_ratios(records: &[BenchRecord], strategy: &str, reference: &str) ->
             .filter(|r| r.strategy == s && r.scene == scene)
             .filter_map(|r| r.distance_to_95)
             .collect();
-        quartiles(&d).map(|q| q.1)
+        quantile(&d, 0.5)
     };
     scenes
         .into_iter()
@@ -200,8 +194,8 @@ pub fn ratios_markdown(records: &[BenchRecord], strategies: &[String]) -> String
                 _ => "—".into(),
             };
             let per = scene_ratios(records, s, r);
-            let per_scene = match quartiles(&per) {
-                Some((_, med, _)) => format!("{med:.2} ({})", per.len()),
+            let per_scene = match quantile(&per, 0.5) {
+                Some(med) => format!("{med:.2} ({})", per.len()),
                 None => "— (0)".into(),
             };
             row.push_str(&format!(" {pooled} | {per_scene} |"));
@@ -227,7 +221,7 @@ pub fn median_curve(records: &[&BenchRecord], max_d: f64, samples: usize) -> Vec
         .map(|k| {
             let d = max_d * k as f64 / samples.max(1) as f64;
             let values: Vec<f64> = records.iter().map(|r| area_at(&r.curve, d)).collect();
-            (d, quartiles(&values).map_or(0.0, |q| q.1))
+            (d, quantile(&values, 0.5).unwrap_or(0.0))
         })
         .collect()
 }

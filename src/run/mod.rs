@@ -261,13 +261,7 @@ impl Timing {
             v.sort_by(f64::total_cmp);
             v
         };
-        let q = |v: &[f64], p: f64| {
-            if v.is_empty() {
-                0.0
-            } else {
-                v[((v.len() - 1) as f64 * p).round() as usize]
-            }
-        };
+        let q = |v: &[f64], p: f64| crate::stats::quantile_of_sorted(v, p).unwrap_or(0.0);
         let v = sorted(samples);
         let size = samples.len().div_ceil(TIMING_BUCKETS).max(1);
         let buckets = samples

@@ -14,6 +14,7 @@ use vantage::explorer::nbv::{
 };
 use vantage::geometry::Vec2;
 use vantage::plot::nbv::{Curve, Field, draw_curves, draw_field};
+use vantage::stats::{quantile, quantile_of_sorted, sorted_finite};
 
 #[derive(Debug, Args)]
 pub struct NbvFiguresArgs {
@@ -68,14 +69,6 @@ fn defined(robot: Vec2, r_m: f64) -> bool {
     (FIG_3_21_OPENING.a - robot).length() > r_m && (FIG_3_21_OPENING.b - robot).length() > r_m
 }
 
-fn percentile(values: &mut [f64], q: f64) -> f64 {
-    values.sort_by(f64::total_cmp);
-    if values.is_empty() {
-        return 0.0;
-    }
-    values[((values.len() - 1) as f64 * q).round() as usize]
-}
-
 /// One Monte Carlo comparison point.
 struct Comparison {
     robot: Vec2,
@@ -106,12 +99,13 @@ fn summary_row(name: &str, rows: &[&Comparison], printed: bool) -> String {
     if rows.is_empty() {
         return format!("| {name} | 0 | – | – | – |\n");
     }
-    let mut abs: Vec<f64> = rows
+    let abs: Vec<f64> = rows
         .iter()
         .map(|c| if printed { c.rel_printed() } else { c.rel() }.abs())
         .collect();
     let within = abs.iter().filter(|&&a| a <= 0.10).count();
-    let median = percentile(&mut abs, 0.5);
+    let abs = sorted_finite(&abs);
+    let median = quantile_of_sorted(&abs, 0.5).unwrap_or(0.0);
     let max = abs.last().copied().unwrap_or(0.0);
     format!(
         "| {name} | {} | {:.2} % | {:.2} % | {} of {} |\n",
@@ -296,8 +290,19 @@ pub fn nbv_figures(args: NbvFiguresArgs) -> Result<()> {
                         .to_degrees()
             })
     });
-    let mut all: Vec<f64> = theta.values.iter().flatten().flatten().copied().collect();
-    let (lo, hi) = (percentile(&mut all, 0.0), percentile(&mut all, 1.0));
+    let all = sorted_finite(
+        &theta
+            .values
+            .iter()
+            .flatten()
+            .flatten()
+            .copied()
+            .collect::<Vec<_>>(),
+    );
+    let (lo, hi) = (
+        quantile_of_sorted(&all, 0.0).unwrap_or(0.0),
+        quantile_of_sorted(&all, 1.0).unwrap_or(0.0),
+    );
     draw_field(
         &out.join("nbv_fig_3_22_theta.png"),
         &format!("Fig 3.22(a): θ (world, degrees from +x), r = {r} m; grey: R1 or R2 ≤ r"),
@@ -325,8 +330,8 @@ pub fn nbv_figures(args: NbvFiguresArgs) -> Result<()> {
                 .flatten()
                 .map(f64::to_degrees)
         });
-        let mut all: Vec<f64> = sigma.values.iter().flatten().flatten().copied().collect();
-        let top = percentile(&mut all, 0.95);
+        let all: Vec<f64> = sigma.values.iter().flatten().flatten().copied().collect();
+        let top = quantile(&all, 0.95).unwrap_or(0.0);
         draw_field(
             &out.join(name),
             &format!("{title}; colour clipped at the 95th percentile"),

@@ -16,6 +16,7 @@
 
 pub mod bench;
 pub mod export;
+pub mod named_strategy;
 pub mod output;
 pub mod plot;
 pub mod report;

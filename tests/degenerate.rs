@@ -10,7 +10,7 @@
 //! exploration run).
 
 use proptest::prelude::*;
-use vantage::explorer::exploration::strategies;
+use vantage::explorer::exploration::strategies::{self, StrategyOptions};
 use vantage::explorer::region::Region;
 use vantage::explorer::view_memory::{ViewMemory, ViewMemoryConfig};
 use vantage::geometry::{Pose, Segment, Vec2, segments_intersect_properly};
@@ -41,9 +41,8 @@ fn check_run(scene: &Scene, strategy: &str, max_moves: usize, seed: u64) -> RunR
     let mut spec = RunSpec::new(scene.clone());
     spec.settings.seed = seed;
     spec.settings.max_moves = Some(max_moves);
-    let mut s = strategies::by_name_seeded(strategy, seed)
-        .or_else(|| strategies::by_name(strategy))
-        .expect("strategy exists");
+    let mut s =
+        strategies::build(strategy, &StrategyOptions::seeded(seed)).expect("strategy exists");
     let result = run(&spec, s.as_mut(), |_| {})
         .unwrap_or_else(|e| panic!("{} / {strategy}: run failed: {e:#}", scene.name));
     let what = format!("{} / {strategy} / seed {seed}", scene.name);

@@ -3,7 +3,7 @@
 //! `scripts/noise-sweep.sh` (docs/reliability.md).
 
 use vantage::run::{RunSpec, run, tell_explorer_the_noise};
-use vantage_explorer::exploration::strategies;
+use vantage_explorer::exploration::strategies::{self, StrategyOptions};
 use vantage_sim::robot::OdometryNoise;
 use vantage_sim::scene::builtin;
 use vantage_sim::sensor::CornerNoise;
@@ -35,7 +35,7 @@ fn noisy(
         &spec.settings.corner_noise,
         &spec.settings.odometry_noise,
     );
-    let mut strategy = strategies::by_name("joint").expect("joint");
+    let mut strategy = strategies::build("joint", &StrategyOptions::default()).expect("joint");
     run(&spec, strategy.as_mut(), |_| {}).expect("run").summary
 }
 
@@ -142,7 +142,7 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
     );
     let look = spec.settings.explorer.look_before_drive_rad;
     let step = spec.settings.explorer.rotation_step_rad + 1e-9;
-    let mut strategy = strategies::by_name("joint").expect("joint");
+    let mut strategy = strategies::build("joint", &StrategyOptions::default()).expect("joint");
     let result = run(&spec, strategy.as_mut(), |_| {}).expect("run");
     let s = &result.summary;
     println!(

@@ -2,7 +2,8 @@
 //! generated plans, never touches a wall, and still moves. Heavy: run with `--release`.
 
 use vantage::run::{RunSpec, run};
-use vantage_explorer::exploration::{ExplorerConfig, PathRule, strategies};
+use vantage_explorer::exploration::strategies::{self, StrategyOptions};
+use vantage_explorer::exploration::{ExplorerConfig, PathRule};
 use vantage_sim::scene::format;
 
 #[test]
@@ -23,7 +24,8 @@ fn certified_paths_never_collide() {
             let mut spec = RunSpec::new(scene);
             spec.settings.explorer = explorer;
             spec.settings.max_moves = Some(150);
-            let mut s = strategies::by_name_seeded(strategy, 3).expect("registered");
+            let mut s =
+                strategies::build(strategy, &StrategyOptions::seeded(3)).expect("registered");
             let sum = run(&spec, s.as_mut(), |_| {}).expect("run").summary;
             println!(
                 "{scene_name} / {strategy}: {} moves, {:.1} m, area {:.1} %",

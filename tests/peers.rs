@@ -2,7 +2,8 @@
 //! their stopping rule, with a move cap, and never collide. Heavy: run with `--release`.
 
 use vantage::run::{RunSpec, run};
-use vantage_explorer::exploration::{ExplorerConfig, Termination, strategies};
+use vantage_explorer::exploration::strategies::{self, StrategyOptions};
+use vantage_explorer::exploration::{ExplorerConfig, Termination};
 use vantage_sim::scene::{builtin, format};
 
 const MAX_MOVES: usize = 600;
@@ -13,7 +14,7 @@ fn check(strategy: &str) {
         let scene = format::load(scene_name, explorer.robot.radius_m).expect("built-in scene");
         let mut spec = RunSpec::new(scene);
         spec.settings.max_moves = Some(MAX_MOVES);
-        let mut s = strategies::by_name_seeded(strategy, 7).expect("registered");
+        let mut s = strategies::build(strategy, &StrategyOptions::seeded(7)).expect("registered");
         let result = run(&spec, s.as_mut(), |_| {}).expect("run");
         let sum = &result.summary;
         println!(
@@ -82,7 +83,8 @@ fn random_walk_is_deterministic_per_seed() {
     let mut spec = RunSpec::new(scene);
     spec.settings.max_moves = Some(30);
     let go = |seed| {
-        let mut s = strategies::by_name_seeded("random-walk", seed).expect("registered");
+        let mut s =
+            strategies::build("random-walk", &StrategyOptions::seeded(seed)).expect("registered");
         run(&spec, s.as_mut(), |_| {})
             .expect("run")
             .summary

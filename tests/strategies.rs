@@ -2,7 +2,7 @@
 //! the run's own ceiling is the only cap), never collides, and repeats exactly.
 
 use vantage::run::{RunSpec, run};
-use vantage_explorer::exploration::strategies;
+use vantage_explorer::exploration::strategies::{self, StrategyOptions};
 use vantage_sim::scene::builtin;
 
 fn spec(scene: &str, strategy: &str) -> RunSpec {
@@ -18,11 +18,13 @@ fn every_strategy_on_every_scene_stops_without_collision() {
     let mut report = Vec::new();
     for scene in builtin::NAMES {
         // The peer strategies have their own test (tests/peers.rs), kept apart for time.
-        for name in strategies::NAMES
+        for name in strategies::REGISTRY
             .into_iter()
-            .filter(|n| !strategies::PEERS.contains(n))
+            .filter(|s| !s.peer)
+            .map(|s| s.name)
         {
-            let mut strategy = strategies::by_name(name).expect("known strategy");
+            let mut strategy =
+                strategies::build(name, &StrategyOptions::default()).expect("known strategy");
             let result = run(&spec(scene, name), strategy.as_mut(), |_| {}).expect("run completes");
             let s = &result.summary;
             report.push(format!(
@@ -51,7 +53,7 @@ fn joint_meets_the_thesis_scenes() {
     ] {
         let mut s = spec(scene, "joint");
         s.settings.max_moves = Some(moves);
-        let mut strategy = strategies::by_name("joint").expect("joint");
+        let mut strategy = strategies::build("joint", &StrategyOptions::default()).expect("joint");
         let r = run(&s, strategy.as_mut(), |_| {}).expect("run");
         let best_area = r.moves.iter().map(|m| m.area_seen_pct).fold(0.0, f64::max);
         assert!(

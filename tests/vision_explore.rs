@@ -14,7 +14,7 @@ use vantage::sim::camera_run::{
     CameraRunConfig, mapper_for, nearest_corner_distance, run as camera_run,
 };
 use vantage::sim::scene::builtin;
-use vantage_explorer::exploration::strategies;
+use vantage_explorer::exploration::strategies::{self, StrategyOptions};
 
 /// The features with `Cf > 0` an in-place scan of `views` views maps from the start of
 /// `basic` with a pair window of `window`, and their largest error (metres).
@@ -63,7 +63,8 @@ fn vision_explores_basic_to_95_percent_in_200_moves_without_collision() {
     spec.settings.vision = true;
     spec.settings.max_moves = Some(200);
     use_vision_sensor(&mut spec.settings.explorer);
-    let mut strategy = strategies::by_name("joint").expect("known strategy");
+    let mut strategy =
+        strategies::build("joint", &StrategyOptions::default()).expect("known strategy");
     let (mut moves, mut first_95) = (0, None);
     let result = run(&spec, strategy.as_mut(), |m| {
         moves += usize::from(!m.scan);
@@ -89,7 +90,8 @@ fn vision_exploration_repeats_exactly() {
         spec.settings.vision = true;
         spec.settings.max_moves = Some(40);
         use_vision_sensor(&mut spec.settings.explorer);
-        let mut strategy = strategies::by_name("joint").expect("known strategy");
+        let mut strategy =
+            strategies::build("joint", &StrategyOptions::default()).expect("known strategy");
         let result = run(&spec, strategy.as_mut(), |_| {}).expect("run completes");
         serde_json::to_string(&result.moves).expect("moves serialise")
     };

@@ -1,7 +1,7 @@
 //! A whole bench: the run list in parallel into `results.jsonl` (resuming what is already
 //! there), shards merged, and the report written (`summary.md`, `coverage.png`, `report.html`).
 
-use super::one_run::{run_one_cached, strategy_names};
+use super::one_run::run_one_cached;
 use super::record::{BenchRecord, drop_torn_line, read_results};
 use super::run_list::{RunKey, Shard, run_list};
 use super::scene_cache::SceneCache;
@@ -44,12 +44,7 @@ pub fn run_bench(
     on_done: impl Fn(&BenchRecord) + Sync,
 ) -> Result<Vec<BenchRecord>> {
     for s in &spec.strategies {
-        if !strategy_names().contains(&s.as_str()) {
-            bail!(
-                "unknown strategy {s:?} (available: {})",
-                strategy_names().join(", ")
-            );
-        }
+        crate::named_strategy::check(s)?;
     }
     std::fs::create_dir_all(dir)
         .with_context(|| format!("cannot create output directory {}", dir.display()))?;

@@ -1,46 +1,16 @@
-//! One bench run: the strategy by name (the `oracle` bound included), the exploration, and the
-//! [`BenchRecord`] it becomes. A run that fails is a record with its error, not a failed bench.
+//! One bench run: the strategy by name ([`crate::named_strategy`], the `oracle` bound included),
+//! the exploration, and the [`BenchRecord`] it becomes. A run that fails is a record with its error, not a failed bench.
 
 use super::record::BenchRecord;
 use super::replays;
 use super::run_list::RunKey;
 use super::scene_cache::SceneCache;
-use crate::run::{RunSpec, SceneTruth, run_with_truth};
-use anyhow::{Result, anyhow};
+use crate::named_strategy;
+use crate::run::{RunSpec, run_with_truth};
+use anyhow::Result;
 use std::path::Path;
-use vantage_explorer::exploration::{ExplorerConfig, Strategy, strategies};
-use vantage_sim::oracle;
-
-/// Every strategy name the bench accepts: the explorer's strategies and the `oracle` bound.
-pub fn strategy_names() -> Vec<&'static str> {
-    let mut names = strategies::NAMES.to_vec();
-    names.push(oracle::NAME);
-    names
-}
-
-/// A strategy by name for a run of `scene`: the explorer's strategies see only what the robot
-/// observes; `oracle` ([`vantage_sim::oracle`]) is handed the ground-truth scene (and the
-/// run's coverage grid) — it is the known-map bound, not an explorer.
-pub fn strategy_for(
-    name: &str,
-    seed: u64,
-    scene: &vantage_sim::Scene,
-    explorer: &ExplorerConfig,
-    truth: &SceneTruth,
-) -> Option<Box<dyn Strategy>> {
-    if name == oracle::NAME {
-        return Some(Box::new(
-            oracle::Oracle::new(
-                scene.clone(),
-                explorer.robot,
-                vantage_sim::metrics::CoverageConfig::default(),
-                oracle::OracleConfig::default(),
-            )
-            .with_coverage_grid(truth.coverage.clone()),
-        ));
-    }
-    strategies::by_name_seeded(name, seed)
-}
+use vantage_explorer::exploration::ExplorerConfig;
+use vantage_explorer::exploration::strategies::StrategyOptions;
 
 /// Runs one bench run; errors become a record with `error` set.
 pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
@@ -92,14 +62,13 @@ pub fn run_one_cached(
     let outcome = (|| -> Result<_> {
         let explorer = *explorer;
         let prepared = cache.get(&key.scene, &explorer)?;
-        let mut strategy = strategy_for(
+        let mut strategy = named_strategy::build(
             &key.strategy,
-            key.seed,
+            &StrategyOptions::seeded(key.seed),
             &prepared.scene,
-            &explorer,
-            &prepared.truth,
-        )
-        .ok_or_else(|| anyhow!("unknown strategy {:?}", key.strategy))?;
+            explorer.robot,
+            Some(prepared.truth.coverage.clone()),
+        )?;
         let mut spec = RunSpec::new(prepared.scene.clone());
         spec.settings.explorer = explorer;
         spec.settings.seed = key.seed;

@@ -36,7 +36,14 @@ struct RunArgs {
     #[arg(long, default_value = "thesis")]
     suite: String,
     /// Comma-separated strategy names.
-    #[arg(long, default_value = "joint,frontier,nearest-frontier,random-walk")]
+    #[arg(
+        long,
+        default_value = "joint,frontier,nearest-frontier,random-walk",
+        long_help = format!(
+            "Comma-separated strategy names, of:\n{}",
+            vantage::named_strategy::help()
+        )
+    )]
     strategies: String,
     /// Seeds 1..=K per scene and strategy.
     #[arg(long, default_value_t = 1)]

@@ -16,7 +16,7 @@ pub struct ExploreArgs {
     #[arg(long, default_value = "basic")]
     scene: String,
     /// How to choose moves after the initial scan.
-    #[arg(long, default_value = "joint")]
+    #[arg(long, default_value = "joint", long_help = strategy_help())]
     strategy: String,
     /// Sensor mode: `corners` (the thesis look-up table) or `vision` (rendered images through
     /// the Chapter 2 pipeline).
@@ -90,23 +90,12 @@ pub struct ExploreArgs {
     resume: Option<PathBuf>,
 }
 
-fn strategy_by_name(
-    name: &str,
-    options: &strategies::StrategyOptions,
-    seed: u64,
-) -> Result<Box<dyn Strategy>> {
-    let found = if name == "random-walk" {
-        strategies::by_name_seeded(name, seed)
-    } else {
-        strategies::by_name_with(name, options)
-    };
-    match found {
-        Some(s) => Ok(s),
-        None => bail!(
-            "unknown strategy {name:?} (available: {})",
-            strategies::NAMES.join(", ")
-        ),
-    }
+/// `--strategy`'s long help: every name the registry knows, with what it chooses.
+fn strategy_help() -> String {
+    format!(
+        "How to choose moves after the initial scan:\n{}",
+        vantage::named_strategy::help()
+    )
 }
 
 pub fn explore(args: ExploreArgs) -> Result<()> {
@@ -128,6 +117,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     }
     let mut explorer = explorer;
     let options = strategies::StrategyOptions {
+        seed: args.seed,
         moves_m: match args.moves {
             Some(m) if m.iter().any(|r| !(r.is_finite() && *r >= 0.0)) || m.is_empty() => {
                 bail!("--moves takes non-negative distances in metres, e.g. 0,0.4,1.2")
@@ -152,17 +142,8 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     if args.r.is_some() && args.strategy != "corners" {
         bail!("--r applies to --strategy corners only");
     }
-    let mut strategy: Box<dyn Strategy> = if args.strategy == vantage_sim::oracle::NAME {
-        // The known-map bound: handed the ground truth (see vantage_sim::oracle).
-        Box::new(vantage_sim::oracle::Oracle::new(
-            scene.clone(),
-            explorer.robot,
-            vantage_sim::metrics::CoverageConfig::default(),
-            vantage_sim::oracle::OracleConfig::default(),
-        ))
-    } else {
-        strategy_by_name(&args.strategy, &options, args.seed)?
-    };
+    let mut strategy =
+        vantage::named_strategy::build(&args.strategy, &options, &scene, explorer.robot, None)?;
     if args.strategy == "corners" {
         // §3.5.4: "the robot's field-of-view constraint is ignored in this example".
         explorer.robot.fov_rad = std::f64::consts::TAU - 1e-6;

@@ -1,4 +1,6 @@
-//! The exploration strategies, selectable by name.
+//! The exploration strategies and their registry: one table ([`REGISTRY`]) of every strategy's
+//! name, what it chooses and whether it is a peer, and one constructor ([`build`]) that makes
+//! any of them from its name and the user's [`StrategyOptions`] (the run's seed included).
 //!
 //! | name | thesis | chooses the candidate with |
 //! |---|---|---|
@@ -25,41 +27,81 @@ use super::strategy::{ScanOnly, Strategy};
 /// Move length of the `corners` strategy when none is given (Fig 3.16 uses 2 m).
 pub const DEFAULT_CORNER_R_M: f64 = 2.0;
 
-/// Names accepted by [`by_name`].
-pub const NAMES: [&str; 9] = [
-    "joint",
-    "obstacle-view",
-    "area-view",
-    "similarity",
-    "corners",
-    "scan-only",
-    "frontier",
-    "nearest-frontier",
-    "random-walk",
-];
-
-/// The peer strategies (not from the thesis), for benchmarks.
-pub const PEERS: [&str; 3] = ["frontier", "nearest-frontier", "random-walk"];
-
-/// A strategy by name, with `seed` for those that draw random numbers (`random-walk`).
-pub fn by_name_seeded(name: &str, seed: u64) -> Option<Box<dyn Strategy>> {
-    if name == "random-walk" {
-        return Some(Box::new(random_walk::RandomWalk::new(
-            seed,
-            random_walk::DEFAULT_BUDGET,
-        )));
-    }
-    by_name(name)
+/// One strategy of the registry.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StrategyInfo {
+    /// The command-line name.
+    pub name: &'static str,
+    /// What it chooses, in one line (the table of the module doc).
+    pub summary: &'static str,
+    /// A peer (not from the thesis): run beside the thesis' strategies for comparison.
+    pub peer: bool,
 }
 
-/// A strategy by its command-line name.
-pub fn by_name(name: &str) -> Option<Box<dyn Strategy>> {
-    by_name_with(name, &StrategyOptions::default())
+const fn entry(name: &'static str, summary: &'static str, peer: bool) -> StrategyInfo {
+    StrategyInfo {
+        name,
+        summary,
+        peer,
+    }
+}
+
+/// Every strategy [`build`] makes, in the order the command-line help lists them.
+pub const REGISTRY: [StrategyInfo; 9] = [
+    entry("joint", "the largest joint improvement IJ (Ch 5)", false),
+    entry(
+        "obstacle-view",
+        "the largest obstacle-view improvement Io (§4.4.1)",
+        false,
+    ),
+    entry(
+        "area-view",
+        "the largest area-view improvement Ia (§4.4.2)",
+        false,
+    ),
+    entry(
+        "similarity",
+        "the smallest position similarity Ip (§4.4.3)",
+        false,
+    ),
+    entry(
+        "corners",
+        "openings and corners of Chapter 3, fixed r (§3.5.4)",
+        false,
+    ),
+    entry(
+        "scan-only",
+        "nothing: stops after the initial scan (§4.4)",
+        false,
+    ),
+    entry(
+        "frontier",
+        "explore_lite's frontier cost 3·distance − size",
+        true,
+    ),
+    entry(
+        "nearest-frontier",
+        "the frontier closest along the path",
+        true,
+    ),
+    entry("random-walk", "a seeded random safe move (a floor)", true),
+];
+
+/// The registered names, in [`REGISTRY`] order.
+pub fn names() -> Vec<&'static str> {
+    REGISTRY.iter().map(|s| s.name).collect()
+}
+
+/// The registry entry of `name`, if there is one.
+pub fn info(name: &str) -> Option<&'static StrategyInfo> {
+    REGISTRY.iter().find(|s| s.name == name)
 }
 
 /// Settings a user may change from the command line; `None` keeps a strategy's default.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct StrategyOptions {
+    /// Seed of the strategies that draw random numbers (`random-walk`): the run's seed.
+    pub seed: u64,
     /// Move distances r of the view-improvement strategies, metres.
     pub moves_m: Option<Vec<f64>>,
     /// The stopping rule of the view-improvement strategies.
@@ -68,32 +110,54 @@ pub struct StrategyOptions {
     pub corner_r_m: Option<f64>,
 }
 
-/// A strategy by its command-line name, with options.
-pub fn by_name_with(name: &str, options: &StrategyOptions) -> Option<Box<dyn Strategy>> {
+impl StrategyOptions {
+    /// Every strategy's defaults, with the run's `seed`.
+    pub fn seeded(seed: u64) -> Self {
+        Self {
+            seed,
+            ..Self::default()
+        }
+    }
+}
+
+/// A name [`build`] does not know; the message lists the known ones.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown strategy {name:?} (available: {})", names().join(", "))]
+pub struct UnknownStrategy {
+    /// The name asked for.
+    pub name: String,
+}
+
+/// The strategy registered as `name` ([`REGISTRY`]), with `options`.
+pub fn build(name: &str, options: &StrategyOptions) -> Result<Box<dyn Strategy>, UnknownStrategy> {
     let measure = match name {
         "joint" => Measure::Joint,
         "obstacle-view" => Measure::ObstacleView,
         "area-view" => Measure::AreaView,
         "similarity" => Measure::Similarity,
-        "scan-only" => return Some(Box::new(ScanOnly)),
+        "scan-only" => return Ok(Box::new(ScanOnly)),
         "corners" => {
-            return Some(Box::new(corners::CornersStrategy::new(
+            return Ok(Box::new(corners::CornersStrategy::new(
                 options.corner_r_m.unwrap_or(DEFAULT_CORNER_R_M),
             )));
         }
         "frontier" => {
-            return Some(Box::new(frontier::FrontierStrategy::new(
+            return Ok(Box::new(frontier::FrontierStrategy::new(
                 frontier::FrontierCost::EXPLORE_LITE,
             )));
         }
-        "nearest-frontier" => return Some(Box::new(nearest_frontier::nearest_frontier())),
+        "nearest-frontier" => return Ok(Box::new(nearest_frontier::nearest_frontier())),
         "random-walk" => {
-            return Some(Box::new(random_walk::RandomWalk::new(
-                0,
+            return Ok(Box::new(random_walk::RandomWalk::new(
+                options.seed,
                 random_walk::DEFAULT_BUDGET,
             )));
         }
-        _ => return None,
+        _ => {
+            return Err(UnknownStrategy {
+                name: name.to_string(),
+            });
+        }
     };
     let mut s = ViewImprovement::new(measure);
     if let Some(rule) = options.stopping {
@@ -105,5 +169,32 @@ pub fn by_name_with(name: &str, options: &StrategyOptions) -> Option<Box<dyn Str
             ..Default::default()
         });
     }
-    Some(Box::new(s))
+    Ok(Box::new(s))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_registered_name_builds_and_others_are_refused() {
+        for s in REGISTRY {
+            let built = build(s.name, &StrategyOptions::seeded(3)).expect("registered");
+            assert!(!built.name().is_empty(), "{}", s.name);
+        }
+        let err = build("nope", &StrategyOptions::default())
+            .err()
+            .expect("unknown");
+        let message = err.to_string();
+        assert!(message.contains("\"nope\""), "{message}");
+        assert!(names().iter().all(|n| message.contains(n)), "{message}");
+    }
+
+    #[test]
+    fn peers_are_the_three_non_thesis_strategies() {
+        let peers: Vec<&str> = REGISTRY.iter().filter(|s| s.peer).map(|s| s.name).collect();
+        assert_eq!(peers, ["frontier", "nearest-frontier", "random-walk"]);
+        assert_eq!(info("joint").map(|s| s.peer), Some(false));
+        assert!(info("oracle").is_none());
+    }
 }

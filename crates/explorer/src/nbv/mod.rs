@@ -27,7 +27,8 @@
 //! - **which openings** ([`threshold`]): an opening stops being a candidate once the robot's path
 //!   has crossed it (§3.5.3).
 //! - **how stable** ([`error_analysis`]): the standard deviation σθ of the chosen direction from
-//!   pose and corner errors (eq 3.35–3.41, Appendix A), checked against Monte Carlo.
+//!   pose and corner errors (eq 3.35–3.41, Appendix A), checked by central differences and
+//!   Monte Carlo ([`sigma_check`]).
 //!
 //! # Conventions (erratum E6)
 //!
@@ -80,15 +81,14 @@ pub mod n_corners;
 pub mod numeric;
 pub mod one_corner;
 pub mod opening;
+pub mod sigma_check;
 pub mod threshold;
 
-pub use error_analysis::{
-    CornerErrors, PoseErrors, corner_sigma_theta, finite_difference_sigma_theta,
-    monte_carlo_sigma_theta, opening_sigma_theta,
-};
+pub use error_analysis::{CornerErrors, PoseErrors, corner_sigma_theta, opening_sigma_theta};
 pub use n_corners::{ViewTarget, openings_viewpoint, targets_viewpoint, utility_curve};
 pub use one_corner::{corner_viewpoint, dummy_opening};
 pub use opening::{OpeningGeometry, opening_viewpoint};
+pub use sigma_check::{finite_difference_sigma_theta, monte_carlo_sigma_theta};
 pub use threshold::{candidate_openings, path_crossed_opening};
 
 use serde::{Deserialize, Serialize};

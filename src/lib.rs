@@ -17,11 +17,13 @@
 
 pub mod bench;
 pub mod export;
+pub mod named_strategy;
 pub mod output;
 pub mod plot;
 pub mod recorded;
 pub mod report;
 pub mod run;
+pub mod stats;
 
 pub use vantage_explorer as explorer;
 pub use vantage_geometry as geometry;

@@ -4,7 +4,7 @@
 
 use vantage::explorer::localisation::OdometryModel;
 use vantage::run::{RunSpec, run};
-use vantage_explorer::exploration::strategies;
+use vantage_explorer::exploration::strategies::{self, StrategyOptions};
 use vantage_scene::builtin;
 use vantage_sim::sensor::CornerNoise;
 
@@ -32,7 +32,7 @@ fn noisy(
         ..OdometryModel::default()
     };
     spec.settings.tell_explorer_the_robot();
-    let mut strategy = strategies::by_name("joint").expect("joint");
+    let mut strategy = strategies::build("joint", &StrategyOptions::default()).expect("joint");
     run(&spec, strategy.as_mut(), |_| {}).expect("run").summary
 }
 
@@ -136,7 +136,7 @@ fn a_large_rotation_is_looked_at_before_the_drive() {
     spec.settings.tell_explorer_the_robot();
     let look = spec.settings.explorer.motion.look_before_drive_rad;
     let step = spec.settings.explorer.motion.rotation_step_rad + 1e-9;
-    let mut strategy = strategies::by_name("joint").expect("joint");
+    let mut strategy = strategies::build("joint", &StrategyOptions::default()).expect("joint");
     let result = run(&spec, strategy.as_mut(), |_| {}).expect("run");
     let s = &result.summary;
     println!(

@@ -68,3 +68,30 @@ fn joint_meets_the_thesis_scenes() {
         assert_eq!(r.summary.collisions, 0);
     }
 }
+
+#[test]
+fn compounding_importance_changes_the_run_and_raises_ij() {
+    // hidden-room: a discovery follows a side whose importance grew from an earlier one, so
+    // the compounded start differs from the printed rule's 100 (docs/importance.md).
+    let largest_ij = |compound: bool| {
+        let options = StrategyOptions {
+            compound_importance: compound,
+            ..StrategyOptions::default()
+        };
+        let mut strategy = strategies::build("joint", &options).expect("joint");
+        let mut spec = spec("hidden-room", "joint");
+        spec.settings.max_moves = Some(120);
+        let result = run(&spec, strategy.as_mut(), |_| {}).expect("run completes");
+        assert_eq!(result.summary.collisions, 0);
+        result
+            .moves
+            .iter()
+            .filter_map(|m| m.decision.part("IJ"))
+            .fold(0.0, f64::max)
+    };
+    let (printed, compounded) = (largest_ij(false), largest_ij(true));
+    assert!(
+        compounded > 2.0 * printed,
+        "largest IJ {printed} as printed, {compounded} compounded"
+    );
+}

@@ -42,6 +42,11 @@ pub struct ExploreArgs {
     /// With --stale-moves, a large value keeps a run going to --max-moves (long-run tests).
     #[arg(long)]
     patience: Option<usize>,
+    /// View-improvement strategies: a side discovered by a move starts from the importance of
+    /// the side it viewed, times the surprise (§5.3.2 compounding; docs/importance.md). Default:
+    /// from the initial 100, the rule as printed
+    #[arg(long)]
+    compound_importance: bool,
     /// Move length of the `corners` strategy, metres (§3.5.4 uses 2).
     #[arg(long)]
     r: Option<f64>,
@@ -84,7 +89,7 @@ pub struct ExploreArgs {
     /// settings are in the checkpoint).
     #[arg(long, value_name = "DIR", conflicts_with_all = [
         "scene", "strategy", "sensor", "seed", "max_moves", "max_distance", "moves",
-        "stale_moves", "patience", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "path_rule", "out", "no_replay",
+        "stale_moves", "patience", "compound_importance", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "path_rule", "out", "no_replay",
         "checkpoint_every", "rerun",
     ])]
     resume: Option<PathBuf>,
@@ -133,6 +138,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             }
         }),
         corner_r_m: args.r,
+        compound_importance: args.compound_importance,
     };
     if let Some(r) = args.r
         && !(r.is_finite() && r > 0.0)

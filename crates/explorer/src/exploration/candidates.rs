@@ -21,7 +21,8 @@ use vantage_geometry::{Pose, Vec2, angle_between};
 pub struct CandidateConfig {
     /// Move distances r, metres (§4.4: 0, 0.4, 1.2).
     pub moves_m: Vec<f64>,
-    /// Radius D of the similarity measure, metres (eq 4.4: 3r, with r the largest move).
+    /// Radius D of the similarity measure, metres (eq 4.4: 3r, with r the longest move; the
+    /// default is 3 × 1.2 m, and a strategy built with other moves sets 3 × their longest).
     pub similarity_radius_m: f64,
 }
 

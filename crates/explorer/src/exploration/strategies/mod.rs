@@ -108,6 +108,9 @@ pub struct StrategyOptions {
     pub stopping: Option<StoppingRule>,
     /// Move length of the corner strategy, metres.
     pub corner_r_m: Option<f64>,
+    /// The view-improvement strategies compound obstacle importance (§5.3.2, see
+    /// [`crate::measures::importance`]); off is the rule as printed.
+    pub compound_importance: bool,
 }
 
 impl StrategyOptions {
@@ -164,11 +167,14 @@ pub fn build(name: &str, options: &StrategyOptions) -> Result<Box<dyn Strategy>,
         s = s.with_stopping(rule);
     }
     if let Some(moves) = &options.moves_m {
+        // Eq 4.4's radius D is 3r, r the longest move (§4.4.3).
+        let longest_m = moves.iter().copied().fold(0.0, f64::max);
         s = s.with_candidates(super::candidates::CandidateConfig {
             moves_m: moves.clone(),
-            ..Default::default()
+            similarity_radius_m: 3.0 * longest_m,
         });
     }
+    s = s.with_compound_importance(options.compound_importance);
     Ok(Box::new(s))
 }
 

@@ -1,6 +1,7 @@
 //! Tests of the world map as a whole: mesh validity, Co, the diagonal test.
 
 use super::*;
+use crate::robot::PoseUncertainty;
 use proptest::prelude::*;
 
 fn obs(x: f64, y: f64) -> FeatureObservation {

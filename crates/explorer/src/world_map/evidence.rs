@@ -1,0 +1,136 @@
+//! The evidence against each construction line (thesis §4.2.1, eq 4.1) and the diagonal test
+//! of §4.2.2.
+//!
+//! For every pair of features the map has evaluated (mesh edges and tested diagonals) it caches
+//! the visibility lines that cross it and whether the robot's body has been through it; Co
+//! follows from the crossing features' current Cf. The cache is extended with each view's new
+//! sight lines and body paths, and dropped when a feature's mesh vertex moves (sight lines end
+//! at feature positions).
+
+use super::confidence::{self, obstacle_confidence};
+use super::{FeatureId, WorldMap, edge_key};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use vantage_geometry::{Segment, Vec2, segment_capsule_clearance, segments_intersect_properly};
+
+/// What crosses one feature pair: the visibility lines (indices into the map's list, ascending)
+/// and whether the robot's body has been through it.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub(super) struct Evidence {
+    pub(super) sights: Vec<u32>,
+    pub(super) body: bool,
+}
+
+impl WorldMap {
+    pub(super) fn sight_crosses(&self, sight: u32, (a, b): (FeatureId, FeatureId)) -> bool {
+        let s = self.sight_lines[sight as usize];
+        let line = Segment::new(self.anchors[a as usize], self.anchors[b as usize]);
+        confidence::violates_with_margin(
+            s.from,
+            s.feature,
+            self.anchors[s.feature as usize],
+            &line,
+            a,
+            b,
+            s.margin_m.max(self.config.crossing_margin_m),
+        )
+    }
+
+    fn body_crosses(&self, path: &(Segment, f64), (a, b): (FeatureId, FeatureId)) -> bool {
+        let line = Segment::new(self.anchors[a as usize], self.anchors[b as usize]);
+        segment_capsule_clearance(&path.0, &line) < path.1
+    }
+
+    fn evidence_of(&mut self, key: (FeatureId, FeatureId)) -> &Evidence {
+        if !self.crossings.contains_key(&key) {
+            let sights: Vec<u32> = (0..self.sight_lines.len() as u32)
+                .filter(|&s| self.sight_crosses(s, key))
+                .collect();
+            let body = self.body_paths.iter().any(|p| self.body_crosses(p, key));
+            self.crossings.insert(key, Evidence { sights, body });
+        }
+        &self.crossings[&key]
+    }
+
+    /// Eq 4.1 for the pair `a–b` (a mesh edge or a candidate diagonal), with current Cf values;
+    /// 0 for a line the robot's own body has been through (see [`WorldMap::add_body_path`]).
+    fn co_of(&mut self, a: FeatureId, b: FeatureId) -> f64 {
+        let key = edge_key(a, b);
+        let evidence = self.evidence_of(key).clone();
+        if evidence.body {
+            return 0.0;
+        }
+        obstacle_confidence(
+            evidence.sights.iter().map(|&s| {
+                self.features[self.sight_lines[s as usize].feature as usize].confidence()
+            }),
+        )
+    }
+
+    /// Records that the robot's body (a disc of `radius_m`) travelled from `from` to `to`.
+    ///
+    /// An extension of the visibility constraint of §4.2.1 (not in the thesis): no obstacle can
+    /// pass through a place the robot has occupied, so a construction line closer than
+    /// `radius_m` to the robot's path is violated with certainty (Co = 0). Without it a line
+    /// through the robot's own position — a mesh diagonal no line of sight ever crosses, since
+    /// the offset camera always looks from the features' side — traps the robot (as in the
+    /// `complex` scene's Area 1). Callers pass a radius smaller than the body's to allow for
+    /// odometry error.
+    pub fn add_body_path(&mut self, from: Vec2, to: Vec2, radius_m: f64) {
+        if !(from.is_finite() && to.is_finite() && radius_m.is_finite() && radius_m > 0.0) {
+            return;
+        }
+        let path = (Segment::new(from, to), radius_m);
+        let keys: Vec<_> = self.crossings.keys().copied().collect();
+        for key in keys {
+            if self.body_crosses(&path, key)
+                && let Some(e) = self.crossings.get_mut(&key)
+            {
+                e.body = true;
+            }
+        }
+        self.pairs.add_body(&path.0, path.1);
+        self.body_paths.push(path);
+        self.test_diagonals();
+        self.refresh_lines();
+    }
+
+    /// §4.2.2: for each quadrilateral, keep as its diagonal the line more likely to be an
+    /// obstacle (higher Co); ties keep the current (Delaunay) one. Returns the flips made.
+    pub(super) fn test_diagonals(&mut self) -> usize {
+        let mut flips = 0;
+        for _ in 0..self.config.max_diagonal_passes {
+            let mut changed = false;
+            for quad in self.mesh.quads() {
+                if !self.mesh.has_edge(quad.a, quad.b) {
+                    continue; // an earlier flip in this pass removed it
+                }
+                let ab = Segment::new(self.anchors[quad.a as usize], self.anchors[quad.b as usize]);
+                let cd = Segment::new(self.anchors[quad.c as usize], self.anchors[quad.d as usize]);
+                if !segments_intersect_properly(&ab, &cd, 1e-9) {
+                    continue; // not convex: the other diagonal would leave the quadrilateral
+                }
+                let co_ab = self.co_of(quad.a, quad.b);
+                let co_cd = self.co_of(quad.c, quad.d);
+                if co_cd > co_ab + 1e-9 && self.mesh.flip(&quad) {
+                    flips += 1;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        flips
+    }
+
+    pub(super) fn refresh_lines(&mut self) {
+        let edges = self.mesh.edges();
+        let mut lines = BTreeMap::new();
+        for (a, b) in edges {
+            let co = self.co_of(a, b);
+            lines.insert((a, b), co);
+        }
+        self.lines = lines;
+    }
+}

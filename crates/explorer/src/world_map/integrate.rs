@@ -1,0 +1,276 @@
+//! Integrating one view into the world map, in the order of thesis §4.2: associate and fuse
+//! (Cf votes and sightings, eq 2.13), update the mesh (Fig 4.1), add the view's visibility
+//! lines and bring the never-crossed pairs and the cached crossings up to date, then the
+//! diagonal test (§4.2.2) and Co of every line (eq 4.1).
+
+use super::association::Association;
+use super::confidence::{SightLine, sight_margin_m};
+use super::{
+    FeatureId, FeatureObservation, MapError, MapUpdate, MapView, Mesh, MeshError, WorldFeature,
+    WorldMap, feature, is_covariance, pairs,
+};
+use crate::robot::PoseUncertainty;
+use vantage_geometry::{Pose, Vec2};
+
+impl WorldMap {
+    /// Integrates one view: the camera pose (estimated), its field of view and range, and the
+    /// edges it saw in world coordinates.
+    pub fn integrate(
+        &mut self,
+        camera: Pose,
+        fov_rad: f64,
+        range_m: f64,
+        observations: &[FeatureObservation],
+    ) -> Result<MapUpdate, MapError> {
+        self.integrate_uncertain(
+            camera,
+            PoseUncertainty::default(),
+            fov_rad,
+            range_m,
+            observations,
+        )
+    }
+
+    /// [`Self::integrate`] for a view taken from a pose the robot doubts: its sight lines
+    /// count against a construction line only when they cross it `doubt.margin_m(length)`
+    /// inside its ends (see [`sight_margin_m`]).
+    pub fn integrate_uncertain(
+        &mut self,
+        camera: Pose,
+        doubt: PoseUncertainty,
+        fov_rad: f64,
+        range_m: f64,
+        observations: &[FeatureObservation],
+    ) -> Result<MapUpdate, MapError> {
+        validate(camera, observations)?;
+        let view_index = self.views.len() as u32;
+        self.views.push(MapView { camera });
+        let mut update = MapUpdate::default();
+        let observed_now = self.fuse(observations, view_index, &mut update);
+        self.count_sightings(&observed_now, camera, fov_rad, range_m);
+        self.update_mesh(&mut update)?;
+        self.add_sight_lines(&update, camera.position, doubt);
+        // The diagonal test (§4.2.2), then Co of every line.
+        update.flips = self.test_diagonals();
+        self.refresh_lines();
+        Ok(update)
+    }
+
+    /// Step 1: each known feature takes at most one observation per view, nearest pairs first
+    /// (deterministic: ties by index), fused by multiplying the Gaussians (V += 1); the others
+    /// become new features. Returns, per feature, whether this view observed it.
+    fn fuse(
+        &mut self,
+        observations: &[FeatureObservation],
+        view_index: u32,
+        update: &mut MapUpdate,
+    ) -> Vec<bool> {
+        let assoc = self.associate(observations);
+        let mut observed_now = vec![false; self.features.len()];
+        for (obs_index, target) in assoc.iter().enumerate() {
+            let obs = &observations[obs_index];
+            match *target {
+                Association::Duplicate => {}
+                Association::Known(id) => {
+                    let f = &mut self.features[id as usize];
+                    let (m, c) = feature::fuse_gaussians(
+                        f.position,
+                        &f.covariance,
+                        obs.position,
+                        &obs.covariance,
+                    );
+                    f.position = m;
+                    f.covariance = c;
+                    f.votes += 1;
+                    f.seen_from.push(view_index);
+                    if obs.confidence.is_some() {
+                        f.confidence_override = obs.confidence;
+                    }
+                    observed_now[id as usize] = true;
+                    update.observed.push(id);
+                }
+                Association::New => {
+                    let id = self.features.len() as FeatureId;
+                    self.features.push(WorldFeature {
+                        id,
+                        position: obs.position,
+                        covariance: obs.covariance,
+                        votes: 1,
+                        seen: 0,
+                        seen_from: vec![view_index],
+                        confidence_override: obs.confidence,
+                    });
+                    self.anchors.push(obs.position);
+                    self.clearing.push(false);
+                    observed_now.push(true);
+                    update.new_features.push(id);
+                    update.observed.push(id);
+                }
+            }
+        }
+        observed_now
+    }
+
+    /// Step 2, S of eq 2.13: every feature whose place was in view (observed, or in the field
+    /// of view, in range and not hidden behind a known obstacle) was "seen" once more.
+    fn count_sightings(&mut self, observed_now: &[bool], camera: Pose, fov_rad: f64, range_m: f64) {
+        let half = (fov_rad / 2.0 - self.config.seen_fov_margin_rad).max(0.0);
+        for (id, &observed) in observed_now.iter().enumerate() {
+            let in_view = observed || {
+                let p = self.features[id].position;
+                let d = (p - camera.position).length();
+                d <= range_m
+                    && camera.bearing_to(p).abs() <= half
+                    && self.is_visible(camera.position, p, Some(id as FeatureId))
+            };
+            if in_view {
+                self.features[id].seen += 1;
+            }
+        }
+    }
+
+    /// Step 3, the mesh (Fig 4.1): move features whose estimate moved, insert new ones.
+    fn update_mesh(&mut self, update: &mut MapUpdate) -> Result<(), MapError> {
+        for id in 0..self.features.len() {
+            let is_new = update.new_features.contains(&(id as FeatureId));
+            let p = self.features[id].position;
+            if is_new {
+                if let Err(MeshError::OutOfRange(..)) = self.mesh.insert(id as FeatureId, p) {
+                    return Err(MapError::NonFinite("feature position"));
+                }
+            } else if (p - self.anchors[id]).length() > self.config.anchor_move_m
+                && self.mesh.move_vertex(id as FeatureId, p).is_ok()
+            {
+                // A move the mesh refuses (the estimate landed exactly on another feature)
+                // keeps the old anchor; the next view that moves the estimate tries again.
+                self.anchors[id] = p;
+                update.moved.push(id as FeatureId);
+            }
+        }
+        if !update.moved.is_empty() {
+            // Visibility lines end at feature positions: when one moves, every cached crossing
+            // may change.
+            self.crossings.clear();
+        }
+        Ok(())
+    }
+
+    /// Step 4: the visibility lines of this view (from the camera at `from` to every feature
+    /// it observed), the never-crossed pairs they clear, and the cached crossings they add to.
+    fn add_sight_lines(&mut self, update: &MapUpdate, from: Vec2, doubt: PoseUncertainty) {
+        let first_new_sight = self.sight_lines.len();
+        for &id in &update.observed {
+            let length_m = (self.anchors[id as usize] - from).length();
+            self.sight_lines.push(SightLine {
+                from,
+                feature: id,
+                margin_m: sight_margin_m(&doubt, length_m),
+            });
+        }
+        let new_sights: Vec<u32> =
+            (first_new_sight as u32..self.sight_lines.len() as u32).collect();
+        self.update_pairs(update, first_new_sight);
+        let keys: Vec<_> = self.crossings.keys().copied().collect();
+        for key in keys {
+            let extra: Vec<u32> = new_sights
+                .iter()
+                .copied()
+                .filter(|&s| self.sight_crosses(s, key))
+                .collect();
+            if let Some(list) = self.crossings.get_mut(&key) {
+                list.sights.extend(extra);
+            }
+        }
+    }
+
+    /// Brings the never-crossed pairs up to date with a view whose lines of sight start at
+    /// index `first_new_sight`.
+    fn update_pairs(&mut self, update: &MapUpdate, first_new_sight: usize) {
+        let threshold = pairs::CLEARING_CONFIDENCE;
+        for &id in update.new_features.iter().chain(&update.moved) {
+            self.pairs.remove_feature(id);
+        }
+        // Features that became confident enough now clear with all their lines of sight;
+        // already-confident ones with the newest.
+        let newly_confident: Vec<FeatureId> = update
+            .observed
+            .iter()
+            .copied()
+            .filter(|&id| {
+                self.features[id as usize].confidence() >= threshold && !self.clearing[id as usize]
+            })
+            .collect();
+        for &id in &newly_confident {
+            self.clearing[id as usize] = true;
+        }
+        let sight = |s: &SightLine| {
+            let margin = s.margin_m.max(self.config.crossing_margin_m);
+            (s.from, self.anchors[s.feature as usize], s.feature, margin)
+        };
+        let changed = !(update.new_features.is_empty() && update.moved.is_empty());
+        if changed || !newly_confident.is_empty() {
+            // Only new or moved features and newly confident ones need every line of sight;
+            // a view that brings neither costs only its own lines (before, every view went
+            // through all of them, and a run of thousands of moves slowed down with its
+            // length).
+            let sights: Vec<(Vec2, Vec2, FeatureId, f64)> = self
+                .sight_lines
+                .iter()
+                .filter(|s| self.clearing[s.feature as usize])
+                .map(sight)
+                .collect();
+            if changed {
+                let others: Vec<(FeatureId, Vec2)> = (0..self.features.len())
+                    .map(|i| (i as FeatureId, self.anchors[i]))
+                    .collect();
+                for &id in update.new_features.iter().chain(&update.moved) {
+                    self.pairs.add_feature(
+                        id,
+                        self.anchors[id as usize],
+                        &others,
+                        &sights,
+                        &self.body_paths,
+                    );
+                }
+            }
+            for &(from, to, fid, margin) in &sights {
+                if newly_confident.contains(&fid) {
+                    self.pairs.add_sight(from, to, fid, margin);
+                }
+            }
+        }
+        let fresh: Vec<(Vec2, Vec2, FeatureId, f64)> = self.sight_lines[first_new_sight..]
+            .iter()
+            .filter(|s| self.clearing[s.feature as usize] && !newly_confident.contains(&s.feature))
+            .map(sight)
+            .collect();
+        for (from, to, fid, margin) in fresh {
+            self.pairs.add_sight(from, to, fid, margin);
+        }
+    }
+}
+
+/// Everything that can make a view fail, checked before the map changes, so a rejected view
+/// leaves the map as it was (found by the `world_map` fuzz target: a finite but huge position
+/// used to be added as a feature the mesh then refused).
+fn validate(camera: Pose, observations: &[FeatureObservation]) -> Result<(), MapError> {
+    if !camera.is_finite() {
+        return Err(MapError::NonFinite("camera pose"));
+    }
+    if observations
+        .iter()
+        .any(|o| !o.position.is_finite() || o.covariance.iter().flatten().any(|c| !c.is_finite()))
+    {
+        return Err(MapError::NonFinite("observation"));
+    }
+    if observations
+        .iter()
+        .any(|o| o.position.abs().max_element() > Mesh::MAX_COORDINATE_M)
+    {
+        return Err(MapError::OutOfRange);
+    }
+    if let Some(o) = observations.iter().find(|o| !is_covariance(&o.covariance)) {
+        return Err(MapError::NotCovariance(o.covariance));
+    }
+    Ok(())
+}

@@ -284,10 +284,11 @@ pub(crate) fn path_check(
     }
     let path = vantage_geometry::Segment::new(from, to);
     // Every feature is a vertical edge of something solid: the body must pass it clear.
-    if ctx.map.features().iter().any(|f| {
-        let p = ctx.map.anchor(f.id);
-        vantage_geometry::distance_point_segment(p, &path) < radius && (p - from).length() >= radius
-    }) {
+    if ctx
+        .map
+        .features_near_path(from, to, radius)
+        .any(|id| (ctx.map.anchor(id) - from).length() >= radius)
+    {
         return PathCheck::Blocked;
     }
     if ctx

@@ -22,6 +22,7 @@ pub(super) struct Evidence {
 }
 
 impl WorldMap {
+    /// True when sight line `sight` violates the pair `a–b` (§4.2.1).
     pub(super) fn sight_crosses(&self, sight: u32, (a, b): (FeatureId, FeatureId)) -> bool {
         let s = self.sight_lines[sight as usize];
         let line = Segment::new(self.anchors[a as usize], self.anchors[b as usize]);
@@ -36,27 +37,46 @@ impl WorldMap {
         )
     }
 
+    /// True when a body path (segment, radius) passes through the pair `a–b`.
     fn body_crosses(&self, path: &(Segment, f64), (a, b): (FeatureId, FeatureId)) -> bool {
         let line = Segment::new(self.anchors[a as usize], self.anchors[b as usize]);
         segment_capsule_clearance(&path.0, &line) < path.1
     }
 
-    fn evidence_of(&mut self, key: (FeatureId, FeatureId)) -> &Evidence {
-        if !self.crossings.contains_key(&key) {
-            let sights: Vec<u32> = (0..self.sight_lines.len() as u32)
-                .filter(|&s| self.sight_crosses(s, key))
-                .collect();
-            let body = self.body_paths.iter().any(|p| self.body_crosses(p, key));
-            self.crossings.insert(key, Evidence { sights, body });
+    /// The segment between the anchors of a feature pair.
+    pub(super) fn pair_segment(&self, (a, b): (FeatureId, FeatureId)) -> Segment {
+        Segment::new(self.anchors[a as usize], self.anchors[b as usize])
+    }
+
+    /// Fills the cache of what crosses `key`, if it has none: the sight lines (ascending) and
+    /// body paths near the pair (from the spatial index) that pass the exact tests.
+    fn ensure_evidence(&mut self, key: (FeatureId, FeatureId)) {
+        if self.crossings.contains_key(&key) {
+            return;
         }
-        &self.crossings[&key]
+        let line = self.pair_segment(key);
+        let index = self.index();
+        let sights: Vec<u32> = index
+            .sights
+            .near(&line, 0.0)
+            .into_iter()
+            .filter(|&s| self.sight_crosses(s, key))
+            .collect();
+        let body = index
+            .bodies
+            .near(&line, 0.0)
+            .into_iter()
+            .any(|p| self.body_crosses(&self.body_paths[p as usize], key));
+        self.crossings.insert(key, Evidence { sights, body });
+        self.index_mut().crossings.set(key, &line, 0.0);
     }
 
     /// Eq 4.1 for the pair `a–b` (a mesh edge or a candidate diagonal), with current Cf values;
     /// 0 for a line the robot's own body has been through (see [`WorldMap::add_body_path`]).
     fn co_of(&mut self, a: FeatureId, b: FeatureId) -> f64 {
         let key = edge_key(a, b);
-        let evidence = self.evidence_of(key).clone();
+        self.ensure_evidence(key);
+        let evidence = &self.crossings[&key];
         if evidence.body {
             return 0.0;
         }
@@ -81,7 +101,7 @@ impl WorldMap {
             return;
         }
         let path = (Segment::new(from, to), radius_m);
-        let keys: Vec<_> = self.crossings.keys().copied().collect();
+        let keys = self.index().crossings.near(&path.0, radius_m);
         for key in keys {
             if self.body_crosses(&path, key)
                 && let Some(e) = self.crossings.get_mut(&key)
@@ -90,7 +110,9 @@ impl WorldMap {
             }
         }
         self.pairs.add_body(&path.0, path.1);
+        let i = self.body_paths.len() as u32;
         self.body_paths.push(path);
+        self.index_mut().bodies.set(i, &path.0, radius_m);
         self.test_diagonals();
         self.refresh_lines();
     }
@@ -124,6 +146,7 @@ impl WorldMap {
         flips
     }
 
+    /// Co of every mesh edge (eq 4.1), and the line index brought up to date.
     pub(super) fn refresh_lines(&mut self) {
         let edges = self.mesh.edges();
         let mut lines = BTreeMap::new();
@@ -131,6 +154,24 @@ impl WorldMap {
             let co = self.co_of(a, b);
             lines.insert((a, b), co);
         }
+        let gone: Vec<_> = self
+            .lines
+            .keys()
+            .filter(|k| !lines.contains_key(k))
+            .copied()
+            .collect();
         self.lines = lines;
+        let segments: Vec<_> = self
+            .lines
+            .keys()
+            .map(|&k| (k, self.pair_segment(k)))
+            .collect();
+        let index = self.index_mut();
+        for key in gone {
+            index.lines.remove(key);
+        }
+        for (key, segment) in segments {
+            index.lines.set(key, &segment, 0.0);
+        }
     }
 }

@@ -10,7 +10,9 @@ use super::{
     WorldMap, feature, is_covariance, pairs,
 };
 use crate::robot::PoseUncertainty;
-use vantage_geometry::{Pose, Vec2};
+use vantage_geometry::{
+    Pose, Segment, Vec2, segment_capsule_clearance, segments_intersect_properly,
+};
 
 impl WorldMap {
     /// Integrates one view: the camera pose (estimated), its field of view and range, and the
@@ -43,6 +45,8 @@ impl WorldMap {
         observations: &[FeatureObservation],
     ) -> Result<MapUpdate, MapError> {
         validate(camera, observations)?;
+        // Built before any data changes, then kept up to date with each change.
+        self.index_mut();
         let view_index = self.views.len() as u32;
         self.views.push(MapView { camera });
         let mut update = MapUpdate::default();
@@ -86,6 +90,7 @@ impl WorldMap {
                     if obs.confidence.is_some() {
                         f.confidence_override = obs.confidence;
                     }
+                    self.index_mut().positions.set(id, &Segment::new(m, m), 0.0);
                     observed_now[id as usize] = true;
                     update.observed.push(id);
                 }
@@ -102,6 +107,11 @@ impl WorldMap {
                     });
                     self.anchors.push(obs.position);
                     self.clearing.push(false);
+                    let at = Segment::new(obs.position, obs.position);
+                    let index = self.index_mut();
+                    index.positions.set(id, &at, 0.0);
+                    index.anchors.set(id, &at, 0.0);
+                    index.sights_of.push(Vec::new());
                     observed_now.push(true);
                     update.new_features.push(id);
                     update.observed.push(id);
@@ -145,14 +155,31 @@ impl WorldMap {
                 // keeps the old anchor; the next view that moves the estimate tries again.
                 self.anchors[id] = p;
                 update.moved.push(id as FeatureId);
+                self.reindex_anchor(id as FeatureId);
             }
         }
         if !update.moved.is_empty() {
             // Visibility lines end at feature positions: when one moves, every cached crossing
             // may change.
             self.crossings.clear();
+            self.index_mut().crossings.clear();
         }
         Ok(())
+    }
+
+    /// Brings the indexes up to date with a feature's new anchor: its point and its sight
+    /// lines, which end there.
+    fn reindex_anchor(&mut self, id: FeatureId) {
+        let p = self.anchors[id as usize];
+        let sights: Vec<(u32, Segment)> = self.index().sights_of[id as usize]
+            .iter()
+            .map(|&s| (s, self.sight_segment(s)))
+            .collect();
+        let index = self.index_mut();
+        index.anchors.set(id, &Segment::new(p, p), 0.0);
+        for (s, segment) in sights {
+            index.sights.set(s, &segment, 0.0);
+        }
     }
 
     /// Step 4: the visibility lines of this view (from the camera at `from` to every feature
@@ -161,24 +188,28 @@ impl WorldMap {
         let first_new_sight = self.sight_lines.len();
         for &id in &update.observed {
             let length_m = (self.anchors[id as usize] - from).length();
+            let s = self.sight_lines.len() as u32;
             self.sight_lines.push(SightLine {
                 from,
                 feature: id,
                 margin_m: sight_margin_m(&doubt, length_m),
             });
+            let segment = self.sight_segment(s);
+            let index = self.index_mut();
+            index.sights.set(s, &segment, 0.0);
+            index.sights_of[id as usize].push(s);
         }
-        let new_sights: Vec<u32> =
-            (first_new_sight as u32..self.sight_lines.len() as u32).collect();
         self.update_pairs(update, first_new_sight);
-        let keys: Vec<_> = self.crossings.keys().copied().collect();
-        for key in keys {
-            let extra: Vec<u32> = new_sights
-                .iter()
-                .copied()
-                .filter(|&s| self.sight_crosses(s, key))
-                .collect();
-            if let Some(list) = self.crossings.get_mut(&key) {
-                list.sights.extend(extra);
+        // Each cached pair the new lines cross takes them in ascending order, as a fresh
+        // evidence list would.
+        for s in first_new_sight as u32..self.sight_lines.len() as u32 {
+            let keys = self.index().crossings.near(&self.sight_segment(s), 0.0);
+            for key in keys {
+                if self.sight_crosses(s, key)
+                    && let Some(list) = self.crossings.get_mut(&key)
+                {
+                    list.sights.push(s);
+                }
             }
         }
     }
@@ -207,38 +238,27 @@ impl WorldMap {
             let margin = s.margin_m.max(self.config.crossing_margin_m);
             (s.from, self.anchors[s.feature as usize], s.feature, margin)
         };
-        let changed = !(update.new_features.is_empty() && update.moved.is_empty());
-        if changed || !newly_confident.is_empty() {
-            // Only new or moved features and newly confident ones need every line of sight;
-            // a view that brings neither costs only its own lines (before, every view went
-            // through all of them, and a run of thousands of moves slowed down with its
-            // length).
-            let sights: Vec<(Vec2, Vec2, FeatureId, f64)> = self
-                .sight_lines
-                .iter()
-                .filter(|s| self.clearing[s.feature as usize])
-                .map(sight)
+        // Only new or moved features and newly confident ones need every line of sight near
+        // them; a view that brings neither costs only its own lines.
+        let mut pairs = std::mem::take(&mut self.pairs);
+        for &id in update.new_features.iter().chain(&update.moved) {
+            let at = self.anchors[id as usize];
+            let others: Vec<(FeatureId, Vec2)> = self
+                .index()
+                .anchors
+                .near(&Segment::new(at, at), pairs.max_length_m())
+                .into_iter()
+                .map(|o| (o, self.anchors[o as usize]))
                 .collect();
-            if changed {
-                let others: Vec<(FeatureId, Vec2)> = (0..self.features.len())
-                    .map(|i| (i as FeatureId, self.anchors[i]))
-                    .collect();
-                for &id in update.new_features.iter().chain(&update.moved) {
-                    self.pairs.add_feature(
-                        id,
-                        self.anchors[id as usize],
-                        &others,
-                        &sights,
-                        &self.body_paths,
-                    );
-                }
-            }
-            for &(from, to, fid, margin) in &sights {
-                if newly_confident.contains(&fid) {
-                    self.pairs.add_sight(from, to, fid, margin);
-                }
+            pairs.add_feature(id, at, &others, |pair, o| self.pair_is_crossed(pair, id, o));
+        }
+        for &id in &newly_confident {
+            for &s in &self.index().sights_of[id as usize] {
+                let (from, to, fid, margin) = sight(&self.sight_lines[s as usize]);
+                pairs.add_sight(from, to, fid, margin);
             }
         }
+        self.pairs = pairs;
         let fresh: Vec<(Vec2, Vec2, FeatureId, f64)> = self.sight_lines[first_new_sight..]
             .iter()
             .filter(|s| self.clearing[s.feature as usize] && !newly_confident.contains(&s.feature))
@@ -273,4 +293,27 @@ fn validate(camera: Pose, observations: &[FeatureObservation]) -> Result<(), Map
         return Err(MapError::NotCovariance(o.covariance));
     }
     Ok(())
+}
+
+impl WorldMap {
+    /// True when a line of sight of a clearing feature other than `a` and `b`, or a pass of the
+    /// robot's body, has crossed the pair `a–b` (segment `pair`).
+    fn pair_is_crossed(&self, pair: &Segment, a: FeatureId, b: FeatureId) -> bool {
+        let index = self.index();
+        let crossing_margin_m = self.config.crossing_margin_m;
+        index.sights.near(pair, 0.0).into_iter().any(|s| {
+            let line = &self.sight_lines[s as usize];
+            self.clearing[line.feature as usize]
+                && line.feature != a
+                && line.feature != b
+                && segments_intersect_properly(
+                    &self.sight_segment(s),
+                    pair,
+                    line.margin_m.max(crossing_margin_m),
+                )
+        }) || index.bodies.near(pair, 0.0).into_iter().any(|i| {
+            let (path, radius_m) = &self.body_paths[i as usize];
+            segment_capsule_clearance(path, pair) < *radius_m
+        })
+    }
 }

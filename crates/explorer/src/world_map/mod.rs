@@ -24,6 +24,7 @@ pub mod confidence;
 mod config;
 mod evidence;
 pub mod feature;
+mod index;
 mod integrate;
 pub mod mesh;
 pub mod pairs;
@@ -113,6 +114,9 @@ pub struct WorldMap {
     /// Co of the current mesh edges.
     #[serde(with = "crate::serde_pairs")]
     lines: BTreeMap<(FeatureId, FeatureId), f64>,
+    /// Spatial indexes of the above (derived data, rebuilt on first use after loading).
+    #[serde(skip)]
+    index: std::sync::OnceLock<index::MapIndex>,
 }
 
 /// Errors of the world map.

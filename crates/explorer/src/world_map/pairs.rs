@@ -7,10 +7,14 @@
 //! between two features that no line of sight (of a feature with some confidence) and no
 //! pass of the robot's body has ever crossed: it might be a wall.
 //!
-//! Pairs longer than `max_length_m` are not tracked (the cost is quadratic in the features).
+//! Pairs longer than `max_length_m` are not tracked, so a feature has pairs only with the
+//! features near it; the pairs sit in a spatial index ([`super::index`]), so a path check or
+//! a new line of sight costs the pairs near it.
 
 use super::feature::FeatureId;
-use std::collections::BTreeMap;
+use super::index::BoxIndex;
+use std::collections::{BTreeMap, BTreeSet};
+use std::sync::OnceLock;
 use vantage_geometry::{
     Segment, Vec2, distance_point_segment, segment_capsule_clearance, segments_intersect_properly,
 };
@@ -25,6 +29,31 @@ pub struct PairWalls {
     /// Uncrossed pairs (lower id first) with their segments.
     #[serde(with = "crate::serde_pairs")]
     open: BTreeMap<(FeatureId, FeatureId), Segment>,
+    /// The open pairs by place and by feature (derived data, rebuilt on first use after
+    /// loading).
+    #[serde(skip)]
+    index: OnceLock<PairIndex>,
+}
+
+/// The open pairs by place, and each feature's partners.
+#[derive(Debug, Clone, Default)]
+struct PairIndex {
+    boxes: BoxIndex<(FeatureId, FeatureId)>,
+    partners: BTreeMap<FeatureId, BTreeSet<FeatureId>>,
+}
+
+impl PairIndex {
+    fn build(open: &BTreeMap<(FeatureId, FeatureId), Segment>) -> Self {
+        let mut partners: BTreeMap<FeatureId, BTreeSet<FeatureId>> = BTreeMap::new();
+        for &(a, b) in open.keys() {
+            partners.entry(a).or_default().insert(b);
+            partners.entry(b).or_default().insert(a);
+        }
+        Self {
+            boxes: BoxIndex::bulk(open.iter().map(|(&k, &s)| (k, s, 0.0))),
+            partners,
+        }
+    }
 }
 
 impl PairWalls {
@@ -32,35 +61,64 @@ impl PairWalls {
     pub fn new(max_length_m: f64) -> Self {
         Self {
             max_length_m,
-            open: BTreeMap::new(),
+            ..Default::default()
         }
     }
 
-    /// Adds the pairs of a new feature with every earlier one, minus those already crossed by
-    /// `sights` (from, to-feature position, feature id) or by `bodies`.
+    /// The longest pair tracked, metres.
+    pub fn max_length_m(&self) -> f64 {
+        self.max_length_m
+    }
+
+    fn index_mut(&mut self) -> &mut PairIndex {
+        if self.index.get().is_none() {
+            self.index = PairIndex::build(&self.open).into();
+        }
+        self.index
+            .get_mut()
+            .unwrap_or_else(|| unreachable!("the index was just built"))
+    }
+
+    fn index(&self) -> &PairIndex {
+        self.index.get_or_init(|| PairIndex::build(&self.open))
+    }
+
+    fn insert(&mut self, key: (FeatureId, FeatureId), seg: Segment) {
+        let index = self.index_mut();
+        index.boxes.set(key, &seg, 0.0);
+        index.partners.entry(key.0).or_default().insert(key.1);
+        index.partners.entry(key.1).or_default().insert(key.0);
+        self.open.insert(key, seg);
+    }
+
+    fn remove(&mut self, key: (FeatureId, FeatureId)) {
+        let index = self.index_mut();
+        index.boxes.remove(key);
+        for (x, y) in [key, (key.1, key.0)] {
+            if let Some(p) = index.partners.get_mut(&x) {
+                p.remove(&y);
+            }
+        }
+        self.open.remove(&key);
+    }
+
+    /// Adds the pairs of a new feature with the features `others` (every feature within
+    /// `max_length_m` of it, at least), minus those `crossed(pair, other)` says a line of sight
+    /// or the robot's body has already crossed.
     pub fn add_feature(
         &mut self,
         id: FeatureId,
         at: Vec2,
         others: &[(FeatureId, Vec2)],
-        sights: &[(Vec2, Vec2, FeatureId, f64)],
-        bodies: &[(Segment, f64)],
+        crossed: impl Fn(&Segment, FeatureId) -> bool,
     ) {
         for &(o, p) in others {
             if o == id || (p - at).length() > self.max_length_m || (p - at).length() < 1e-6 {
                 continue;
             }
             let seg = Segment::new(at, p);
-            let crossed = sights.iter().any(|(f, t, fid, margin)| {
-                *fid != id
-                    && *fid != o
-                    && segments_intersect_properly(&Segment::new(*f, *t), &seg, *margin)
-            }) || bodies
-                .iter()
-                .any(|(b, r)| segment_capsule_clearance(b, &seg) < *r);
-            if !crossed {
-                self.open
-                    .insert(if id < o { (id, o) } else { (o, id) }, seg);
+            if !crossed(&seg, o) {
+                self.insert(if id < o { (id, o) } else { (o, id) }, seg);
             }
         }
     }
@@ -69,20 +127,47 @@ impl PairWalls {
     /// `margin_m` inside the ends of both.
     pub fn add_sight(&mut self, from: Vec2, to: Vec2, target: FeatureId, margin_m: f64) {
         let sight = Segment::new(from, to);
-        self.open.retain(|(a, b), seg| {
-            *a == target || *b == target || !segments_intersect_properly(&sight, seg, margin_m)
-        });
+        let crossed: Vec<_> = self
+            .index()
+            .boxes
+            .near(&sight, 0.0)
+            .into_iter()
+            .filter(|&(a, b)| {
+                a != target
+                    && b != target
+                    && segments_intersect_properly(&sight, &self.open[&(a, b)], margin_m)
+            })
+            .collect();
+        for key in crossed {
+            self.remove(key);
+        }
     }
 
     /// Removes the pairs the robot's body passed through.
     pub fn add_body(&mut self, path: &Segment, radius_m: f64) {
-        self.open
-            .retain(|_, seg| segment_capsule_clearance(path, seg) >= radius_m);
+        let crossed: Vec<_> = self
+            .index()
+            .boxes
+            .near(path, radius_m)
+            .into_iter()
+            .filter(|k| segment_capsule_clearance(path, &self.open[k]) < radius_m)
+            .collect();
+        for key in crossed {
+            self.remove(key);
+        }
     }
 
     /// Forgets every pair touching a feature (before re-adding it at a new position).
     pub fn remove_feature(&mut self, id: FeatureId) {
-        self.open.retain(|(a, b), _| *a != id && *b != id);
+        let partners: Vec<FeatureId> = self
+            .index()
+            .partners
+            .get(&id)
+            .map(|p| p.iter().copied().collect())
+            .unwrap_or_default();
+        for o in partners {
+            self.remove(if id < o { (id, o) } else { (o, id) });
+        }
     }
 
     /// True when a disc of `radius_m` moving from `from` to `to` keeps `radius_m` from every
@@ -99,15 +184,20 @@ impl PairWalls {
         let path = Segment::new(from, to);
         let lo = from.min(to) - Vec2::splat(radius_m);
         let hi = from.max(to) + Vec2::splat(radius_m);
-        self.open.values().all(|s| {
-            let (slo, shi) = (s.a.min(s.b), s.a.max(s.b));
-            shi.x < lo.x
-                || shi.y < lo.y
-                || slo.x > hi.x
-                || slo.y > hi.y
-                || segment_capsule_clearance(&path, s) >= radius_m
-                || moves_away(s, from, to, radius_m)
-        })
+        self.index()
+            .boxes
+            .near(&path, radius_m)
+            .into_iter()
+            .all(|k| {
+                let s = &self.open[&k];
+                let (slo, shi) = (s.a.min(s.b), s.a.max(s.b));
+                shi.x < lo.x
+                    || shi.y < lo.y
+                    || slo.x > hi.x
+                    || slo.y > hi.y
+                    || segment_capsule_clearance(&path, s) >= radius_m
+                    || moves_away(s, from, to, radius_m)
+            })
     }
 
     /// Number of pairs still uncrossed.
@@ -157,13 +247,12 @@ mod tests {
     fn a_pair_close_to_the_robot_blocks_moves_towards_it_only() {
         let mut p = PairWalls::new(10.0);
         let (a, b): (FeatureId, FeatureId) = (0, 1);
-        p.add_feature(a, Vec2::new(-2.0, 0.27), &[], &[], &[]);
+        p.add_feature(a, Vec2::new(-2.0, 0.27), &[], |_, _| false);
         p.add_feature(
             b,
             Vec2::new(2.0, 0.27),
             &[(a, Vec2::new(-2.0, 0.27))],
-            &[],
-            &[],
+            |_, _| false,
         );
         assert_eq!(p.len(), 1);
         let at = Vec2::ZERO;

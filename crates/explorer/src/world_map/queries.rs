@@ -3,7 +3,9 @@
 //! whether a point is visible from a position.
 
 use super::{ConstructionLine, FeatureId, WorldMap, edge_key};
-use vantage_geometry::{Segment, Vec2, segment_capsule_clearance, segments_intersect_properly};
+use vantage_geometry::{
+    Segment, Vec2, distance_point_segment, segment_capsule_clearance, segments_intersect_properly,
+};
 
 impl WorldMap {
     /// Every construction line (mesh edge) with its Co, in a deterministic order.
@@ -11,7 +13,7 @@ impl WorldMap {
         self.lines.iter().map(|(&(a, b), &co)| ConstructionLine {
             a,
             b,
-            segment: Segment::new(self.anchors[a as usize], self.anchors[b as usize]),
+            segment: self.pair_segment((a, b)),
             co,
         })
     }
@@ -28,7 +30,7 @@ impl WorldMap {
     }
 
     /// §4.2.1 plus the pair check: a straight move of a disc is safe when it passes no obstacle
-    /// line and keeps clear of every never-crossed feature pair (see [`pairs`]).
+    /// line and keeps clear of every never-crossed feature pair (see [`super::pairs`]).
     pub fn path_is_safe(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
         self.path_is_feasible(from, to, radius_m) && self.pairs.path_is_clear(from, to, radius_m)
     }
@@ -37,7 +39,7 @@ impl WorldMap {
     /// ignoring lines that end at feature `target` (the feature being looked at).
     pub fn is_visible(&self, from: Vec2, point: Vec2, target: Option<FeatureId>) -> bool {
         let sight = Segment::new(from, point);
-        self.obstacles().all(|l| {
+        self.obstacles_around(sight, 0.0).all(|l| {
             Some(l.a) == target
                 || Some(l.b) == target
                 || !segments_intersect_properly(&sight, &l.segment, self.config.crossing_margin_m)
@@ -48,7 +50,87 @@ impl WorldMap {
     /// passes no obstacle line (Co ≥ threshold) closer than the radius.
     pub fn path_is_feasible(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
         let path = Segment::new(from, to);
-        self.obstacles()
+        self.obstacles_around(path, radius_m)
             .all(|l| segment_capsule_clearance(&path, &l.segment) >= radius_m)
+    }
+
+    /// The obstacle lines within `radius_m` of `point`, in the order of [`Self::obstacles`].
+    pub fn obstacles_near(
+        &self,
+        point: Vec2,
+        radius_m: f64,
+    ) -> impl Iterator<Item = ConstructionLine> + '_ {
+        self.obstacles_around(Segment::new(point, point), radius_m)
+            .filter(move |l| distance_point_segment(point, &l.segment) <= radius_m)
+    }
+
+    /// The obstacle lines closer than `radius_m` to the straight path from `from` to `to`, in
+    /// the order of [`Self::obstacles`].
+    pub fn obstacles_near_path(
+        &self,
+        from: Vec2,
+        to: Vec2,
+        radius_m: f64,
+    ) -> impl Iterator<Item = ConstructionLine> + '_ {
+        let path = Segment::new(from, to);
+        self.obstacles_around(path, radius_m)
+            .filter(move |l| segment_capsule_clearance(&path, &l.segment) < radius_m)
+    }
+
+    /// The construction lines (any Co) that `segment` crosses at least `margin_m` inside the
+    /// ends of both, in the order of [`Self::lines`].
+    pub fn lines_crossing(
+        &self,
+        segment: Segment,
+        margin_m: f64,
+    ) -> impl Iterator<Item = ConstructionLine> + '_ {
+        self.index()
+            .lines
+            .near(&segment, 0.0)
+            .into_iter()
+            .map(|k| self.line(k))
+            .filter(move |l| segments_intersect_properly(&segment, &l.segment, margin_m))
+    }
+
+    /// The features whose anchors lie closer than `radius_m` to the straight path from `from`
+    /// to `to`, by id.
+    pub fn features_near_path(
+        &self,
+        from: Vec2,
+        to: Vec2,
+        radius_m: f64,
+    ) -> impl Iterator<Item = FeatureId> + '_ {
+        let path = Segment::new(from, to);
+        self.index()
+            .anchors
+            .near(&path, radius_m)
+            .into_iter()
+            .filter(move |&id| distance_point_segment(self.anchors[id as usize], &path) < radius_m)
+    }
+
+    /// The construction line of the mesh edge `key`.
+    fn line(&self, (a, b): (FeatureId, FeatureId)) -> ConstructionLine {
+        ConstructionLine {
+            a,
+            b,
+            segment: self.pair_segment((a, b)),
+            co: self.lines.get(&(a, b)).copied().unwrap_or(0.0),
+        }
+    }
+
+    /// The obstacle lines whose boxes meet the box of `segment` widened by `by` (a superset of
+    /// those any exact test within `by` can find), in the order of [`Self::obstacles`].
+    fn obstacles_around(
+        &self,
+        segment: Segment,
+        by: f64,
+    ) -> impl Iterator<Item = ConstructionLine> + '_ {
+        let t = self.config.obstacle_co;
+        self.index()
+            .lines
+            .near(&segment, by)
+            .into_iter()
+            .map(|k| self.line(k))
+            .filter(move |l| l.co >= t)
     }
 }

@@ -1,6 +1,7 @@
 //! How the cost grows with the map: one joint decision against the number of world features
-//! (50, 200, 1000, 5000), and the simulated sensor's visibility queries against the number of
-//! wall segments. Scenes are generated office plans (`vantage_sim::import::generate`).
+//! (50, 200, 1000, 5000), adding one view to that knowledge, and the simulated sensor's
+//! visibility queries against the number of wall segments. Scenes are generated office plans
+//! (`vantage_sim::import::generate`).
 //!
 //! World maps are built by feeding the corner observations of views from seeded random
 //! positions of the plan (clear of walls by the robot's radius) into the explorer's parts — the
@@ -10,6 +11,11 @@
 //! number of features. The decision is `ViewImprovement::decide` (joint measure) from the last
 //! view's pose, on a clone of the state and of a strategy that has already decided once there
 //! (so its view memory is current, as during a run).
+//!
+//! Adding a view is timed in two parts, as `Explorer::observe` and `Explorer::apply_odometry`
+//! do them from one more seeded random position: the robot's body, the free space and the world
+//! map; and bringing a current view memory up to date with the new view (the sensor's own work
+//! is done before timing).
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use rand::{Rng, SeedableRng};
@@ -20,6 +26,7 @@ use vantage_explorer::exploration::{
 };
 use vantage_explorer::free_space::FreeSpace;
 use vantage_explorer::region::Region;
+use vantage_explorer::view_memory::{ViewMemory, ViewMemoryConfig};
 use vantage_explorer::world_map::{FeatureObservation, WorldMap};
 use vantage_geometry::{Pose, Vec2};
 use vantage_sim::Scene;
@@ -76,43 +83,63 @@ fn state_with(features: usize) -> (Scene, State) {
         1,
     );
     let mut rng = ChaCha8Rng::seed_from_u64(features as u64);
-    let sigma2 = config.observation_sigma_m.powi(2);
-    let radius = config.robot.radius_m;
     for _ in 0..20_000 {
         if state.map.features().len() >= features {
             break;
         }
-        let robot = random_pose(&scene, &mut rng, radius + 0.05);
-        state
-            .map
-            .add_body_path(robot.position, robot.position, radius * BODY_FRACTION);
-        state
-            .free
-            .add_disc_path(robot.position, robot.position, radius);
-        state.path.push(robot);
-        let camera = config.robot.camera_pose(&robot);
-        let in_world: Vec<Vec2> = sensor
-            .observe(&scene, &camera)
-            .iter()
-            .map(|c| camera.transform_point(c.point_in_camera()))
-            .collect();
-        state.free.add_view(camera.position, &in_world);
-        let obs: Vec<FeatureObservation> = in_world
-            .into_iter()
-            .filter(|p| state.region.accepts_feature(*p))
-            .map(|position| FeatureObservation {
-                position,
-                covariance: [[sigma2, 0.0], [0.0, sigma2]],
-                confidence: None,
-            })
-            .collect();
-        state.views.push(camera);
-        state
-            .map
-            .integrate(camera, config.robot.fov_rad, config.robot.range_m, &obs)
-            .expect("finite observations");
+        let (robot, corners) = next_view(&scene, &state, &mut sensor, &mut rng);
+        add_view(&mut state, robot, &corners);
     }
     (scene, state)
+}
+
+/// A seeded random robot pose clear of walls, and the corners (in the world) its camera sees.
+fn next_view(
+    scene: &Scene,
+    state: &State,
+    sensor: &mut CornerSensor,
+    rng: &mut ChaCha8Rng,
+) -> (Pose, Vec<Vec2>) {
+    let robot = random_pose(scene, rng, state.config.robot.radius_m + 0.05);
+    let camera = state.config.robot.camera_pose(&robot);
+    let corners = sensor
+        .observe(scene, &camera)
+        .iter()
+        .map(|c| camera.transform_point(c.point_in_camera()))
+        .collect();
+    (robot, corners)
+}
+
+/// The explorer's work for one view from `robot` that saw `in_world`: the body at the robot's
+/// position, the free space and the world map.
+fn add_view(state: &mut State, robot: Pose, in_world: &[Vec2]) {
+    let config = state.config;
+    let sigma2 = config.observation_sigma_m.powi(2);
+    let radius = config.robot.radius_m;
+    state
+        .map
+        .add_body_path(robot.position, robot.position, radius * BODY_FRACTION);
+    state
+        .free
+        .add_disc_path(robot.position, robot.position, radius);
+    state.path.push(robot);
+    let camera = config.robot.camera_pose(&robot);
+    state.free.add_view(camera.position, in_world);
+    let obs: Vec<FeatureObservation> = in_world
+        .iter()
+        .copied()
+        .filter(|p| state.region.accepts_feature(*p))
+        .map(|position| FeatureObservation {
+            position,
+            covariance: [[sigma2, 0.0], [0.0, sigma2]],
+            confidence: None,
+        })
+        .collect();
+    state.views.push(camera);
+    state
+        .map
+        .integrate(camera, config.robot.fov_rad, config.robot.range_m, &obs)
+        .expect("finite observations");
 }
 
 fn decide(state: &State, strategy: &mut ViewImprovement) -> f64 {
@@ -168,13 +195,46 @@ fn scaling(c: &mut Criterion) {
                 BatchSize::LargeInput,
             )
         });
-        scenes.push((n, scene));
+        scenes.push((n, scene, state));
+    }
+    group.finish();
+
+    let mut group = c.benchmark_group("adding one view vs world features");
+    group.sample_size(10);
+    for (n, scene, state) in &scenes {
+        let config = state.config;
+        let mut sensor = CornerSensor::new(
+            config.robot.fov_rad,
+            config.robot.range_m,
+            CornerNoise::default(),
+            2,
+        );
+        let mut rng = ChaCha8Rng::seed_from_u64(*n as u64 + 1);
+        let (robot, corners) = next_view(scene, state, &mut sensor, &mut rng);
+        group.bench_function(BenchmarkId::new("world map and free space", n), |b| {
+            b.iter_batched(
+                || state.clone(),
+                |mut s| add_view(&mut s, robot, &corners),
+                BatchSize::LargeInput,
+            )
+        });
+        let mut memory = ViewMemory::new(ViewMemoryConfig::default(), &state.region);
+        memory.update(&state.region, &state.map, &state.views, &config.robot);
+        let mut after = state.clone();
+        add_view(&mut after, robot, &corners);
+        group.bench_function(BenchmarkId::new("view memory", n), |b| {
+            b.iter_batched(
+                || memory.clone(),
+                |mut m| m.update(&after.region, &after.map, &after.views, &config.robot),
+                BatchSize::LargeInput,
+            )
+        });
     }
     group.finish();
 
     let mut group = c.benchmark_group("sensor visibility vs wall segments");
     group.sample_size(10);
-    for (n, scene) in &scenes {
+    for (n, scene, _) in &scenes {
         let mut rng = ChaCha8Rng::seed_from_u64(3);
         let poses: Vec<Pose> = (0..64).map(|_| random_pose(scene, &mut rng, 0.3)).collect();
         let segments = scene.segments().len();

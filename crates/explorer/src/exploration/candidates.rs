@@ -132,7 +132,20 @@ pub fn generate(
 ) -> Vec<Candidate> {
     let robot_cfg = &ctx.config.robot;
     let bin_m = memory.config().obstacle_bin_m;
-    let lines: Vec<ConstructionLine> = ctx.map.obstacles().collect();
+    // A line farther than this from the robot has no bin within range of any candidate's
+    // camera (the camera lies within the longest move plus its offset of the robot), so it
+    // gives no candidate: only the obstacles near the robot are tried.
+    let sight_reach_m = config.moves_m.iter().copied().fold(0.0, f64::max)
+        + robot_cfg.camera_in_robot().length()
+        + robot_cfg.range_m
+        + 1e-6;
+    let lines: Vec<ConstructionLine> = if sight_reach_m.is_finite() {
+        ctx.map
+            .obstacles_near(ctx.robot.position, sight_reach_m)
+            .collect()
+    } else {
+        ctx.map.obstacles().collect()
+    };
     // Eq 4.4 sums over the views within D of a candidate's camera, and every candidate's
     // camera lies within the longest move plus the camera's offset of the robot: the views
     // farther than that plus D from the robot never count. They are dropped once per

@@ -48,12 +48,9 @@ impl WorldMap {
         Segment::new(self.anchors[a as usize], self.anchors[b as usize])
     }
 
-    /// Fills the cache of what crosses `key`, if it has none: the sight lines (ascending) and
-    /// body paths near the pair (from the spatial index) that pass the exact tests.
-    fn ensure_evidence(&mut self, key: (FeatureId, FeatureId)) {
-        if self.crossings.contains_key(&key) {
-            return;
-        }
+    /// Fills the cache of what crosses `key`: the sight lines (ascending) and body paths near
+    /// the pair (from the spatial index) that pass the exact tests.
+    fn add_evidence(&mut self, key: (FeatureId, FeatureId)) {
         let line = self.pair_segment(key);
         let index = self.index();
         let sights: Vec<u32> = index
@@ -75,8 +72,13 @@ impl WorldMap {
     /// 0 for a line the robot's own body has been through (see [`WorldMap::add_body_path`]).
     fn co_of(&mut self, a: FeatureId, b: FeatureId) -> f64 {
         let key = edge_key(a, b);
-        self.ensure_evidence(key);
-        let evidence = &self.crossings[&key];
+        let evidence = match self.crossings.get(&key) {
+            Some(e) => e,
+            None => {
+                self.add_evidence(key);
+                &self.crossings[&key]
+            }
+        };
         if evidence.body {
             return 0.0;
         }

@@ -124,7 +124,20 @@ pub fn generate(
 ) -> Vec<Candidate> {
     let robot_cfg = &ctx.config.robot;
     let bin_m = memory.config().obstacle_bin_m;
-    let lines: Vec<ConstructionLine> = ctx.map.obstacles().collect();
+    // A line farther than this from the robot has no bin within range of any candidate's
+    // camera (the camera lies within the longest move plus its offset of the robot), so it
+    // gives no candidate: only the obstacles near the robot are tried.
+    let sight_reach_m = config.moves_m.iter().copied().fold(0.0, f64::max)
+        + robot_cfg.camera_in_robot().length()
+        + robot_cfg.range_m
+        + 1e-6;
+    let lines: Vec<ConstructionLine> = if sight_reach_m.is_finite() {
+        ctx.map
+            .obstacles_near(ctx.robot.position, sight_reach_m)
+            .collect()
+    } else {
+        ctx.map.obstacles().collect()
+    };
     // Eq 4.4 sums over the views within D of a candidate's camera, and every candidate's
     // camera lies within the longest move plus the camera's offset of the robot: the views
     // farther than that plus D from the robot never count. They are dropped once per
@@ -139,19 +152,6 @@ pub fn generate(
             .iter()
             .filter(|v| (v.position - ctx.robot.position).length() < reach_m),
     );
-    // A candidate's camera lies within the longest move plus the camera's offset of the
-    // robot, and sees no bin beyond its range: lines farther than that have no candidate.
-    let sight_reach_m = config.moves_m.iter().copied().fold(0.0, f64::max)
-        + robot_cfg.camera_in_robot().length()
-        + robot_cfg.range_m
-        + 1e-6;
-    let lines: Vec<ConstructionLine> = lines
-        .into_iter()
-        .filter(|l| {
-            vantage_geometry::distance_point_segment(ctx.robot.position, &l.segment)
-                <= sight_reach_m
-        })
-        .collect();
     let per_line = |line: &ConstructionLine| -> Vec<Candidate> {
         let mut out = Vec::new();
         let centres = bin_centres(line, bin_m);

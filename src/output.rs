@@ -4,13 +4,23 @@
 use anyhow::{Context, Result};
 use std::path::Path;
 
+/// A file name next to `path` used to write it atomically: write there, then rename.
+pub fn temporary_sibling(path: &Path) -> std::path::PathBuf {
+    let mut name = path
+        .file_name()
+        .map(|n| n.to_os_string())
+        .unwrap_or_default();
+    name.push(".partial");
+    path.with_file_name(name)
+}
+
 /// Writes `bytes` to `path` atomically (temporary file in the same directory, then rename).
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)
             .with_context(|| format!("cannot create directory {}", dir.display()))?;
     }
-    let tmp = crate::plot::temporary_sibling(path);
+    let tmp = temporary_sibling(path);
     {
         use std::io::Write;
         let mut file = std::fs::File::create(&tmp)

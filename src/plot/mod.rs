@@ -9,8 +9,6 @@ pub mod scene;
 pub mod style;
 pub mod vision;
 
-use std::path::Path;
-
 /// The font family name every chart uses; registered once from embedded bytes.
 pub const FONT: &str = "sans-serif";
 
@@ -25,14 +23,4 @@ pub fn ensure_font() {
             epaint_default_fonts::UBUNTU_LIGHT,
         );
     });
-}
-
-/// A file name next to `path` used to write it atomically: write there, then rename.
-pub fn temporary_sibling(path: &Path) -> std::path::PathBuf {
-    let mut name = path
-        .file_name()
-        .map(|n| n.to_os_string())
-        .unwrap_or_default();
-    name.push(".partial");
-    path.with_file_name(name)
 }

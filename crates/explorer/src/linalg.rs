@@ -124,6 +124,28 @@ pub fn solve3(m: &Mat3, b: [f64; 3]) -> Option<[f64; 3]> {
     x.is_finite().then_some(x.to_array())
 }
 
+/// Raises every eigenvalue of a symmetric covariance to at least `floor` (m²).
+pub fn floor_covariance(m: &Covariance, floor: f64) -> Covariance {
+    let (l1, l2) = eigenvalues2(m);
+    if l2 >= floor {
+        return *m;
+    }
+    // Eigenvector of l1 (or the x axis for an isotropic matrix).
+    let v = if m[0][1].abs() > 1e-30 {
+        Vec2::new(l1 - m[1][1], m[0][1]).normalize()
+    } else if m[0][0] >= m[1][1] {
+        Vec2::X
+    } else {
+        Vec2::Y
+    };
+    let (a, b) = (l1.max(floor), l2.max(floor));
+    let w = v.perp();
+    [
+        [a * v.x * v.x + b * w.x * w.x, a * v.x * v.y + b * w.x * w.y],
+        [a * v.x * v.y + b * w.x * w.y, a * v.y * v.y + b * w.y * w.y],
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

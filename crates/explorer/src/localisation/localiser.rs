@@ -21,8 +21,8 @@ use super::matching::{compatible_matches, match_indices};
 use super::odometry::OdometryModel;
 use super::robust_fit::{MatchGate, hypothesis_fit};
 use super::update::{CornerMatch, map_update};
+use crate::linalg::floor_covariance;
 use crate::robot::{Move, PoseUncertainty};
-use crate::vision::features::floor_covariance;
 use crate::world_map::{Covariance, FeatureId, WorldMap};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -211,7 +211,7 @@ pub fn observation_covariance(
 #[cfg(test)]
 mod tests {
     use crate::linalg::eigenvalues2;
-    use crate::vision::features::floor_covariance;
+    use crate::linalg::floor_covariance;
 
     #[test]
     fn an_anchor_floor_lifts_only_the_smallest_variance() {

@@ -7,10 +7,10 @@
 //! over the area cells visible from the candidate X. As for Io (docs/design.md, E3): magnitudes,
 //! the empty product is 1 (a cell never seen is worth most), and since an area cell has no
 //! normal we compare the directions of the viewlines themselves: |angle(w_X, w_p)| / π.
-//! A product stops once it is negligible ([`super::NEGLIGIBLE_PRODUCT`]).
+//! A product stops once it is negligible ([`NEGLIGIBLE_PRODUCT`](crate::view_memory::view_product::NEGLIGIBLE_PRODUCT)).
 
-use super::{angle_difference_factor, product_of_factors};
 use crate::view_memory::AreaHistogram;
+use crate::view_memory::view_product::{angle_difference_factor, product_of_factors};
 use vantage_geometry::Vec2;
 
 /// Eq 4.3 with the E3 reading, for the cells `visible` from a camera at `camera`.

@@ -11,10 +11,10 @@
 //! |ξ_X − ξ_p| / π ∈ [0, 1]; and the empty product — a bin never seen — is 1, so an unseen
 //! bin is worth most. Io therefore counts, roughly, the bins X would see for the first time,
 //! plus a little for bins it would see from a new angle. A product stops once it is negligible
-//! ([`super::NEGLIGIBLE_PRODUCT`]).
+//! ([`NEGLIGIBLE_PRODUCT`](crate::view_memory::view_product::NEGLIGIBLE_PRODUCT)).
 
-use super::{angle_difference_factor, product_of_factors};
 use crate::view_memory::ObstacleHistogram;
+use crate::view_memory::view_product::{angle_difference_factor, product_of_factors};
 
 /// Eq 4.2 with the E3 reading, for the bins `visible` from the candidate (bin index, ξ_X).
 pub fn obstacle_view_improvement(histogram: &ObstacleHistogram, visible: &[(usize, f64)]) -> f64 {

@@ -26,10 +26,10 @@ pub struct AreaHistogram {
 }
 
 /// True when the product of eq 4.3 over `directions` is below
-/// [`NEGLIGIBLE_PRODUCT`](crate::measures::NEGLIGIBLE_PRODUCT) for every viewline direction a
+/// [`NEGLIGIBLE_PRODUCT`](super::view_product::NEGLIGIBLE_PRODUCT) for every viewline direction a
 /// candidate could have.
 ///
-/// Then [`product_of_factors`](crate::measures::product_of_factors), which multiplies the
+/// Then [`product_of_factors`](super::view_product::product_of_factors), which multiplies the
 /// stored directions in order and stops below the cut, never reads past them: directions
 /// recorded later change no decision, and need not be stored. Without this the histogram
 /// grows with every view (6 kB a view on `complex`, 82 MB over 10,000 moves).
@@ -39,7 +39,7 @@ pub struct AreaHistogram {
 /// arc holds `d`'s opposite direction; the product of these maxima must be below the cut on
 /// every arc.
 pub fn saturated(directions: &[f32]) -> bool {
-    use crate::measures::{NEGLIGIBLE_PRODUCT, angle_difference_factor};
+    use super::view_product::{NEGLIGIBLE_PRODUCT, angle_difference_factor};
     use std::f64::consts::PI;
     const ARCS: usize = 360;
     let step = 2.0 * PI / ARCS as f64;
@@ -296,7 +296,9 @@ impl AreaHistogram {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::measures::{NEGLIGIBLE_PRODUCT, angle_difference_factor, product_of_factors};
+    use crate::view_memory::view_product::{
+        NEGLIGIBLE_PRODUCT, angle_difference_factor, product_of_factors,
+    };
     use proptest::prelude::*;
 
     #[test]

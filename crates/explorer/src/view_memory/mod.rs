@@ -14,6 +14,7 @@
 pub mod area_histogram;
 pub mod obstacle_histogram;
 pub mod occlusion;
+pub mod view_product;
 
 pub use area_histogram::AreaHistogram;
 pub use obstacle_histogram::{ObstacleHistogram, Side};

@@ -22,7 +22,7 @@
 //! a uniform cell (`cell²/12`) so it never collapses below the grid's resolution.
 
 use crate::geometry::Vec2;
-use crate::linalg::{Covariance, add2, det2, eigenvalues2, inverse2, quadratic_form2};
+use crate::linalg::{Covariance, add2, det2, inverse2, quadratic_form2};
 use serde::{Deserialize, Serialize};
 
 /// A feature of the vision map (Ch 2): its position, covariance and confidence Cf, which the
@@ -67,28 +67,6 @@ pub fn bhattacharyya_distance(
     mahalanobis / 8.0 + 0.5 * (det2(&avg) / (da * db).sqrt()).ln()
 }
 
-/// Raises every eigenvalue of a symmetric covariance to at least `floor` (m²).
-pub fn floor_covariance(m: &Covariance, floor: f64) -> Covariance {
-    let (l1, l2) = eigenvalues2(m);
-    if l2 >= floor {
-        return *m;
-    }
-    // Eigenvector of l1 (or the x axis for an isotropic matrix).
-    let v = if m[0][1].abs() > 1e-30 {
-        Vec2::new(l1 - m[1][1], m[0][1]).normalize()
-    } else if m[0][0] >= m[1][1] {
-        Vec2::X
-    } else {
-        Vec2::Y
-    };
-    let (a, b) = (l1.max(floor), l2.max(floor));
-    let w = v.perp();
-    [
-        [a * v.x * v.x + b * w.x * w.x, a * v.x * v.y + b * w.x * w.y],
-        [a * v.x * v.y + b * w.x * w.y, a * v.y * v.y + b * w.y * w.y],
-    ]
-}
-
 /// The area of the 2.5σ error ellipse, m² (Fig 2.10): `π · 2.5² · √|Σ|`.
 pub fn ellipse_area_m2(cov: &Covariance, sigmas: f64) -> f64 {
     std::f64::consts::PI * sigmas * sigmas * det2(cov).max(0.0).sqrt()
@@ -97,6 +75,7 @@ pub fn ellipse_area_m2(cov: &Covariance, sigmas: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::linalg::{eigenvalues2, floor_covariance};
     use proptest::prelude::*;
 
     #[test]

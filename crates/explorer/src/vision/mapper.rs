@@ -63,9 +63,10 @@ use super::accumulator::{Accumulator, AccumulatorConfig, ViewCone, feature_confi
 use super::backprojection::{BackProjectedLine, LineErrorModel, match_confidence};
 use super::camera::{CameraIntrinsics, project};
 use super::edges::{EdgeConfig, ImageEdge, ScanLines, detect_vertical_edges};
-use super::features::{MappedFeature, bhattacharyya_distance, floor_covariance};
+use super::features::{MappedFeature, bhattacharyya_distance};
 use super::pose_estimation::{PoseEstimate, PoseEstimationConfig, estimate_pose, match_features};
 use crate::geometry::{Pose, Vec2, wrap_angle};
+use crate::linalg::floor_covariance;
 use crate::linalg::fuse_gaussians;
 use crate::localisation::OdometryModel;
 use serde::{Deserialize, Serialize};

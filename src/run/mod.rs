@@ -14,115 +14,26 @@
 pub mod checkpoint;
 pub mod moves_csv;
 pub mod replay;
+pub mod settings;
 pub mod summary;
+pub mod timing;
 
+pub use settings::{RunSettings, RunSpec, data_sheet};
 pub use summary::{MoveRecord, Summary};
+pub use timing::{TIMING_BUCKETS, Timing, TimingBucket};
 
 use anyhow::{Result, anyhow};
 use serde::{Deserialize, Serialize};
-use vantage_explorer::exploration::{
-    DataSheet, Decision, Explorer, ExplorerConfig, SensorKind, Strategy, Termination,
-};
-use vantage_explorer::localisation::OdometryModel;
+use vantage_explorer::exploration::{Decision, Explorer, Strategy, Termination};
 use vantage_explorer::region::Region;
 use vantage_explorer::robot_io::{FrontEnd, Motion, look};
 use vantage_explorer::vision::VisionFrontEnd;
 use vantage_geometry::Pose;
-use vantage_scene::Scene;
 use vantage_sim::metrics::obstacles::observable_walls;
-use vantage_sim::metrics::{CoverageConfig, CoverageGrid, score_obstacles};
+use vantage_sim::metrics::{CoverageGrid, score_obstacles};
 use vantage_sim::robot::SimRobot;
 use vantage_sim::robot_io::{SimCamera, SimRobotIo};
-use vantage_sim::sensor::{CornerNoise, CornerSensor, FrameCamera};
-
-/// Everything that defines a run. Same spec and seed, same outputs.
-#[derive(Debug, Clone)]
-pub struct RunSpec {
-    /// Ground truth.
-    pub scene: Scene,
-    /// Everything else (what a checkpoint stores to rebuild the spec).
-    pub settings: RunSettings,
-}
-
-impl RunSpec {
-    /// A noise-free run of `scene` with default settings.
-    pub fn new(scene: Scene) -> Self {
-        Self {
-            scene,
-            settings: RunSettings::default(),
-        }
-    }
-}
-
-/// A run's settings besides its scene.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct RunSettings {
-    /// The explorer's settings.
-    pub explorer: ExplorerConfig,
-    /// Seed of every random choice in the simulator (sensor and odometry noise).
-    pub seed: u64,
-    /// Corner-sensor noise.
-    pub corner_noise: CornerNoise,
-    /// The simulated robot's odometry: the model its errors are drawn from.
-    pub odometry_noise: OdometryModel,
-    /// Stop after this many moves after the initial scan.
-    pub max_moves: Option<usize>,
-    /// Stop once this distance has been driven, metres.
-    pub max_distance_m: Option<f64>,
-    /// Coverage grid settings.
-    pub coverage: CoverageConfig,
-    /// Tolerance for a mapped feature to stand for a true wall end, metres.
-    pub obstacle_tolerance_m: f64,
-    /// Images and the Chapter 2 pipeline instead of the corner look-up table.
-    pub vision: bool,
-    /// Record the world map's changes view by view for `replay.json` / `report.html`.
-    pub record_replay: bool,
-}
-
-impl Default for RunSettings {
-    /// Noise-free, unbounded, corner sensor, no replay.
-    fn default() -> Self {
-        Self {
-            explorer: ExplorerConfig::default(),
-            seed: 1,
-            corner_noise: CornerNoise::default(),
-            odometry_noise: OdometryModel::default(),
-            max_moves: None,
-            max_distance_m: None,
-            coverage: CoverageConfig::default(),
-            obstacle_tolerance_m: 0.15,
-            vision: false,
-            record_replay: false,
-        }
-    }
-}
-
-/// The robot's data sheet as the simulator knows it: the sensor, its corner noise and its
-/// odometry noise, stated to the explorer as beliefs
-/// ([`ExplorerConfig::apply_data_sheet`] turns them into settings).
-pub fn data_sheet(vision: bool, corner: &CornerNoise, odometry: &OdometryModel) -> DataSheet {
-    DataSheet {
-        sensor: if vision {
-            SensorKind::Vision
-        } else {
-            SensorKind::Corners
-        },
-        corner_bearing_sigma_rad: corner.bearing_sigma_rad,
-        corner_range_sigma_m: corner.range_sigma_m,
-        odometry: *odometry,
-    }
-}
-
-impl RunSettings {
-    /// Tells the explorer what the simulated robot is ([`data_sheet`]): its settings are
-    /// made to fit the sensor and the noise of this run. Call it after choosing the sensor
-    /// and noise, and before any explicit override of the explorer's settings.
-    pub fn tell_explorer_the_robot(&mut self) {
-        let sheet = data_sheet(self.vision, &self.corner_noise, &self.odometry_noise);
-        self.explorer.apply_data_sheet(&sheet);
-    }
-}
+use vantage_sim::sensor::{CornerSensor, FrameCamera};
 
 /// What a run produced.
 #[derive(Debug, Clone)]
@@ -144,74 +55,6 @@ pub struct RunResult {
     /// The world map's changes view by view (step 0 the initial view), when
     /// [`RunSpec::record_replay`] is set.
     pub replay: Option<Vec<replay::ReplayStep>>,
-}
-
-/// `timing.json`: how long decisions took, milliseconds.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct Timing {
-    /// Decisions timed (strategy moves, plus the final one that stopped the run).
-    pub decisions: usize,
-    /// Median decision time.
-    pub planning_ms_median: f64,
-    /// 99th percentile decision time.
-    pub planning_ms_p99: f64,
-    /// Longest decision.
-    pub planning_ms_max: f64,
-    /// Decision times by move bucket, in run order (at most [`TIMING_BUCKETS`] buckets of
-    /// equal size): whether decisions slow down over a long run.
-    pub buckets: Vec<TimingBucket>,
-}
-
-/// Most buckets in [`Timing::buckets`].
-pub const TIMING_BUCKETS: usize = 20;
-
-/// Decision times of a run of consecutive moves, milliseconds.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
-pub struct TimingBucket {
-    /// First move of the bucket (0 = the first move after the initial scan).
-    pub first_move: usize,
-    /// Moves in the bucket.
-    pub moves: usize,
-    /// Mean decision time.
-    pub mean_ms: f64,
-    /// Median decision time.
-    pub median_ms: f64,
-    /// Longest decision.
-    pub max_ms: f64,
-}
-
-impl Timing {
-    fn from_samples(samples: &[f64]) -> Self {
-        let sorted = |s: &[f64]| {
-            let mut v = s.to_vec();
-            v.sort_by(f64::total_cmp);
-            v
-        };
-        let q = |v: &[f64], p: f64| crate::stats::quantile_of_sorted(v, p).unwrap_or(0.0);
-        let v = sorted(samples);
-        let size = samples.len().div_ceil(TIMING_BUCKETS).max(1);
-        let buckets = samples
-            .chunks(size)
-            .enumerate()
-            .map(|(i, chunk)| {
-                let c = sorted(chunk);
-                TimingBucket {
-                    first_move: i * size,
-                    moves: c.len(),
-                    mean_ms: c.iter().sum::<f64>() / c.len() as f64,
-                    median_ms: q(&c, 0.5),
-                    max_ms: q(&c, 1.0),
-                }
-            })
-            .collect();
-        Self {
-            decisions: v.len(),
-            planning_ms_median: q(&v, 0.5),
-            planning_ms_p99: q(&v, 0.99),
-            planning_ms_max: q(&v, 1.0),
-            buckets,
-        }
-    }
 }
 
 /// A hard ceiling on moves when the caller gives none, so that no strategy can loop forever.

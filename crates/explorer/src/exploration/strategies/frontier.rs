@@ -67,12 +67,13 @@
 //! [`Termination::Converged`] when no frontier is left (explore_lite: "all frontiers
 //! traversed/tried out").
 
+use super::occupancy_grid::{CellState, OccupancyGrid};
 use crate::exploration::Termination;
 use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::robot::Move;
 use crate::view_memory::{AreaHistogram, ViewMemory};
-use vantage_geometry::{Grid, Segment, Vec2, distance_point_segment};
+use vantage_geometry::Vec2;
 
 /// Frontiers shorter than this are ignored, metres (explore_lite `min_frontier_size` 0.75).
 pub const MIN_FRONTIER_SIZE_M: f64 = 0.75;
@@ -87,8 +88,6 @@ pub const LOOK_STEPS: usize = 8;
 pub const PATIENCE: usize = 3;
 /// Shortening of the remaining path that counts as progress, metres.
 const PROGRESS_M: f64 = 0.05;
-/// A cell within this share of a cell size of an obstacle line is occupied.
-const OCCUPIED_BAND_CELLS: f64 = 0.75;
 /// Straight segments longer than this are not tried (bounds the safety checks), metres.
 const MAX_SEGMENT_M: f64 = 5.0;
 
@@ -112,96 +111,6 @@ impl FrontierCost {
         potential_scale: 3.0,
         gain_scale: 1.0,
     };
-}
-
-/// State of one occupancy cell.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum CellState {
-    /// Outside the region.
-    Outside,
-    /// Not seen yet.
-    Unknown,
-    /// Seen (or certified free) and not on an obstacle line.
-    Free,
-    /// On an obstacle line.
-    Occupied,
-}
-
-/// The occupancy grid over the area histogram's cells.
-#[derive(Debug, Clone)]
-pub struct OccupancyGrid {
-    /// The layout: the area histogram's.
-    pub grid: Grid,
-    /// Per cell, row-major.
-    pub cells: Vec<CellState>,
-}
-
-impl OccupancyGrid {
-    /// Builds the grid from the view memory, the world map's obstacles and the free-space
-    /// certificate.
-    pub fn build(ctx: &StrategyContext<'_>, area: &AreaHistogram) -> Self {
-        let grid = *area.grid();
-        let obstacles: Vec<Segment> = ctx.map.obstacles().map(|l| l.segment).collect();
-        let band = OCCUPIED_BAND_CELLS * area.cell_m();
-        let cells = (0..grid.len())
-            .map(|i| {
-                let c = area.centre(i);
-                if area.cell_of(c) != Some(i) {
-                    CellState::Outside
-                } else if !(area.is_seen(i) || ctx.free.is_free(c)) {
-                    CellState::Unknown
-                } else if obstacles
-                    .iter()
-                    .any(|s| distance_point_segment(c, s) < band)
-                {
-                    CellState::Occupied
-                } else {
-                    CellState::Free
-                }
-            })
-            .collect();
-        Self { grid, cells }
-    }
-
-    /// The 8 (or 4) neighbours of cell `i` inside the grid.
-    pub fn neighbours(&self, i: usize, diagonal: bool) -> impl Iterator<Item = usize> + '_ {
-        self.grid.neighbours(i, diagonal)
-    }
-
-    /// Frontier cells (known cells, free or on an obstacle line, with an unknown 4-neighbour)
-    /// grouped into frontiers (8-connected), each in index order, the groups
-    /// ordered by their first cell.
-    pub fn frontiers(&self) -> Vec<Vec<usize>> {
-        let is_frontier = |i: usize| {
-            matches!(self.cells[i], CellState::Free | CellState::Occupied)
-                && self
-                    .neighbours(i, false)
-                    .any(|j| self.cells[j] == CellState::Unknown)
-        };
-        let mut done = vec![false; self.cells.len()];
-        let mut groups = Vec::new();
-        for start in 0..self.cells.len() {
-            if done[start] || !is_frontier(start) {
-                continue;
-            }
-            done[start] = true;
-            let mut group = vec![start];
-            let mut k = 0;
-            while k < group.len() {
-                let i = group[k];
-                k += 1;
-                for j in self.neighbours(i, true) {
-                    if !done[j] && is_frontier(j) {
-                        done[j] = true;
-                        group.push(j);
-                    }
-                }
-            }
-            group.sort_unstable();
-            groups.push(group);
-        }
-        groups
-    }
 }
 
 /// A frontier with its goal, as ranked.
@@ -522,52 +431,5 @@ impl FrontierStrategy {
             });
         }
         Err(Termination::Converged)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn grid(rows: &[&str]) -> OccupancyGrid {
-        let ny = rows.len();
-        let nx = rows[0].len();
-        let mut cells = Vec::new();
-        // Row 0 of the grid is the last string (y up).
-        for r in rows.iter().rev() {
-            for ch in r.chars() {
-                cells.push(match ch {
-                    '.' => CellState::Free,
-                    '?' => CellState::Unknown,
-                    '#' => CellState::Occupied,
-                    _ => CellState::Outside,
-                });
-            }
-        }
-        OccupancyGrid {
-            grid: Grid::new(Vec2::ZERO, 1.0, nx, ny),
-            cells,
-        }
-    }
-
-    #[test]
-    fn frontiers_are_free_cells_next_to_unknown_grouped() {
-        let g = grid(&["..??", "..#?", "....", "?..."]);
-        let f = g.frontiers();
-        // (0,1)+(1,0) touch the bottom-left '?' and each other diagonally; (1,3), the known
-        // line cell (2,2) and (3,1) touch the top-right block and connect through (2,2).
-        assert_eq!(f.len(), 2, "{f:?}");
-        assert_eq!(f[1].len(), 3, "{f:?}");
-        assert_eq!(f[0].len(), 2, "{f:?}");
-        assert!(
-            f.iter()
-                .all(|c| c.iter().all(|&i| g.cells[i] != CellState::Unknown))
-        );
-    }
-
-    #[test]
-    fn no_unknown_no_frontier() {
-        let g = grid(&["....", ".##.", "...."]);
-        assert!(g.frontiers().is_empty());
     }
 }

@@ -1,0 +1,98 @@
+//! What defines a run: the scene, the explorer's settings, the simulator's noise and seed, the
+//! budgets — and the robot's data sheet the explorer is told. Same spec and seed, same outputs.
+
+use serde::{Deserialize, Serialize};
+use vantage_explorer::exploration::{DataSheet, ExplorerConfig, SensorKind};
+use vantage_explorer::localisation::OdometryModel;
+use vantage_scene::Scene;
+use vantage_sim::metrics::CoverageConfig;
+use vantage_sim::sensor::CornerNoise;
+
+/// Everything that defines a run. Same spec and seed, same outputs.
+#[derive(Debug, Clone)]
+pub struct RunSpec {
+    /// Ground truth.
+    pub scene: Scene,
+    /// Everything else (what a checkpoint stores to rebuild the spec).
+    pub settings: RunSettings,
+}
+
+impl RunSpec {
+    /// A noise-free run of `scene` with default settings.
+    pub fn new(scene: Scene) -> Self {
+        Self {
+            scene,
+            settings: RunSettings::default(),
+        }
+    }
+}
+
+/// A run's settings besides its scene.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSettings {
+    /// The explorer's settings.
+    pub explorer: ExplorerConfig,
+    /// Seed of every random choice in the simulator (sensor and odometry noise).
+    pub seed: u64,
+    /// Corner-sensor noise.
+    pub corner_noise: CornerNoise,
+    /// The simulated robot's odometry: the model its errors are drawn from.
+    pub odometry_noise: OdometryModel,
+    /// Stop after this many moves after the initial scan.
+    pub max_moves: Option<usize>,
+    /// Stop once this distance has been driven, metres.
+    pub max_distance_m: Option<f64>,
+    /// Coverage grid settings.
+    pub coverage: CoverageConfig,
+    /// Tolerance for a mapped feature to stand for a true wall end, metres.
+    pub obstacle_tolerance_m: f64,
+    /// Images and the Chapter 2 pipeline instead of the corner look-up table.
+    pub vision: bool,
+    /// Record the world map's changes view by view for `replay.json` / `report.html`.
+    pub record_replay: bool,
+}
+
+impl Default for RunSettings {
+    /// Noise-free, unbounded, corner sensor, no replay.
+    fn default() -> Self {
+        Self {
+            explorer: ExplorerConfig::default(),
+            seed: 1,
+            corner_noise: CornerNoise::default(),
+            odometry_noise: OdometryModel::default(),
+            max_moves: None,
+            max_distance_m: None,
+            coverage: CoverageConfig::default(),
+            obstacle_tolerance_m: 0.15,
+            vision: false,
+            record_replay: false,
+        }
+    }
+}
+
+/// The robot's data sheet as the simulator knows it: the sensor, its corner noise and its
+/// odometry noise, stated to the explorer as beliefs
+/// ([`ExplorerConfig::apply_data_sheet`] turns them into settings).
+pub fn data_sheet(vision: bool, corner: &CornerNoise, odometry: &OdometryModel) -> DataSheet {
+    DataSheet {
+        sensor: if vision {
+            SensorKind::Vision
+        } else {
+            SensorKind::Corners
+        },
+        corner_bearing_sigma_rad: corner.bearing_sigma_rad,
+        corner_range_sigma_m: corner.range_sigma_m,
+        odometry: *odometry,
+    }
+}
+
+impl RunSettings {
+    /// Tells the explorer what the simulated robot is ([`data_sheet`]): its settings are
+    /// made to fit the sensor and the noise of this run. Call it after choosing the sensor
+    /// and noise, and before any explicit override of the explorer's settings.
+    pub fn tell_explorer_the_robot(&mut self) {
+        let sheet = data_sheet(self.vision, &self.corner_noise, &self.odometry_noise);
+        self.explorer.apply_data_sheet(&sheet);
+    }
+}

@@ -146,6 +146,31 @@ pub fn floor_covariance(m: &Covariance, floor: f64) -> Covariance {
     ]
 }
 
+/// The sum of the diagonal (m² and rad² added: only used to rank covariances of one kind).
+pub fn trace3(c: &Mat3) -> f64 {
+    c[0][0] + c[1][1] + c[2][2]
+}
+
+/// `a − b`, elementwise.
+pub fn sub3(a: &Mat3, b: &Mat3) -> Mat3 {
+    std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] - b[i][j]))
+}
+
+/// `a + b`, elementwise.
+pub fn add3(a: &Mat3, b: &Mat3) -> Mat3 {
+    std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] + b[i][j]))
+}
+
+/// Sylvester's criterion: a symmetric 3×3 matrix is positive definite when its three leading
+/// principal minors are.
+pub fn is_positive_definite3(m: &Mat3) -> bool {
+    let minor2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    m[0][0] > 0.0 && minor2 > 0.0 && det > 0.0
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -66,8 +66,8 @@ use super::edges::{EdgeConfig, ImageEdge, ScanLines, detect_vertical_edges};
 use super::features::{MappedFeature, bhattacharyya_distance};
 use super::pose_estimation::{PoseEstimate, PoseEstimationConfig, estimate_pose, match_features};
 use crate::geometry::{Pose, Vec2, wrap_angle};
-use crate::linalg::floor_covariance;
 use crate::linalg::fuse_gaussians;
+use crate::linalg::{add3, floor_covariance, is_positive_definite3, sub3, trace3};
 use crate::localisation::OdometryModel;
 use serde::{Deserialize, Serialize};
 
@@ -241,31 +241,6 @@ fn shear(p: &[[f64; 3]; 3], delta_in_world: Vec2) -> [[f64; 3]; 3] {
     std::array::from_fn(|i| std::array::from_fn(|j| (0..3).map(|k| fp[i][k] * f[j][k]).sum()))
 }
 
-/// The sum of the diagonal (m² and rad² added: only used to rank covariances of one kind).
-fn trace(c: &[[f64; 3]; 3]) -> f64 {
-    c[0][0] + c[1][1] + c[2][2]
-}
-
-/// `a − b`, elementwise.
-fn difference(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] - b[i][j]))
-}
-
-/// `a + b`, elementwise.
-fn sum(a: &[[f64; 3]; 3], b: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
-    std::array::from_fn(|i| std::array::from_fn(|j| a[i][j] + b[i][j]))
-}
-
-/// Sylvester's criterion: a symmetric 3×3 matrix is positive definite when its three leading
-/// principal minors are.
-fn positive_definite(m: &[[f64; 3]; 3]) -> bool {
-    let minor2 = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-    let det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
-    m[0][0] > 0.0 && minor2 > 0.0 && det > 0.0
-}
-
 /// `a⁻¹`: the pose that undoes `a`.
 fn inverse(a: &Pose) -> Pose {
     relative(a, &Pose::new(0.0, 0.0, 0.0))
@@ -363,11 +338,11 @@ impl Mapper {
     /// larger ([`LOOP_CLOSURE_TRACE_RATIO`]).
     fn prior_against(&self, anchor: &[[f64; 3]; 3]) -> [[f64; 3]; 3] {
         let relative = floored(self.relative_covariance);
-        let against_anchor = floored(difference(&self.pose_covariance, anchor));
-        if positive_definite(&against_anchor)
-            && trace(&against_anchor) > LOOP_CLOSURE_TRACE_RATIO * trace(&relative)
+        let against_anchor = floored(sub3(&self.pose_covariance, anchor));
+        if is_positive_definite3(&against_anchor)
+            && trace3(&against_anchor) > LOOP_CLOSURE_TRACE_RATIO * trace3(&relative)
         {
-            difference(&self.pose_covariance, anchor)
+            sub3(&self.pose_covariance, anchor)
         } else {
             self.relative_covariance
         }
@@ -387,7 +362,7 @@ impl Mapper {
             .iter()
             .filter_map(|m| self.anchors.get(&m.feature_id))
             .map(|(at, c)| shear(c, camera_position - *at))
-            .min_by(|a, b| trace(a).total_cmp(&trace(b)))
+            .min_by(|a, b| trace3(a).total_cmp(&trace3(b)))
             .unwrap_or([[0.0; 3]; 3])
     }
 
@@ -463,8 +438,8 @@ impl Mapper {
                 self.relative_covariance = est.covariance;
                 // In the world the pose is now as well known as the map plus the pose relative
                 // to it, and never worse than the prediction was.
-                let world = sum(&anchor, &est.covariance);
-                if trace(&world) < trace(&self.pose_covariance) {
+                let world = add3(&anchor, &est.covariance);
+                if trace3(&world) < trace3(&self.pose_covariance) {
                     self.pose_covariance = world;
                 }
             }
@@ -682,14 +657,14 @@ mod tests {
 
     #[test]
     fn positive_definite_tells_a_covariance_from_a_difference_that_is_none() {
-        assert!(positive_definite(&floored([[0.0; 3]; 3])));
+        assert!(is_positive_definite3(&floored([[0.0; 3]; 3])));
         // Fully correlated (singular) is not positive definite; floored it is.
         let c = carried_heading();
-        assert!(!positive_definite(&c));
-        assert!(positive_definite(&floored(c)));
+        assert!(!is_positive_definite3(&c));
+        assert!(is_positive_definite3(&floored(c)));
         // A difference with a negative variance is no covariance.
-        let d = difference(&floored([[0.0; 3]; 3]), &floored(floored([[0.0; 3]; 3])));
-        assert!(!positive_definite(&d));
-        assert!(!positive_definite(&[[f64::NAN; 3]; 3]));
+        let d = sub3(&floored([[0.0; 3]; 3]), &floored(floored([[0.0; 3]; 3])));
+        assert!(!is_positive_definite3(&d));
+        assert!(!is_positive_definite3(&[[f64::NAN; 3]; 3]));
     }
 }

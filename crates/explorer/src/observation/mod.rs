@@ -5,6 +5,13 @@
 //! the vision sensor of Chapter 2 the same information comes out of back-projection and the
 //! evidence accumulator. Either way the explorer receives a [`View`]: the camera pose *as the
 //! robot believes it* (odometry or corrected estimate) and the edges, in the camera's frame.
+//!
+//! The same camera can also report where the floor meets the walls in every column
+//! ([`floor`]): wall faces and free floor, from the ground-plane constraint.
+
+pub mod floor;
+
+pub use floor::{FloorProfile, FloorProfileError, FloorRay, FloorReach, GroundPlane};
 
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2};

@@ -63,6 +63,18 @@ pub fn run_bench(
             other.seed
         );
     }
+    let sensor = super::one_run::sensor_name(&spec.explorer);
+    if let Some(other) = existing.iter().find(|r| r.sensor() != sensor) {
+        bail!(
+            "{} holds runs with --sensor {} ({} / {} / seed {}); this call asks for {sensor}: \
+             use another --out, or the same sensor",
+            results.display(),
+            other.sensor(),
+            other.scene,
+            other.strategy,
+            other.seed
+        );
+    }
     let done: BTreeSet<RunKey> = existing.iter().map(BenchRecord::key).collect();
     let todo: Vec<RunKey> = run_list(&spec.scenes, &spec.strategies, spec.seeds, spec.shard)
         .into_iter()

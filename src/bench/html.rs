@@ -294,6 +294,7 @@ mod tests {
             wall_s: 0.5,
             curve: vec![[0.0, 20.0], [6.0, 80.0], [12.0, 97.0]],
             path_rule: None,
+            sensor: None,
         }
     }
 

@@ -58,6 +58,7 @@ pub fn run_one_cached(
         wall_s: 0.0,
         curve: Vec::new(),
         path_rule: Some(explorer.safety.path_rule.name().to_string()),
+        sensor: Some(sensor_name(explorer).to_string()),
     };
     let outcome = (|| -> Result<_> {
         let explorer = *explorer;
@@ -113,4 +114,13 @@ pub fn run_one_cached(
     }
     record.wall_s = started.elapsed().as_secs_f64();
     record
+}
+
+/// The name of the sensor a bench run with `explorer`'s settings simulates.
+pub fn sensor_name(explorer: &ExplorerConfig) -> &'static str {
+    if explorer.sensing.floor.is_some() {
+        "corners+floor"
+    } else {
+        "corners"
+    }
 }

@@ -51,6 +51,10 @@ pub struct BenchRecord {
     /// before the rule existed, which used `certified-or-seen`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub path_rule: Option<String>,
+    /// The sensor (`corners`, `corners+floor`); absent in records written before the floor
+    /// boundary existed, which used `corners`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor: Option<String>,
 }
 
 impl BenchRecord {
@@ -59,6 +63,11 @@ impl BenchRecord {
         self.path_rule
             .as_deref()
             .unwrap_or(vantage_explorer::exploration::PathRule::CertifiedOrSeen.name())
+    }
+
+    /// The sensor the run used (records from before the floor boundary: `corners`).
+    pub fn sensor(&self) -> &str {
+        self.sensor.as_deref().unwrap_or("corners")
     }
 
     /// The run this record is of.

@@ -51,7 +51,15 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
     );
     let rules: std::collections::BTreeSet<&str> = records.iter().map(BenchRecord::rule).collect();
     let rules: Vec<&str> = rules.into_iter().collect();
-    let _ = writeln!(out, "Path rule: {}.\n", rules.join(", "));
+    let sensors: std::collections::BTreeSet<&str> =
+        records.iter().map(BenchRecord::sensor).collect();
+    let sensors: Vec<&str> = sensors.into_iter().collect();
+    let _ = writeln!(
+        out,
+        "Path rule: {}. Sensor: {}.\n",
+        rules.join(", "),
+        sensors.join(", ")
+    );
     let _ = writeln!(
         out,
         "| strategy | runs | d→90 % | d→95 % | d→99 % | final area % | moves | decision ms | collisions | failures |"
@@ -337,6 +345,7 @@ mod tests {
             wall_s: 0.0,
             curve: Vec::new(),
             path_rule: None,
+            sensor: None,
         }
     }
 

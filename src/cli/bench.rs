@@ -68,6 +68,11 @@ struct RunArgs {
     /// it under another is refused.
     #[arg(long, value_name = "RULE", default_value = "certified-or-seen")]
     path_rule: vantage_explorer::exploration::PathRule,
+    /// The robot's camera: `corners` (the thesis look-up table, the default) or
+    /// `corners+floor` (also where the floor meets the walls). An output directory holds one
+    /// sensor: resuming it with another is refused.
+    #[arg(long, default_value = "corners", value_parser = ["corners", "corners+floor"])]
+    sensor: String,
 }
 
 pub fn bench(args: BenchArgs) -> Result<()> {
@@ -114,6 +119,11 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         explorer: vantage_explorer::exploration::ExplorerConfig {
             safety: vantage_explorer::exploration::SafetyConfig {
                 path_rule: a.path_rule,
+                ..Default::default()
+            },
+            sensing: vantage_explorer::exploration::SensingConfig {
+                floor: (a.sensor == "corners+floor")
+                    .then(vantage_explorer::observation::GroundPlane::default),
                 ..Default::default()
             },
             ..Default::default()

@@ -18,8 +18,9 @@ pub struct ExploreArgs {
     /// How to choose moves after the initial scan.
     #[arg(long, default_value = "joint", long_help = strategy_help())]
     strategy: String,
-    /// Sensor mode: `corners` (the thesis look-up table) or `vision` (rendered images through
-    /// the Chapter 2 pipeline).
+    /// Sensor mode: `corners` (the thesis look-up table), `corners+floor` (the same camera
+    /// also reporting where the floor meets the walls: wall faces and free floor) or `vision`
+    /// (rendered images through the Chapter 2 pipeline).
     #[arg(long, default_value = "corners")]
     sensor: String,
     /// Seed of the simulator's noise.
@@ -109,17 +110,15 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     }
     let explorer = ExplorerConfig::default();
     let scene = load(&args.scene, explorer.robot.radius_m)?;
-    if args.sensor != "corners" && args.sensor != "vision" {
-        bail!(
-            "unknown sensor {:?} (available: corners, vision)",
-            args.sensor
-        );
-    }
     if let Some(d) = args.max_distance
         && !(d.is_finite() && d >= 0.0)
     {
         bail!("--max-distance must be a non-negative number of metres, got {d}");
     }
+    // Checked before any output is written; applied to the settings below.
+    RunSettings::default()
+        .set_sensor(&args.sensor)
+        .map_err(|e| anyhow::anyhow!("--sensor: {e}"))?;
     let mut explorer = explorer;
     let options = strategies::StrategyOptions {
         seed: args.seed,
@@ -173,13 +172,16 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             seed: args.seed,
             max_moves: args.max_moves,
             max_distance_m: args.max_distance,
-            vision: args.sensor == "vision",
             record_replay: !args.no_replay,
             ..RunSettings::default()
         },
         checkpoint_every: 0,
         rerun: args.rerun.clone(),
     };
+    setup
+        .run
+        .set_sensor(&args.sensor)
+        .map_err(|e| anyhow::anyhow!("--sensor: {e}"))?;
     if let Some(n) = &args.corner_noise {
         if n.len() != 2 || n.iter().any(|v| !(v.is_finite() && *v >= 0.0)) {
             bail!("--corner-noise takes two non-negative numbers: BEARING_DEG,RANGE_M");
@@ -220,7 +222,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         if n == 0 {
             bail!("--checkpoint-every takes a positive number of moves");
         }
-        if args.sensor != "corners" {
+        if setup.run.vision {
             bail!(
                 "--checkpoint-every supports --sensor corners only (the vision mapper's state is not saved)"
             );

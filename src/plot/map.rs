@@ -4,7 +4,8 @@
 //!   shaded by Co (black for Co = 1 fading to white for Co = 0); each obstacle's two view
 //!   histograms drawn as two lines slightly offset to either side, grey for the clockwise side and
 //!   blue for the counter-clockwise one, darker where more views are stored (Fig 4.8's
-//!   convention); the features; the path with every view's direction.
+//!   convention); the wall faces seen on the floor boundary (orange); the features; the path
+//!   with every view's direction.
 //! - **Area**: the available area coloured by what ground truth says was seen (green) or not
 //!   (sand); over it the explorer's own seen-area histogram (grey, darker for more views) and the
 //!   floor it has proven free (blue outline cells are not drawn: blue fill).
@@ -76,6 +77,9 @@ pub fn draw_run_map(result: &RunResult, scene: &vantage_scene::Scene, out: &Path
                     2,
                 )?;
             }
+        }
+        for face in map.wall_faces() {
+            canvas.line(face.segment.a, face.segment.b, style::WALL_FACE, 2)?;
         }
         for f in map.features() {
             canvas.circle(map.anchor(f.id), 0.06, style::FEATURE, true)?;

@@ -10,6 +10,9 @@ pub const SEEN: RGBColor = RGBColor(190, 225, 190);
 pub const PATH: RGBColor = RGBColor(0, 150, 60);
 /// World features.
 pub const FEATURE: RGBColor = RGBColor(210, 30, 30);
+
+/// Wall faces seen on the floor boundary.
+pub const WALL_FACE: RGBColor = RGBColor(235, 130, 0);
 /// Construction lines on their clockwise side (thesis Fig 4.8: grey levels).
 pub const LINE_CW: RGBColor = RGBColor(0, 0, 0);
 /// Construction lines on their counter-clockwise side (thesis Fig 4.8: blue levels).

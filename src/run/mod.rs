@@ -18,7 +18,7 @@ pub mod settings;
 pub mod summary;
 pub mod timing;
 
-pub use settings::{RunSettings, RunSpec, data_sheet};
+pub use settings::{RunSettings, RunSpec, SENSOR_NAMES, data_sheet};
 pub use summary::{MoveRecord, Summary};
 pub use timing::{TIMING_BUCKETS, Timing, TimingBucket};
 
@@ -33,7 +33,7 @@ use vantage_sim::metrics::obstacles::observable_walls;
 use vantage_sim::metrics::{CoverageGrid, score_obstacles};
 use vantage_sim::robot::SimRobot;
 use vantage_sim::robot_io::{SimCamera, SimRobotIo};
-use vantage_sim::sensor::{CornerSensor, FrameCamera};
+use vantage_sim::sensor::{CornerSensor, DEFAULT_FLOOR_RAYS, FloorSensor, FrameCamera};
 
 /// What a run produced.
 #[derive(Debug, Clone)]
@@ -124,6 +124,9 @@ pub fn run_with_truth(
 pub struct RunState {
     robot: SimRobot,
     sensor: CornerSensor,
+    /// The floor-boundary sensor, when the explorer's camera reports the floor.
+    #[serde(default)]
+    floor_sensor: Option<FloorSensor>,
     coverage: CoverageGrid,
     explorer: Explorer,
     true_views: Vec<Pose>,
@@ -191,6 +194,14 @@ impl<'a> Run<'a> {
             spec.settings.corner_noise,
             spec.settings.seed ^ 0x5E_4502,
         );
+        let floor_sensor = spec.settings.explorer.sensing.floor.map(|ground| {
+            FloorSensor::new(
+                ground,
+                robot_cfg.fov_rad,
+                DEFAULT_FLOOR_RAYS,
+                spec.settings.seed ^ 0xF1_0025,
+            )
+        });
         let coverage = truth.coverage.clone();
         let explorer = Explorer::new(
             spec.settings.explorer,
@@ -201,6 +212,7 @@ impl<'a> Run<'a> {
             true_path: vec![robot.true_pose()],
             robot,
             sensor,
+            floor_sensor,
             coverage,
             explorer,
             true_views: Vec::new(),
@@ -274,6 +286,7 @@ impl<'a> Run<'a> {
         if let (Some(r), Some(camera)) = (s.recorder.as_mut(), s.true_views.last()) {
             r.record(s.explorer.map(), camera);
             r.record_layers(&s.explorer);
+            r.record_floor(&s.explorer);
         }
     }
 
@@ -418,9 +431,10 @@ fn sim_robot_io<'r>(
     state: &'r mut RunState,
     frame_camera: Option<&'r mut FrameCamera>,
 ) -> (SimRobotIo<'r>, &'r mut Explorer) {
-    let camera = match frame_camera {
-        Some(c) => SimCamera::Frames(c),
-        None => SimCamera::Corners(&mut state.sensor),
+    let camera = match (frame_camera, state.floor_sensor.as_mut()) {
+        (Some(c), _) => SimCamera::Frames(c),
+        (None, Some(f)) => SimCamera::CornersAndFloor(&mut state.sensor, f),
+        (None, None) => SimCamera::Corners(&mut state.sensor),
     };
     let io = SimRobotIo::new(
         &spec.scene,

@@ -4,6 +4,7 @@
 use serde::{Deserialize, Serialize};
 use vantage_explorer::exploration::{DataSheet, ExplorerConfig, SensorKind};
 use vantage_explorer::localisation::OdometryModel;
+use vantage_explorer::observation::GroundPlane;
 use vantage_scene::Scene;
 use vantage_sim::metrics::CoverageConfig;
 use vantage_sim::sensor::CornerNoise;
@@ -87,7 +88,41 @@ pub fn data_sheet(vision: bool, corner: &CornerNoise, odometry: &OdometryModel) 
     }
 }
 
+/// The sensors a run can simulate, by the names `--sensor` takes: the corner look-up table
+/// of Chapters 4–5, the same camera also reporting the floor boundary, and rendered images
+/// through the Chapter 2 pipeline.
+pub const SENSOR_NAMES: [&str; 3] = ["corners", "corners+floor", "vision"];
+
 impl RunSettings {
+    /// Chooses the sensor by its name (one of [`SENSOR_NAMES`]): images or the look-up table,
+    /// and whether the camera also reports the floor boundary (with the default camera's
+    /// [`GroundPlane`]). Call it before [`Self::tell_explorer_the_robot`].
+    pub fn set_sensor(&mut self, name: &str) -> Result<(), String> {
+        let (vision, floor) = match name {
+            "corners" => (false, false),
+            "corners+floor" => (false, true),
+            "vision" => (true, false),
+            other => {
+                return Err(format!(
+                    "unknown sensor {other:?} (available: {})",
+                    SENSOR_NAMES.join(", ")
+                ));
+            }
+        };
+        self.vision = vision;
+        self.explorer.sensing.floor = floor.then(GroundPlane::default);
+        Ok(())
+    }
+
+    /// The name of the sensor these settings simulate (see [`Self::set_sensor`]).
+    pub fn sensor_name(&self) -> &'static str {
+        match (self.vision, self.explorer.sensing.floor.is_some()) {
+            (true, _) => "vision",
+            (false, true) => "corners+floor",
+            (false, false) => "corners",
+        }
+    }
+
     /// Tells the explorer what the simulated robot is ([`data_sheet`]): its settings are
     /// made to fit the sensor and the noise of this run. Call it after choosing the sensor
     /// and noise, and before any explicit override of the explorer's settings.

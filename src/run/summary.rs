@@ -143,12 +143,7 @@ impl Summary {
         Self {
             scene: spec.scene.name.clone(),
             strategy: strategy.to_string(),
-            sensor: if spec.settings.vision {
-                "vision"
-            } else {
-                "corners"
-            }
-            .into(),
+            sensor: spec.settings.sensor_name().into(),
             seed: spec.settings.seed,
             moves: strategy_moves,
             views: explorer.views().len(),

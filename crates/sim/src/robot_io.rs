@@ -9,7 +9,7 @@
 //! ([`SimRobotIo::last_outcome`]), for the metrics that watch the run.
 
 use crate::robot::{MoveOutcome, SimRobot};
-use crate::sensor::{CornerSensor, FrameCamera};
+use crate::sensor::{CornerSensor, FloorSensor, FrameCamera};
 use std::convert::Infallible;
 use vantage_explorer::robot::{Move, RobotConfig};
 use vantage_explorer::robot_io::{Motion, MotionReport, Reading, Sensor};
@@ -20,6 +20,8 @@ use vantage_scene::Scene;
 pub enum SimCamera<'a> {
     /// The look-up table of Chapters 4–5: corners.
     Corners(&'a mut CornerSensor),
+    /// The look-up table and the floor boundary of the same view.
+    CornersAndFloor(&'a mut CornerSensor, &'a mut FloorSensor),
     /// The rendered images of Chapter 2: frames.
     Frames(&'a mut FrameCamera),
 }
@@ -64,6 +66,10 @@ impl Sensor for SimRobotIo<'_> {
         let camera_in_world = self.body.camera_pose(&self.robot.true_pose());
         Ok(match &mut self.camera {
             SimCamera::Corners(c) => Reading::Corners(c.observe(self.scene, &camera_in_world)),
+            SimCamera::CornersAndFloor(c, f) => Reading::CornersAndFloor(
+                c.observe(self.scene, &camera_in_world),
+                f.observe(self.scene, &camera_in_world),
+            ),
             SimCamera::Frames(c) => Reading::Frame(c.capture(self.scene, &camera_in_world)),
         })
     }

@@ -52,7 +52,9 @@ pub(super) fn map_recorded(args: &MapbuildArgs, dir: &Path) -> Result<Mapped> {
             0 => first.clone(),
             _ => match recording.read()? {
                 Reading::Frame(lines) => lines,
-                Reading::Corners(_) => bail!("recorded data gives frames only"),
+                Reading::Corners(_) | Reading::CornersAndFloor(..) => {
+                    bail!("recorded data gives frames only")
+                }
             },
         };
         if lines.width_px() != intrinsics.width_px {

@@ -36,6 +36,12 @@
 //!   `hr` lists the sides gone, `[a, b, side]`.
 //!
 //! The grid of the area cells is in the file's header ([`AreaGrid`]).
+//!
+//! # The floor boundary
+//!
+//! With a camera that reports the floor boundary, step `k`'s `wf` lists the wall faces the
+//! map gained, `[x1, y1, x2, y2]`, and `fp` the view's floor profile: where each ray's floor
+//! ends, `[x, y, kind]` (0 a wall, 1 open floor, 2 a wall nearer than the image shows).
 
 mod layers;
 
@@ -46,6 +52,7 @@ pub use layers::{
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vantage_explorer::exploration::Explorer;
+use vantage_explorer::observation::FloorReach;
 use vantage_explorer::world_map::WorldMap;
 use vantage_geometry::Pose;
 
@@ -63,7 +70,7 @@ fn milli_co(co: f64) -> i64 {
 }
 
 /// One view's changes to the world map, and where it was taken from.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct ReplayStep {
     /// True camera pose of the view: `[x_m, y_m, heading_rad]`.
     pub view: [f64; 3],
@@ -86,6 +93,14 @@ pub struct ReplayStep {
     /// Obstacle sides gone since the previous step: `[a, b, side]`.
     #[serde(rename = "hr", default, skip_serializing_if = "Vec::is_empty")]
     pub sides_removed: Vec<[u32; 3]>,
+    /// Wall faces of the floor boundary new since the previous step: `[x1, y1, x2, y2]`.
+    #[serde(rename = "wf", default, skip_serializing_if = "Vec::is_empty")]
+    pub faces: Vec<[f64; 4]>,
+    /// The view's floor profile, where each ray's floor ends (through the explorer's camera
+    /// estimate): `[x, y, kind]`, kind 0 a wall, 1 open floor, 2 a wall nearer than the image
+    /// shows.
+    #[serde(rename = "fp", default, skip_serializing_if = "Vec::is_empty")]
+    pub floor: Vec<[f64; 3]>,
 }
 
 /// The world map at one step, as a reader of the replay rebuilds it: feature anchors (metres)
@@ -120,6 +135,9 @@ pub struct ReplayRecorder {
     #[serde(with = "vantage_explorer::serde_pairs")]
     lines: BTreeMap<(u32, u32), i64>,
     steps: Vec<ReplayStep>,
+    /// Wall faces recorded so far (the map only adds faces).
+    #[serde(default)]
+    faces: usize,
     layers: LayerState,
     grid: Option<AreaGrid>,
 }
@@ -139,12 +157,7 @@ impl ReplayRecorder {
                 round(camera.position.y),
                 (camera.heading_rad * 1e4).round() / 1e4,
             ],
-            features: Vec::new(),
-            lines: Vec::new(),
-            removed: Vec::new(),
-            area: Vec::new(),
-            sides: Vec::new(),
-            sides_removed: Vec::new(),
+            ..ReplayStep::default()
         };
         for f in map.features() {
             let p = map.anchor(f.id);
@@ -173,7 +186,41 @@ impl ReplayRecorder {
             .map(|&(a, b)| [a, b])
             .collect();
         self.lines = now;
+        step.faces = map.wall_faces()[self.faces.min(map.wall_faces().len())..]
+            .iter()
+            .map(|f| {
+                let s = f.segment;
+                [s.a.x, s.a.y, s.b.x, s.b.y].map(round)
+            })
+            .collect();
+        self.faces = map.wall_faces().len();
         self.steps.push(step);
+    }
+
+    /// Records the latest view's floor profile into the step [`Self::record`] wrote last.
+    pub fn record_floor(&mut self, explorer: &Explorer) {
+        let (Some(profile), Some(camera), Some(step)) = (
+            explorer.last_floor(),
+            explorer.views().last(),
+            self.steps.last_mut(),
+        ) else {
+            return;
+        };
+        let round = |v: f64| mm(v) as f64 * POSITION_STEP_M;
+        step.floor = profile
+            .rays()
+            .iter()
+            .map(|r| {
+                let (range_m, kind) = match r.reach {
+                    FloorReach::Wall { range_m, .. } => (range_m, 0.0),
+                    FloorReach::Open { range_m, .. } => (range_m, 1.0),
+                    FloorReach::Near { range_m } => (range_m, 2.0),
+                };
+                let b = camera.heading_rad + r.bearing_in_camera_rad;
+                let p = camera.position + vantage_geometry::Vec2::from_angle(b) * range_m;
+                [round(p.x), round(p.y), kind]
+            })
+            .collect();
     }
 
     /// Records the view-memory layers after the latest view into the step [`Self::record`]
@@ -422,15 +469,7 @@ mod tests {
     }
 
     fn empty_step() -> ReplayStep {
-        ReplayStep {
-            view: [0.0; 3],
-            features: Vec::new(),
-            lines: Vec::new(),
-            removed: Vec::new(),
-            area: Vec::new(),
-            sides: Vec::new(),
-            sides_removed: Vec::new(),
-        }
+        ReplayStep::default()
     }
 
     #[test]

@@ -9,6 +9,7 @@
 use super::FREE_CELL_M;
 use super::safety::{PathRule, SafetyConfig};
 use crate::localisation::OdometryModel;
+use crate::observation::GroundPlane;
 use crate::robot::RobotConfig;
 use crate::view_memory::ViewMemoryConfig;
 use crate::world_map::WorldMapConfig;
@@ -76,6 +77,10 @@ pub struct SensingConfig {
     /// by σ·d at distance d, so it must cross a construction line that much further inside its
     /// ends to count against it. Default 0.
     pub corner_bearing_sigma_rad: f64,
+    /// The camera's geometry over the floor when it also reports the floor boundary (see
+    /// [`crate::observation::floor`]); `None` for a camera that reports corners only (the
+    /// thesis). Default `None`.
+    pub floor: Option<GroundPlane>,
 }
 
 impl Default for SensingConfig {
@@ -86,6 +91,7 @@ impl Default for SensingConfig {
             observation_sigma_m: 0.01,
             corner_sigma_m: 0.0,
             corner_bearing_sigma_rad: 0.0,
+            floor: None,
         }
     }
 }

@@ -22,7 +22,7 @@ pub use strategy_state::StrategyState;
 
 use crate::free_space::FreeSpace;
 use crate::localisation::{Localiser, observation_covariance};
-use crate::observation::CornerObservation;
+use crate::observation::{CornerObservation, FloorProfile};
 use crate::region::Region;
 use crate::robot::{Move, PoseUncertainty};
 use crate::view_memory::ViewMemory;
@@ -79,6 +79,9 @@ pub struct Explorer {
     /// The rest of a move split into legs by [`Explorer::next_move`].
     #[serde(default)]
     pending_move: Option<PendingMove>,
+    /// The floor profile of the latest view, when the camera reports one.
+    #[serde(default)]
+    last_floor: Option<FloorProfile>,
 }
 
 impl Explorer {
@@ -88,6 +91,9 @@ impl Explorer {
             .with_corner_side_margin(config.safety.free_corner_side_margin_m)
             .with_corner_side_margin_per_m(config.safety.free_corner_side_margin_per_m)
             .with_depth_shrink(config.safety.free_depth_shrink_fraction);
+        if config.sensing.floor.is_some() {
+            free = free.without_sight_band();
+        }
         free.add_disc_path(start.position, start.position, config.robot.radius_m);
         Self {
             config,
@@ -102,6 +108,7 @@ impl Explorer {
             commanded: None,
             bumps: Vec::new(),
             pending_move: None,
+            last_floor: None,
             region,
         }
     }
@@ -119,6 +126,12 @@ impl Explorer {
     /// The certified free space.
     pub fn free_space(&self) -> &FreeSpace {
         &self.free
+    }
+
+    /// The floor profile of the latest view, in its camera's frame (the camera pose is the
+    /// last of [`Self::views`]); `None` when the camera reports no floor.
+    pub fn last_floor(&self) -> Option<&FloorProfile> {
+        self.last_floor.as_ref()
     }
 
     /// The view memory: obstacle and area histograms of every view so far (§4.3).
@@ -208,6 +221,18 @@ impl Explorer {
 
     /// Integrates what the camera reported from the current pose.
     pub fn observe(&mut self, corners: &[CornerObservation]) -> Result<MapUpdate, MapError> {
+        self.observe_with_floor(corners, None)
+    }
+
+    /// Integrates the corners and, when the camera reports it, the floor boundary seen from
+    /// the current pose: the floor lemma certifies the floor in front of the walls
+    /// ([`FreeSpace::add_floor_view`]), and the free rays and wall faces enter the world map
+    /// ([`WorldMap::integrate_floor`]) after the corners.
+    pub fn observe_with_floor(
+        &mut self,
+        corners: &[CornerObservation],
+        floor: Option<&FloorProfile>,
+    ) -> Result<MapUpdate, MapError> {
         self.correct_pose(corners);
         let camera = self.camera_estimate();
         let in_world = place_corners(corners, camera);
@@ -226,6 +251,15 @@ impl Explorer {
             },
             &in_world,
         );
+        if let Some(floor) = floor {
+            self.free.add_floor_view(
+                &camera,
+                floor,
+                &in_world,
+                2.0 * pose_doubt.position_sigma_m,
+                2.0 * pose_doubt.heading_sigma_rad,
+            );
+        }
         let sigma2 = self.config.sensing.observation_sigma_m.powi(2);
         let observations: Vec<FeatureObservation> = in_world
             .into_iter()
@@ -254,6 +288,10 @@ impl Explorer {
             self.config.robot.range_m,
             &observations,
         )?;
+        if let Some(floor) = floor {
+            self.map.integrate_floor(&camera, floor, &pose_doubt);
+        }
+        self.last_floor = floor.cloned();
         self.localiser.observed(&update.observed, doubt);
         self.refresh_memory();
         Ok(update)

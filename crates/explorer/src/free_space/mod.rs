@@ -31,7 +31,10 @@
 //! [`FreeSpace::path_is_free`] keeps a cell's diagonal of extra clearance. With sensor noise
 //! the certificate holds up to the noise: the polygons are shrunk by `shrink_m`.
 
+mod floor;
 mod panorama;
+
+pub use floor::FLOOR_SIGMAS;
 
 use panorama::Station;
 pub use panorama::StationView;
@@ -104,6 +107,14 @@ pub struct FreeSpace {
     /// The views of the current in-place turn (see the panorama lemma).
     #[serde(default)]
     station: Station,
+    /// Whether lines of sight certify a band of one cell around them (see
+    /// [`FreeSpace::without_sight_band`]). Default true.
+    #[serde(default = "yes")]
+    sight_band: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 impl FreeSpace {
@@ -119,7 +130,22 @@ impl FreeSpace {
             corner_side_margin_per_m: 0.0,
             depth_shrink_fraction: 0.0,
             station: Station::default(),
+            sight_band: true,
         }
+    }
+
+    /// Stops lines of sight from certifying the band of one cell around them.
+    ///
+    /// Why: the band closes the slivers between the fans of consecutive views, but a line of
+    /// sight to a wall's end that runs along the wall passes within a cell of it, and its
+    /// band then certifies lattice points on the wall's far side; with the far side free as
+    /// well, the cells the wall crosses are certified (`generated:32` with the floor
+    /// boundary: 252 certified cells on walls, and a drive into a wall's end under the
+    /// certified rule). A camera that reports the floor certifies those slivers with the
+    /// floor lemma instead ([`FreeSpace::add_floor_view`]).
+    pub fn without_sight_band(mut self) -> Self {
+        self.sight_band = false;
+        self
     }
 
     /// Keeps lattice points `margin_m` away from the sides that join two corners (f_i–f_j of a
@@ -271,6 +297,7 @@ impl FreeSpace {
             })
             .collect();
         let exact_bearings = per_m == 0.0;
+        let sight_band = self.sight_band;
         self.for_cells_in_box(lo - Vec2::splat(band), hi + Vec2::splat(band), |c| {
             let in_fan = region.contains(c)
                 && (0..k).all(|i| {
@@ -288,6 +315,7 @@ impl FreeSpace {
             in_fan
                 || (margin == 0.0
                     && exact_bearings
+                    && sight_band
                     && sights
                         .iter()
                         .any(|s| vantage_geometry::distance_point_segment(c, s) <= band))

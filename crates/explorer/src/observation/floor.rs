@@ -157,9 +157,20 @@ impl GroundPlane {
             }
             _ => FloorReach::Open {
                 range_m: self.max_range_m,
+                sigma_m: self.range_sigma_m(self.max_range_m, bearing_rad),
             },
         }
     }
+}
+
+/// The bearings of `rays` columns spread evenly over an image of horizontal field of view
+/// `fov_rad`, at the centres of equal column bands, ascending (right to left in the image):
+/// `β_k = atan((2(k + ½)/n − 1)·tan(fov/2))`.
+pub fn column_bearings(fov_rad: f64, rays: usize) -> Vec<f64> {
+    let t = (fov_rad / 2.0).tan();
+    (0..rays)
+        .map(|k| ((2.0 * (k as f64 + 0.5) / rays as f64 - 1.0) * t).atan())
+        .collect()
 }
 
 /// What one column's floor boundary says about its ray.
@@ -173,10 +184,13 @@ pub enum FloorReach {
         /// Its σ, metres.
         sigma_m: f64,
     },
-    /// The floor is open at least to `range_m` (no wall nearer).
+    /// No wall nearer than `range_m`, up to the error of a boundary row there: the boundary
+    /// lies above the row of `range_m`, so a wall just past it may be imaged there too.
     Open {
-        /// How far the floor is seen free, metres.
+        /// How far the floor is seen open, metres.
         range_m: f64,
+        /// σ of a range found at `range_m` (eq F.3), metres.
+        sigma_m: f64,
     },
     /// A wall stands nearer than `range_m`, the nearest floor the image shows.
     Near {
@@ -195,12 +209,14 @@ pub struct FloorRay {
 }
 
 impl FloorRay {
-    /// How far along the ray the floor is proven free, keeping `sigmas` σ of a wall's range
-    /// (and `margin_m`) short of the wall; 0 for a wall nearer than the image shows.
+    /// How far along the ray the floor is proven free, keeping `sigmas` σ of the range (and
+    /// `margin_m`) short of the wall or of the open range; 0 for a wall nearer than the image
+    /// shows.
     pub fn free_range_m(&self, sigmas: f64, margin_m: f64) -> f64 {
         let r = match self.reach {
-            FloorReach::Wall { range_m, sigma_m } => range_m - sigmas.max(0.0) * sigma_m,
-            FloorReach::Open { range_m } => range_m,
+            FloorReach::Wall { range_m, sigma_m } | FloorReach::Open { range_m, sigma_m } => {
+                range_m - sigmas.max(0.0) * sigma_m
+            }
             FloorReach::Near { .. } => 0.0,
         } - margin_m.max(0.0);
         if r.is_finite() { r.max(0.0) } else { 0.0 }
@@ -240,8 +256,10 @@ impl FloorProfile {
     pub fn new(rays: Vec<FloorRay>) -> Result<Self, FloorProfileError> {
         for (i, ray) in rays.iter().enumerate() {
             let (r, s) = match ray.reach {
-                FloorReach::Wall { range_m, sigma_m } => (range_m, sigma_m),
-                FloorReach::Open { range_m } | FloorReach::Near { range_m } => (range_m, 0.0),
+                FloorReach::Wall { range_m, sigma_m } | FloorReach::Open { range_m, sigma_m } => {
+                    (range_m, sigma_m)
+                }
+                FloorReach::Near { range_m } => (range_m, 0.0),
             };
             if !(ray.bearing_in_camera_rad.is_finite()
                 && r.is_finite()
@@ -324,11 +342,12 @@ mod tests {
             }
             other => panic!("expected a wall, got {other:?}"),
         }
-        assert_eq!(
-            g.reach_of_row(Some(g.row_of_range(7.0, 0.0)), 0.0),
-            FloorReach::Open { range_m: 6.0 }
-        );
-        assert_eq!(g.reach_of_row(None, 0.0), FloorReach::Open { range_m: 6.0 });
+        let open = FloorReach::Open {
+            range_m: 6.0,
+            sigma_m: g.range_sigma_m(6.0, 0.0),
+        };
+        assert_eq!(g.reach_of_row(Some(g.row_of_range(7.0, 0.0)), 0.0), open);
+        assert_eq!(g.reach_of_row(None, 0.0), open);
     }
 
     #[test]
@@ -345,15 +364,27 @@ mod tests {
             bearing_in_camera_rad: 0.0,
             reach: FloorReach::Near { range_m: 0.9 },
         };
-        assert_eq!(near.free_range_m(2.0, 0.0), 0.0);
-        assert_eq!(wall.free_range_m(f64::NAN, f64::INFINITY), 0.0);
+        assert!(near.free_range_m(2.0, 0.0).abs() < 1e-12);
+        assert!(wall.free_range_m(f64::NAN, f64::INFINITY).abs() < 1e-12);
+    }
+
+    #[test]
+    fn column_bearings_are_ascending_and_symmetric_inside_the_view() {
+        let b = column_bearings(60f64.to_radians(), 64);
+        assert_eq!(b.len(), 64);
+        assert!(b.windows(2).all(|w| w[0] < w[1]));
+        assert!((b[0] + b[63]).abs() < 1e-12);
+        assert!(b[63] < 30f64.to_radians());
     }
 
     #[test]
     fn profiles_reject_bad_rays() {
         let ray = |b: f64, r: f64| FloorRay {
             bearing_in_camera_rad: b,
-            reach: FloorReach::Open { range_m: r },
+            reach: FloorReach::Open {
+                range_m: r,
+                sigma_m: 0.0,
+            },
         };
         assert!(FloorProfile::new(vec![ray(-0.1, 1.0), ray(0.1, 1.0)]).is_ok());
         assert_eq!(

@@ -11,7 +11,9 @@
 
 pub mod floor;
 
-pub use floor::{FloorProfile, FloorProfileError, FloorRay, FloorReach, GroundPlane};
+pub use floor::{
+    FloorProfile, FloorProfileError, FloorRay, FloorReach, GroundPlane, column_bearings,
+};
 
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2};

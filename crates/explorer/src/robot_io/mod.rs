@@ -19,7 +19,8 @@
 //! visible from the camera as a bearing and a range in the camera frame (§1.4, §4.4; a corner
 //! detector on a real camera, or a laser scanner's line ends) — or raw camera frames, which the
 //! explorer's own Chapter 2 front end ([`crate::vision::VisionFrontEnd`]) turns into such
-//! corners. Frames carry no pose: the front end places them at the camera pose the explorer
+//! corners. A camera that also finds where the floor meets the walls adds the view's floor
+//! profile ([`Reading::CornersAndFloor`]): wall faces and free floor, from the same image. Frames carry no pose: the front end places them at the camera pose the explorer
 //! believes in, which is the only pose a real robot has.
 //!
 //! # Implementing a robot
@@ -44,7 +45,7 @@ mod perception;
 pub use drive::{Explored, RobotError, explore};
 pub use perception::{FrontEnd, FrontEndError, LookError, look};
 
-use crate::observation::CornerObservation;
+use crate::observation::{CornerObservation, FloorProfile};
 use crate::robot::Move;
 use crate::vision::ScanLines;
 
@@ -53,6 +54,9 @@ use crate::vision::ScanLines;
 pub enum Reading {
     /// The vertical edges (obstacle corners) in view, in the camera frame.
     Corners(Vec<CornerObservation>),
+    /// The corners and the floor boundary of the same view (see
+    /// [`crate::observation::floor`]).
+    CornersAndFloor(Vec<CornerObservation>, FloorProfile),
     /// One image's central scan lines, for the Chapter 2 front end.
     Frame(ScanLines),
 }

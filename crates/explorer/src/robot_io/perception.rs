@@ -7,7 +7,7 @@
 
 use super::{Reading, Sensor};
 use crate::exploration::Explorer;
-use crate::observation::CornerObservation;
+use crate::observation::{CornerObservation, FloorProfile};
 use crate::vision::VisionFrontEnd;
 use crate::world_map::{MapError, MapUpdate};
 use vantage_geometry::Pose;
@@ -45,16 +45,18 @@ impl FrontEnd {
         self.vision.as_deref()
     }
 
-    /// The corners of `reading`, in the camera frame of `believed_camera_in_world`.
-    pub fn corners(
+    /// The corners of `reading`, in the camera frame of `believed_camera_in_world`, and its
+    /// floor profile when the reading has one.
+    pub fn perceive(
         &mut self,
         reading: Reading,
         believed_camera_in_world: &Pose,
-    ) -> Result<Vec<CornerObservation>, FrontEndError> {
+    ) -> Result<(Vec<CornerObservation>, Option<FloorProfile>), FrontEndError> {
         match (reading, self.vision.as_mut()) {
-            (Reading::Corners(corners), _) => Ok(corners),
+            (Reading::Corners(corners), _) => Ok((corners, None)),
+            (Reading::CornersAndFloor(corners, floor), _) => Ok((corners, Some(floor))),
             (Reading::Frame(frame), Some(vision)) => {
-                Ok(vision.corners(&frame, believed_camera_in_world))
+                Ok((vision.corners(&frame, believed_camera_in_world), None))
             }
             (Reading::Frame(_), None) => Err(FrontEndError::FrameWithoutVision),
         }
@@ -82,6 +84,6 @@ pub fn look<S: Sensor + ?Sized>(
     front_end: &mut FrontEnd,
 ) -> Result<MapUpdate, LookError<S::Error>> {
     let reading = sensor.read().map_err(LookError::Sensor)?;
-    let corners = front_end.corners(reading, &explorer.camera_estimate())?;
-    Ok(explorer.observe(&corners)?)
+    let (corners, floor) = front_end.perceive(reading, &explorer.camera_estimate())?;
+    Ok(explorer.observe_with_floor(&corners, floor.as_ref())?)
 }

@@ -25,7 +25,7 @@ use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use vantage_geometry::{Pose, Vec2, distance_point_segment};
+use vantage_geometry::{Pose, Segment, Vec2, distance_point_segment};
 
 /// An obstacle side: the line's feature ids (lower first) and the side.
 pub type SideKey = (FeatureId, FeatureId, Side);
@@ -79,6 +79,9 @@ pub struct ViewMemory {
     obstacles: BTreeMap<SideKey, ObstacleHistogram>,
     area: AreaHistogram,
     signature: Vec<LineSignature>,
+    /// How many of the map's wall faces the occlusion raster holds (faces are only added).
+    #[serde(default)]
+    faces_drawn: usize,
     views_recorded: usize,
     rebuilds: usize,
 }
@@ -89,10 +92,11 @@ impl ViewMemory {
         let (lo, hi) = region.bounds();
         Self {
             config,
-            occlusion: OcclusionGrid::new(lo, hi, config.occlusion_cell_m, std::iter::empty()),
+            occlusion: OcclusionGrid::new(lo, hi, config.occlusion_cell_m, std::iter::empty(), &[]),
             obstacles: BTreeMap::new(),
             area: AreaHistogram::new(region, config.area_cell_m),
             signature: Vec::new(),
+            faces_drawn: 0,
             views_recorded: 0,
             rebuilds: 0,
         }
@@ -114,13 +118,15 @@ impl ViewMemory {
         let obstacles: Vec<ConstructionLine> = map.obstacles().collect();
         let signature: Vec<_> = obstacles.iter().map(signature_of).collect();
         let recorded = self.views_recorded.min(views.len());
-        if signature != self.signature {
+        let faces: Vec<Segment> = map.wall_faces().iter().map(|f| f.segment).collect();
+        if signature != self.signature || faces.len() != self.faces_drawn {
             let (lo, hi) = region.bounds();
             let occlusion = OcclusionGrid::new(
                 lo,
                 hi,
                 self.config.occlusion_cell_m,
                 obstacles.iter().copied(),
+                &faces,
             );
             let changed = self.occlusion.changed_cells(&occlusion);
             let old = std::mem::replace(&mut self.occlusion, occlusion);
@@ -136,6 +142,7 @@ impl ViewMemory {
             self.reassess_area(&old, &affected, &views[..recorded], robot);
             self.reassess_obstacles(&obstacles, &signature, &affected, &views[..recorded], robot);
             self.signature = signature;
+            self.faces_drawn = faces.len();
             self.rebuilds += 1;
         }
         for view in &views[recorded..] {
@@ -301,6 +308,7 @@ impl PartialEq for ViewMemory {
             && self.obstacles == other.obstacles
             && self.area == other.area
             && self.signature == other.signature
+            && self.faces_drawn == other.faces_drawn
             && self.views_recorded == other.views_recorded
     }
 }

@@ -7,7 +7,7 @@
 //! diagonal line between two cells that touch at a corner.
 
 use crate::world_map::{ConstructionLine, FeatureId};
-use vantage_geometry::{Grid, Vec2};
+use vantage_geometry::{Grid, Segment, Vec2};
 
 /// Obstacle cells on a fine grid covering the explorable region.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -19,17 +19,27 @@ pub struct OcclusionGrid {
 
 const FREE: (FeatureId, FeatureId) = (FeatureId::MAX, FeatureId::MAX);
 
+/// The tag of cells a wall face of the floor boundary passes through.
+const FACE: (FeatureId, FeatureId) = (FeatureId::MAX - 1, FeatureId::MAX - 1);
+
 impl OcclusionGrid {
-    /// Rasterises `lines` onto a grid of `cell_m` covering `lo..hi` (a line drawn later
-    /// takes the cells it shares with earlier ones).
+    /// Rasterises the wall `faces` and then the obstacle `lines` onto a grid of `cell_m`
+    /// covering `lo..hi` (a line drawn later takes the cells it shares with earlier ones and
+    /// with faces, so that looking at a line ignores all of its cells).
     pub fn new(
         lo: Vec2,
         hi: Vec2,
         cell_m: f64,
         lines: impl Iterator<Item = ConstructionLine>,
+        faces: &[Segment],
     ) -> Self {
         let grid = Grid::covering(lo, hi, cell_m, 1, 20_000);
         let mut cells = vec![FREE; grid.len()];
+        for face in faces {
+            for i in grid.segment_cells(face) {
+                cells[i] = FACE;
+            }
+        }
         for line in lines {
             for i in grid.segment_cells(&line.segment) {
                 cells[i] = (line.a, line.b);

@@ -19,6 +19,9 @@ use vantage_geometry::{Segment, Vec2, segment_capsule_clearance, segments_inters
 pub(super) struct Evidence {
     pub(super) sights: Vec<u32>,
     pub(super) body: bool,
+    /// Free rays of the floor boundary that cross the pair (see [`super::floor`]).
+    #[serde(default)]
+    pub(super) floor: u32,
 }
 
 impl WorldMap {
@@ -64,12 +67,22 @@ impl WorldMap {
             .near(&line, 0.0)
             .into_iter()
             .any(|p| self.body_crosses(&self.body_paths[p as usize], key));
-        self.crossings.insert(key, Evidence { sights, body });
+        let floor = self
+            .floor
+            .rays_crossing(&line, self.config.crossing_margin_m);
+        self.crossings.insert(
+            key,
+            Evidence {
+                sights,
+                body,
+                floor,
+            },
+        );
         self.index_mut().crossings.set(key, &line, 0.0);
     }
 
-    /// Eq 4.1 for the pair `a–b` (a mesh edge or a candidate diagonal), with current Cf values;
-    /// 0 for a line the robot's own body has been through (see [`WorldMap::add_body_path`]).
+    /// Eq 4.1 for the pair `a–b` (a mesh edge or a candidate diagonal), with current Cf values
+    /// and each crossing free ray weighted by [`super::FLOOR_RAY_WEIGHT`]; 0 for a line the robot's own body has been through (see [`WorldMap::add_body_path`]).
     fn co_of(&mut self, a: FeatureId, b: FeatureId) -> f64 {
         let key = edge_key(a, b);
         let evidence = match self.crossings.get(&key) {
@@ -83,9 +96,11 @@ impl WorldMap {
             return 0.0;
         }
         obstacle_confidence(
-            evidence.sights.iter().map(|&s| {
-                self.features[self.sight_lines[s as usize].feature as usize].confidence()
-            }),
+            evidence
+                .sights
+                .iter()
+                .map(|&s| self.features[self.sight_lines[s as usize].feature as usize].confidence())
+                .chain((0..evidence.floor).map(|_| super::FLOOR_RAY_WEIGHT)),
         )
     }
 

@@ -296,8 +296,8 @@ fn validate(camera: Pose, observations: &[FeatureObservation]) -> Result<(), Map
 }
 
 impl WorldMap {
-    /// True when a line of sight of a clearing feature other than `a` and `b`, or a pass of the
-    /// robot's body, has crossed the pair `a–b` (segment `pair`).
+    /// True when a line of sight of a clearing feature other than `a` and `b`, a pass of the
+    /// robot's body or a free ray of the floor boundary has crossed the pair `a–b` (segment `pair`).
     fn pair_is_crossed(&self, pair: &Segment, a: FeatureId, b: FeatureId) -> bool {
         let index = self.index();
         let crossing_margin_m = self.config.crossing_margin_m;
@@ -314,6 +314,6 @@ impl WorldMap {
         }) || index.bodies.near(pair, 0.0).into_iter().any(|i| {
             let (path, radius_m) = &self.body_paths[i as usize];
             segment_capsule_clearance(path, pair) < *radius_m
-        })
+        }) || self.floor.rays_crossing(pair, crossing_margin_m) > 0
     }
 }

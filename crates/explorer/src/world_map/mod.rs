@@ -16,6 +16,9 @@
 //! no line of sight has crossed is kept as a possible wall for path safety ([`pairs`]), since
 //! the mesh holds only a triangulation's worth of the lines between features.
 //!
+//! With a camera that also reports the floor boundary, free rays act as lines of sight and
+//! wall faces as obstacles ([`floor`]).
+//!
 //! Each construction line has two sides (left and right of the line from its lower to its
 //! higher feature id), which carry separate view histograms and importance (§4.4, §5.2.1).
 
@@ -24,17 +27,21 @@ pub mod confidence;
 mod config;
 mod evidence;
 pub mod feature;
+mod floor;
 mod index;
 mod integrate;
 pub mod mesh;
 pub mod pairs;
 mod queries;
+pub mod wall_faces;
 
 pub use association::{DUPLICATE_TOLERANCE_M, GATE_SIGMAS, MIN_GATE_M};
 pub use confidence::{OBSTACLE_CO, SightLine, obstacle_confidence, sight_margin_m};
 pub use config::WorldMapConfig;
 pub use feature::{Covariance, FeatureId, WorldFeature, feature_confidence};
+pub use floor::{FLOOR_RAY_WEIGHT, FREE_RAY_SIGMAS, free_rays};
 pub use mesh::{Mesh, MeshError, Quad, edge_key};
+pub use wall_faces::{WallFace, wall_faces};
 
 use evidence::Evidence;
 use serde::{Deserialize, Serialize};
@@ -111,6 +118,9 @@ pub struct WorldMap {
     pairs: pairs::PairWalls,
     /// Per feature: confident enough that its lines of sight clear pairs.
     clearing: Vec<bool>,
+    /// Free rays and wall faces from the views' floor profiles.
+    #[serde(default)]
+    floor: floor::FloorLayer,
     /// Co of the current mesh edges.
     #[serde(with = "crate::serde_pairs")]
     lines: BTreeMap<(FeatureId, FeatureId), f64>,

@@ -213,7 +213,7 @@ impl PairWalls {
 
 /// True when `from` is within `radius_m` of `pair` and the straight move to `to` never gets
 /// closer to it than at `from` (moving away, or along it).
-fn moves_away(pair: &Segment, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+pub(super) fn moves_away(pair: &Segment, from: Vec2, to: Vec2, radius_m: f64) -> bool {
     let start = distance_point_segment(from, pair);
     if start >= radius_m {
         return false;

@@ -30,9 +30,17 @@ impl WorldMap {
     }
 
     /// §4.2.1 plus the pair check: a straight move of a disc is safe when it passes no obstacle
-    /// line and keeps clear of every never-crossed feature pair (see [`super::pairs`]).
+    /// line, keeps clear of every never-crossed feature pair (see [`super::pairs`]) and of
+    /// every wall face by 2σ more (see [`super::floor`]).
     pub fn path_is_safe(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
-        self.path_is_feasible(from, to, radius_m) && self.pairs.path_is_clear(from, to, radius_m)
+        self.path_is_feasible(from, to, radius_m)
+            && self.pairs.path_is_clear(from, to, radius_m)
+            && self.floor.path_is_clear(from, to, radius_m)
+    }
+
+    /// The wall faces seen on the floor boundary (see [`super::floor`]).
+    pub fn wall_faces(&self) -> &[super::WallFace] {
+        &self.floor.faces
     }
 
     /// True when the segment from `from` to `point` crosses no obstacle line (Co ≥ threshold),

@@ -69,6 +69,7 @@
 
 use super::occupancy_grid::{CellState, OccupancyGrid};
 use crate::exploration::Termination;
+use crate::exploration::safety::PathRule;
 use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::robot::Move;
@@ -198,6 +199,13 @@ fn traversable(
     ]
     .into_iter()
     .all(known)
+    {
+        return false;
+    }
+    // Under the certified rule a path may cross certified floor only: so may the grid path,
+    // with half a cell more, so that the drive between two adjacent cells is certified too.
+    if ctx.config.safety.path_rule == PathRule::Certified
+        && !ctx.free.path_is_free(p, p, r + 0.5 * area.cell_m())
     {
         return false;
     }

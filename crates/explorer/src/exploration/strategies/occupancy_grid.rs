@@ -1,11 +1,12 @@
 //! The occupancy grid the frontier peers search (Yamauchi 1997, as explore_lite builds it from a
 //! costmap): the cells of the view memory's area histogram, each unknown (neither seen nor
-//! proven free), free, on an obstacle line of the world map, or outside the region; and the
+//! proven free), free, on an obstacle line or a wall face of the world map, or outside the
+//! region; and the
 //! frontiers, known cells with an unknown 4-neighbour, grouped 8-connected.
 
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
-use vantage_geometry::{Grid, Segment, distance_point_segment};
+use vantage_geometry::{Grid, Segment, Vec2, distance_point_segment};
 
 /// A cell within this share of a cell size of an obstacle line is occupied.
 const OCCUPIED_BAND_CELLS: f64 = 0.75;
@@ -32,13 +33,40 @@ pub struct OccupancyGrid {
     pub cells: Vec<CellState>,
 }
 
+/// Per cell of `grid`: its centre lies closer than `band` to one of `segments` (each segment
+/// visits only the cells of its box widened by `band`).
+fn cells_near(grid: &Grid, segments: &[Segment], band: f64) -> Vec<bool> {
+    let mut near = vec![false; grid.len()];
+    let span = |v: f64, n: usize| ((v / grid.cell_m).floor().max(0.0) as usize).min(n - 1);
+    for s in segments {
+        let lo = s.a.min(s.b) - Vec2::splat(band) - grid.origin;
+        let hi = s.a.max(s.b) + Vec2::splat(band) - grid.origin;
+        if grid.is_empty() || hi.x < 0.0 || hi.y < 0.0 {
+            continue;
+        }
+        for y in span(lo.y, grid.ny)..=span(hi.y, grid.ny) {
+            for x in span(lo.x, grid.nx)..=span(hi.x, grid.nx) {
+                let i = y * grid.nx + x;
+                near[i] = near[i] || distance_point_segment(grid.centre(i), s) < band;
+            }
+        }
+    }
+    near
+}
+
 impl OccupancyGrid {
     /// Builds the grid from the view memory, the world map's obstacles and the free-space
     /// certificate.
     pub fn build(ctx: &StrategyContext<'_>, area: &AreaHistogram) -> Self {
         let grid = *area.grid();
-        let obstacles: Vec<Segment> = ctx.map.obstacles().map(|l| l.segment).collect();
+        let obstacles: Vec<Segment> = ctx
+            .map
+            .obstacles()
+            .map(|l| l.segment)
+            .chain(ctx.map.wall_faces().iter().map(|f| f.segment))
+            .collect();
         let band = OCCUPIED_BAND_CELLS * area.cell_m();
+        let near = cells_near(&grid, &obstacles, band);
         let cells = (0..grid.len())
             .map(|i| {
                 let c = area.centre(i);
@@ -46,10 +74,7 @@ impl OccupancyGrid {
                     CellState::Outside
                 } else if !(area.is_seen(i) || ctx.free.is_free(c)) {
                     CellState::Unknown
-                } else if obstacles
-                    .iter()
-                    .any(|s| distance_point_segment(c, s) < band)
-                {
+                } else if near[i] {
                     CellState::Occupied
                 } else {
                     CellState::Free

@@ -1,0 +1,279 @@
+//! The floor boundary in the world map: free rays as lines of sight, and wall faces.
+//!
+//! A view's floor profile ([`crate::observation::floor`]) says, column by column, how far the
+//! floor runs before it meets a wall. That gives the map two kinds of evidence the corner
+//! sensor cannot:
+//!
+//! - **Free rays.** The floor seen along a column proves that no wall crosses the column's
+//!   ray up to where the floor ends (walls are taller than the camera, so a wall in between
+//!   would hide it). A free ray is therefore a line of sight, and a construction line it
+//!   crosses is violated as eq 4.1 says for one: each crossing multiplies Co by `1 − w`,
+//!   where `w` ([`FLOOR_RAY_WEIGHT`]) plays the part of the seen feature's Cf. An opening
+//!   with nothing behind it, which no corner's line of sight can ever test, is disproved as
+//!   soon as the camera looks through it. A ray ends [`FREE_RAY_SIGMAS`] σ of its range short
+//!   of the wall it met, and keeps the sight-line crossing margin of the pose doubt
+//!   ([`super::sight_margin_m`]), so it does not cross the wall it stands on.
+//! - **Wall faces.** Runs of adjacent columns whose floor ends on one straight piece of wall
+//!   are fitted with a line: a *face*, kept with its σ ([`super::wall_faces`]). Faces are
+//!   obstacles for path safety ([`WorldMap::path_is_safe`]) and for the seen-area
+//!   histogram's occlusion, so a long wall whose ends are out of view still enters the map
+//!   from its face (§5.5.1 meets the lack of it). A face that existing faces already cover
+//!   is not added again.
+//!
+//! The eq 4.1 product over a line's crossings becomes `Co = Π (1 − Cf_i) · (1 − w)^n` over its
+//! N feature sight lines and n free rays.
+
+use super::WorldMap;
+use super::confidence::sight_margin_m;
+use super::feature::FeatureId;
+use super::index::BoxIndex;
+use super::pairs::moves_away;
+use super::wall_faces::{WallFace, wall_faces};
+use crate::observation::FloorProfile;
+use crate::robot::PoseUncertainty;
+use serde::{Deserialize, Serialize};
+use std::sync::OnceLock;
+use vantage_geometry::{Pose, Segment, Vec2, distance_point_segment, segment_capsule_clearance};
+
+/// The part of a seen feature's Cf a free ray plays in eq 4.1. One ray alone (one column of
+/// one frame, which a misdetection or a range error past its σ could make) leaves a line at
+/// Co = 0.75, still an obstacle; two independent rays bring it to 0.56 and open it.
+pub const FLOOR_RAY_WEIGHT: f64 = 0.25;
+
+/// A free ray stops this many σ of its range short of the wall it met: at 3σ one ray in 740
+/// reaches past the wall with Gaussian errors.
+pub const FREE_RAY_SIGMAS: f64 = 3.0;
+
+/// A face piece is new unless an existing face lies within this of both its ends (or 2σ of
+/// the new piece, when larger), metres.
+pub const FACE_MERGE_M: f64 = 0.05;
+
+/// The floor evidence of every view so far.
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+pub(super) struct FloorLayer {
+    /// Free rays, from the camera to where the floor is proven free, with their crossing
+    /// margin (metres).
+    pub(super) rays: Vec<(Segment, f64)>,
+    /// Wall faces.
+    pub(super) faces: Vec<WallFace>,
+    #[serde(skip)]
+    index: OnceLock<FloorIndex>,
+}
+
+#[derive(Debug, Clone, Default)]
+struct FloorIndex {
+    rays: BoxIndex<u32>,
+    faces: BoxIndex<u32>,
+}
+
+impl FloorLayer {
+    fn index(&self) -> &FloorIndex {
+        self.index.get_or_init(|| FloorIndex {
+            rays: BoxIndex::bulk(
+                self.rays
+                    .iter()
+                    .enumerate()
+                    .map(|(i, r)| (i as u32, r.0, 0.0)),
+            ),
+            faces: BoxIndex::bulk(
+                self.faces
+                    .iter()
+                    .enumerate()
+                    .map(|(i, f)| (i as u32, f.segment, 0.0)),
+            ),
+        })
+    }
+
+    fn index_mut(&mut self) -> &mut FloorIndex {
+        self.index();
+        self.index
+            .get_mut()
+            .unwrap_or_else(|| unreachable!("the index was just built"))
+    }
+
+    /// How many free rays cross `line` at least their margin (and `margin_m`) inside the ends
+    /// of both.
+    pub(super) fn rays_crossing(&self, line: &Segment, margin_m: f64) -> u32 {
+        self.index()
+            .rays
+            .near(line, 0.0)
+            .into_iter()
+            .filter(|&i| {
+                let (ray, m) = &self.rays[i as usize];
+                vantage_geometry::segments_intersect_properly(ray, line, m.max(margin_m))
+            })
+            .count() as u32
+    }
+
+    /// Adds a free ray; returns its index.
+    pub(super) fn add_ray(&mut self, ray: Segment, margin_m: f64) -> u32 {
+        let i = self.rays.len() as u32;
+        self.rays.push((ray, margin_m));
+        self.index_mut().rays.set(i, &ray, 0.0);
+        i
+    }
+
+    /// Adds a face unless existing faces already cover it; true when added.
+    pub(super) fn add_face(&mut self, face: WallFace) -> bool {
+        let tol = FACE_MERGE_M.max(2.0 * face.sigma_m);
+        let covered = self
+            .index()
+            .faces
+            .near(&face.segment, tol)
+            .into_iter()
+            .any(|i| {
+                let s = &self.faces[i as usize].segment;
+                distance_point_segment(face.segment.a, s) <= tol
+                    && distance_point_segment(face.segment.b, s) <= tol
+            });
+        if covered {
+            return false;
+        }
+        let i = self.faces.len() as u32;
+        self.faces.push(face);
+        self.index_mut().faces.set(i, &face.segment, 0.0);
+        true
+    }
+
+    /// True when a disc of `radius_m` moving from `from` to `to` keeps `radius_m` plus 2σ from
+    /// every face, or moves away from a face it is already that close to (the rule of
+    /// [`super::pairs::PairWalls::path_is_clear`], so a face seen within the band around the
+    /// robot does not trap it).
+    pub(super) fn path_is_clear(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+        let path = Segment::new(from, to);
+        let reach = radius_m + 2.0 * self.max_sigma_m();
+        self.index().faces.near(&path, reach).into_iter().all(|i| {
+            let f = &self.faces[i as usize];
+            let r = radius_m + 2.0 * f.sigma_m;
+            segment_capsule_clearance(&path, &f.segment) >= r || moves_away(&f.segment, from, to, r)
+        })
+    }
+
+    fn max_sigma_m(&self) -> f64 {
+        self.faces.iter().map(|f| f.sigma_m).fold(0.0, f64::max)
+    }
+}
+
+impl WorldMap {
+    /// Adds a view's floor profile seen from `camera` (as estimated) with pose doubt `doubt`:
+    /// its free rays violate the construction lines and feature pairs they cross, its wall
+    /// faces join the map's. Returns how many faces were new.
+    pub fn integrate_floor(
+        &mut self,
+        camera: &Pose,
+        profile: &FloorProfile,
+        doubt: &PoseUncertainty,
+    ) -> usize {
+        if !(camera.position.is_finite() && camera.heading_rad.is_finite()) {
+            return 0;
+        }
+        let crossing_margin_m = self.config.crossing_margin_m;
+        for (ray, margin_m) in free_rays(profile, camera, doubt) {
+            let margin_m = margin_m.max(crossing_margin_m);
+            self.floor.add_ray(ray, margin_m);
+            for key in self.index().crossings.near(&ray, 0.0) {
+                let line = self.pair_segment(key);
+                if vantage_geometry::segments_intersect_properly(&ray, &line, margin_m)
+                    && let Some(e) = self.crossings.get_mut(&key)
+                {
+                    e.floor += 1;
+                }
+            }
+            self.pairs.add_sight(ray.a, ray.b, FeatureId::MAX, margin_m);
+        }
+        let added = wall_faces(profile, camera, doubt)
+            .into_iter()
+            .filter(|f| self.floor.add_face(*f))
+            .count();
+        self.test_diagonals();
+        self.refresh_lines();
+        added
+    }
+}
+
+/// The free rays of `profile` seen from `camera` (map frame), with their crossing margins:
+/// each from the camera to [`FREE_RAY_SIGMAS`] σ short of where the floor ends; rays of no
+/// length are left out.
+pub fn free_rays(
+    profile: &FloorProfile,
+    camera: &Pose,
+    doubt: &PoseUncertainty,
+) -> Vec<(Segment, f64)> {
+    profile
+        .rays()
+        .iter()
+        .filter_map(|r| {
+            let len = r.free_range_m(FREE_RAY_SIGMAS, 0.0);
+            (len > 1e-3).then(|| {
+                let dir = Vec2::from_angle(camera.heading_rad + r.bearing_in_camera_rad);
+                (
+                    Segment::new(camera.position, camera.position + dir * len),
+                    sight_margin_m(doubt, len),
+                )
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::observation::{FloorRay, FloorReach};
+
+    fn profile(ranges: &[f64]) -> FloorProfile {
+        let n = ranges.len();
+        FloorProfile::new(
+            ranges
+                .iter()
+                .enumerate()
+                .map(|(i, &r)| FloorRay {
+                    bearing_in_camera_rad: -0.5 + i as f64 / n as f64,
+                    reach: FloorReach::Wall {
+                        range_m: r,
+                        sigma_m: 0.01,
+                    },
+                })
+                .collect(),
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn free_rays_stop_short_of_the_wall() {
+        let p = profile(&[2.0]);
+        let rays = free_rays(&p, &Pose::new(1.0, 0.0, 0.0), &PoseUncertainty::default());
+        assert_eq!(rays.len(), 1);
+        assert!((rays[0].0.length() - (2.0 - 3.0 * 0.01)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_covered_face_is_not_added_twice_and_faces_block_paths() {
+        let mut layer = FloorLayer::default();
+        let face = WallFace {
+            segment: Segment::new(Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0)),
+            sigma_m: 0.01,
+        };
+        assert!(layer.add_face(face));
+        assert!(!layer.add_face(WallFace {
+            segment: Segment::new(Vec2::new(0.2, 1.01), Vec2::new(0.8, 0.99)),
+            sigma_m: 0.01,
+        }));
+        assert_eq!(layer.faces.len(), 1);
+        let (a, b) = (Vec2::new(0.5, 0.0), Vec2::new(0.5, 2.0));
+        assert!(!layer.path_is_clear(a, b, 0.2));
+        assert!(layer.path_is_clear(a, Vec2::new(0.5, 0.5), 0.2));
+        // Already within the band, moving away is allowed; moving closer is not.
+        let near = Vec2::new(0.5, 0.85);
+        assert!(layer.path_is_clear(near, Vec2::new(0.5, 0.2), 0.2));
+        assert!(!layer.path_is_clear(near, Vec2::new(0.5, 0.9), 0.2));
+    }
+
+    #[test]
+    fn rays_crossing_counts_proper_crossings_only() {
+        let mut layer = FloorLayer::default();
+        layer.add_ray(Segment::new(Vec2::new(0.0, 0.0), Vec2::new(0.0, 2.0)), 0.0);
+        layer.add_ray(Segment::new(Vec2::new(1.0, 0.0), Vec2::new(1.0, 0.9)), 0.0);
+        let line = Segment::new(Vec2::new(-1.0, 1.0), Vec2::new(2.0, 1.0));
+        assert_eq!(layer.rays_crossing(&line, 0.01), 1);
+    }
+}

@@ -282,6 +282,7 @@ impl FloorProfile {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // the zeros compared are exact
 mod tests {
     use super::*;
 

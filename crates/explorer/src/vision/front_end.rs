@@ -11,12 +11,21 @@
 //!
 //! Pose correction (§2.7) is off here: the explorer keeps its own estimate and corrects it
 //! against its world map, and the mapper is given that estimate.
+//!
+//! The same camera's lower rows give the floor boundary ([`Self::floor_profile`], the detector
+//! of [`super::floor_boundary`]) through the [`GroundPlane`] the front end holds: by default
+//! its focal length is the intrinsics' `Ku·f`, the camera height [`GroundPlane::default`]'s,
+//! and the image 4:3 with the principal row in the middle (`(3W/4 − 1)/2` rows below the
+//! horizon at the bottom); [`VisionFrontEnd::with_ground_plane`] sets it exactly.
 
 use super::accumulator::AccumulatorConfig;
 use super::camera::CameraIntrinsics;
 use super::edges::ScanLines;
+use super::floor_boundary::{
+    FloorBoundaryConfig, FloorImage, FloorRejection, detect_floor_boundary,
+};
 use super::mapper::{Mapper, MapperConfig};
-use crate::observation::CornerObservation;
+use crate::observation::{CornerObservation, FloorProfile, GroundPlane};
 use vantage_geometry::Pose;
 
 /// Views each new view is paired with ([`MapperConfig::pair_window`]): the last 16 views,
@@ -40,6 +49,8 @@ pub const PAIR_WINDOW: usize = 16;
 pub struct VisionFrontEnd {
     mapper: Mapper,
     range_m: f64,
+    ground_plane: GroundPlane,
+    floor: FloorBoundaryConfig,
 }
 
 impl VisionFrontEnd {
@@ -58,7 +69,40 @@ impl VisionFrontEnd {
             },
             ..MapperConfig::default()
         });
-        Self { mapper, range_m }
+        Self {
+            mapper,
+            range_m,
+            ground_plane: default_ground_plane(&intrinsics),
+            floor: FloorBoundaryConfig::default(),
+        }
+    }
+
+    /// The same front end with the camera's geometry over the floor set to `ground_plane`.
+    pub fn with_ground_plane(mut self, ground_plane: GroundPlane) -> Self {
+        self.ground_plane = ground_plane;
+        self
+    }
+
+    /// The same front end with the floor-boundary detector's settings `floor`.
+    pub fn with_floor_boundary(mut self, floor: FloorBoundaryConfig) -> Self {
+        self.floor = floor;
+        self
+    }
+
+    /// The camera's geometry over the floor.
+    pub fn ground_plane(&self) -> &GroundPlane {
+        &self.ground_plane
+    }
+
+    /// The floor boundary of one frame's lower rows (relative to the camera, so no pose is
+    /// needed), or why the frame gives none.
+    pub fn floor_profile(&self, image: &FloorImage) -> Result<FloorProfile, FloorRejection> {
+        detect_floor_boundary(
+            image,
+            &self.mapper.config().intrinsics,
+            &self.ground_plane,
+            &self.floor,
+        )
     }
 
     /// The map builder (its accumulator and features, for pictures).
@@ -95,5 +139,39 @@ impl VisionFrontEnd {
                 .then(a.bearing_in_camera_rad.total_cmp(&b.bearing_in_camera_rad))
         });
         seen
+    }
+}
+
+/// The ground plane of a camera with `intrinsics`: its `Ku·f`, the default camera height, a
+/// 4:3 image with the principal row in the middle (module doc).
+fn default_ground_plane(intrinsics: &CameraIntrinsics) -> GroundPlane {
+    let height_px = (3 * intrinsics.width_px / 4) as f64;
+    GroundPlane {
+        focal_px: intrinsics.ku_f_px,
+        rows_below_horizon: (height_px - 1.0) / 2.0,
+        ..GroundPlane::default()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_ground_plane_is_the_default_camera_s() {
+        let k = CameraIntrinsics::default();
+        let front = VisionFrontEnd::new(k, 8.0);
+        let g = front.ground_plane();
+        let d = GroundPlane::default();
+        assert!((g.focal_px - d.focal_px).abs() < 1e-9);
+        assert!((g.rows_below_horizon - d.rows_below_horizon).abs() < 1e-12);
+        let blank = FloorImage::new(320, 120, vec![[100; 3]; 320 * 120]).unwrap();
+        let profile = front.floor_profile(&blank).unwrap();
+        assert_eq!(profile.rays().len(), 64);
+        let short = FloorImage::new(320, 100, vec![[100; 3]; 320 * 100]).unwrap();
+        assert!(matches!(
+            front.floor_profile(&short),
+            Err(FloorRejection::RowsMismatch { .. })
+        ));
     }
 }

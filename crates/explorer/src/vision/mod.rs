@@ -26,8 +26,10 @@
 //! | [`pose_estimation`] | §2.7, eq 2.17–2.40 | camera pose from matches; odometry noise |
 //! | [`mapper`] | Ch 2 | the frame-by-frame pipeline and its output for the world map |
 //! | [`front_end`] | Ch 2 → §4.4 | frames in, the corner observations the explorer integrates out |
+//! | [`floor_boundary`] | — (ours), eq F.1–F.3 | where the floor meets the walls in each column: the floor profile |
 //!
-//! Images enter as [`edges::ScanLines`] (a few RGB rows); loading PNG files is left to the
+//! Images enter as [`edges::ScanLines`] (a few RGB rows) and, for the floor boundary, as a
+//! [`floor_boundary::FloorImage`] (the rows below the horizon); loading PNG files is left to the
 //! caller so this crate needs no image codec. Everything is deterministic: no randomness in the
 //! pipeline, outputs sorted by id or cell index.
 
@@ -37,6 +39,7 @@ pub mod calibration;
 pub mod camera;
 pub mod edges;
 pub mod features;
+pub mod floor_boundary;
 pub mod front_end;
 pub mod mapper;
 pub mod mean_shift;
@@ -45,5 +48,6 @@ pub mod pose_estimation;
 pub use camera::CameraIntrinsics;
 pub use edges::{ImageEdge, ScanLines};
 pub use features::MappedFeature;
+pub use floor_boundary::{FloorBoundaryConfig, FloorImage, FloorRejection};
 pub use front_end::VisionFrontEnd;
 pub use mapper::{FrameOutput, Mapper, MapperConfig};

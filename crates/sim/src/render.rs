@@ -20,13 +20,16 @@
 //! - the floor is a grey checkerboard of 0.5 m tiles, the ceiling a flat light grey.
 //!
 //! The vision pipeline reads only the five central rows (§2.3): [`render_scan_lines`] renders just
-//! those; [`render_frame`] renders a full picture.
+//! those; [`render_floor_rows`] the rows below the horizon, where the floor boundary lies;
+//! [`render_scan_lines_and_floor`] both from one frame; [`render_frame`] a full picture.
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Normal};
 use serde::{Deserialize, Serialize};
-use vantage_explorer::vision::{CameraIntrinsics, ScanLines, camera::ray_direction_in_world};
+use vantage_explorer::vision::{
+    CameraIntrinsics, FloorImage, ScanLines, camera::ray_direction_in_world,
+};
 use vantage_geometry::{Pose, Vec2};
 use vantage_scene::Scene;
 
@@ -48,6 +51,10 @@ pub struct RenderConfig {
     pub noise_sigma: f64,
     /// σ of the frame-to-frame light level, as a fraction. Default 0.03.
     pub lighting_variation: f64,
+    /// A fixed factor on every frame's light level (an exposure jump when far from 1).
+    /// Default 1; left out of the serialised form at 1.
+    #[serde(skip_serializing_if = "is_one")]
+    pub exposure: f64,
     /// Seed of the noise and lighting.
     pub seed: u64,
 }
@@ -62,9 +69,14 @@ impl Default for RenderConfig {
             samples_per_pixel: 4,
             noise_sigma: 2.0,
             lighting_variation: 0.03,
+            exposure: 1.0,
             seed: 1,
         }
     }
+}
+
+fn is_one(x: &f64) -> bool {
+    x.to_bits() == 1f64.to_bits()
 }
 
 /// A full RGB picture, row-major, 3 bytes a pixel.
@@ -141,6 +153,12 @@ fn cast(scene: &Scene, origin: Vec2, direction: Vec2) -> Option<Hit> {
     })
 }
 
+/// The distance from `origin` along the unit `direction` to the nearest wall in plan view, as
+/// the renderer sees it (`None`: no wall that way).
+pub fn wall_distance_m(scene: &Scene, origin: Vec2, direction: Vec2) -> Option<f64> {
+    cast(scene, origin, direction).map(|h| h.distance_m)
+}
+
 fn floor_colour(p: Vec2) -> [f64; 3] {
     let checker = ((p.x / 0.5).floor() as i64 + (p.y / 0.5).floor() as i64).rem_euclid(2);
     if checker == 0 { [120.0; 3] } else { [95.0; 3] }
@@ -213,8 +231,10 @@ fn render_rows(
     rows: std::ops::Range<usize>,
 ) -> Vec<u8> {
     let mut rng = frame_rng(config, frame);
-    let gain = 1.0
-        + Normal::new(0.0, config.lighting_variation.max(0.0)).map_or(0.0, |n| n.sample(&mut rng));
+    let gain = config.exposure
+        * (1.0
+            + Normal::new(0.0, config.lighting_variation.max(0.0))
+                .map_or(0.0, |n| n.sample(&mut rng)));
     let noise = Normal::new(0.0, config.noise_sigma.max(0.0)).ok();
     let w = config.intrinsics.width_px;
     let columns: Vec<Vec<(Vec2, Option<Hit>)>> = (0..w)
@@ -263,13 +283,71 @@ pub fn render_scan_lines(
     config: &RenderConfig,
     frame: u64,
 ) -> ScanLines {
-    let h = config.height_px.max(5);
-    let first = (h / 2).saturating_sub(2).min(h - 5);
+    let first = first_scan_row(config.height_px.max(5));
     let rgb = render_rows(scene, camera_in_world, config, frame, first..first + 5);
+    scan_lines_of(config, &rgb)
+}
+
+/// The first row of the five central scan lines of an `h`-row image.
+fn first_scan_row(h: usize) -> usize {
+    (h / 2).saturating_sub(2).min(h - 5)
+}
+
+fn scan_lines_of(config: &RenderConfig, rgb: &[u8]) -> ScanLines {
     let pixels = rgb.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
     // Sizes are consistent by construction.
     ScanLines::new(config.intrinsics.width_px, 5, pixels)
-        .unwrap_or_else(|e| unreachable!("render_scan_lines: {e}"))
+        .unwrap_or_else(|e| unreachable!("render: scan lines: {e}"))
+}
+
+fn floor_image_of(config: &RenderConfig, rgb: &[u8]) -> FloorImage {
+    let w = config.intrinsics.width_px;
+    let pixels: Vec<[u8; 3]> = rgb.chunks_exact(3).map(|c| [c[0], c[1], c[2]]).collect();
+    let rows = pixels.len() / w.max(1);
+    // Sizes are consistent by construction.
+    FloorImage::new(w, rows, pixels).unwrap_or_else(|e| unreachable!("render: floor rows: {e}"))
+}
+
+/// The rows from the horizon to the bottom of the picture ([`FloorImage::first_frame_row`]
+/// on), where the floor boundary lies. They equal those rows of [`render_frame`] up to the
+/// noise, which is drawn per call.
+pub fn render_floor_rows(
+    scene: &Scene,
+    camera_in_world: &Pose,
+    config: &RenderConfig,
+    frame: u64,
+) -> FloorImage {
+    let h = config.height_px.max(5);
+    let rgb = render_rows(
+        scene,
+        camera_in_world,
+        config,
+        frame,
+        FloorImage::first_frame_row(h)..h,
+    );
+    floor_image_of(config, &rgb)
+}
+
+/// The five central scan lines and the floor rows of one frame, rendered together: the scan
+/// lines are byte for byte those of [`render_scan_lines`] for the same frame, and the rows the
+/// two share hold the same pixels (one light level, one noise draw).
+pub fn render_scan_lines_and_floor(
+    scene: &Scene,
+    camera_in_world: &Pose,
+    config: &RenderConfig,
+    frame: u64,
+) -> (ScanLines, FloorImage) {
+    let h = config.height_px.max(5);
+    let (first, floor) = (first_scan_row(h), FloorImage::first_frame_row(h));
+    // The floor rows start at or below the scan lines' first row for every height ≥ 5, and
+    // the noise is drawn row by row from the top, so the first five rows get the draws
+    // `render_scan_lines` gives them.
+    let rgb = render_rows(scene, camera_in_world, config, frame, first..h);
+    let row_bytes = config.intrinsics.width_px * 3;
+    (
+        scan_lines_of(config, &rgb[..5 * row_bytes]),
+        floor_image_of(config, &rgb[(floor - first) * row_bytes..]),
+    )
 }
 
 #[cfg(test)]
@@ -312,5 +390,30 @@ mod tests {
                 "vertex at x={x}: pixel {px}, edges {edges:?}"
             );
         }
+    }
+
+    #[test]
+    fn scan_lines_and_floor_rows_share_one_frame() {
+        let scene = builtin::by_name("basic").unwrap();
+        let cam = Pose::new(4.5, 4.0, 0.3);
+        let cfg = RenderConfig::default();
+        let (lines, floor) = render_scan_lines_and_floor(&scene, &cam, &cfg, 7);
+        assert_eq!(lines, render_scan_lines(&scene, &cam, &cfg, 7));
+        assert_eq!((floor.width_px(), floor.rows()), (320, 120));
+        // Frame rows 120–122 are scan-line rows 2–4 and floor rows 0–2.
+        for r in 0..3 {
+            for c in 0..320 {
+                assert_eq!(lines.pixel(r + 2, c), floor.pixel(r, c));
+            }
+        }
+        let alone = render_floor_rows(&scene, &cam, &cfg, 7);
+        assert_eq!(alone.rows(), 120);
+        let dark = RenderConfig {
+            exposure: 0.5,
+            ..cfg
+        };
+        let mean = |f: &FloorImage| f.pixels().iter().map(|p| f64::from(p[0])).sum::<f64>();
+        let ratio = mean(&render_floor_rows(&scene, &cam, &dark, 7)) / mean(&alone);
+        assert!((ratio - 0.5).abs() < 0.01, "{ratio}");
     }
 }

@@ -2,12 +2,15 @@
 //!
 //! Each capture renders the five central scan lines the edge detector reads (§2.3,
 //! [`crate::render`]) and numbers the frame, so pixel noise and lighting are seeded per frame.
+//! [`FrameCamera::capture_with_floor`] also renders the rows below the horizon, where the
+//! floor boundary lies, from the same frame: the scan lines are those [`FrameCamera::capture`]
+//! would have given, and the frame counter advances the same way.
 //! Only pixels leave the simulator: the explorer's own front end
 //! ([`vantage_explorer::vision::VisionFrontEnd`]) turns them into corners at the pose it
 //! believes in.
 
-use crate::render::{RenderConfig, render_scan_lines};
-use vantage_explorer::vision::{CameraIntrinsics, ScanLines};
+use crate::render::{RenderConfig, render_scan_lines, render_scan_lines_and_floor};
+use vantage_explorer::vision::{CameraIntrinsics, FloorImage, ScanLines};
 use vantage_geometry::Pose;
 use vantage_scene::Scene;
 
@@ -42,5 +45,41 @@ impl FrameCamera {
         let lines = render_scan_lines(scene, camera_in_world, &self.render, self.frame);
         self.frame += 1;
         lines
+    }
+
+    /// The next frame's scan lines and floor rows, seen from `camera_in_world` (the true
+    /// pose): one frame number, one light level and noise draw for both.
+    pub fn capture_with_floor(
+        &mut self,
+        scene: &Scene,
+        camera_in_world: &Pose,
+    ) -> (ScanLines, FloorImage) {
+        let both = render_scan_lines_and_floor(scene, camera_in_world, &self.render, self.frame);
+        self.frame += 1;
+        both
+    }
+
+    /// The renderer's settings (image height, noise, seed).
+    pub fn render_config(&self) -> &RenderConfig {
+        &self.render
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use vantage_scene::builtin;
+
+    #[test]
+    fn captures_with_the_floor_number_frames_as_plain_captures_do() {
+        let scene = builtin::by_name("hidden-room").unwrap();
+        let pose = Pose::new(2.0, 2.0, 0.4);
+        let (mut plain, mut both) = (FrameCamera::new(5), FrameCamera::new(5));
+        for _ in 0..3 {
+            let lines = plain.capture(&scene, &pose);
+            let (lines_too, floor) = both.capture_with_floor(&scene, &pose);
+            assert_eq!(lines, lines_too);
+            assert_eq!(floor.rows(), 120);
+        }
     }
 }

@@ -7,6 +7,7 @@
 //! | module | thesis | what |
 //! |---|---|---|
 //! | [`camera_run`] | Ch 2 | a simulated camera run through the vision map builder, and its ground-truth scores |
+//! | [`floor_truth`] | — (ours), eq F.1 | the floor boundary's ground truth per ray, scores, random free poses |
 //! | [`render`] | §2.2–2.3 | what the camera sees: central scan lines or full RGB frames, seeded noise |
 //! | [`sensor`] | §1.4, §4.4, §2.2 | the corner look-up-table sensor, line of sight, the rendering camera |
 //! | [`robot`] | §2.2, §3.1 | the simulated robot: moves, bumper, odometry noise |
@@ -20,6 +21,7 @@
 //! ground truth directly, separately from the explorer.
 
 pub mod camera_run;
+pub mod floor_truth;
 pub mod index;
 pub mod metrics;
 pub mod oracle;

@@ -9,6 +9,10 @@
 //! plane's maximum range ([`TrueReach::Wall`]), or open floor ([`TrueReach::Open`]). A ray
 //! whose true row lies within one row of a class border may honestly fall either way (the
 //! boundary is quantised to a row); it is [`TrueReach::Border`] and not scored for its class.
+//! A ray whose pixel straddles a wall end (the rows the walls seen through the pixel's left
+//! and right edges would give differ from its centre's by more than a row) sees both walls,
+//! blended across the pixel; either range is right and it is [`TrueReach::WallEnd`], counted
+//! but not scored.
 //!
 //! Nothing here feeds the explorer; the detector sees pixels only.
 
@@ -33,6 +37,8 @@ pub enum TrueReach {
     Open,
     /// Within one row of a class border: either class is right.
     Border,
+    /// The pixel straddles a wall end: either wall's range is right.
+    WallEnd,
 }
 
 /// The truth of one ray.
@@ -52,15 +58,26 @@ pub fn ray_truth(
     camera_in_world: &Pose,
     column: usize,
 ) -> RayTruth {
-    let dir = ray_direction_in_world(intrinsics, camera_in_world, column as f64);
-    let range_m = wall_distance_m(scene, camera_in_world.position, dir).unwrap_or(f64::INFINITY);
-    let bearing = intrinsics.bearing_of_pixel(column as f64);
+    let range_at = |x: f64| {
+        let dir = ray_direction_in_world(intrinsics, camera_in_world, x);
+        wall_distance_m(scene, camera_in_world.position, dir).unwrap_or(f64::INFINITY)
+    };
+    let row_at = |x: f64| plane.row_of_range(range_at(x), intrinsics.bearing_of_pixel(x));
+    let centre = column as f64;
+    let range_m = range_at(centre);
+    let bearing = intrinsics.bearing_of_pixel(centre);
     let v = plane.row_of_range(range_m, bearing);
+    let spread = [centre - 0.5, centre + 0.5]
+        .map(|x| (row_at(x) - v).abs())
+        .into_iter()
+        .fold(0.0, f64::max);
     let (bottom, far) = (
         plane.rows_below_horizon,
         plane.row_of_range(plane.max_range_m, bearing),
     );
-    let class = if v >= bottom + 1.0 {
+    let class = if spread > 1.0 {
+        TrueReach::WallEnd
+    } else if v >= bottom + 1.0 {
         TrueReach::Near
     } else if v <= far - 1.0 {
         TrueReach::Open
@@ -84,6 +101,8 @@ pub struct BoundaryScore {
     pub misclassified: [usize; 3],
     /// Rays with a definite true class, by true class: near, wall, open.
     pub by_class: [usize; 3],
+    /// Rays whose pixel straddles a wall end ([`TrueReach::WallEnd`]), not scored.
+    pub wall_ends: usize,
 }
 
 impl BoundaryScore {
@@ -91,6 +110,7 @@ impl BoundaryScore {
     pub fn merge(&mut self, other: BoundaryScore) {
         self.relative_errors.extend(other.relative_errors);
         self.classified += other.classified;
+        self.wall_ends += other.wall_ends;
         for k in 0..3 {
             self.misclassified[k] += other.misclassified[k];
             self.by_class[k] += other.by_class[k];
@@ -116,6 +136,10 @@ pub fn score_boundaries(
             TrueReach::Wall => 1,
             TrueReach::Open => 2,
             TrueReach::Border => continue,
+            TrueReach::WallEnd => {
+                score.wall_ends += 1;
+                continue;
+            }
         };
         score.classified += 1;
         score.by_class[k] += 1;

@@ -68,7 +68,8 @@ pub struct FloorBoundaryConfig {
     /// Largest chromaticity offset `|c|` of a bottom pixel taken as a floor sample. Default
     /// 0.25 (walls of HSV saturation 0.45 lie at 0.4 or more).
     pub floor_prior_max_chroma: f64,
-    /// Smallest share of floor-like bottom-band pixels to learn from. Default 0.1.
+    /// Smallest share of floor-like bottom-band pixels to learn from. Default 0.02 (51 pixels
+    /// of a 320-pixel, 8-row band).
     pub min_floor_share: f64,
     /// `k`: the colour threshold is `k` times the 90th percentile of the floor samples'
     /// colour distance. Default 3.
@@ -77,7 +78,9 @@ pub struct FloorBoundaryConfig {
     pub min_chroma_threshold: f64,
     /// Largest colour threshold before the frame is rejected. Default 0.25.
     pub max_chroma_threshold: f64,
-    /// Relative margin on the floor's intensity range. Default 0.25.
+    /// Relative margin on the floor's intensity range. Default 0.5: the bottom rows may show
+    /// only one shade of a patterned floor (a checkerboard's two tiles differ by a quarter),
+    /// so only a grey much brighter or darker than the floor seen there is not floor.
     pub intensity_margin: f64,
     /// Largest share of clipped bottom-band pixels. Default 0.05.
     pub max_clipped_share: f64,
@@ -96,11 +99,11 @@ impl Default for FloorBoundaryConfig {
             bottom_band_rows: 8,
             min_run_px: 3,
             floor_prior_max_chroma: 0.25,
-            min_floor_share: 0.1,
+            min_floor_share: 0.02,
             chroma_spread_factor: 3.0,
             min_chroma_threshold: 0.08,
             max_chroma_threshold: 0.25,
-            intensity_margin: 0.25,
+            intensity_margin: 0.5,
             max_clipped_share: 0.05,
             min_floor_level: 40.0,
             max_noise_sigma: 8.0,

@@ -15,6 +15,18 @@ fn synthetic(
     noise: f64,
     seed: u64,
 ) -> FloorImage {
+    synthetic_tiled(range_of, gain, noise, seed, 0.5, 0.0)
+}
+
+/// [`synthetic`] with square tiles `tile_m` wide, the pattern shifted `offset_m` to the left.
+fn synthetic_tiled(
+    range_of: impl Fn(usize) -> Option<f64>,
+    gain: f64,
+    noise: f64,
+    seed: u64,
+    tile_m: f64,
+    offset_m: f64,
+) -> FloorImage {
     let k = CameraIntrinsics::default();
     let g = GroundPlane::default();
     let rows = 120;
@@ -37,9 +49,9 @@ fn synthetic(
             let colour = if v > wall_row {
                 // The floor point imaged here: depth along the axis, offset to the right.
                 let depth = g.focal_px * g.camera_height_m / v;
-                let right = depth * k.normalised(c as f64);
-                let tile =
-                    ((depth / 0.5).floor() as i64 + (right / 0.5).floor() as i64).rem_euclid(2);
+                let right = depth * k.normalised(c as f64) + offset_m;
+                let tile = ((depth / tile_m).floor() as i64 + (right / tile_m).floor() as i64)
+                    .rem_euclid(2);
                 [if tile == 0 { 120.0 } else { 95.0 }; 3]
             } else {
                 wall
@@ -140,6 +152,26 @@ fn near_walls_and_open_floor_are_told_apart() {
         open.iter()
             .all(|b| matches!(b.ray.reach, FloorReach::Open { .. }))
     );
+}
+
+#[test]
+fn a_tile_shade_the_bottom_rows_do_not_show_is_still_floor() {
+    // 2 m tiles: the bottom rows (0.93–1 m ahead, 0.5 m either side) show one dark tile; the
+    // bright one begins 2 m ahead, short of the wall at 4 m.
+    let image = synthetic_tiled(|_| Some(4.0), 1.0, 2.0, 12, 2.0, -1.0);
+    assert!((0..320).all(|c| image.pixel(119, c)[0] < 108));
+    let g = GroundPlane::default();
+    for b in detect(&image, 64).unwrap() {
+        let FloorReach::Wall { range_m, .. } = b.ray.reach else {
+            panic!("column {}: {:?}", b.column, b.ray.reach);
+        };
+        let bound = 1.2 * g.range_sigma_m(4.0, b.ray.bearing_in_camera_rad);
+        assert!(
+            (range_m - 4.0).abs() <= bound,
+            "column {}: {range_m}",
+            b.column
+        );
+    }
 }
 
 #[test]

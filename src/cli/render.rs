@@ -36,6 +36,10 @@ pub struct RenderArgs {
     /// Mark the five central scan lines and the detected vertical edges (thesis Fig 2.2).
     #[arg(long)]
     mark_edges: bool,
+    /// Mark the detected floor boundary: a tick per ray at the boundary row, green for a
+    /// wall, blue for open floor, red for a wall nearer than the image shows.
+    #[arg(long)]
+    mark_floor: bool,
 }
 
 /// Parses `X,Y,HEADING_DEG` into a pose (heading in radians).
@@ -117,7 +121,66 @@ pub fn render(args: RenderArgs) -> Result<()> {
         }
         outln!("{} vertical edges", edges.len());
     }
+    if args.mark_floor {
+        mark_floor(&mut frame, &config)?;
+    }
     save_frame(&args.out, &frame)?;
     outln!("{}", args.out.display());
+    Ok(())
+}
+
+/// Detects the floor boundary on `frame` and draws it (see [`RenderArgs::mark_floor`]); a
+/// frame the detector rejects is left unmarked and the reason printed.
+fn mark_floor(frame: &mut RgbFrame, config: &RenderConfig) -> Result<()> {
+    use vantage::explorer::observation::{FloorReach, GroundPlane};
+    use vantage::explorer::vision::floor_boundary::detect_column_boundaries;
+    use vantage::explorer::vision::{FloorBoundaryConfig, FloorImage};
+    let (w, h) = (frame.width_px, frame.height_px);
+    let image = FloorImage::from_frame(w, h, &frame.rgb)?;
+    let v0 = (h as f64 - 1.0) / 2.0;
+    let plane = GroundPlane {
+        focal_px: config.intrinsics.ku_f_px,
+        camera_height_m: config.camera_height_m,
+        rows_below_horizon: v0,
+        ..GroundPlane::default()
+    };
+    let found = match detect_column_boundaries(
+        &image,
+        &config.intrinsics,
+        &plane,
+        &FloorBoundaryConfig::default(),
+    ) {
+        Ok(found) => found,
+        Err(e) => {
+            outln!("floor boundary rejected: {e}");
+            return Ok(());
+        }
+    };
+    let mut counts = [0usize; 3];
+    for b in &found {
+        let (k, colour) = match b.ray.reach {
+            FloorReach::Wall { .. } => (0, [0, 255, 0]),
+            FloorReach::Open { .. } => (1, [0, 128, 255]),
+            FloorReach::Near { .. } => (2, [255, 0, 0]),
+        };
+        counts[k] += 1;
+        // The boundary is the edge between two rows: tick both (the horizon row when the
+        // floor reaches it).
+        let y = v0 + b.rows_below_horizon.unwrap_or(0.5);
+        for row in [y - 0.5, y + 0.5] {
+            let row = row.round().clamp(0.0, h as f64 - 1.0) as usize;
+            for x in b.column.saturating_sub(1)..(b.column + 2).min(w) {
+                let i = (row * w + x) * 3;
+                frame.rgb[i..i + 3].copy_from_slice(&colour);
+            }
+        }
+    }
+    outln!(
+        "floor boundary: {} rays, {} wall, {} open, {} near",
+        found.len(),
+        counts[0],
+        counts[1],
+        counts[2]
+    );
     Ok(())
 }

@@ -72,17 +72,20 @@ pub struct FloorBoundaryConfig {
     /// of a 320-pixel, 8-row band).
     pub min_floor_share: f64,
     /// `k`: the colour threshold is `k` times the 90th percentile of the floor samples'
-    /// colour distance. Default 3.
+    /// colour distance. Default 2: for Gaussian noise the distance is about Rayleigh, its 90th
+    /// percentile 2.15 σ, so a floor pixel passes the threshold at 4.3 σ with probability
+    /// 1e-4, and three in a row (a false boundary) about 1e-12.
     pub chroma_spread_factor: f64,
     /// Smallest colour threshold. Default 0.08.
     pub min_chroma_threshold: f64,
-    /// Largest colour threshold before the frame is rejected. Default 0.25.
+    /// Largest colour threshold before the frame is rejected. Default 0.3 (0.1 short of the
+    /// least colourful wall of saturation 0.45).
     pub max_chroma_threshold: f64,
     /// Relative margin on the floor's intensity range. Default 0.5: the bottom rows may show
     /// only one shade of a patterned floor (a checkerboard's two tiles differ by a quarter),
     /// so only a grey much brighter or darker than the floor seen there is not floor.
     pub intensity_margin: f64,
-    /// Largest share of clipped bottom-band pixels. Default 0.05.
+    /// Largest share of clipped pixels among the floor-like bottom-band pixels. Default 0.05.
     pub max_clipped_share: f64,
     /// Smallest median floor intensity, grey levels. Default 40.
     pub min_floor_level: f64,
@@ -100,9 +103,9 @@ impl Default for FloorBoundaryConfig {
             min_run_px: 3,
             floor_prior_max_chroma: 0.25,
             min_floor_share: 0.02,
-            chroma_spread_factor: 3.0,
+            chroma_spread_factor: 2.0,
             min_chroma_threshold: 0.08,
-            max_chroma_threshold: 0.25,
+            max_chroma_threshold: 0.3,
             intensity_margin: 0.5,
             max_clipped_share: 0.05,
             min_floor_level: 40.0,

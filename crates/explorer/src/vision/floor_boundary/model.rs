@@ -21,8 +21,9 @@
 //!
 //! # When not to trust a frame
 //!
-//! A frame is rejected, with the reason, when the bottom band is over-exposed (too many
-//! clipped pixels), the floor too dark for its chromaticity to mean anything, too few bottom
+//! A frame is rejected, with the reason, when the floor is over-exposed (too many of the
+//! floor-like bottom pixels clipped; clipped walls do not count, and a clipped pixel is never
+//! floor), the floor too dark for its chromaticity to mean anything, too few bottom
 //! pixels are floor-like to learn from, the pixel noise (estimated robustly from the
 //! differences of vertically adjacent floor pixels: `σ = 1.4826·median|Δ|/√2`, the median
 //! absolute deviation of a difference of two independent samples) is a burst, or the learned
@@ -56,6 +57,11 @@ fn quantile_in_place(values: &mut [f64], q: f64) -> f64 {
 /// A channel value at or above this counts as clipped.
 const CLIPPED: u8 = 254;
 
+/// True when a channel is clipped: the pixel's colour is unknown.
+fn is_clipped(p: [u8; 3]) -> bool {
+    p.iter().any(|&v| v >= CLIPPED)
+}
+
 /// The floor's appearance in one frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) struct FloorModel {
@@ -80,30 +86,33 @@ impl FloorModel {
         let band = config.bottom_band_rows.min(n);
         let first = n - band;
         let total = (band * w) as f64;
-        let clipped = (first..n)
-            .flat_map(|r| (0..w).map(move |c| (r, c)))
-            .filter(|&(r, c)| image.pixel(r, c).iter().any(|&v| v >= CLIPPED))
-            .count() as f64;
-        if clipped / total > config.max_clipped_share {
-            return Err(FloorRejection::Overexposed {
-                clipped_share: clipped / total,
-            });
-        }
-        // Floor-like samples of the band, with a mask for the noise pairs.
+        // Floor-like samples of the band (clipped ones counted apart), with a mask for the
+        // noise pairs.
         let mut like = vec![false; band * w];
         let mut chroma: [Vec<f64>; 3] = Default::default();
         let mut intensity = Vec::with_capacity(band * w);
+        let mut clipped = 0usize;
         for r in first..n {
             for c in 0..w {
-                let (ch, i) = features(image.pixel(r, c));
-                if i >= 1.0 && norm(ch) <= config.floor_prior_max_chroma {
-                    like[(r - first) * w + c] = true;
-                    for k in 0..3 {
-                        chroma[k].push(ch[k]);
-                    }
-                    intensity.push(i);
+                let p = image.pixel(r, c);
+                let (ch, i) = features(p);
+                if i < 1.0 || norm(ch) > config.floor_prior_max_chroma {
+                    continue;
                 }
+                if is_clipped(p) {
+                    clipped += 1;
+                    continue;
+                }
+                like[(r - first) * w + c] = true;
+                for k in 0..3 {
+                    chroma[k].push(ch[k]);
+                }
+                intensity.push(i);
             }
+        }
+        let clipped_share = clipped as f64 / (clipped + intensity.len()).max(1) as f64;
+        if clipped_share > config.max_clipped_share {
+            return Err(FloorRejection::Overexposed { clipped_share });
         }
         let share = intensity.len() as f64 / total;
         if share < config.min_floor_share {
@@ -152,8 +161,12 @@ impl FloorModel {
         ([0, 1, 2].map(|k| c[k] - self.chroma[k]), i)
     }
 
-    /// True when the pixel looks like the floor.
+    /// True when the pixel looks like the floor. A clipped pixel never does: its colour is
+    /// lost (a bright wall clips towards white, which is as grey as the floor).
     pub(super) fn is_floor(&self, p: [u8; 3]) -> bool {
+        if is_clipped(p) {
+            return false;
+        }
         let (d, i) = self.distance_and_intensity(p);
         norm(d) <= self.threshold && i >= self.intensity.0 && i <= self.intensity.1
     }

@@ -50,7 +50,7 @@ mod model;
 pub use image::{FloorImage, FloorImageError};
 
 use crate::observation::floor::GroundPlaneError;
-use crate::observation::{FloorProfile, FloorRay, GroundPlane};
+use crate::observation::{FloorProfile, FloorProfileError, FloorRay, GroundPlane};
 use crate::vision::CameraIntrinsics;
 use model::FloorModel;
 use serde::{Deserialize, Serialize};
@@ -146,6 +146,9 @@ pub enum FloorRejection {
     /// A setting is out of range (named).
     #[error("floor boundary: setting {0} is out of range")]
     InvalidConfig(&'static str),
+    /// The rays do not make a profile (a camera whose bearings do not ascend).
+    #[error(transparent)]
+    Profile(#[from] FloorProfileError),
     /// Too many bottom pixels are clipped: over-exposed.
     #[error("floor boundary: over-exposed ({clipped_share:.2} of the bottom pixels clipped)")]
     Overexposed {
@@ -306,8 +309,9 @@ pub fn detect_floor_boundary(
         .into_iter()
         .map(|b| b.ray)
         .collect();
-    // Bearings of distinct columns ascend strictly and every reach is finite by construction.
-    FloorProfile::new(rays).map_err(|_| FloorRejection::InvalidCamera)
+    // Bearings of distinct columns of a valid camera ascend strictly, and every reach is
+    // finite: the error is there for a camera that breaks that.
+    Ok(FloorProfile::new(rays)?)
 }
 
 /// Where the floor ends in `column`, in image rows from the top row's centre (so the caller

@@ -13,8 +13,9 @@
 //! 2. **Scan each sampled column up from the bottom row** and stop at the first row that
 //!    starts a run of at least [`FloorBoundaryConfig::min_run_px`] non-floor rows (or a shorter
 //!    run that reaches the horizon). The checkerboard's tile edges are grey-to-grey steps: the
-//!    chromaticity does not see them and the intensity range spans both tiles, so the scan
-//!    does not stop there; an isolated noisy pixel is shorter than the run.
+//!    chromaticity does not see them and the intensity range, widened by half its bounds,
+//!    spans both shades even when the bottom rows show only one, so the scan does not stop
+//!    there; an isolated noisy pixel is shorter than the run.
 //! 3. **Place the boundary.** When the run starts at row centre `v` (rows below the horizon,
 //!    the convention of [`image`]), the floor's last pixel is the one below it and the boundary
 //!    is their common edge, `v + 0.5`. With [`FloorBoundaryConfig::subpixel`] the edge moves by

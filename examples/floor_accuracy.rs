@@ -29,7 +29,7 @@ const OUTLIER_EVERY: usize = 20;
 
 /// The render settings of frame `i`: the defaults, or for an outlier frame a noise burst
 /// (σ 15–40 grey levels), a dark jump (exposure ×0.15–0.3) or a bright one (×2.5–4).
-fn frame_render(i: usize, seed: u64, rng: &mut ChaCha8Rng) -> (RenderConfig, bool) {
+pub fn frame_render(i: usize, seed: u64, rng: &mut ChaCha8Rng) -> (RenderConfig, bool) {
     let good = RenderConfig {
         seed,
         ..RenderConfig::default()
@@ -66,24 +66,30 @@ fn reason(e: &FloorRejection) -> &'static str {
     }
 }
 
+/// What the detector made of a set of frames.
 #[derive(Default)]
-struct Tally {
-    score: BoundaryScore,
-    good: usize,
-    outliers: usize,
-    outliers_rejected: usize,
-    good_rejected: BTreeMap<&'static str, usize>,
+pub struct Tally {
+    /// The rays of the frames it accepted, against the truth.
+    pub score: BoundaryScore,
+    /// Good (not outlier) frames.
+    pub good: usize,
+    /// Outlier frames.
+    pub outliers: usize,
+    /// Outlier frames rejected.
+    pub outliers_rejected: usize,
+    /// Good frames rejected, by reason.
+    pub good_rejected: BTreeMap<&'static str, usize>,
     /// Good frames rejected for too little floor whose every ray truly ends nearer than the
     /// bottom row (nothing but wall in the bottom band).
-    good_rejected_blind: usize,
+    pub good_rejected_blind: usize,
 }
 
 /// How a frame is rendered: the settings and whether it is an outlier.
-type FrameRender<'a> = &'a dyn Fn(usize, &mut ChaCha8Rng) -> (RenderConfig, bool);
+pub type FrameRender<'a> = &'a dyn Fn(usize, &mut ChaCha8Rng) -> (RenderConfig, bool);
 
 /// Renders `frames` frames from free poses of each thesis scene and tallies every detector
 /// configuration of `configs` on them.
-fn measure(
+pub fn measure(
     frames: usize,
     seed: u64,
     render_of: FrameRender,

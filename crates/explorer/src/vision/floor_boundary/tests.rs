@@ -235,3 +235,30 @@ fn inputs_that_do_not_fit_are_errors() {
     );
     assert!(FloorImage::new(320, 120, vec![[0; 3]; 320 * 120 - 1]).is_err());
 }
+
+proptest::proptest! {
+    #[test]
+    fn any_image_gives_a_profile_or_a_reason_never_a_panic(
+        width in 1usize..40,
+        rows in 1usize..30,
+        rays in 1usize..50,
+        seed in 0u64..1000,
+        palette in proptest::collection::vec(proptest::array::uniform3(0u8..=255), 1..4),
+    ) {
+        let mut rng = ChaCha8Rng::seed_from_u64(seed);
+        let pixels = (0..width * rows)
+            .map(|_| palette[rand::Rng::random_range(&mut rng, 0..palette.len())])
+            .collect();
+        let image = FloorImage::new(width, rows, pixels).unwrap();
+        let k = CameraIntrinsics::from_fov(width, 1.0);
+        let plane = GroundPlane {
+            focal_px: k.ku_f_px,
+            rows_below_horizon: rows as f64 - 0.5,
+            ..GroundPlane::default()
+        };
+        let config = FloorBoundaryConfig { rays, ..FloorBoundaryConfig::default() };
+        if let Ok(profile) = detect_floor_boundary(&image, &k, &plane, &config) {
+            proptest::prop_assert_eq!(profile.rays().len(), rays.min(width));
+        }
+    }
+}

@@ -300,6 +300,7 @@ impl FloorProfile {
 }
 
 #[cfg(test)]
+#[allow(clippy::float_cmp)] // the zeros compared are exact
 mod tests {
     use super::*;
 

@@ -19,8 +19,9 @@ pub struct ExploreArgs {
     #[arg(long, default_value = "joint", long_help = strategy_help())]
     strategy: String,
     /// Sensor mode: `corners` (the thesis look-up table), `corners+floor` (the same camera
-    /// also reporting where the floor meets the walls: wall faces and free floor) or `vision`
-    /// (rendered images through the Chapter 2 pipeline).
+    /// also reporting where the floor meets the walls: wall faces and free floor), `vision`
+    /// (rendered images through the Chapter 2 pipeline) or `vision+floor` (those images with
+    /// the floor-boundary detector).
     #[arg(long, default_value = "corners")]
     sensor: String,
     /// Seed of the simulator's noise.

@@ -194,14 +194,20 @@ impl<'a> Run<'a> {
             spec.settings.corner_noise,
             spec.settings.seed ^ 0x5E_4502,
         );
-        let floor_sensor = spec.settings.explorer.sensing.floor.map(|ground| {
-            FloorSensor::new(
-                ground,
-                robot_cfg.fov_rad,
-                DEFAULT_FLOOR_RAYS,
-                spec.settings.seed ^ 0xF1_0025,
-            )
-        });
+        let floor_sensor = spec
+            .settings
+            .explorer
+            .sensing
+            .floor
+            .filter(|_| !spec.settings.vision)
+            .map(|ground| {
+                FloorSensor::new(
+                    ground,
+                    robot_cfg.fov_rad,
+                    DEFAULT_FLOOR_RAYS,
+                    spec.settings.seed ^ 0xF1_0025,
+                )
+            });
         let coverage = truth.coverage.clone();
         let explorer = Explorer::new(
             spec.settings.explorer,
@@ -249,7 +255,13 @@ impl<'a> Run<'a> {
             .vision
             .then(|| FrameCamera::new(spec.settings.seed ^ 0x1A_6E5));
         let front_end = match &frame_camera {
-            Some(c) => FrontEnd::vision(VisionFrontEnd::new(c.intrinsics(), robot_cfg.range_m)),
+            Some(c) => {
+                let vision = VisionFrontEnd::new(c.intrinsics(), robot_cfg.range_m);
+                FrontEnd::vision(match spec.settings.explorer.sensing.floor {
+                    Some(ground) => vision.with_ground_plane(ground),
+                    None => vision,
+                })
+            }
             None => FrontEnd::corners_only(),
         };
         Ok(Self {
@@ -431,7 +443,9 @@ fn sim_robot_io<'r>(
     state: &'r mut RunState,
     frame_camera: Option<&'r mut FrameCamera>,
 ) -> (SimRobotIo<'r>, &'r mut Explorer) {
+    let floor = spec.settings.explorer.sensing.floor.is_some();
     let camera = match (frame_camera, state.floor_sensor.as_mut()) {
+        (Some(c), _) if floor => SimCamera::FramesAndFloor(c),
         (Some(c), _) => SimCamera::Frames(c),
         (None, Some(f)) => SimCamera::CornersAndFloor(&mut state.sensor, f),
         (None, None) => SimCamera::Corners(&mut state.sensor),

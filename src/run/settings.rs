@@ -89,9 +89,9 @@ pub fn data_sheet(vision: bool, corner: &CornerNoise, odometry: &OdometryModel) 
 }
 
 /// The sensors a run can simulate, by the names `--sensor` takes: the corner look-up table
-/// of Chapters 4–5, the same camera also reporting the floor boundary, and rendered images
-/// through the Chapter 2 pipeline.
-pub const SENSOR_NAMES: [&str; 3] = ["corners", "corners+floor", "vision"];
+/// of Chapters 4–5, the same camera also reporting the floor boundary, rendered images
+/// through the Chapter 2 pipeline, and those images with the floor-boundary detector.
+pub const SENSOR_NAMES: [&str; 4] = ["corners", "corners+floor", "vision", "vision+floor"];
 
 impl RunSettings {
     /// Chooses the sensor by its name (one of [`SENSOR_NAMES`]): images or the look-up table,
@@ -102,6 +102,7 @@ impl RunSettings {
             "corners" => (false, false),
             "corners+floor" => (false, true),
             "vision" => (true, false),
+            "vision+floor" => (true, true),
             other => {
                 return Err(format!(
                     "unknown sensor {other:?} (available: {})",
@@ -117,7 +118,8 @@ impl RunSettings {
     /// The name of the sensor these settings simulate (see [`Self::set_sensor`]).
     pub fn sensor_name(&self) -> &'static str {
         match (self.vision, self.explorer.sensing.floor.is_some()) {
-            (true, _) => "vision",
+            (true, true) => "vision+floor",
+            (true, false) => "vision",
             (false, true) => "corners+floor",
             (false, false) => "corners",
         }

@@ -24,6 +24,8 @@ pub enum SimCamera<'a> {
     CornersAndFloor(&'a mut CornerSensor, &'a mut FloorSensor),
     /// The rendered images of Chapter 2: frames.
     Frames(&'a mut FrameCamera),
+    /// Frames with their rows below the horizon, for the floor boundary too.
+    FramesAndFloor(&'a mut FrameCamera),
 }
 
 /// A simulated robot in its scene, as the explorer sees a robot.
@@ -71,6 +73,10 @@ impl Sensor for SimRobotIo<'_> {
                 f.observe(self.scene, &camera_in_world),
             ),
             SimCamera::Frames(c) => Reading::Frame(c.capture(self.scene, &camera_in_world)),
+            SimCamera::FramesAndFloor(c) => {
+                let (lines, floor) = c.capture_with_floor(self.scene, &camera_in_world);
+                Reading::FrameAndFloor(lines, floor)
+            }
         })
     }
 }

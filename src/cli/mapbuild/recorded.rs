@@ -51,7 +51,7 @@ pub(super) fn map_recorded(args: &MapbuildArgs, dir: &Path) -> Result<Mapped> {
         let lines = match i {
             0 => first.clone(),
             _ => match recording.read()? {
-                Reading::Frame(lines) => lines,
+                Reading::Frame(lines) | Reading::FrameAndFloor(lines, _) => lines,
                 Reading::Corners(_) | Reading::CornersAndFloor(..) => {
                     bail!("recorded data gives frames only")
                 }

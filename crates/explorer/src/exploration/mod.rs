@@ -92,7 +92,14 @@ impl Explorer {
             .with_corner_side_margin_per_m(config.safety.free_corner_side_margin_per_m)
             .with_depth_shrink(config.safety.free_depth_shrink_fraction);
         if config.sensing.floor.is_some() {
-            free = free.without_sight_band();
+            // The floor lemma closes the slivers the sight band closes for the corner sensor,
+            // and certifies the floor up to a cell's diagonal from walls: the fans keep that
+            // margin from their corner-to-corner sides too, so that no cell a wall crosses
+            // is certified from both of its sides.
+            let diagonal_m = FREE_CELL_M * std::f64::consts::SQRT_2;
+            free = free
+                .without_sight_band()
+                .with_corner_side_margin(config.safety.free_corner_side_margin_m.max(diagonal_m));
         }
         free.add_disc_path(start.position, start.position, config.robot.radius_m);
         Self {

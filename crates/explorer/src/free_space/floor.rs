@@ -16,7 +16,10 @@
 //! trust the floor of a corridor whose walls show no corner.
 //!
 //! Margins. A lattice point at distance ρ and bearing φ from the camera is certified when
-//! the star polygon reaches `ρ + chord margin` over the bearings `φ ± w(ρ)`, with
+//! the star polygon reaches `ρ + chord margin` over the bearings `φ ± w(ρ)`, and the point
+//! keeps the chord margin from each of those wedges' far sides (the segment joining where its
+//! two rays' floor is proven free: a wall seen at a grazing angle lies along it, and a margin
+//! along the ray alone would keep a point only `margin·sin(incidence)` from it), with
 //! `w = asin(lateral / ρ)`: the lateral margin (the shrink, 2σ of the pose position and
 //! `2σ_θ·ρ` of the heading) keeps it off the polygon's radial sides where the wedge lengths
 //! step, and the chord margin (at least a cell's diagonal, as for corner-to-corner sides,
@@ -73,6 +76,18 @@ impl FreeSpace {
             return;
         }
         let (o, heading) = (camera.position, camera.heading_rad);
+        // Each wedge's far side: the segment between where its two rays' floor is proven
+        // free. A wall seen at a grazing angle lies along it, much nearer to a point beside it
+        // than the point's range difference says.
+        let ends: Vec<Vec2> = bearings
+            .iter()
+            .zip(&lengths)
+            .map(|(&b, &l)| o + Vec2::from_angle(heading + b) * l)
+            .collect();
+        let chords: Vec<vantage_geometry::Segment> = ends
+            .windows(2)
+            .map(|e| vantage_geometry::Segment::new(e[0], e[1]))
+            .collect();
         let (first, last) = (bearings[0], bearings[bearings.len() - 1]);
         self.for_cells_in_box(o - Vec2::splat(reach), o + Vec2::splat(reach), |c| {
             let d = c - o;
@@ -93,7 +108,10 @@ impl FreeSpace {
             let (Some(k0), Some(k1)) = (wedge_of(&bearings, lo), wedge_of(&bearings, hi)) else {
                 return false;
             };
-            wedges[k0..=k1].iter().all(|&m| rho + chord_m <= m)
+            (k0..=k1).all(|k| {
+                rho + chord_m <= wedges[k]
+                    && vantage_geometry::distance_point_segment(c, &chords[k]) >= chord_m
+            })
         });
     }
 }

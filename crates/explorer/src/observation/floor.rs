@@ -300,7 +300,6 @@ impl FloorProfile {
 }
 
 #[cfg(test)]
-#[allow(clippy::float_cmp)] // the zeros compared are exact
 mod tests {
     use super::*;
 

@@ -47,7 +47,7 @@ pub use perception::{FrontEnd, FrontEndError, LookError, look};
 
 use crate::observation::{CornerObservation, FloorProfile};
 use crate::robot::Move;
-use crate::vision::ScanLines;
+use crate::vision::{FloorImage, ScanLines};
 
 /// What a camera gives from the robot's current pose.
 #[derive(Debug, Clone, PartialEq)]
@@ -59,6 +59,9 @@ pub enum Reading {
     CornersAndFloor(Vec<CornerObservation>, FloorProfile),
     /// One image's central scan lines, for the Chapter 2 front end.
     Frame(ScanLines),
+    /// One image's central scan lines and its rows below the horizon, for the Chapter 2
+    /// front end and the floor-boundary detector.
+    FrameAndFloor(ScanLines, FloorImage),
 }
 
 /// The robot's camera: what it sees from where the robot stands now.

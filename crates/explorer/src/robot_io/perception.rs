@@ -58,7 +58,14 @@ impl FrontEnd {
             (Reading::Frame(frame), Some(vision)) => {
                 Ok((vision.corners(&frame, believed_camera_in_world), None))
             }
-            (Reading::Frame(_), None) => Err(FrontEndError::FrameWithoutVision),
+            (Reading::FrameAndFloor(frame, floor), Some(vision)) => {
+                // A frame the floor detector cannot trust gives no floor rays this view.
+                let profile = vision.floor_profile(&floor).ok();
+                Ok((vision.corners(&frame, believed_camera_in_world), profile))
+            }
+            (Reading::Frame(_) | Reading::FrameAndFloor(..), None) => {
+                Err(FrontEndError::FrameWithoutVision)
+            }
         }
     }
 }

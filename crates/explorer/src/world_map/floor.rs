@@ -56,6 +56,9 @@ pub(super) struct FloorLayer {
     pub(super) rays: Vec<(Segment, f64)>,
     /// Wall faces.
     pub(super) faces: Vec<WallFace>,
+    /// The largest σ of a face, metres.
+    #[serde(default)]
+    max_sigma_m: f64,
     #[serde(skip)]
     index: OnceLock<FloorIndex>,
 }
@@ -131,6 +134,7 @@ impl FloorLayer {
         }
         let i = self.faces.len() as u32;
         self.faces.push(face);
+        self.max_sigma_m = self.max_sigma_m.max(face.sigma_m);
         self.index_mut().faces.set(i, &face.segment, 0.0);
         true
     }
@@ -141,16 +145,12 @@ impl FloorLayer {
     /// robot does not trap it).
     pub(super) fn path_is_clear(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
         let path = Segment::new(from, to);
-        let reach = radius_m + 2.0 * self.max_sigma_m();
+        let reach = radius_m + 2.0 * self.max_sigma_m;
         self.index().faces.near(&path, reach).into_iter().all(|i| {
             let f = &self.faces[i as usize];
             let r = radius_m + 2.0 * f.sigma_m;
             segment_capsule_clearance(&path, &f.segment) >= r || moves_away(&f.segment, from, to, r)
         })
-    }
-
-    fn max_sigma_m(&self) -> f64 {
-        self.faces.iter().map(|f| f.sigma_m).fold(0.0, f64::max)
     }
 }
 

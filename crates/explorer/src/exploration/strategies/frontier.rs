@@ -202,10 +202,12 @@ fn traversable(
     {
         return false;
     }
-    // Under the certified rule a path may cross certified floor only: so may the grid path,
-    // with half a cell more, so that the drive between two adjacent cells is certified too.
+    // Under the certified rule a path may cross certified floor only: so may the grid path.
+    // Discs of r + d²/8r at two cell centres d ≤ √2 cells apart cover the capsule of radius r
+    // between them, so the drive between adjacent cells is certified too.
+    let d = std::f64::consts::SQRT_2 * area.cell_m();
     if ctx.config.safety.path_rule == PathRule::Certified
-        && !ctx.free.path_is_free(p, p, r + 0.5 * area.cell_m())
+        && !ctx.free.path_is_free(p, p, r + d * d / (8.0 * r.max(1e-3)))
     {
         return false;
     }

@@ -6,8 +6,9 @@ use vantage_explorer::exploration::strategies::{self, StrategyOptions};
 use vantage_explorer::exploration::{ExplorerConfig, PathRule, SafetyConfig};
 use vantage_scene::load;
 
-#[test]
-fn certified_paths_never_collide() {
+/// Every strategy under the certified rule, with the sensor `sensor`, on the built-in scenes
+/// and two generated plans: 0 collisions, and every run drives.
+fn certified_paths_never_collide_with(sensor: &str) {
     for scene_name in [
         "basic",
         "hidden-room",
@@ -16,31 +17,41 @@ fn certified_paths_never_collide() {
         "generated:7",
     ] {
         for strategy in ["joint", "frontier", "random-walk"] {
-            let explorer = ExplorerConfig {
-                safety: SafetyConfig {
-                    path_rule: PathRule::Certified,
-                    ..SafetyConfig::default()
-                },
-                ..ExplorerConfig::default()
-            };
+            let explorer = ExplorerConfig::default();
             let scene = load(scene_name, explorer.robot.radius_m).expect("scene");
             let mut spec = RunSpec::new(scene);
             spec.settings.explorer = explorer;
+            spec.settings.set_sensor(sensor).expect("sensor");
+            spec.settings.tell_explorer_the_robot();
+            spec.settings.explorer.safety = SafetyConfig {
+                path_rule: PathRule::Certified,
+                ..spec.settings.explorer.safety
+            };
             spec.settings.max_moves = Some(150);
             let mut s =
                 strategies::build(strategy, &StrategyOptions::seeded(3)).expect("registered");
             let sum = run(&spec, s.as_mut(), |_| {}).expect("run").summary;
             println!(
-                "{scene_name} / {strategy}: {} moves, {:.1} m, area {:.1} %",
+                "{sensor}: {scene_name} / {strategy}: {} moves, {:.1} m, area {:.1} %",
                 sum.moves, sum.distance_m, sum.area_seen_pct
             );
-            assert_eq!(sum.collisions, 0, "{scene_name} / {strategy}");
+            assert_eq!(sum.collisions, 0, "{sensor}: {scene_name} / {strategy}");
             assert!(
                 sum.distance_m > 0.0,
-                "{scene_name} / {strategy} never drove"
+                "{sensor}: {scene_name} / {strategy} never drove"
             );
         }
     }
+}
+
+#[test]
+fn certified_paths_never_collide() {
+    certified_paths_never_collide_with("corners");
+}
+
+#[test]
+fn certified_paths_with_the_floor_never_collide() {
+    certified_paths_never_collide_with("corners+floor");
 }
 
 #[test]

@@ -63,11 +63,12 @@ struct RunArgs {
     /// Do not write each run's replay (runs/NAME/report.html, linked from report.html).
     #[arg(long)]
     no_replays: bool,
-    /// Which floor the explorers' paths may cross: `certified` or `certified-or-seen` (the
-    /// default; see `vantage explore --help`). An output directory holds one rule: resuming
-    /// it under another is refused.
-    #[arg(long, value_name = "RULE", default_value = "certified-or-seen")]
-    path_rule: vantage_explorer::exploration::PathRule,
+    /// Which floor the explorers' paths may cross: `certified` or `certified-or-seen` (see
+    /// `vantage explore --help`). Default: `certified-or-seen` for `--sensor corners`,
+    /// `certified` for `corners+floor`. An output directory holds one rule: resuming it under
+    /// another is refused.
+    #[arg(long, value_name = "RULE")]
+    path_rule: Option<vantage_explorer::exploration::PathRule>,
     /// The robot's camera: `corners` (the thesis look-up table, the default) or
     /// `corners+floor` (also where the floor meets the walls). An output directory holds one
     /// sensor: resuming it with another is refused.
@@ -118,7 +119,11 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         replays: !a.no_replays,
         explorer: vantage_explorer::exploration::ExplorerConfig {
             safety: vantage_explorer::exploration::SafetyConfig {
-                path_rule: a.path_rule,
+                path_rule: a.path_rule.unwrap_or(if a.sensor == "corners+floor" {
+                    vantage_explorer::exploration::PathRule::Certified
+                } else {
+                    vantage_explorer::exploration::PathRule::CertifiedOrSeen
+                }),
                 ..Default::default()
             },
             sensing: vantage_explorer::exploration::SensingConfig {

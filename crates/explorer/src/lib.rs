@@ -5,13 +5,13 @@
 //!
 //! | module | thesis | what |
 //! |---|---|---|
-//! | [`observation`] | §1.4, §4.4 | what a sensor hands the explorer: vertical edges seen from a pose |
+//! | [`observation`] | §1.4, §4.4; F.1–F.3 | what a sensor hands the explorer: vertical edges seen from a pose, and where the floor meets the walls |
 //! | [`robot`] | §2.2, §3.1 | the robot's own geometry (radius, camera offset, field of view, range) and its moves |
-//! | [`robot_io`] | Fig 1.1 | the seams a robot implements: [`robot_io::Sensor`] (corners or frames) and [`robot_io::Motion`] |
+//! | [`robot_io`] | Fig 1.1 | the seams a robot implements: [`robot_io::Sensor`] (corners or frames, with or without the floor) and [`robot_io::Motion`] |
 //! | [`region`] | §4.1 | the explorable region, the mission's one restriction |
 //! | [`vision`] | Ch 2 | map building from camera images: edges, camera model, accumulator, features, pose |
-//! | [`world_map`] | §4.2, eq 2.13, eq 4.1 | world features, the triangulated mesh, construction lines and Co |
-//! | [`free_space`] | — (ours) | floor proven free by the fans of lines of sight, for safe paths |
+//! | [`world_map`] | §4.2, eq 2.13, eq 4.1 | world features, the triangulated mesh, construction lines and Co; free rays and wall faces of the floor boundary |
+//! | [`free_space`] | — (ours) | floor proven free by the fans of lines of sight and by the floor boundary, for safe paths |
 //! | [`view_memory`] | §4.3.1, §4.3.2 | obstacle histograms and the seen-area histogram |
 //! | [`measures`] | eq 4.2–4.4, eq 5.1, §5.2.1 | Io, Ia, Ip, joint improvement IJ, obstacle importance Oi |
 //! | [`exploration`] | §4.4, Ch 5 | the explorer loop: initial scan, candidates, strategies, stopping |

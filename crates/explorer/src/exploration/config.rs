@@ -182,6 +182,9 @@ impl ExplorerConfig {
     /// per metre, from every side joining two corners: such a side may be a thin wall its map
     /// lacks. Measurements: docs/reliability.md.
     ///
+    /// A camera that also reports the floor boundary ([`SensingConfig::floor`]) drives only
+    /// over floor it has proven free, whatever its noise (docs/floor.md).
+    ///
     /// An explicit choice made after this call (a `--path-rule`, say) overrides it.
     pub fn apply_data_sheet(&mut self, sheet: &DataSheet) {
         let cell_diagonal_m = FREE_CELL_M * std::f64::consts::SQRT_2;
@@ -191,6 +194,13 @@ impl ExplorerConfig {
             self.safety.path_rule = PathRule::Certified;
             self.safety.free_corner_side_margin_m = cell_diagonal_m;
             self.safety.free_depth_shrink_fraction = VISION_DEPTH_SHRINK;
+        }
+        if self.sensing.floor.is_some() {
+            // With the floor boundary every path can be checked against floor the camera has
+            // proven free; the floor merely seen is what lets the other rule meet walls whose
+            // faces are out of range (generated:50, frontier: 22 collisions in 50 runs under
+            // `certified-or-seen`, none under `certified`).
+            self.safety.path_rule = PathRule::Certified;
         }
         self.motion.odometry = sheet.odometry;
         if sheet.is_noisy() {

@@ -242,3 +242,56 @@ fn covariances_must_be_symmetric_positive_semi_definite() {
     assert!(!is_covariance(&[[-1.0, 0.0], [0.0, 1.0]]));
     assert!(!is_covariance(&[[1.0, 0.5], [0.0, 1.0]])); // not symmetric
 }
+
+/// An opening with nothing behind it in range: two wall ends A, B 2 m apart and no corner
+/// beyond. No corner's line of sight can cross A–B; the floor seen through it can.
+#[test]
+fn floor_seen_through_an_opening_disproves_it_and_a_wall_face_blocks_paths() {
+    use crate::observation::{FloorProfile, FloorRay, FloorReach, column_bearings};
+    let mut map = WorldMap::new(WorldMapConfig::default());
+    let cam = Pose::new(0.0, -2.0, std::f64::consts::FRAC_PI_2);
+    for _ in 0..2 {
+        map.integrate(cam, FOV, RANGE, &[obs(-1.0, 0.0), obs(1.0, 0.0)])
+            .unwrap();
+    }
+    assert_eq!(map.line_co(0, 1), Some(1.0));
+    let open = |range_m: f64| FloorReach::Open {
+        range_m,
+        sigma_m: 0.05,
+    };
+    let profile = FloorProfile::new(
+        column_bearings(1.0, 16)
+            .into_iter()
+            .map(|b| FloorRay {
+                bearing_in_camera_rad: b,
+                reach: open(5.0),
+            })
+            .collect(),
+    )
+    .unwrap();
+    map.integrate_floor(&cam, &profile, &PoseUncertainty::default());
+    let co = map.line_co(0, 1).unwrap();
+    assert!(co < OBSTACLE_CO, "the opening A–B keeps Co {co}");
+    assert!(map.path_is_safe(Vec2::new(0.0, -1.0), Vec2::new(0.0, 1.0), 0.25));
+    // A wall straight ahead at 1.5 m, seen only as a face: no corner of it is known.
+    let wall = FloorProfile::new(
+        column_bearings(1.0, 16)
+            .into_iter()
+            .map(|b| FloorRay {
+                bearing_in_camera_rad: b,
+                reach: FloorReach::Wall {
+                    range_m: 1.5 / b.cos(),
+                    sigma_m: 0.01,
+                },
+            })
+            .collect(),
+    )
+    .unwrap();
+    let mut walled = WorldMap::new(WorldMapConfig::default());
+    assert_eq!(
+        walled.integrate_floor(&cam, &wall, &PoseUncertainty::default()),
+        1
+    );
+    assert!(!walled.path_is_safe(Vec2::new(0.0, -1.5), Vec2::new(0.0, 0.0), 0.25));
+    assert!(walled.path_is_safe(Vec2::new(0.0, -1.5), Vec2::new(0.0, -1.0), 0.25));
+}

@@ -138,7 +138,7 @@ fn near_walls_and_open_floor_are_told_apart() {
     for b in &found {
         let ok = match (b.column, b.ray.reach) {
             (0..=105, FloorReach::Near { .. }) => true,
-            (106..=212, FloorReach::Open { range_m }) => {
+            (106..=212, FloorReach::Open { range_m, .. }) => {
                 (range_m - GroundPlane::default().max_range_m).abs() < 1e-12
             }
             (213.., FloorReach::Wall { range_m, .. }) => (range_m - 2.5).abs() < 0.05,

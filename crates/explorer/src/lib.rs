@@ -16,6 +16,7 @@
 //! | [`measures`] | eq 4.2–4.4, eq 5.1, §5.2.1 | Io, Ia, Ip, joint improvement IJ, obstacle importance Oi |
 //! | [`exploration`] | §4.4, Ch 5 | the explorer loop: initial scan, candidates, strategies, stopping |
 //! | [`nbv`] | Ch 3, eq 3.1–3.41, App. A | next-best viewpoint round a corner, through openings; σθ |
+//! | [`planning`] | §6.2 | the whole-map planner: a path layer over the floor the path rule lets the robot cross, the motion model, viewpoints anywhere reachable weighed against the time to reach them |
 //!
 //! The crate has no dependency on the simulator or the scenes: ground truth
 //! (`vantage_scene::Scene`) cannot be named here, so no planner can read it by accident. A real
@@ -31,6 +32,7 @@ pub mod localisation;
 pub mod measures;
 pub mod nbv;
 pub mod observation;
+pub mod planning;
 pub mod region;
 pub mod robot;
 pub mod robot_io;

@@ -4,7 +4,11 @@
 //! | module | what |
 //! |---|---|
 //! | [`motion`] | the motion model: seconds per move (drive speed, turn rate, time per view) |
+//! | [`occupancy_grid`] | free, unknown and occupied cells of what the explorer knows, and the frontiers between them |
+//! | [`path_layer`] | traversable cells, shortest paths (Dijkstra) and paths smoothed to safe straight legs |
 
 pub mod motion;
+pub mod occupancy_grid;
+pub mod path_layer;
 
 pub use motion::MotionModel;

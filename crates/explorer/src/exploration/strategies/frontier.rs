@@ -29,11 +29,11 @@
 //!
 //! # Choosing and reaching a frontier
 //!
-//! The robot plans on *traversable* cells: free cells where a disc of the robot's radius plus
-//! the safety margin clears the map's obstacles and feature pairs and the region boundary, and
-//! covers only known cells. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
-//! 8-connected traversable cells. Each frontier's *goal* is a reachable cell within
-//! [`GOAL_REACH_M`] of the frontier; frontiers with none are unreachable.
+//! The robot plans on the shared path layer ([`crate::planning::path_layer`]): traversable
+//! cells (free, a disc of the robot's radius plus the safety margin clears the map and the
+//! region boundary, and covers only known cells) and Dijkstra from the robot's cell over them.
+//! Each frontier's *goal* is a reachable cell within [`GOAL_REACH_M`] of the frontier;
+//! frontiers with none are unreachable.
 //!
 //! - `frontier` ([`FrontierCost::ExploreLite`]): explore_lite's cost
 //!   `potential_scale · d − gain_scale · size` with its defaults `potential_scale = 3.0`,
@@ -67,13 +67,13 @@
 //! [`Termination::Converged`] when no frontier is left (explore_lite: "all frontiers
 //! traversed/tried out").
 
-use super::occupancy_grid::{CellState, OccupancyGrid};
 use crate::exploration::Termination;
-use crate::exploration::safety::PathRule;
 use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
+use crate::planning::occupancy_grid::OccupancyGrid;
+use crate::planning::path_layer::{COST_PER_M, PathLayer};
 use crate::robot::Move;
-use crate::view_memory::{AreaHistogram, ViewMemory};
+use crate::view_memory::ViewMemory;
 use vantage_geometry::Vec2;
 
 /// Frontiers shorter than this are ignored, metres (explore_lite `min_frontier_size` 0.75).
@@ -169,51 +169,6 @@ impl FrontierStrategy {
     }
 }
 
-/// Cell cost units per metre (Dijkstra needs integer costs).
-const COST_PER_M: f64 = 1000.0;
-
-/// True when a disc of `radius_m` at `p` clears the region boundary and the map, and covers
-/// only known cells.
-fn traversable(
-    ctx: &StrategyContext<'_>,
-    area: &AreaHistogram,
-    grid: &OccupancyGrid,
-    p: Vec2,
-    radius_m: f64,
-) -> bool {
-    if !ctx.region.contains(p) || ctx.region.boundary_distance(p) < radius_m {
-        return false;
-    }
-    // Known, not necessarily free: clearance from obstacle lines is the map's test below.
-    let known = |q: Vec2| {
-        area.cell_of(q)
-            .is_some_and(|i| matches!(grid.cells[i], CellState::Free | CellState::Occupied))
-    };
-    let r = ctx.config.robot.radius_m;
-    if ![
-        p,
-        p + Vec2::X * r,
-        p - Vec2::X * r,
-        p + Vec2::Y * r,
-        p - Vec2::Y * r,
-    ]
-    .into_iter()
-    .all(known)
-    {
-        return false;
-    }
-    // Under the certified rule a path may cross certified floor only: so may the grid path.
-    // Discs of r + d²/8r at two cell centres d ≤ √2 cells apart cover the capsule of radius r
-    // between them, so the drive between adjacent cells is certified too.
-    let d = std::f64::consts::SQRT_2 * area.cell_m();
-    if ctx.config.safety.path_rule == PathRule::Certified
-        && !ctx.free.path_is_free(p, p, r + d * d / (8.0 * r.max(1e-3)))
-    {
-        return false;
-    }
-    ctx.map.path_is_safe(p, p + Vec2::X * 1e-6, radius_m)
-}
-
 impl Strategy for FrontierStrategy {
     fn save_state(&self) -> Option<crate::exploration::StrategyState> {
         Some(crate::exploration::StrategyState::Frontier(Box::new(
@@ -245,44 +200,13 @@ impl FrontierStrategy {
         let area = memory.area();
         let grid = OccupancyGrid::build(ctx, area);
         let robot = ctx.robot.position;
-        let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
-        let trav: Vec<bool> = (0..grid.cells.len())
-            .map(|i| {
-                grid.cells[i] == CellState::Free
-                    && traversable(ctx, area, &grid, area.centre(i), radius)
-            })
-            .collect();
-        let Some(start) = area.cell_of(robot) else {
+        let Some(layer) = PathLayer::build(ctx, area, &grid, robot) else {
             return Err(Termination::NoCandidate);
         };
+        let start = layer.start();
         let cell_m = area.cell_m();
-        let step = |a: usize, b: usize| {
-            let d = area.centre(a) - area.centre(b);
-            (d.length() * COST_PER_M).round() as u64
-        };
-        let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
-            grid.neighbours(i, true)
-                .filter(|&j| {
-                    let nx = grid.grid.nx;
-                    trav[j]
-                        && (j % nx == i % nx
-                            || j / nx == i / nx
-                            || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
-                })
-                .map(|j| (j, step(i, j)))
-                .collect::<Vec<_>>()
-        });
-        let cost_to = |i: usize| -> Option<u64> {
-            if i == start {
-                Some(0)
-            } else {
-                reached.get(&i).map(|(_, c)| *c)
-            }
-        };
-        let mut reachable: Vec<usize> = reached.keys().copied().collect();
-        reachable.push(start);
-        reachable.sort_unstable();
-        reachable.dedup();
+        let cost_to = |i: usize| layer.cost_units(i);
+        let reachable = layer.reachable();
 
         let all = grid.frontiers();
         let mut ranked: Vec<RankedFrontier> = Vec::new();
@@ -367,18 +291,7 @@ impl FrontierStrategy {
         );
         for f in &ranked {
             let goal_p = area.centre(f.goal);
-            // The path, goal first, back to the start.
-            let mut path = vec![f.goal];
-            while let Some(&(parent, _)) = reached.get(path.last().unwrap_or(&start)) {
-                if parent == start {
-                    break;
-                }
-                path.push(parent);
-                if path.len() > grid.cells.len() {
-                    break;
-                }
-            }
-            path.reverse();
+            let path = layer.cells_to(f.goal);
             let remaining_m = cost_to(f.goal).unwrap_or(0) as f64 / COST_PER_M;
             if f.goal == start || (goal_p - robot).length() < 0.5 * cell_m {
                 // Arrived: look round here, and never come back for this goal.

@@ -17,7 +17,6 @@
 pub mod corners;
 pub mod frontier;
 pub mod nearest_frontier;
-pub mod occupancy_grid;
 pub mod random_walk;
 pub mod view_improvement;
 

@@ -1,0 +1,229 @@
+//! The path layer every grid-planning strategy uses: which cells of the occupancy grid the
+//! robot may stand on, the shortest paths to them from where it stands, and those paths
+//! smoothed to a few straight legs the shared safety rule accepts.
+//!
+//! A cell is *traversable* when it is free and a disc of the robot's radius plus the safety
+//! margin at its centre clears the region boundary and the map (obstacle lines, feature pairs,
+//! wall faces), and covers only known cells; under [`PathRule::Certified`] the disc must also
+//! lie on certified floor. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
+//! 8-connected traversable cells; a diagonal step needs both cells beside it traversable, so a
+//! path never cuts a corner of an untraversable cell.
+//!
+//! The layer is built afresh for each decision from the view memory's area histogram and the
+//! map as they are then: the grid is the area histogram's (0.25 m), and a decision on the
+//! largest shared map costs a few milliseconds (see `benches/`).
+
+use super::occupancy_grid::{CellState, OccupancyGrid};
+use crate::exploration::safety::{PathRule, path_is_safe};
+use crate::exploration::strategy::StrategyContext;
+use crate::view_memory::AreaHistogram;
+use std::collections::HashMap;
+use vantage_geometry::{Grid, Vec2};
+
+/// Cost units per metre (Dijkstra needs integer costs).
+pub const COST_PER_M: f64 = 1000.0;
+
+/// True when a disc of `radius_m` at `p` clears the region boundary and the map, and covers
+/// only known cells.
+pub fn traversable(
+    ctx: &StrategyContext<'_>,
+    area: &AreaHistogram,
+    grid: &OccupancyGrid,
+    p: Vec2,
+    radius_m: f64,
+) -> bool {
+    if !ctx.region.contains(p) || ctx.region.boundary_distance(p) < radius_m {
+        return false;
+    }
+    // Known, not necessarily free: clearance from obstacle lines is the map's test below.
+    let known = |q: Vec2| {
+        area.cell_of(q)
+            .is_some_and(|i| matches!(grid.cells[i], CellState::Free | CellState::Occupied))
+    };
+    let r = ctx.config.robot.radius_m;
+    if ![
+        p,
+        p + Vec2::X * r,
+        p - Vec2::X * r,
+        p + Vec2::Y * r,
+        p - Vec2::Y * r,
+    ]
+    .into_iter()
+    .all(known)
+    {
+        return false;
+    }
+    // Under the certified rule a path may cross certified floor only: so may the grid path.
+    // Discs of r + d²/8r at two cell centres d ≤ √2 cells apart cover the capsule of radius r
+    // between them, so the drive between adjacent cells is certified too.
+    let d = std::f64::consts::SQRT_2 * area.cell_m();
+    if ctx.config.safety.path_rule == PathRule::Certified
+        && !ctx.free.path_is_free(p, p, r + d * d / (8.0 * r.max(1e-3)))
+    {
+        return false;
+    }
+    ctx.map.path_is_safe(p, p + Vec2::X * 1e-6, radius_m)
+}
+
+/// Traversable cells and the shortest paths to them from the robot's cell.
+#[derive(Debug, Clone)]
+pub struct PathLayer {
+    grid: Grid,
+    traversable: Vec<bool>,
+    start: usize,
+    /// Per reached cell (the start excluded): its parent on the shortest path and the cost.
+    reached: HashMap<usize, (usize, u64)>,
+    /// Reached cells and the start, ascending.
+    reachable: Vec<usize>,
+}
+
+impl PathLayer {
+    /// The layer for the robot at `robot`, or `None` when the robot stands outside the grid.
+    pub fn build(
+        ctx: &StrategyContext<'_>,
+        area: &AreaHistogram,
+        occupancy: &OccupancyGrid,
+        robot: Vec2,
+    ) -> Option<Self> {
+        let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
+        let trav: Vec<bool> = (0..occupancy.cells.len())
+            .map(|i| {
+                occupancy.cells[i] == CellState::Free
+                    && traversable(ctx, area, occupancy, area.centre(i), radius)
+            })
+            .collect();
+        let start = area.cell_of(robot)?;
+        let step = |a: usize, b: usize| {
+            let d = area.centre(a) - area.centre(b);
+            (d.length() * COST_PER_M).round() as u64
+        };
+        let nx = occupancy.grid.nx;
+        let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
+            occupancy
+                .neighbours(i, true)
+                .filter(|&j| {
+                    trav[j]
+                        && (j % nx == i % nx
+                            || j / nx == i / nx
+                            || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
+                })
+                .map(|j| (j, step(i, j)))
+                .collect::<Vec<_>>()
+        });
+        let mut reachable: Vec<usize> = reached.keys().copied().collect();
+        reachable.push(start);
+        reachable.sort_unstable();
+        reachable.dedup();
+        Some(Self {
+            grid: occupancy.grid,
+            traversable: trav,
+            start,
+            reached,
+            reachable,
+        })
+    }
+
+    /// The robot's cell.
+    pub fn start(&self) -> usize {
+        self.start
+    }
+
+    /// The centre of cell `i`, metres.
+    pub fn centre(&self, i: usize) -> Vec2 {
+        self.grid.centre(i)
+    }
+
+    /// True when cell `i` is traversable (reachable or not).
+    pub fn is_traversable(&self, i: usize) -> bool {
+        self.traversable.get(i).copied().unwrap_or(false)
+    }
+
+    /// The cost of the shortest path to cell `i` in [`COST_PER_M`] units, `None` when it is
+    /// not reachable.
+    pub fn cost_units(&self, i: usize) -> Option<u64> {
+        if i == self.start {
+            Some(0)
+        } else {
+            self.reached.get(&i).map(|(_, c)| *c)
+        }
+    }
+
+    /// The length of the shortest path to cell `i`, metres.
+    pub fn cost_m(&self, i: usize) -> Option<f64> {
+        self.cost_units(i).map(|c| c as f64 / COST_PER_M)
+    }
+
+    /// Reachable cells (the start included), ascending.
+    pub fn reachable(&self) -> &[usize] {
+        &self.reachable
+    }
+
+    /// The reachable cell nearest `p` within `within_m` of it; ties go to the lower index.
+    pub fn nearest_reachable(&self, p: Vec2, within_m: f64) -> Option<usize> {
+        let cell = self.grid.cell_m;
+        let k = (within_m / cell).ceil() as i64 + 1;
+        let c = ((p - self.grid.origin) / cell).floor();
+        let (cx, cy) = (c.x as i64, c.y as i64);
+        let mut best: Option<(f64, usize)> = None;
+        for y in (cy - k).max(0)..=(cy + k).min(self.grid.ny as i64 - 1) {
+            for x in (cx - k).max(0)..=(cx + k).min(self.grid.nx as i64 - 1) {
+                let i = y as usize * self.grid.nx + x as usize;
+                if self.cost_units(i).is_none() {
+                    continue;
+                }
+                let d = (self.centre(i) - p).length();
+                if d <= within_m && best.is_none_or(|(bd, bi)| d < bd || (d == bd && i < bi)) {
+                    best = Some((d, i));
+                }
+            }
+        }
+        best.map(|(_, i)| i)
+    }
+
+    /// The cells of the shortest path to `goal`, the start excluded, in driving order; empty
+    /// when `goal` is the start or unreachable.
+    pub fn cells_to(&self, goal: usize) -> Vec<usize> {
+        if goal == self.start || !self.reached.contains_key(&goal) {
+            return Vec::new();
+        }
+        let mut path = vec![goal];
+        while let Some(&(parent, _)) = self.reached.get(path.last().unwrap_or(&self.start)) {
+            if parent == self.start {
+                break;
+            }
+            path.push(parent);
+            if path.len() > self.traversable.len() {
+                break;
+            }
+        }
+        path.reverse();
+        path
+    }
+
+    /// The path to `goal` smoothed to straight legs: from `from`, each leg ends at the farthest
+    /// cell of the path that a drive of at most `max_leg_m` reaches safely
+    /// ([`path_is_safe`]). The points exclude `from`; `None` when some leg has no safe drive.
+    pub fn smoothed(
+        &self,
+        ctx: &StrategyContext<'_>,
+        from: Vec2,
+        goal: usize,
+        max_leg_m: f64,
+    ) -> Option<Vec<Vec2>> {
+        let cells = self.cells_to(goal);
+        let mut legs = Vec::new();
+        let mut at = from;
+        let mut next = 0;
+        while next < cells.len() {
+            let k = (next..cells.len()).rev().find(|&k| {
+                let w = self.centre(cells[k]);
+                let d = (w - at).length();
+                d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, at, w)
+            })?;
+            at = self.centre(cells[k]);
+            legs.push(at);
+            next = k + 1;
+        }
+        Some(legs)
+    }
+}

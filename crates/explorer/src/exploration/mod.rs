@@ -55,6 +55,11 @@ pub enum Termination {
     MaxMoves,
     /// The distance budget was reached.
     MaxDistance,
+    /// No viewpoint anywhere in the map had a gain worth a trip (the whole-map planner).
+    Complete,
+    /// Viewpoints with gain remain, but the path rule reaches none of them (the whole-map
+    /// planner).
+    Unreachable,
 }
 
 /// The explorer's state.

@@ -58,6 +58,13 @@ pub struct Decision {
     /// looks before it drives (see [`super::Explorer::next_move`]).
     #[serde(default, skip_serializing_if = "Leg::is_whole")]
     pub leg: Leg,
+    /// The planned path from the robot to the target, as straight legs (points after the
+    /// robot's position); empty for strategies that plan one move at a time.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub plan: Vec<Vec2>,
+    /// The targets after this one, in the order the planner means to visit them.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub tour: Vec<Vec2>,
 }
 
 /// A part of a decided move (see [`super::Explorer::next_move`]).

@@ -22,6 +22,7 @@ use super::strategies::corners::CornersStrategy;
 use super::strategies::frontier::FrontierStrategy;
 use super::strategies::random_walk::RandomWalk;
 use super::strategies::view_improvement::ViewImprovement;
+use super::strategies::whole_map::WholeMap;
 use super::strategy::ScanOnly;
 use serde::{Deserialize, Serialize};
 
@@ -38,6 +39,8 @@ pub enum StrategyState {
     RandomWalk(Box<RandomWalk>),
     /// `scan-only`.
     ScanOnly(ScanOnly),
+    /// `whole-map`.
+    WholeMap(Box<WholeMap>),
 }
 
 impl StrategyState {
@@ -49,6 +52,7 @@ impl StrategyState {
             Self::Frontier(s) => s,
             Self::RandomWalk(s) => s,
             Self::ScanOnly(s) => Box::new(s),
+            Self::WholeMap(s) => s,
         }
     }
 }

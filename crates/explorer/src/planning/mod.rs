@@ -6,9 +6,15 @@
 //! | [`motion`] | the motion model: seconds per move (drive speed, turn rate, time per view) |
 //! | [`occupancy_grid`] | free, unknown and occupied cells of what the explorer knows, and the frontiers between them |
 //! | [`path_layer`] | traversable cells, shortest paths (Dijkstra) and paths smoothed to safe straight legs |
+//! | [`viewpoints`] | viewpoints anywhere reachable, their gain (IJ, eq 5.1) and utility against the time to reach them |
+//! | [`tour`] | an order through several targets: nearest neighbour and 2-opt |
+//!
+//! The strategy that uses them is [`crate::exploration::strategies::whole_map`].
 
 pub mod motion;
 pub mod occupancy_grid;
 pub mod path_layer;
+pub mod tour;
+pub mod viewpoints;
 
 pub use motion::MotionModel;

@@ -58,7 +58,7 @@ pub fn traversable(
     // between them, so the drive between adjacent cells is certified too.
     let d = std::f64::consts::SQRT_2 * area.cell_m();
     if ctx.config.safety.path_rule == PathRule::Certified
-        && !ctx.free.path_is_free(p, p, r + d * d / (8.0 * r.max(1e-3)))
+        && !ctx.free.disc_is_free(p, r + d * d / (8.0 * r.max(1e-3)))
     {
         return false;
     }
@@ -202,7 +202,9 @@ impl PathLayer {
 
     /// The path to `goal` smoothed to straight legs: from `from`, each leg ends at the farthest
     /// cell of the path that a drive of at most `max_leg_m` reaches safely
-    /// ([`path_is_safe`]). The points exclude `from`; `None` when some leg has no safe drive.
+    /// ([`path_is_safe`]). The points exclude `from`. The first leg is the one the robot
+    /// drives now, and `None` means it has no safe drive; a later leg with none (the map's
+    /// checks there are judged again when the robot gets there) keeps the path's next cell.
     pub fn smoothed(
         &self,
         ctx: &StrategyContext<'_>,
@@ -215,11 +217,16 @@ impl PathLayer {
         let mut at = from;
         let mut next = 0;
         while next < cells.len() {
-            let k = (next..cells.len()).rev().find(|&k| {
+            let safe = (next..cells.len()).rev().find(|&k| {
                 let w = self.centre(cells[k]);
                 let d = (w - at).length();
                 d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, at, w)
-            })?;
+            });
+            let k = match safe {
+                Some(k) => k,
+                None if legs.is_empty() => return None,
+                None => next,
+            };
             at = self.centre(cells[k]);
             legs.push(at);
             next = k + 1;

@@ -198,6 +198,8 @@ impl Strategy for CornersStrategy {
             candidates: targets.len(),
             considered: Vec::new(),
             leg: Default::default(),
+            plan: Vec::new(),
+            tour: Vec::new(),
         })
     }
 }

@@ -351,6 +351,8 @@ impl FrontierStrategy {
                 candidates: frontier_count,
                 considered,
                 leg: Default::default(),
+                plan: Vec::new(),
+                tour: Vec::new(),
             });
         }
         Err(Termination::Converged)

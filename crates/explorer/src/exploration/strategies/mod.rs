@@ -8,6 +8,7 @@
 //! | `area-view` | §4.4.2 | the largest area-view improvement Ia |
 //! | `similarity` | §4.4.3 | the smallest position similarity Ip |
 //! | `joint` | Ch 5 | the largest joint improvement IJ, with obstacle importance |
+//! | `whole-map` | §6.2 | IJ of viewpoints anywhere reachable, discounted by the time to get there |
 //! | `corners` | §3.5.4 | openings and corners of Chapter 3, utilities summed, fixed `r` |
 //! | `scan-only` | §4.4 | nothing: stops after the initial scan |
 //! | `frontier` | peer | explore_lite's frontier cost 3·distance − size (Yamauchi 1997) |
@@ -19,6 +20,7 @@ pub mod frontier;
 pub mod nearest_frontier;
 pub mod random_walk;
 pub mod view_improvement;
+pub mod whole_map;
 
 pub use view_improvement::{Measure, StoppingRule, ViewImprovement};
 
@@ -47,8 +49,13 @@ const fn entry(name: &'static str, summary: &'static str, peer: bool) -> Strateg
 }
 
 /// Every strategy [`build`] makes, in the order the command-line help lists them.
-pub const REGISTRY: [StrategyInfo; 9] = [
+pub const REGISTRY: [StrategyInfo; 10] = [
     entry("joint", "the largest joint improvement IJ (Ch 5)", false),
+    entry(
+        "whole-map",
+        "IJ anywhere reachable, discounted by the time to get there (§6.2)",
+        false,
+    ),
     entry(
         "obstacle-view",
         "the largest obstacle-view improvement Io (§4.4.1)",
@@ -139,6 +146,7 @@ pub fn build(name: &str, options: &StrategyOptions) -> Result<Box<dyn Strategy>,
         "area-view" => Measure::AreaView,
         "similarity" => Measure::Similarity,
         "scan-only" => return Ok(Box::new(ScanOnly)),
+        "whole-map" => return Ok(Box::new(whole_map::WholeMap::default())),
         "corners" => {
             return Ok(Box::new(corners::CornersStrategy::new(
                 options.corner_r_m.unwrap_or(DEFAULT_CORNER_R_M),

@@ -153,7 +153,7 @@ impl ViewImprovement {
     }
 
     /// §5.2.1: feed the outcome of the last move into obstacle importance.
-    fn feed_back(&mut self, ctx: &StrategyContext<'_>, memory: &ViewMemory) {
+    pub(crate) fn feed_back(&mut self, ctx: &StrategyContext<'_>, memory: &ViewMemory) {
         let robot = &ctx.config.robot;
         let cell_area = memory.area().cell_m().powi(2);
         let mut surprise_m2 = 0.0;
@@ -206,6 +206,16 @@ impl ViewImprovement {
                 self.geometry.insert(*key, geom);
             }
         }
+    }
+
+    /// Expects the next view to look at `side` and see `predicted_cells` area cells, for the
+    /// feedback of §5.2.1 after it.
+    pub(crate) fn expect(&mut self, side: SideKey, predicted_cells: usize, features_before: usize) {
+        self.pending = Some(Pending {
+            side,
+            predicted_cells,
+            features_before,
+        });
     }
 
     fn score(&self, c: &Candidate, memory: &ViewMemory, norm: &Normalisation) -> Scored {
@@ -358,6 +368,8 @@ impl Strategy for ViewImprovement {
             candidates: candidates.len(),
             considered: top_considered(considered),
             leg: Default::default(),
+            plan: Vec::new(),
+            tour: Vec::new(),
         };
         Ok(decision)
     }

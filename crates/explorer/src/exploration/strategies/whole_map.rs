@@ -1,0 +1,384 @@
+//! `whole-map`: next-best views over the whole known map, weighed against the time to reach
+//! them (thesis §6.2), with the joint improvement of Chapter 5 as the gain.
+//!
+//! Each decision:
+//! 1. feeds the last view back into obstacle importance (§5.2.1), as `joint` does, but only
+//!    after a view taken at a target, the pose whose view the gain predicted;
+//! 2. builds the occupancy grid and the path layer ([`crate::planning`]);
+//! 3. scores every viewpoint anywhere reachable ([`crate::planning::viewpoints`]): obstacle
+//!    sides, hypotheses (lines no sight line has tested) and the boundary of the seen area;
+//! 4. orders the competitive viewpoints — utility at least
+//!    [`PlannerSettings::competitive_ratio`] of the best — by an open tour from the robot
+//!    (nearest neighbour and 2-opt over path lengths from the robot and straight-line
+//!    distances between targets, [`crate::planning::tour`]), and heads for the tour's first
+//!    stop: among targets of comparable worth the robot takes the near ones in an order, not
+//!    the best one wherever it lies;
+//! 5. keeps its target while it stays competitive (no oscillation between two of equal worth),
+//!    gives it up after [`PATIENCE`] moves without shortening the path to it, and never
+//!    chooses again a viewpoint it has stood at and looked from;
+//! 6. drives the smoothed path one straight leg of at most [`PlannerSettings::max_leg_m`] a
+//!    move, a view after each, and re-plans from the new map after every move.
+//!
+//! It ends with [`Termination::Complete`] when no viewpoint anywhere has a gain worth a trip,
+//! and with [`Termination::Unreachable`] when some have but the path rule reaches none.
+
+use crate::exploration::Termination;
+use crate::exploration::strategies::{Measure, ViewImprovement};
+use crate::exploration::strategy::{
+    Considered, Decision, Strategy, StrategyContext, top_considered,
+};
+use crate::measures::similarity::ViewPositions;
+use crate::planning::occupancy_grid::OccupancyGrid;
+use crate::planning::path_layer::PathLayer;
+use crate::planning::tour::open_tour;
+use crate::planning::viewpoints::{
+    PlannerSettings, Scoring, TOUR_SIZE, Target, Viewpoint, optimistic_occlusion,
+    relative_importance,
+};
+use crate::robot::Move;
+use serde::{Deserialize, Serialize};
+use vantage_geometry::{Vec2, angle_between};
+
+/// Moves without shortening the path to the target before it is given up.
+pub const PATIENCE: usize = 3;
+/// Shortening of the path that counts as progress, metres.
+const PROGRESS_M: f64 = 0.05;
+/// A viewpoint within this distance of a place the robot looked from at a target is not
+/// chosen again, metres.
+pub const VISITED_RADIUS_M: f64 = 0.5;
+/// ... when its heading is also within this of the heading looked in, radians (45°).
+const VISITED_HEADING_RAD: f64 = std::f64::consts::FRAC_PI_4;
+/// Radius D of eq 4.4 for the planner's Ip, metres (the thesis' 3 × 1.2 m).
+const SIMILARITY_RADIUS_M: f64 = 3.6;
+/// Headings this close count as facing the target's heading, radians (2°).
+const FACING_RAD: f64 = 0.035;
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct Commitment {
+    target: Target,
+    position: Vec2,
+    heading_rad: f64,
+    best_path_m: f64,
+    stuck: usize,
+    /// The last move handed out ends at the target: the next view is the target's.
+    arriving: bool,
+}
+
+/// The whole-map planner.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+pub struct WholeMap {
+    settings: PlannerSettings,
+    /// Obstacle importance and its feedback, shared with `joint`.
+    importance: ViewImprovement,
+    /// Where the robot has looked from at a target: (position, heading).
+    visited: Vec<(Vec2, f64)>,
+    committed: Option<Commitment>,
+}
+
+impl Default for WholeMap {
+    fn default() -> Self {
+        Self::new(PlannerSettings::default())
+    }
+}
+
+impl WholeMap {
+    /// A planner with `settings`.
+    pub fn new(settings: PlannerSettings) -> Self {
+        Self {
+            settings,
+            importance: ViewImprovement::new(Measure::Joint),
+            visited: Vec::new(),
+            committed: None,
+        }
+    }
+
+    /// The settings.
+    pub fn settings(&self) -> &PlannerSettings {
+        &self.settings
+    }
+
+    fn is_visited(&self, p: Vec2, heading: Option<f64>) -> bool {
+        self.visited.iter().any(|(q, h)| {
+            (*q - p).length() < VISITED_RADIUS_M
+                && heading.is_none_or(|g| angle_between(*h, g).abs() < VISITED_HEADING_RAD)
+        })
+    }
+
+    /// The viewpoints in the order to try them: the committed target if still competitive,
+    /// then the tour through the competitive ones, then the rest by utility.
+    fn preference(&self, layer: &PathLayer, informative: &[Viewpoint]) -> Vec<usize> {
+        let mut by_utility: Vec<usize> = (0..informative.len()).collect();
+        by_utility.sort_by(|&a, &b| informative[b].utility.total_cmp(&informative[a].utility));
+        let Some(&best) = by_utility.first() else {
+            return Vec::new();
+        };
+        let floor = informative[best].utility * self.settings.competitive_ratio;
+        let competitive: Vec<usize> = by_utility
+            .iter()
+            .copied()
+            .take_while(|&i| informative[i].utility >= floor)
+            .take(TOUR_SIZE)
+            .collect();
+        let cost = |a: usize, b: usize| -> f64 {
+            let p = |k: usize| informative[competitive[k - 1]].position;
+            match (a, b) {
+                (0, 0) => 0.0,
+                (0, k) | (k, 0) => informative[competitive[k - 1]].path_m,
+                (i, j) => (p(i) - p(j)).length(),
+            }
+        };
+        let tour: Vec<usize> = open_tour(competitive.len(), cost)
+            .into_iter()
+            .map(|k| competitive[k])
+            .collect();
+        let _ = layer;
+        let mut order = Vec::with_capacity(informative.len());
+        if let Some(c) = self.committed
+            && let Some(i) = competitive.iter().copied().find(|&i| {
+                informative[i].target == c.target
+                    && (informative[i].position - c.position).length() < VISITED_RADIUS_M
+            })
+        {
+            order.push(i);
+        }
+        for i in tour.into_iter().chain(by_utility) {
+            if !order.contains(&i) {
+                order.push(i);
+            }
+        }
+        order
+    }
+
+    /// The move towards `v`, or `None` when no safe first leg exists.
+    fn move_towards(
+        &mut self,
+        ctx: &StrategyContext<'_>,
+        layer: &PathLayer,
+        v: &Viewpoint,
+    ) -> Option<(Move, Vec<Vec2>, bool)> {
+        let robot = ctx.robot;
+        let cell_m = ctx.memory.area().cell_m();
+        if v.cell == layer.start() || (v.position - robot.position).length() < 0.5 * cell_m {
+            let turn = angle_between(robot.heading_rad, v.heading_rad);
+            if turn.abs() < FACING_RAD {
+                return None;
+            }
+            return Some((Move::rotate(turn), Vec::new(), true));
+        }
+        let legs = layer.smoothed(ctx, robot.position, v.cell, self.settings.max_leg_m)?;
+        let w = *legs.first()?;
+        let d = w - robot.position;
+        let dir = d.y.atan2(d.x);
+        let arriving = legs.len() == 1;
+        let view = if arriving { v.heading_rad } else { dir };
+        Some((Move::towards(&robot, dir, d.length(), view), legs, arriving))
+    }
+}
+
+impl Strategy for WholeMap {
+    fn name(&self) -> &str {
+        "whole-map"
+    }
+
+    fn save_state(&self) -> Option<crate::exploration::StrategyState> {
+        Some(crate::exploration::StrategyState::WholeMap(Box::new(
+            self.clone(),
+        )))
+    }
+
+    fn decide(&mut self, ctx: &StrategyContext<'_>) -> Result<Decision, Termination> {
+        let memory = ctx.memory;
+        if let Some(c) = self.committed
+            && c.arriving
+        {
+            // The last view was the target's: it is done, whatever it showed.
+            self.importance.feed_back(ctx, memory);
+            self.visited.push((c.position, c.heading_rad));
+            self.committed = None;
+        }
+        let area = memory.area();
+        let occupancy = OccupancyGrid::build(ctx, area);
+        let Some(layer) = PathLayer::build(ctx, area, &occupancy, ctx.robot.position) else {
+            return Err(Termination::NoCandidate);
+        };
+        let views = ViewPositions::new(ctx.views.iter());
+        let importance = self.importance.importance().clone();
+        let oi = move |k: &crate::view_memory::SideKey| relative_importance(importance.get(k));
+        let occlusion = optimistic_occlusion(ctx, memory, &oi);
+        let scoring = Scoring {
+            ctx,
+            memory,
+            layer: &layer,
+            importance: &oi,
+            settings: &self.settings,
+            views: &views,
+            similarity_radius_m: SIMILARITY_RADIUS_M,
+            occlusion: &occlusion,
+        };
+        let visited = self.visited.clone();
+        let excluded = move |p: Vec2, h: Option<f64>| {
+            visited.iter().any(|(q, g)| {
+                (*q - p).length() < VISITED_RADIUS_M
+                    && h.is_none_or(|h| angle_between(*g, h).abs() < VISITED_HEADING_RAD)
+            })
+        };
+        let found = scoring.generate(&occupancy, &excluded);
+        if std::env::var("WM_DEBUG").is_ok() {
+            eprintln!(
+                "robot {:?} reachable cells {} viewpoints {} unreachable {}",
+                ctx.robot.position,
+                layer.reachable().len(),
+                found.reachable.len(),
+                found.unreachable
+            );
+            for v in &found.reachable {
+                eprintln!(
+                    "  {:?} at {:?} h {:.2} new {:.2} io_n {:.3} ia_n {:.3} ip_n {:.3} untested {} gain {:.3} t {:.1} u {:.3} inf {}",
+                    v.target,
+                    v.position,
+                    v.heading_rad,
+                    v.new_m2,
+                    v.io_n,
+                    v.ia_n,
+                    v.ip_n,
+                    v.untested,
+                    v.gain,
+                    v.time_s,
+                    v.utility,
+                    v.informative
+                );
+            }
+        }
+        let informative: Vec<Viewpoint> = found
+            .reachable
+            .into_iter()
+            .filter(|v| v.informative)
+            .collect();
+        if informative.is_empty() {
+            return Err(if found.unreachable > 0 {
+                Termination::Unreachable
+            } else {
+                Termination::Complete
+            });
+        }
+        let considered = top_considered(
+            informative
+                .iter()
+                .map(|v| Considered {
+                    target: v.position,
+                    heading_rad: v.heading_rad,
+                    score: v.utility,
+                    obstacle: match v.target {
+                        Target::Side((a, b, _)) => Some((a, b)),
+                        Target::Frontier(_) => None,
+                    },
+                })
+                .collect(),
+        );
+        let order = self.preference(&layer, &informative);
+        for (rank, &i) in order.iter().enumerate() {
+            let v = &informative[i];
+            if self.is_visited(v.position, Some(v.heading_rad)) {
+                continue;
+            }
+            // Progress on the committed target.
+            let same = self.committed.is_some_and(|c| {
+                c.target == v.target && (c.position - v.position).length() < VISITED_RADIUS_M
+            });
+            let (best_path_m, stuck) = match self.committed {
+                Some(c) if same => {
+                    let stuck = if v.path_m < c.best_path_m - PROGRESS_M {
+                        0
+                    } else {
+                        c.stuck + 1
+                    };
+                    (c.best_path_m.min(v.path_m), stuck)
+                }
+                _ => (v.path_m, 0),
+            };
+            if stuck >= PATIENCE {
+                self.visited.push((v.position, v.heading_rad));
+                self.committed = None;
+                continue;
+            }
+            let Some((mv, plan, arriving)) = self.move_towards(ctx, &layer, v) else {
+                if std::env::var("WM_DEBUG").is_ok() {
+                    let cells = layer.cells_to(v.cell);
+                    eprintln!(
+                        "  no move to {:?}: path {} cells, first {:?}",
+                        v.position,
+                        cells.len(),
+                        cells.first().map(|&c| layer.centre(c))
+                    );
+                    for &c in cells.iter().take(4) {
+                        let to = layer.centre(c);
+                        let from = ctx.robot.position;
+                        let r = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
+                        eprintln!(
+                            "    {:?} safe {} check {:?} map {} feats {} free {} rule {:?}",
+                            to,
+                            crate::exploration::safety::path_is_safe(ctx, from, to),
+                            crate::exploration::safety::path_check(ctx, from, to),
+                            ctx.map.path_is_safe(from, to, r),
+                            ctx.map.features_near_path(from, to, r).count(),
+                            ctx.free.path_is_free(from, to, ctx.config.robot.radius_m),
+                            ctx.config.safety.path_rule
+                        );
+                    }
+                }
+                self.visited.push((v.position, v.heading_rad));
+                continue;
+            };
+            self.committed = Some(Commitment {
+                target: v.target,
+                position: v.position,
+                heading_rad: v.heading_rad,
+                best_path_m,
+                stuck,
+                arriving,
+            });
+            if arriving && let Target::Side(side) = v.target {
+                self.importance
+                    .expect(side, v.predicted_cells, ctx.map.features().len());
+            }
+            let tour = order
+                .iter()
+                .skip(rank + 1)
+                .take(TOUR_SIZE - 1)
+                .map(|&k| informative[k].position)
+                .collect();
+            return Ok(Decision {
+                mv,
+                label: self.name().to_string(),
+                obstacle: match v.target {
+                    Target::Side((a, b, _)) => Some((a, b)),
+                    Target::Frontier(_) => None,
+                },
+                target: Some(v.position),
+                score: v.utility,
+                parts: vec![
+                    ("IJ".into(), v.gain),
+                    ("Io".into(), v.io),
+                    ("Ia".into(), v.ia),
+                    ("Ip".into(), v.ip),
+                    ("Io_n".into(), v.io_n),
+                    ("Ia_n".into(), v.ia_n),
+                    ("Ip_n".into(), v.ip_n),
+                    ("Oi".into(), v.oi_rel),
+                    ("new_m2".into(), v.new_m2),
+                    ("untested".into(), f64::from(u8::from(v.untested))),
+                    ("time_s".into(), v.time_s),
+                    ("path_m".into(), v.path_m),
+                    ("goal_x".into(), v.position.x),
+                    ("goal_y".into(), v.position.y),
+                ],
+                candidates: informative.len(),
+                considered,
+                leg: Default::default(),
+                plan,
+                tour,
+            });
+        }
+        Err(Termination::Unreachable)
+    }
+}

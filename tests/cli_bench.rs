@@ -125,3 +125,74 @@ fn bench_rejects_bad_arguments() {
         &["I ≤ N"],
     );
 }
+
+#[test]
+fn bench_budgets_of_distance_and_time_end_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let bench = |budget: &[&str], out: &str| {
+        let mut args = vec![
+            "bench",
+            "--suite",
+            "thesis",
+            "--strategies",
+            "nearest-frontier",
+            "--max-moves",
+            "400",
+            "--jobs",
+            "2",
+            "--no-replays",
+            "--out",
+            out,
+        ];
+        args.extend(budget);
+        let o = vantage(&args, dir.path());
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        lines(&dir.path().join(out).join("results.jsonl"))
+    };
+    for r in bench(&["--max-distance", "3"], "distance") {
+        assert_eq!(r["terminated"], "MaxDistance", "{r}");
+        let d = r["distance_m"].as_f64().unwrap();
+        assert!(d >= 3.0, "{r}");
+        // The run stopped at the first move past the budget.
+        let curve = r["curve"].as_array().unwrap();
+        let before = curve[curve.len() - 2][0].as_f64().unwrap();
+        assert!(before < 3.0, "{r}");
+        assert!(r["time_s"].as_f64().unwrap() > 0.0, "{r}");
+    }
+    for r in bench(&["--max-time", "40", "--motion", "drive=0.6"], "time") {
+        assert_eq!(r["terminated"], "MaxTime", "{r}");
+        assert!(r["time_s"].as_f64().unwrap() >= 40.0, "{r}");
+        assert_eq!(r["motion"]["drive_mps"], 0.6, "{r}");
+        for k in ["time_to_90", "time_to_95", "time_to_99"] {
+            assert!(r.get(k).is_some(), "{k}: {r}");
+        }
+    }
+    let summary = std::fs::read_to_string(dir.path().join("time/summary.md")).unwrap();
+    for column in [
+        "d→95 %",
+        "t→90 %",
+        "t→95 %",
+        "t→99 %",
+        "Median time to 95 % per scene",
+    ] {
+        assert!(summary.contains(column), "{column}: {summary}");
+    }
+    assert!(
+        summary.contains("Motion model: 0.6 m/s, 45 °/s, 1 s per view."),
+        "{summary}"
+    );
+    // Times of another motion model into the same directory would mix two benches: refused.
+    let o = vantage(
+        &[
+            "bench",
+            "--suite",
+            "thesis",
+            "--strategies",
+            "nearest-frontier",
+            "--out",
+            "time",
+        ],
+        dir.path(),
+    );
+    assert_clean_failure(&o, &["motion model", "0.6 m/s", "--motion"]);
+}

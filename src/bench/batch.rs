@@ -1,8 +1,8 @@
 //! A whole bench: the run list in parallel into `results.jsonl` (resuming what is already
 //! there), shards merged, and the report written (`summary.md`, `coverage.png`, `report.html`).
 
-use super::one_run::run_one_cached;
-use super::record::{BenchRecord, drop_torn_line, read_results};
+use super::one_run::{Budgets, run_one_cached};
+use super::record::{BenchRecord, describe_motion, drop_torn_line, read_results};
 use super::run_list::{RunKey, Shard, run_list};
 use super::scene_cache::SceneCache;
 use super::{html, replays, report};
@@ -25,8 +25,8 @@ pub struct BenchSpec {
     pub seeds: u64,
     /// Parallel runs.
     pub jobs: usize,
-    /// Move cap per run.
-    pub max_moves: usize,
+    /// Every run's budgets (moves, distance, time) and motion model.
+    pub budgets: Budgets,
     /// This machine's share.
     pub shard: Option<Shard>,
     /// Write every run's replay (`runs/NAME/report.html`, linked from `report.html`).
@@ -75,6 +75,22 @@ pub fn run_bench(
             other.seed
         );
     }
+    let motion = spec.budgets.motion;
+    if let Some(other) = existing
+        .iter()
+        .find(|r| r.motion.is_some_and(|m| m != motion))
+    {
+        bail!(
+            "{} holds runs timed with the motion model {} ({} / {} / seed {}); this call asks \
+             for {}: use another --out, or the same --motion",
+            results.display(),
+            other.motion_text(),
+            other.scene,
+            other.strategy,
+            other.seed,
+            describe_motion(&motion)
+        );
+    }
     let done: BTreeSet<RunKey> = existing.iter().map(BenchRecord::key).collect();
     let todo: Vec<RunKey> = run_list(&spec.scenes, &spec.strategies, spec.seeds, spec.shard)
         .into_iter()
@@ -96,7 +112,7 @@ pub fn run_bench(
             .map(|key| {
                 let record = run_one_cached(
                     key,
-                    spec.max_moves,
+                    &spec.budgets,
                     &spec.explorer,
                     &cache,
                     spec.replays.then_some(dir),

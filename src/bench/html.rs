@@ -198,7 +198,7 @@ pub fn render(dir: &Path, records: &[BenchRecord], strategies: &[String]) -> Str
         let rs: Vec<&BenchRecord> = records.iter().filter(|r| r.scene == *scene).collect();
         body.push_str(&coverage_svg(scene, &rs, strategies));
     }
-    body.push_str("</div>\n<h2>Runs</h2>\n<table class=\"runs\"><tr><th>scene</th><th>strategy</th><th>seed</th><th>ended</th><th>moves</th><th>distance m</th><th>area %</th><th>obstacles %</th><th>collisions</th><th>replay</th></tr>\n");
+    body.push_str("</div>\n<h2>Runs</h2>\n<table class=\"runs\"><tr><th>scene</th><th>strategy</th><th>seed</th><th>ended</th><th>moves</th><th>distance m</th><th>time s</th><th>area %</th><th>obstacles %</th><th>collisions</th><th>replay</th></tr>\n");
     let mut sorted: Vec<&BenchRecord> = records.iter().collect();
     sorted.sort_by_key(|r| r.key());
     for r in sorted {
@@ -215,13 +215,14 @@ pub fn render(dir: &Path, records: &[BenchRecord], strategies: &[String]) -> Str
         };
         let _ = writeln!(
             body,
-            "<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{ended}</td><td>{}</td><td>{:.2}</td><td>{:.1}</td><td>{:.1}</td><td>{}</td><td>{link}</td></tr>",
+            "<tr{}><td>{}</td><td>{}</td><td>{}</td><td>{ended}</td><td>{}</td><td>{:.2}</td><td>{:.0}</td><td>{:.1}</td><td>{:.1}</td><td>{}</td><td>{link}</td></tr>",
             if r.failed() { " class=\"failed\"" } else { "" },
             escape(&r.scene),
             escape(&r.strategy),
             r.seed,
             r.moves,
             r.distance_m,
+            r.time_s,
             r.area_seen_pct,
             r.obstacles_seen_pct,
             r.collisions,
@@ -282,12 +283,16 @@ mod tests {
             terminated: "Converged".into(),
             moves: 10,
             distance_m: 12.0,
+            time_s: 80.0,
             area_seen_pct: 97.0,
             obstacles_seen_pct: 90.0,
             collisions: 0,
             distance_to_90: Some(8.0),
             distance_to_95: Some(10.0),
             distance_to_99: None,
+            time_to_90: Some(50.0),
+            time_to_95: Some(60.0),
+            time_to_99: None,
             decisions: 10,
             planning_ms_median: 1.0,
             planning_ms_p99: 2.0,
@@ -295,6 +300,7 @@ mod tests {
             curve: vec![[0.0, 20.0], [6.0, 80.0], [12.0, 97.0]],
             path_rule: None,
             sensor: None,
+            motion: None,
         }
     }
 

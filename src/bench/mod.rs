@@ -27,7 +27,7 @@ pub mod scene_cache;
 pub mod suite;
 
 pub use batch::{BenchSpec, merge, run_bench};
-pub use one_run::{run_one, run_one_cached, run_one_replayed};
+pub use one_run::{Budgets, run_one, run_one_cached, run_one_replayed};
 pub use record::BenchRecord;
 pub use run_list::{RunKey, Shard, run_list};
 pub use suite::{Suite, resolve_suite, suite_scenes};

@@ -11,6 +11,33 @@ use anyhow::Result;
 use std::path::Path;
 use vantage_explorer::exploration::ExplorerConfig;
 use vantage_explorer::exploration::strategies::StrategyOptions;
+use vantage_explorer::planning::MotionModel;
+
+/// The budgets of every run of a bench (the first reached ends a run) and the motion model
+/// its time is counted in.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Budgets {
+    /// Move cap (after the initial scan), so every run ends.
+    pub max_moves: usize,
+    /// Distance budget, metres.
+    pub max_distance_m: Option<f64>,
+    /// Time budget, seconds.
+    pub max_time_s: Option<f64>,
+    /// How long each move takes.
+    pub motion: MotionModel,
+}
+
+impl Budgets {
+    /// A move cap only, with the default motion model.
+    pub fn moves(max_moves: usize) -> Self {
+        Self {
+            max_moves,
+            max_distance_m: None,
+            max_time_s: None,
+            motion: MotionModel::default(),
+        }
+    }
+}
 
 /// Runs one bench run; errors become a record with `error` set.
 pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
@@ -22,7 +49,7 @@ pub fn run_one(key: &RunKey, max_moves: usize) -> BenchRecord {
 pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>) -> BenchRecord {
     run_one_cached(
         key,
-        max_moves,
+        &Budgets::moves(max_moves),
         &ExplorerConfig::default(),
         &SceneCache::default(),
         bench_dir,
@@ -32,7 +59,7 @@ pub fn run_one_replayed(key: &RunKey, max_moves: usize, bench_dir: Option<&Path>
 /// [`run_one_replayed`] with the explorer's settings given and scenes shared through `cache`.
 pub fn run_one_cached(
     key: &RunKey,
-    max_moves: usize,
+    budgets: &Budgets,
     explorer: &ExplorerConfig,
     cache: &SceneCache,
     bench_dir: Option<&Path>,
@@ -46,12 +73,16 @@ pub fn run_one_cached(
         terminated: String::new(),
         moves: 0,
         distance_m: 0.0,
+        time_s: 0.0,
         area_seen_pct: 0.0,
         obstacles_seen_pct: 0.0,
         collisions: 0,
         distance_to_90: None,
         distance_to_95: None,
         distance_to_99: None,
+        time_to_90: None,
+        time_to_95: None,
+        time_to_99: None,
         decisions: 0,
         planning_ms_median: 0.0,
         planning_ms_p99: 0.0,
@@ -59,6 +90,7 @@ pub fn run_one_cached(
         curve: Vec::new(),
         path_rule: Some(explorer.safety.path_rule.name().to_string()),
         sensor: Some(sensor_name(explorer).to_string()),
+        motion: Some(budgets.motion),
     };
     let outcome = (|| -> Result<_> {
         let explorer = *explorer;
@@ -73,7 +105,10 @@ pub fn run_one_cached(
         let mut spec = RunSpec::new(prepared.scene.clone());
         spec.settings.explorer = explorer;
         spec.settings.seed = key.seed;
-        spec.settings.max_moves = Some(max_moves);
+        spec.settings.max_moves = Some(budgets.max_moves);
+        spec.settings.max_distance_m = budgets.max_distance_m;
+        spec.settings.max_time_s = budgets.max_time_s;
+        spec.settings.motion = budgets.motion;
         spec.settings.record_replay = bench_dir.is_some();
         let result = run_with_truth(&spec, &prepared.truth, strategy.as_mut(), |_| {})?;
         if let Some(dir) = bench_dir {
@@ -88,12 +123,16 @@ pub fn run_one_cached(
             record.terminated = format!("{:?}", s.terminated);
             record.moves = s.moves;
             record.distance_m = s.distance_m;
+            record.time_s = s.time_s;
             record.area_seen_pct = s.area_seen_pct;
             record.obstacles_seen_pct = s.obstacles_seen_pct;
             record.collisions = s.collisions;
             record.distance_to_90 = s.distance_to_pct.p90;
             record.distance_to_95 = s.distance_to_pct.p95;
             record.distance_to_99 = s.distance_to_pct.p99;
+            record.time_to_90 = s.time_to_pct.p90;
+            record.time_to_95 = s.time_to_pct.p95;
+            record.time_to_99 = s.time_to_pct.p99;
             record.decisions = result.timing.decisions;
             record.planning_ms_median = result.timing.planning_ms_median;
             record.planning_ms_p99 = result.timing.planning_ms_p99;

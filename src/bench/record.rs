@@ -6,6 +6,7 @@ use super::run_list::RunKey;
 use anyhow::{Context, Result};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
+use vantage_explorer::planning::MotionModel;
 
 /// One line of `results.jsonl`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -25,6 +26,9 @@ pub struct BenchRecord {
     pub moves: usize,
     /// Distance driven, metres.
     pub distance_m: f64,
+    /// Time by the motion model, seconds (0 in records written before time was measured).
+    #[serde(default)]
+    pub time_s: f64,
     /// Area seen at the end, %.
     pub area_seen_pct: f64,
     /// Obstacles seen at the end, %.
@@ -37,6 +41,15 @@ pub struct BenchRecord {
     pub distance_to_95: Option<f64>,
     /// Distance to 99 % area, metres.
     pub distance_to_99: Option<f64>,
+    /// Time to 90 % area, seconds (absent in records written before time was measured).
+    #[serde(default)]
+    pub time_to_90: Option<f64>,
+    /// Time to 95 % area, seconds.
+    #[serde(default)]
+    pub time_to_95: Option<f64>,
+    /// Time to 99 % area, seconds.
+    #[serde(default)]
+    pub time_to_99: Option<f64>,
     /// Decisions timed.
     pub decisions: usize,
     /// Median decision time, ms (wall clock: varies between identical runs).
@@ -55,6 +68,10 @@ pub struct BenchRecord {
     /// boundary existed, which used `corners`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sensor: Option<String>,
+    /// The motion model the times are in; absent in records written before time was
+    /// measured (their times are absent too).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub motion: Option<MotionModel>,
 }
 
 impl BenchRecord {
@@ -70,6 +87,14 @@ impl BenchRecord {
         self.sensor.as_deref().unwrap_or("corners")
     }
 
+    /// The motion model of the record's times, in words (`not recorded` for records from
+    /// before time was measured).
+    pub fn motion_text(&self) -> String {
+        self.motion
+            .as_ref()
+            .map_or_else(|| "not recorded".into(), describe_motion)
+    }
+
     /// The run this record is of.
     pub fn key(&self) -> RunKey {
         RunKey {
@@ -83,6 +108,16 @@ impl BenchRecord {
     pub fn failed(&self) -> bool {
         self.error.is_some() || self.collisions > 0
     }
+}
+
+/// A motion model in words: drive speed, turn rate in °/s (to three decimals, so that a rate
+/// given in °/s reads back as given) and time per view.
+pub fn describe_motion(m: &MotionModel) -> String {
+    let turn_dps = (m.turn_radps.to_degrees() * 1e3).round() / 1e3;
+    format!(
+        "{} m/s, {turn_dps} °/s, {} s per view",
+        m.drive_mps, m.view_s
+    )
 }
 
 /// Reads `results.jsonl` (missing file: no records). Lines that do not parse are an error.
@@ -115,4 +150,31 @@ pub fn drop_torn_line(path: &Path) -> Result<()> {
     }
     let keep = text.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
     crate::output::write_atomic(path, &text[..keep])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn records_from_before_time_load_without_times() {
+        let old = r#"{"scene":"basic","strategy":"joint","seed":1,"error":null,"terminated":"MaxMoves","moves":4,"distance_m":2.5,"area_seen_pct":40.0,"obstacles_seen_pct":30.0,"collisions":0,"distance_to_90":null,"distance_to_95":null,"distance_to_99":null,"decisions":4,"planning_ms_median":1.0,"planning_ms_p99":2.0,"wall_s":0.1,"curve":[[0.0,20.0]]}"#;
+        let r: BenchRecord = serde_json::from_str(old).unwrap();
+        assert!(r.time_s.abs() < f64::EPSILON);
+        assert_eq!(
+            (r.time_to_90, r.time_to_95, r.time_to_99),
+            (None, None, None)
+        );
+        assert_eq!(r.motion, None);
+        assert_eq!(r.motion_text(), "not recorded");
+        let timed = BenchRecord {
+            time_s: 12.5,
+            time_to_90: Some(7.0),
+            motion: Some(MotionModel::default()),
+            ..r
+        };
+        let line = serde_json::to_string(&timed).unwrap();
+        assert_eq!(serde_json::from_str::<BenchRecord>(&line).unwrap(), timed);
+        assert_eq!(timed.motion_text(), "0.3 m/s, 45 °/s, 1 s per view");
+    }
 }

@@ -44,8 +44,10 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
     let _ = writeln!(
         out,
         "{} runs; scenes: {}.\n\nMedian [q1–q3] over runs; `(k/n)`: only k of n runs reached the \
-         threshold. Distances in metres, decision time in ms (median of each run's median). \
-         Failures: runs that errored or collided.\n",
+         threshold. Distances in metres; times (t→) in seconds of the run's motion model \
+         (turns and drives at the robot's rates, one view per move; `vantage explore --help`, \
+         `--motion`); decision time in ms (median of each run's median). Failures: runs that \
+         errored or collided.\n",
         records.len(),
         scenes.iter().copied().collect::<Vec<_>>().join(", ")
     );
@@ -54,17 +56,21 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
     let sensors: std::collections::BTreeSet<&str> =
         records.iter().map(BenchRecord::sensor).collect();
     let sensors: Vec<&str> = sensors.into_iter().collect();
+    let motions: std::collections::BTreeSet<String> =
+        records.iter().map(BenchRecord::motion_text).collect();
+    let motions: Vec<String> = motions.into_iter().collect();
     let _ = writeln!(
         out,
-        "Path rule: {}. Sensor: {}.\n",
+        "Path rule: {}. Sensor: {}. Motion model: {}.\n",
         rules.join(", "),
-        sensors.join(", ")
+        sensors.join(", "),
+        motions.join("; ")
     );
     let _ = writeln!(
         out,
-        "| strategy | runs | d→90 % | d→95 % | d→99 % | final area % | moves | decision ms | collisions | failures |"
+        "| strategy | runs | d→90 % | d→95 % | d→99 % | t→90 % | t→95 % | t→99 % | final area % | moves | decision ms | collisions | failures |"
     );
-    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|");
+    let _ = writeln!(out, "|---|---|---|---|---|---|---|---|---|---|---|---|---|");
     for s in strategies {
         let rs: Vec<&BenchRecord> = records.iter().filter(|r| &r.strategy == s).collect();
         if rs.is_empty() {
@@ -76,10 +82,13 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
         };
         let _ = writeln!(
             out,
-            "| {s} | {n} | {} | {} | {} | {} | {} | {} | {} | {} |",
+            "| {s} | {n} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
             cell(&pick(|r| r.distance_to_90), n, 1),
             cell(&pick(|r| r.distance_to_95), n, 1),
             cell(&pick(|r| r.distance_to_99), n, 1),
+            cell(&pick(|r| r.time_to_90), n, 0),
+            cell(&pick(|r| r.time_to_95), n, 0),
+            cell(&pick(|r| r.time_to_99), n, 0),
             cell(&pick(|r| Some(r.area_seen_pct)), n, 1),
             cell(&pick(|r| Some(r.moves as f64)), n, 0),
             cell(&pick(|r| Some(r.planning_ms_median)), n, 2),
@@ -87,26 +96,22 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
             rs.iter().filter(|r| r.failed()).count(),
         );
     }
-    let _ = writeln!(out, "\n## Median distance to 95 % per scene\n");
-    let mut header = "| scene |".to_string();
-    let mut rule = "|---|".to_string();
-    for s in strategies {
-        header.push_str(&format!(" {s} |"));
-        rule.push_str("---|");
-    }
-    let _ = writeln!(out, "{header}\n{rule}");
-    for scene in &scenes {
-        let mut row = format!("| {scene} |");
-        for s in strategies {
-            let rs: Vec<&BenchRecord> = records
-                .iter()
-                .filter(|r| &r.strategy == s && r.scene == *scene)
-                .collect();
-            let d: Vec<f64> = rs.iter().filter_map(|r| r.distance_to_95).collect();
-            row.push_str(&format!(" {} |", cell(&d, rs.len(), 1)));
-        }
-        let _ = writeln!(out, "{row}");
-    }
+    out.push_str(&per_scene_markdown(
+        records,
+        strategies,
+        &scenes,
+        "Median distance to 95 % per scene (m)",
+        |r| r.distance_to_95,
+        1,
+    ));
+    out.push_str(&per_scene_markdown(
+        records,
+        strategies,
+        &scenes,
+        "Median time to 95 % per scene (s)",
+        |r| r.time_to_95,
+        0,
+    ));
     out.push_str(&ratios_markdown(records, strategies));
     let errors: Vec<&BenchRecord> = records.iter().filter(|r| r.error.is_some()).collect();
     if !errors.is_empty() {
@@ -121,6 +126,40 @@ pub fn summary_markdown(records: &[BenchRecord], strategies: &[String]) -> Strin
                 r.error.as_deref().unwrap_or("")
             );
         }
+    }
+    out
+}
+
+/// One table of a per-run value (`value`, None when not reached) per scene and strategy:
+/// the median [q1–q3] over the scene's runs that reached it.
+fn per_scene_markdown(
+    records: &[BenchRecord],
+    strategies: &[String],
+    scenes: &std::collections::BTreeSet<&str>,
+    title: &str,
+    value: fn(&BenchRecord) -> Option<f64>,
+    digits: usize,
+) -> String {
+    let mut out = String::new();
+    let _ = writeln!(out, "\n## {title}\n");
+    let mut header = "| scene |".to_string();
+    let mut rule = "|---|".to_string();
+    for s in strategies {
+        header.push_str(&format!(" {s} |"));
+        rule.push_str("---|");
+    }
+    let _ = writeln!(out, "{header}\n{rule}");
+    for scene in scenes {
+        let mut row = format!("| {scene} |");
+        for s in strategies {
+            let rs: Vec<&BenchRecord> = records
+                .iter()
+                .filter(|r| &r.strategy == s && r.scene == *scene)
+                .collect();
+            let v: Vec<f64> = rs.iter().filter_map(|r| value(r)).collect();
+            row.push_str(&format!(" {} |", cell(&v, rs.len(), digits)));
+        }
+        let _ = writeln!(out, "{row}");
     }
     out
 }
@@ -333,12 +372,16 @@ mod tests {
             terminated: "Converged".into(),
             moves: 1,
             distance_m: d95.unwrap_or(1.0),
+            time_s: d95.map_or(10.0, |d| 10.0 * d),
             area_seen_pct: 99.0,
             obstacles_seen_pct: 0.0,
             collisions: 0,
             distance_to_90: d95,
             distance_to_95: d95,
             distance_to_99: None,
+            time_to_90: d95.map(|d| 8.0 * d),
+            time_to_95: d95.map(|d| 10.0 * d),
+            time_to_99: None,
             decisions: 1,
             planning_ms_median: 0.0,
             planning_ms_p99: 0.0,
@@ -346,6 +389,7 @@ mod tests {
             curve: Vec::new(),
             path_rule: None,
             sensor: None,
+            motion: None,
         }
     }
 

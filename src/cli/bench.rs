@@ -54,6 +54,11 @@ struct RunArgs {
     /// Move cap per run (after the initial scan), so every run ends.
     #[arg(long, default_value_t = 400)]
     max_moves: usize,
+    /// Distance budget per run, metres: a run stops once it has driven this far.
+    #[arg(long, value_name = "METRES")]
+    max_distance: Option<f64>,
+    #[command(flatten)]
+    time: super::budget::TimeArgs,
     /// Output directory (results.jsonl, summary.md, coverage.png).
     #[arg(long, default_value = "runs/bench")]
     out: PathBuf,
@@ -91,6 +96,8 @@ pub fn bench(args: BenchArgs) -> Result<()> {
     if a.jobs == 0 {
         bail!("--jobs must be at least 1");
     }
+    let max_distance_m = super::budget::non_negative("--max-distance", "metres", a.max_distance)?;
+    let (max_time_s, motion) = a.time.resolve()?;
     let strategies: Vec<String> = a
         .strategies
         .split(',')
@@ -114,7 +121,12 @@ pub fn bench(args: BenchArgs) -> Result<()> {
         strategies,
         seeds: a.seeds,
         jobs: a.jobs,
-        max_moves: a.max_moves,
+        budgets: bench::Budgets {
+            max_moves: a.max_moves,
+            max_distance_m,
+            max_time_s,
+            motion,
+        },
         shard: a.shard,
         replays: !a.no_replays,
         explorer: vantage_explorer::exploration::ExplorerConfig {

@@ -31,8 +31,10 @@ pub struct ExploreArgs {
     #[arg(long, allow_hyphen_values = true)]
     max_moves: Option<usize>,
     /// Stop once this distance has been driven, metres.
-    #[arg(long)]
+    #[arg(long, value_name = "METRES")]
     max_distance: Option<f64>,
+    #[command(flatten)]
+    time: super::budget::TimeArgs,
     /// Move distances r of the view-improvement strategies, metres, comma separated
     /// (default: the thesis. 0,0.4,1.2).
     #[arg(long, value_delimiter = ',')]
@@ -90,7 +92,7 @@ pub struct ExploreArgs {
     /// Continue the run in DIR from its last checkpoint (takes no other option: the run's
     /// settings are in the checkpoint).
     #[arg(long, value_name = "DIR", conflicts_with_all = [
-        "scene", "strategy", "sensor", "seed", "max_moves", "max_distance", "moves",
+        "scene", "strategy", "sensor", "seed", "max_moves", "max_distance", "max_time", "motion", "moves",
         "stale_moves", "patience", "compound_importance", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "path_rule", "out", "no_replay",
         "checkpoint_every", "rerun",
     ])]
@@ -111,11 +113,8 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
     }
     let explorer = ExplorerConfig::default();
     let scene = load(&args.scene, explorer.robot.radius_m)?;
-    if let Some(d) = args.max_distance
-        && !(d.is_finite() && d >= 0.0)
-    {
-        bail!("--max-distance must be a non-negative number of metres, got {d}");
-    }
+    super::budget::non_negative("--max-distance", "metres", args.max_distance)?;
+    let (max_time_s, motion) = args.time.resolve()?;
     // Checked before any output is written; applied to the settings below.
     RunSettings::default()
         .set_sensor(&args.sensor)
@@ -173,6 +172,8 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
             seed: args.seed,
             max_moves: args.max_moves,
             max_distance_m: args.max_distance,
+            max_time_s,
+            motion,
             record_replay: !args.no_replay,
             ..RunSettings::default()
         },
@@ -318,13 +319,14 @@ fn drive(
     }
     let s = &result.summary;
     outln!(
-        "{} / {}: {} moves, {} views, {:.2} m driven, {:.1} rad turned\n  area seen {:.1}% of {:.1} m², obstacles seen {:.1}% ({} of {} walls), {} features, {} collisions, ended: {:?}",
+        "{} / {}: {} moves, {} views, {:.2} m driven, {:.1} rad turned, {:.1} s\n  area seen {:.1}% of {:.1} m², obstacles seen {:.1}% ({} of {} walls), {} features, {} collisions, ended: {:?}",
         s.scene,
         s.strategy,
         s.moves,
         s.views,
         s.distance_m,
         s.rotation_rad,
+        s.time_s,
         s.area_seen_pct,
         s.available_area_m2,
         s.obstacles_seen_pct,

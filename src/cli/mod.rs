@@ -9,6 +9,7 @@ macro_rules! outln {
 }
 
 mod bench;
+mod budget;
 mod calibrate;
 mod compare;
 mod explore;

@@ -133,8 +133,14 @@ pub struct RunState {
     true_path: Vec<Pose>,
     moves: Vec<MoveRecord>,
     distance_m: f64,
+    /// Time the moves so far took by the motion model, seconds.
+    #[serde(default)]
+    time_s: f64,
     rotation_rad: f64,
     collisions: usize,
+    /// Area seen after the first view (before any move), percent: the time curve's start.
+    #[serde(default)]
+    initial_area_pct: f64,
     strategy_moves: usize,
     /// Wall-clock decision times so far, milliseconds (for `timing.json` only).
     planning_ms: Vec<f64>,
@@ -224,8 +230,10 @@ impl<'a> Run<'a> {
             true_views: Vec::new(),
             moves: Vec::new(),
             distance_m: 0.0,
+            time_s: 0.0,
             rotation_rad: 0.0,
             collisions: 0,
+            initial_area_pct: 0.0,
             strategy_moves: 0,
             planning_ms: Vec::new(),
             recorder: spec
@@ -235,6 +243,7 @@ impl<'a> Run<'a> {
         };
         let mut run = Self::assemble(spec, state, truth.observable.clone())?;
         run.look()?;
+        run.state.initial_area_pct = run.state.coverage.area_seen_pct();
         run.record_step();
         Ok(run)
     }
@@ -327,6 +336,9 @@ impl<'a> Run<'a> {
             {
                 return Ok(Some(Termination::MaxDistance));
             }
+            if spec.settings.max_time_s.is_some_and(|t| s.time_s >= t) {
+                return Ok(Some(Termination::MaxTime));
+            }
             if s.strategy_moves >= MOVE_CEILING {
                 return Ok(Some(Termination::MaxMoves));
             }
@@ -361,6 +373,9 @@ impl<'a> Run<'a> {
         let s = &mut self.state;
         s.true_path.push(s.robot.true_pose());
         s.distance_m += outcome.executed.drive_m;
+        // The move as commanded: what the robot was told to do takes the time, its view
+        // included (the same move whether or not the drive was stopped short).
+        s.time_s += spec.settings.motion.move_s(&decision.mv);
         s.rotation_rad += outcome.executed.rotation_rad();
         s.collisions += usize::from(outcome.collided);
         if decided {
@@ -388,6 +403,7 @@ impl<'a> Run<'a> {
             estimated_pose: s.explorer.robot_estimate(),
             collided: outcome.collided,
             distance_m: s.distance_m,
+            time_s: s.time_s,
             rotation_rad: s.rotation_rad,
             area_seen_pct: s.coverage.area_seen_pct(),
             obstacles_seen_pct: obstacles.pct,
@@ -419,8 +435,10 @@ impl<'a> Run<'a> {
             &s.moves,
             s.strategy_moves,
             s.distance_m,
+            s.time_s,
             s.rotation_rad,
             s.collisions,
+            s.initial_area_pct,
             terminated,
         );
         RunResult {

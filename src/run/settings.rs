@@ -5,6 +5,7 @@ use serde::{Deserialize, Serialize};
 use vantage_explorer::exploration::{DataSheet, ExplorerConfig, SensorKind};
 use vantage_explorer::localisation::OdometryModel;
 use vantage_explorer::observation::GroundPlane;
+use vantage_explorer::planning::MotionModel;
 use vantage_scene::Scene;
 use vantage_sim::metrics::CoverageConfig;
 use vantage_sim::sensor::CornerNoise;
@@ -44,6 +45,12 @@ pub struct RunSettings {
     pub max_moves: Option<usize>,
     /// Stop once this distance has been driven, metres.
     pub max_distance_m: Option<f64>,
+    /// Stop once this much time has passed by the motion model, seconds.
+    #[serde(default)]
+    pub max_time_s: Option<f64>,
+    /// How long each move takes: the run's time (`time_s`) and `max_time_s` count in it.
+    #[serde(default)]
+    pub motion: MotionModel,
     /// Coverage grid settings.
     pub coverage: CoverageConfig,
     /// Tolerance for a mapped feature to stand for a true wall end, metres.
@@ -64,6 +71,8 @@ impl Default for RunSettings {
             odometry_noise: OdometryModel::default(),
             max_moves: None,
             max_distance_m: None,
+            max_time_s: None,
+            motion: MotionModel::default(),
             coverage: CoverageConfig::default(),
             obstacle_tolerance_m: 0.15,
             vision: false,

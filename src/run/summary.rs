@@ -24,6 +24,9 @@ pub struct MoveRecord {
     pub collided: bool,
     /// Cumulative distance driven, metres.
     pub distance_m: f64,
+    /// Cumulative time by the run's motion model, seconds (the views' included).
+    #[serde(default)]
+    pub time_s: f64,
     /// Cumulative rotation, radians.
     pub rotation_rad: f64,
     /// Area seen after the move, percent of the available area.
@@ -58,6 +61,8 @@ pub struct Summary {
     pub views: usize,
     /// Distance driven, metres.
     pub distance_m: f64,
+    /// Time the run took by its motion model (turns, drives and views), seconds.
+    pub time_s: f64,
     /// Total rotation, radians.
     pub rotation_rad: f64,
     /// Area seen, percent of the available area.
@@ -86,12 +91,14 @@ pub struct Summary {
     pub pose_corrections: usize,
     /// Distance (metres) at which the area seen first reached 90, 95 and 99 % (null if never).
     pub distance_to_pct: DistanceToPct,
+    /// Time (seconds) at which the area seen first reached 90, 95 and 99 % (null if never).
+    pub time_to_pct: DistanceToPct,
     /// Per move after the initial scan: [distance_m, area_seen_pct, obstacles_seen_pct, IJ,
     /// Ĩo, Ĩa, Ĩp] (the scores of the chosen candidate; 0 where a strategy has none).
     pub curve: Vec<[f64; 7]>,
 }
 
-/// Distances at which coverage thresholds were first reached.
+/// Distances (or times) at which coverage thresholds were first reached.
 #[derive(Debug, Clone, Serialize, PartialEq)]
 pub struct DistanceToPct {
     /// Area seen ≥ 90 %.
@@ -106,7 +113,7 @@ pub struct DistanceToPct {
 }
 
 impl DistanceToPct {
-    /// From (distance, area %) pairs in order.
+    /// From (distance or time, area %) pairs in order.
     pub fn from_curve(points: impl Iterator<Item = (f64, f64)> + Clone) -> Self {
         let first = |t: f64| points.clone().find(|(_, a)| *a >= t).map(|(d, _)| d);
         Self {
@@ -128,8 +135,10 @@ impl Summary {
         moves: &[MoveRecord],
         strategy_moves: usize,
         distance_m: f64,
+        time_s: f64,
         rotation_rad: f64,
         collisions: usize,
+        initial_area_pct: f64,
         terminated: Termination,
     ) -> Self {
         let final_true = moves
@@ -140,6 +149,13 @@ impl Summary {
             let k = 10f64.powi(digits);
             (v * k).round() / k
         };
+        // The initial scan drives nothing: its coverage counts as reached at 0 m. It takes
+        // time, so the time curve starts at the first view (0 s) and goes move by move.
+        let scan_end = moves
+            .iter()
+            .rev()
+            .find(|m| m.scan)
+            .map_or(0.0, |m| m.area_seen_pct);
         Self {
             scene: spec.scene.name.clone(),
             strategy: strategy.to_string(),
@@ -148,6 +164,7 @@ impl Summary {
             moves: strategy_moves,
             views: explorer.views().len(),
             distance_m: round(distance_m, 4),
+            time_s: round(time_s, 4),
             rotation_rad: round(rotation_rad, 4),
             area_seen_pct: round(coverage.area_seen_pct(), 3),
             available_area_m2: round(coverage.available_m2(), 3),
@@ -165,19 +182,15 @@ impl Summary {
             ),
             pose_corrections: explorer.corrections(),
             distance_to_pct: DistanceToPct::from_curve(
-                std::iter::once((
-                    0.0,
-                    moves
-                        .iter()
-                        .rev()
-                        .find(|m| m.scan)
-                        .map_or(0.0, |m| m.area_seen_pct),
-                ))
-                .chain(
+                std::iter::once((0.0, scan_end)).chain(
                     moves
                         .iter()
                         .map(|m| (round(m.distance_m, 4), m.area_seen_pct)),
                 ),
+            ),
+            time_to_pct: DistanceToPct::from_curve(
+                std::iter::once((0.0, initial_area_pct))
+                    .chain(moves.iter().map(|m| (round(m.time_s, 4), m.area_seen_pct))),
             ),
             curve: moves
                 .iter()

@@ -55,6 +55,8 @@ pub enum Termination {
     MaxMoves,
     /// The distance budget was reached.
     MaxDistance,
+    /// The time budget was reached (seconds of the run's motion model).
+    MaxTime,
 }
 
 /// The explorer's state.

@@ -37,8 +37,9 @@ use vantage_scene::Scene;
 /// File name of the checkpoint in a run directory.
 pub const CHECKPOINT_FILE: &str = "checkpoint.json";
 
-/// Version of the checkpoint layout; a different version is refused.
-pub const FORMAT_VERSION: u32 = 4;
+/// Version of the checkpoint layout; a different version is refused (a run state without the
+/// time of its moves would resume with a wrong `time_s`).
+pub const FORMAT_VERSION: u32 = 5;
 
 /// What the command line asked for: enough to rebuild the [`RunSpec`].
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

@@ -55,6 +55,8 @@ pub enum Termination {
     MaxMoves,
     /// The distance budget was reached.
     MaxDistance,
+    /// The time budget was reached (seconds of the run's motion model).
+    MaxTime,
     /// No viewpoint anywhere in the map had a gain worth a trip (the whole-map planner).
     Complete,
     /// Viewpoints with gain remain, but the path rule reaches none of them (the whole-map

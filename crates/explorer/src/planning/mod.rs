@@ -7,14 +7,20 @@
 //! | [`occupancy_grid`] | free, unknown and occupied cells of what the explorer knows, and the frontiers between them |
 //! | [`path_layer`] | traversable cells, shortest paths (Dijkstra) and paths smoothed to safe straight legs |
 //! | [`viewpoints`] | viewpoints anywhere reachable, their gain (IJ, eq 5.1) and utility against the time to reach them |
+//! | [`hypotheses`] | obstacle lines nothing has tested, and the occlusion views are predicted with |
+//! | [`settings`] | the planner's settings and their defaults |
+//! | [`visited`] | where the robot has looked from, so that no viewpoint is chosen twice |
 //! | [`tour`] | an order through several targets: nearest neighbour and 2-opt |
 //!
 //! The strategy that uses them is [`crate::exploration::strategies::whole_map`].
 
+pub mod hypotheses;
 pub mod motion;
 pub mod occupancy_grid;
 pub mod path_layer;
+pub mod settings;
 pub mod tour;
 pub mod viewpoints;
+pub mod visited;
 
 pub use motion::MotionModel;

@@ -172,7 +172,8 @@ impl PathLayer {
                     continue;
                 }
                 let d = (self.centre(i) - p).length();
-                if d <= within_m && best.is_none_or(|(bd, bi)| d < bd || (d == bd && i < bi)) {
+                // Cells come in ascending index order: on a tie the first, lower index stays.
+                if d <= within_m && best.is_none_or(|(bd, _)| d < bd) {
                     best = Some((d, i));
                 }
             }

@@ -8,15 +8,23 @@
 //!   field of view, `d = L / (2 tan(0.4 · fov))`, clamped to
 //!   [[`PlannerSettings::standoff_min_m`], [`PlannerSettings::standoff_max_m`]]; facing the
 //!   line. Lines longer than twice the longest stand-off get three viewpoints, at a quarter,
-//!   half and three quarters of their length. This is the opening case of Chapter 3
+//!   half and three quarters of their length. Where that point is not reachable, nearer
+//!   points and points turned up to 60° off the perpendicular are tried. This is the opening case of Chapter 3
 //!   (eq 3.12: the position that maximises the angle the opening subtends lies on its
 //!   perpendicular bisector) with the distance left free, as §6.2 asks; the point is then
 //!   moved to the nearest reachable cell of the path layer within
 //!   [`PlannerSettings::snap_m`].
 //! - **The boundary of the seen area.** For every frontier of the occupancy grid at least
 //!   [`crate::exploration::strategies::frontier::MIN_FRONTIER_SIZE_M`] long: the reachable
-//!   cell nearest its centroid within 1 m of it, facing whichever of eight headings sees the
-//!   most unseen area.
+//!   cell nearest its centroid within [`PlannerSettings::standoff_max_m`] of one of its
+//!   cells, and [`FRONTIER_GOALS`] − 1 more spread over the reachable cells near it, facing
+//!   whichever of eight headings sees the most unseen area from whichever of them. A
+//!   frontier with no reachable cell that near is looked at from the reachable cells nearest
+//!   [`FRONTIER_SAMPLES`] of its cells within the camera's range. (The frontier
+//!   peers stand within 1 m of a frontier; a camera sees it from farther, and under the
+//!   certified rule the proven floor often ends more than 1 m short of the seen area.)
+//! - **Here.** The robot's own cell, facing each of eight headings: a turn costs no
+//!   distance and little time, so a view that a turn alone would improve is taken first.
 //!
 //! # Gain
 //!
@@ -28,11 +36,21 @@
 //!   [`PlannerSettings::max_importance_ratio`]: importance grows by the surprise in m² with
 //!   no bound (§5.2.1), and uncapped, one surprise would be worth crossing the building for.
 //!   A frontier viewpoint has no obstacle; it counts as a side never seen (relative Oi 1).
+//! - Within [`LOCAL_REACH_M`] of the robot (the thesis' longest move) Io is eq 4.2; farther
+//!   away it counts only the bins of the side no view has seen. Seeing a seen wall from a
+//!   better angle is worth a step, as in Chapter 5, but not a trip across the building: with
+//!   the full Io the robot on Explore-Bench's `corridor` spent 33 m re-viewing walls near it
+//!   while a frontier worth twice their gain waited 17 m away.
 //! - A viewpoint is **informative** only when it would see at least
 //!   [`PlannerSettings::min_new_m2`] of unseen area, improve its side's histogram by
 //!   Ĩo ≥ [`PlannerSettings::min_io_n`], or test a hypothesis hiding that much area; and its
 //!   gain must reach [`PlannerSettings::min_gain`]. The `1 − Ĩp` term of IJ is never zero,
 //!   so without this gate every viewpoint would look worth a trip and no run would end.
+//!
+//! Under [`PathRule::Certified`] with the floor boundary, the floor a view would prove free
+//! (seen, within the boundary's reach, not yet proven) counts beside the unseen area, in the
+//! gate and in the gain (normalised like Ia): that rule crosses proven floor only, so such a
+//! view opens the way on as a view of unseen floor does.
 //!
 //! # Utility
 //!
@@ -43,13 +61,15 @@
 //! the robot dithering, the very failure of the local strategy; with the discount a viewpoint
 //! twice as far away must be worth a fixed factor more, whatever the scale of the gains.
 
-use super::motion::MotionModel;
+pub use super::hypotheses::{is_hypothesis, optimistic_occlusion, relative_importance};
 use super::occupancy_grid::OccupancyGrid;
 use super::path_layer::PathLayer;
-use crate::exploration::strategies::frontier::{GOAL_REACH_M, MIN_FRONTIER_SIZE_M};
+pub use super::settings::{PlannerSettings, TOUR_SIZE};
+pub use super::visited::{VISITED_HEADING_RAD, VISITED_RADIUS_M, Visited};
+use crate::exploration::safety::PathRule;
+use crate::exploration::strategies::frontier::MIN_FRONTIER_SIZE_M;
 use crate::exploration::strategy::StrategyContext;
 use crate::measures::area_view::area_view_improvement;
-use crate::measures::importance::INITIAL_IMPORTANCE;
 use crate::measures::joint::Normalisation;
 use crate::measures::obstacle_view::obstacle_view_improvement;
 use crate::measures::similarity::{ViewPositions, grouped_similarity};
@@ -60,61 +80,29 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Pose, Vec2, angle_between};
 
-/// Viewpoints the planner will not choose: `excluded(position, heading)` (heading `None` for a
-/// goal whose heading is not chosen yet).
-pub type Excluded<'a> = dyn Fn(Vec2, Option<f64>) -> bool + Sync + 'a;
+/// The longest move of the thesis' candidates (§4.4: r = 1.2 m), metres: within it a side's
+/// Io counts in full, beyond it only the bins no view has seen.
+pub const LOCAL_REACH_M: f64 = 1.2;
 
-/// At most this many targets are ordered by the tour of a decision.
-pub const TOUR_SIZE: usize = 8;
+/// Goals tried per frontier: the one nearest its centroid and others spread along it.
+pub const FRONTIER_GOALS: usize = 3;
 
-/// Settings of the whole-map planner. Defaults are documented per field.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct PlannerSettings {
-    /// Seconds per move (default [`MotionModel::default`]).
-    pub motion: MotionModel,
-    /// Half-life of the utility's time discount, seconds (default 30: 9 m at 0.3 m/s).
-    pub half_life_s: f64,
-    /// Unseen area a view must reveal to be informative, m² (default 0.5, eight cells).
-    pub min_new_m2: f64,
-    /// Normalised obstacle-view improvement Ĩo that makes a view informative (default 0.05).
-    pub min_io_n: f64,
-    /// The smallest gain worth a trip (default 0.01: a side divided by 10 twice).
-    pub min_gain: f64,
-    /// Cap on relative obstacle importance Oi / 100 (default 10).
-    pub max_importance_ratio: f64,
-    /// Nearest stand-off of an obstacle viewpoint, metres (default 0.6).
-    pub standoff_min_m: f64,
-    /// Farthest stand-off of an obstacle viewpoint, metres (default 3.0).
-    pub standoff_max_m: f64,
-    /// An obstacle viewpoint moves to the nearest reachable cell within this, metres
-    /// (default 0.75).
-    pub snap_m: f64,
-    /// Longest drive of one move, metres (default 2.0): the map grows, and the plan is
-    /// checked, after every move on the way.
-    pub max_leg_m: f64,
-    /// Targets whose utility is at least this share of the best one's are ordered by the tour
-    /// (default 0.5).
-    pub competitive_ratio: f64,
-}
+/// Cells of a frontier searched for a distant goal when none lies near it.
+pub const FRONTIER_SAMPLES: usize = 6;
 
-impl Default for PlannerSettings {
-    fn default() -> Self {
-        Self {
-            motion: MotionModel::default(),
-            half_life_s: 30.0,
-            min_new_m2: 0.5,
-            min_io_n: 0.05,
-            min_gain: 0.01,
-            max_importance_ratio: 10.0,
-            standoff_min_m: 0.6,
-            standoff_max_m: 3.0,
-            snap_m: 0.75,
-            max_leg_m: 2.0,
-            competitive_ratio: 0.5,
-        }
-    }
-}
+/// Where an obstacle viewpoint is looked for, in order: (turn from the side's normal in
+/// degrees, share of the stand-off).
+const STANDOFF_TRIES: [(f64, f64); 9] = [
+    (0.0, 1.0),
+    (0.0, 0.5),
+    (30.0, 1.0),
+    (-30.0, 1.0),
+    (30.0, 0.5),
+    (-30.0, 0.5),
+    (60.0, 1.0),
+    (-60.0, 1.0),
+    (0.0, 1.5),
+];
 
 /// What a viewpoint looks at.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -124,6 +112,9 @@ pub enum Target {
     Side(SideKey),
     /// The boundary of the seen area: a frontier, by its first cell.
     Frontier(usize),
+    /// A turn on the spot to one of eight headings (k · 45° from −180°): the r = 0
+    /// candidates of §4.4, which cost no distance.
+    Here(usize),
 }
 
 /// A scored viewpoint.
@@ -155,6 +146,9 @@ pub struct Viewpoint {
     pub oi_rel: f64,
     /// Unseen area in view, m².
     pub new_m2: f64,
+    /// Floor in view that is seen but not proven free, within the floor boundary's reach,
+    /// under the certified rule (0 otherwise), m².
+    pub proves_m2: f64,
     /// The side's line has Co = 1: no line of sight has crossed it.
     pub untested: bool,
     /// Area cells visible from the viewpoint (for the importance feedback).
@@ -190,38 +184,6 @@ pub struct Scoring<'a> {
     /// The occlusion raster views are predicted with: the view memory's, less the
     /// hypotheses ([`optimistic_occlusion`]).
     pub occlusion: &'a OcclusionGrid,
-}
-
-/// True when `line` is a hypothesis: no line of sight has crossed it (Co = 1) and neither
-/// side has been viewed well from a target (`importance` of both sides, relative to the
-/// initial 100, not divided yet; §5.2.1 divides a side's importance by 10 when a view
-/// chosen for it sees more than 70 % of it).
-pub fn is_hypothesis(line: &ConstructionLine, importance: &dyn Fn(&SideKey) -> f64) -> bool {
-    line.co >= 1.0 - 1e-9
-        && [Side::Left, Side::Right]
-            .iter()
-            .all(|&s| importance(&(line.a, line.b, s)) >= 1.0)
-}
-
-/// The occlusion raster of the map's obstacle lines and wall faces without the hypotheses: a
-/// view is predicted to see through a line nothing has tested, since it may be an opening.
-pub fn optimistic_occlusion(
-    ctx: &StrategyContext<'_>,
-    memory: &ViewMemory,
-    importance: &dyn Fn(&SideKey) -> f64,
-) -> OcclusionGrid {
-    let (lo, hi) = ctx.region.bounds();
-    let faces: Vec<vantage_geometry::Segment> =
-        ctx.map.wall_faces().iter().map(|f| f.segment).collect();
-    OcclusionGrid::new(
-        lo,
-        hi,
-        memory.config().occlusion_cell_m,
-        ctx.map
-            .obstacles()
-            .filter(|l| !is_hypothesis(l, importance)),
-        &faces,
-    )
 }
 
 /// Viewpoints of this decision and what the planner could not reach.
@@ -265,6 +227,25 @@ impl Scoring<'_> {
         );
         let cell_m2 = area.cell_m().powi(2);
         let new_m2 = cells.iter().filter(|&&i| !area.is_seen(i)).count() as f64 * cell_m2;
+        // Under the certified rule the floor boundary also proves floor free, and floor seen
+        // but not proven is floor the robot may not cross: a view that proves it opens the
+        // way as a view of unseen floor does.
+        let proves_m2 = match self.ctx.config.sensing.floor {
+            Some(plane) if self.ctx.config.safety.path_rule == PathRule::Certified => {
+                let reach = plane.max_range_m;
+                cells
+                    .iter()
+                    .filter(|&&i| {
+                        let c = area.centre(i);
+                        area.is_seen(i)
+                            && (c - camera.position).length() <= reach
+                            && !self.ctx.free.is_free(c)
+                    })
+                    .count() as f64
+                    * cell_m2
+            }
+            _ => 0.0,
+        };
         let (io, oi_rel, untested) = match (target, line) {
             (Target::Side(key), Some(line)) => {
                 let centres = bin_centres(line, self.memory.config().obstacle_bin_m);
@@ -282,8 +263,17 @@ impl Scoring<'_> {
                 }
                 let empty = ObstacleHistogram::default();
                 let hist = self.memory.obstacle(&key).unwrap_or(&empty);
+                // Beyond the thesis' own reach, a side is worth the trip for the bins no view
+                // has seen, not for seeing seen ones from a better angle (see the module doc).
+                let io = if self.layer.cost_m(cell)? <= LOCAL_REACH_M {
+                    obstacle_view_improvement(hist, &bins)
+                } else {
+                    bins.iter()
+                        .filter(|(i, _)| hist.bins.get(*i).is_none_or(|b| b.is_empty()))
+                        .count() as f64
+                };
                 (
-                    obstacle_view_improvement(hist, &bins),
+                    io,
                     (self.importance)(&key).min(self.settings.max_importance_ratio),
                     line.co >= 1.0 - 1e-9,
                 )
@@ -294,11 +284,12 @@ impl Scoring<'_> {
         let ip = grouped_similarity(&camera, self.views, self.similarity_radius_m);
         let norm = self.norm();
         let (io_n, ia_n, ip_n) = norm.apply(io, ia, ip);
-        let gain = oi_rel * (io_n + ia_n);
+        let proves_n = (proves_m2 / (norm.ia_max * cell_m2)).clamp(0.0, 1.0);
+        let gain = oi_rel * (io_n + (ia_n + proves_n).min(1.0));
         let s = self.settings;
         let informative = gain.is_finite()
             && gain >= s.min_gain
-            && (new_m2 >= s.min_new_m2 || io_n >= s.min_io_n);
+            && (new_m2 + proves_m2 >= s.min_new_m2 || io_n >= s.min_io_n);
         let path_m = self.layer.cost_m(cell)?;
         let robot = self.ctx.robot;
         let d = position - robot.position;
@@ -309,7 +300,7 @@ impl Scoring<'_> {
             angle_between(robot.heading_rad, heading_rad).abs()
         };
         let time_s = s.motion.drive_s(path_m) + s.motion.turn_s(turns) + s.motion.view_s;
-        let utility = gain * (-time_s / s.half_life_s * std::f64::consts::LN_2).exp();
+        let utility = gain * self.discount(time_s);
         Some(Viewpoint {
             target,
             cell,
@@ -324,6 +315,7 @@ impl Scoring<'_> {
             ip_n,
             oi_rel,
             new_m2,
+            proves_m2,
             untested,
             predicted_cells: cells.len(),
             gain,
@@ -355,15 +347,19 @@ impl Scoring<'_> {
             let before = out.len();
             for &t in stations {
                 let foot = line.segment.a + line.segment.delta() * t;
-                let ideal = foot + normal * standoff;
-                let Some(cell) = self.layer.nearest_reachable(ideal, s.snap_m) else {
+                // The stand-off on the perpendicular first; failing that, the same distance
+                // and nearer, turned up to 60° either way (a side whose perpendicular runs
+                // into a wall or unproven floor is still seen obliquely).
+                let cell = STANDOFF_TRIES.iter().find_map(|&(turn_deg, share)| {
+                    let d = (standoff * share).max(s.standoff_min_m);
+                    let dir = Vec2::from_angle(turn_deg.to_radians()).rotate(normal);
+                    let cell = self.layer.nearest_reachable(foot + dir * d, s.snap_m)?;
+                    (Side::of(line, self.layer.centre(cell)) == side).then_some(cell)
+                });
+                let Some(cell) = cell else {
                     continue;
                 };
-                let p = self.layer.centre(cell);
-                if Side::of(line, p) != side {
-                    continue;
-                }
-                let w = foot - p;
+                let w = foot - self.layer.centre(cell);
                 if let Some(v) = self.score(Target::Side(key), cell, w.y.atan2(w.x), Some(line)) {
                     out.push(v);
                 }
@@ -388,10 +384,11 @@ impl Scoring<'_> {
     fn frontier_viewpoints(
         &self,
         occupancy: &OccupancyGrid,
-        excluded: &Excluded<'_>,
+        visited: &Visited,
     ) -> (Vec<Viewpoint>, usize) {
         let area = self.memory.area();
         let cell_m = area.cell_m();
+        let range_m = self.ctx.config.robot.range_m;
         let frontiers: Vec<Vec<usize>> = occupancy
             .frontiers()
             .into_iter()
@@ -402,33 +399,94 @@ impl Scoring<'_> {
             .map(|cells| {
                 let centres: Vec<Vec2> = cells.iter().map(|&i| area.centre(i)).collect();
                 let centroid = centres.iter().copied().sum::<Vec2>() / centres.len() as f64;
-                let goal = centres
+                // Near goals first; failing those (none, or none informative), the reachable
+                // cells nearest some of the frontier's cells within the camera's range (a
+                // corridor seen but not yet proven free is looked down from its mouth).
+                let near: Vec<usize> = centres
                     .iter()
-                    .filter_map(|&c| self.layer.nearest_reachable(c, GOAL_REACH_M))
-                    .filter(|&g| !excluded(self.layer.centre(g), None))
-                    .min_by(|&a, &b| {
-                        (self.layer.centre(a) - centroid)
-                            .length()
-                            .total_cmp(&(self.layer.centre(b) - centroid).length())
-                            .then(a.cmp(&b))
-                    })?;
-                (0..8)
-                    .filter_map(|k| {
-                        let h = -std::f64::consts::PI + k as f64 * std::f64::consts::FRAC_PI_4;
-                        self.score(Target::Frontier(cells[0]), goal, h, None)
+                    .filter_map(|&c| {
+                        self.layer
+                            .nearest_reachable(c, self.settings.standoff_max_m)
                     })
-                    .fold(None, |best: Option<Viewpoint>, v| match best {
-                        Some(b) if b.new_m2 >= v.new_m2 => Some(b),
-                        _ => Some(v),
-                    })
+                    .collect();
+                let best = self.frontier_goal(cells[0], near, centroid, visited);
+                if best.as_ref().is_some_and(|v| v.informative) {
+                    return best;
+                }
+                let step = centres.len().div_ceil(FRONTIER_SAMPLES).max(1);
+                let far: Vec<usize> = centres
+                    .iter()
+                    .step_by(step)
+                    .filter_map(|&c| self.layer.nearest_reachable(c, range_m))
+                    .collect();
+                match self.frontier_goal(cells[0], far, centroid, visited) {
+                    Some(v) if v.informative => Some(v),
+                    other => best.or(other),
+                }
             })
             .collect();
         let unreachable = scored.iter().filter(|v| v.is_none()).count();
         (scored.into_iter().flatten().collect(), unreachable)
     }
 
+    /// The best viewpoint of frontier `first_cell` among `goals`: the goal nearest the
+    /// centroid and others spread along the frontier (from one place a wall may hide what
+    /// another sees), at eight headings each, the one seeing the most unseen area.
+    fn frontier_goal(
+        &self,
+        first_cell: usize,
+        mut goals: Vec<usize>,
+        centroid: Vec2,
+        visited: &Visited,
+    ) -> Option<Viewpoint> {
+        goals.sort_by(|&a, &b| {
+            (self.layer.centre(a) - centroid)
+                .length()
+                .total_cmp(&(self.layer.centre(b) - centroid).length())
+                .then(a.cmp(&b))
+        });
+        goals.dedup();
+        let mut picks: Vec<usize> = (0..FRONTIER_GOALS)
+            .filter_map(|k| goals.get(k * goals.len() / FRONTIER_GOALS))
+            .copied()
+            .collect();
+        picks.dedup();
+        picks
+            .iter()
+            .flat_map(|&goal| {
+                (0..8)
+                    .filter(move |&k| !visited.excludes(self.layer.centre(goal), heading_of(k)))
+                    .filter_map(move |k| {
+                        self.score(Target::Frontier(first_cell), goal, heading_of(k), None)
+                    })
+            })
+            .fold(None, |best: Option<Viewpoint>, v| match best {
+                Some(b) if b.new_m2 + b.proves_m2 >= v.new_m2 + v.proves_m2 => Some(b),
+                _ => Some(v),
+            })
+            .map(|v| self.unvisited_frontier(v, visited))
+    }
+
+    /// A frontier is where unseen floor begins, whatever the prediction says: the map the
+    /// prediction uses is incomplete (walls and openings not yet seen), so a frontier goal
+    /// the robot has not stood at stays informative, with at least the smallest gain worth a
+    /// trip, until it has looked from there.
+    fn unvisited_frontier(&self, mut v: Viewpoint, visited: &Visited) -> Viewpoint {
+        if !v.informative && !visited.near(v.position) {
+            v.informative = true;
+            v.gain = v.gain.max(self.settings.min_gain);
+            v.utility = v.gain * self.discount(v.time_s);
+        }
+        v
+    }
+
+    /// The utility's time discount `2^(−t / T½)`.
+    fn discount(&self, time_s: f64) -> f64 {
+        (-time_s / self.settings.half_life_s * std::f64::consts::LN_2).exp()
+    }
+
     /// Every viewpoint of this decision: obstacle sides anywhere, then frontiers.
-    pub fn generate(&self, occupancy: &OccupancyGrid, excluded: &Excluded<'_>) -> Viewpoints {
+    pub fn generate(&self, occupancy: &OccupancyGrid, visited: &Visited) -> Viewpoints {
         let lines: Vec<ConstructionLine> = self.ctx.map.obstacles().collect();
         let per_line: Vec<(Vec<Viewpoint>, usize)> =
             lines.par_iter().map(|l| self.side_viewpoints(l)).collect();
@@ -436,18 +494,26 @@ impl Scoring<'_> {
         for (vs, u) in per_line {
             out.reachable.extend(
                 vs.into_iter()
-                    .filter(|v| !excluded(v.position, Some(v.heading_rad))),
+                    .filter(|v| !visited.excludes(v.position, v.heading_rad)),
             );
             out.unreachable += u;
         }
-        let (fs, u) = self.frontier_viewpoints(occupancy, excluded);
+        let (fs, u) = self.frontier_viewpoints(occupancy, visited);
         out.reachable.extend(fs);
+        let here: Vec<Viewpoint> = (0..8)
+            .into_par_iter()
+            .filter_map(|k| self.score(Target::Here(k), self.layer.start(), heading_of(k), None))
+            .collect();
+        out.reachable.extend(
+            here.into_iter()
+                .filter(|v| !visited.excludes(v.position, v.heading_rad)),
+        );
         out.unreachable += u;
         out
     }
 }
 
-/// Relative importance for [`Scoring::importance`]: Oi / 100.
-pub fn relative_importance(oi: f64) -> f64 {
-    oi / INITIAL_IMPORTANCE
+/// The k-th of eight headings, radians: −180° + k · 45°.
+fn heading_of(k: usize) -> f64 {
+    -std::f64::consts::PI + k as f64 * std::f64::consts::FRAC_PI_4
 }

@@ -32,8 +32,8 @@ use crate::planning::occupancy_grid::OccupancyGrid;
 use crate::planning::path_layer::PathLayer;
 use crate::planning::tour::open_tour;
 use crate::planning::viewpoints::{
-    PlannerSettings, Scoring, TOUR_SIZE, Target, Viewpoint, optimistic_occlusion,
-    relative_importance,
+    PlannerSettings, Scoring, TOUR_SIZE, Target, VISITED_RADIUS_M, Viewpoint, Visited,
+    optimistic_occlusion, relative_importance,
 };
 use crate::robot::Move;
 use serde::{Deserialize, Serialize};
@@ -43,11 +43,6 @@ use vantage_geometry::{Vec2, angle_between};
 pub const PATIENCE: usize = 3;
 /// Shortening of the path that counts as progress, metres.
 const PROGRESS_M: f64 = 0.05;
-/// A viewpoint within this distance of a place the robot looked from at a target is not
-/// chosen again, metres.
-pub const VISITED_RADIUS_M: f64 = 0.5;
-/// ... when its heading is also within this of the heading looked in, radians (45°).
-const VISITED_HEADING_RAD: f64 = std::f64::consts::FRAC_PI_4;
 /// Radius D of eq 4.4 for the planner's Ip, metres (the thesis' 3 × 1.2 m).
 const SIMILARITY_RADIUS_M: f64 = 3.6;
 /// Headings this close count as facing the target's heading, radians (2°).
@@ -70,8 +65,8 @@ pub struct WholeMap {
     settings: PlannerSettings,
     /// Obstacle importance and its feedback, shared with `joint`.
     importance: ViewImprovement,
-    /// Where the robot has looked from at a target: (position, heading).
-    visited: Vec<(Vec2, f64)>,
+    /// Where the robot has looked from at a target.
+    visited: Visited,
     committed: Option<Commitment>,
 }
 
@@ -87,7 +82,7 @@ impl WholeMap {
         Self {
             settings,
             importance: ViewImprovement::new(Measure::Joint),
-            visited: Vec::new(),
+            visited: Visited::default(),
             committed: None,
         }
     }
@@ -97,16 +92,9 @@ impl WholeMap {
         &self.settings
     }
 
-    fn is_visited(&self, p: Vec2, heading: Option<f64>) -> bool {
-        self.visited.iter().any(|(q, h)| {
-            (*q - p).length() < VISITED_RADIUS_M
-                && heading.is_none_or(|g| angle_between(*h, g).abs() < VISITED_HEADING_RAD)
-        })
-    }
-
     /// The viewpoints in the order to try them: the committed target if still competitive,
     /// then the tour through the competitive ones, then the rest by utility.
-    fn preference(&self, layer: &PathLayer, informative: &[Viewpoint]) -> Vec<usize> {
+    fn preference(&self, informative: &[Viewpoint]) -> Vec<usize> {
         let mut by_utility: Vec<usize> = (0..informative.len()).collect();
         by_utility.sort_by(|&a, &b| informative[b].utility.total_cmp(&informative[a].utility));
         let Some(&best) = by_utility.first() else {
@@ -131,7 +119,6 @@ impl WholeMap {
             .into_iter()
             .map(|k| competitive[k])
             .collect();
-        let _ = layer;
         let mut order = Vec::with_capacity(informative.len());
         if let Some(c) = self.committed
             && let Some(i) = competitive.iter().copied().find(|&i| {
@@ -193,7 +180,7 @@ impl Strategy for WholeMap {
         {
             // The last view was the target's: it is done, whatever it showed.
             self.importance.feed_back(ctx, memory);
-            self.visited.push((c.position, c.heading_rad));
+            self.visited.push(c.position, c.heading_rad);
             self.committed = None;
         }
         let area = memory.area();
@@ -215,40 +202,7 @@ impl Strategy for WholeMap {
             similarity_radius_m: SIMILARITY_RADIUS_M,
             occlusion: &occlusion,
         };
-        let visited = self.visited.clone();
-        let excluded = move |p: Vec2, h: Option<f64>| {
-            visited.iter().any(|(q, g)| {
-                (*q - p).length() < VISITED_RADIUS_M
-                    && h.is_none_or(|h| angle_between(*g, h).abs() < VISITED_HEADING_RAD)
-            })
-        };
-        let found = scoring.generate(&occupancy, &excluded);
-        if std::env::var("WM_DEBUG").is_ok() {
-            eprintln!(
-                "robot {:?} reachable cells {} viewpoints {} unreachable {}",
-                ctx.robot.position,
-                layer.reachable().len(),
-                found.reachable.len(),
-                found.unreachable
-            );
-            for v in &found.reachable {
-                eprintln!(
-                    "  {:?} at {:?} h {:.2} new {:.2} io_n {:.3} ia_n {:.3} ip_n {:.3} untested {} gain {:.3} t {:.1} u {:.3} inf {}",
-                    v.target,
-                    v.position,
-                    v.heading_rad,
-                    v.new_m2,
-                    v.io_n,
-                    v.ia_n,
-                    v.ip_n,
-                    v.untested,
-                    v.gain,
-                    v.time_s,
-                    v.utility,
-                    v.informative
-                );
-            }
-        }
+        let found = scoring.generate(&occupancy, &self.visited);
         let informative: Vec<Viewpoint> = found
             .reachable
             .into_iter()
@@ -270,15 +224,15 @@ impl Strategy for WholeMap {
                     score: v.utility,
                     obstacle: match v.target {
                         Target::Side((a, b, _)) => Some((a, b)),
-                        Target::Frontier(_) => None,
+                        Target::Frontier(_) | Target::Here(_) => None,
                     },
                 })
                 .collect(),
         );
-        let order = self.preference(&layer, &informative);
+        let order = self.preference(&informative);
         for (rank, &i) in order.iter().enumerate() {
             let v = &informative[i];
-            if self.is_visited(v.position, Some(v.heading_rad)) {
+            if self.visited.excludes(v.position, v.heading_rad) {
                 continue;
             }
             // Progress on the committed target.
@@ -297,36 +251,12 @@ impl Strategy for WholeMap {
                 _ => (v.path_m, 0),
             };
             if stuck >= PATIENCE {
-                self.visited.push((v.position, v.heading_rad));
+                self.visited.push(v.position, v.heading_rad);
                 self.committed = None;
                 continue;
             }
             let Some((mv, plan, arriving)) = self.move_towards(ctx, &layer, v) else {
-                if std::env::var("WM_DEBUG").is_ok() {
-                    let cells = layer.cells_to(v.cell);
-                    eprintln!(
-                        "  no move to {:?}: path {} cells, first {:?}",
-                        v.position,
-                        cells.len(),
-                        cells.first().map(|&c| layer.centre(c))
-                    );
-                    for &c in cells.iter().take(4) {
-                        let to = layer.centre(c);
-                        let from = ctx.robot.position;
-                        let r = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
-                        eprintln!(
-                            "    {:?} safe {} check {:?} map {} feats {} free {} rule {:?}",
-                            to,
-                            crate::exploration::safety::path_is_safe(ctx, from, to),
-                            crate::exploration::safety::path_check(ctx, from, to),
-                            ctx.map.path_is_safe(from, to, r),
-                            ctx.map.features_near_path(from, to, r).count(),
-                            ctx.free.path_is_free(from, to, ctx.config.robot.radius_m),
-                            ctx.config.safety.path_rule
-                        );
-                    }
-                }
-                self.visited.push((v.position, v.heading_rad));
+                self.visited.push(v.position, v.heading_rad);
                 continue;
             };
             self.committed = Some(Commitment {
@@ -352,7 +282,7 @@ impl Strategy for WholeMap {
                 label: self.name().to_string(),
                 obstacle: match v.target {
                     Target::Side((a, b, _)) => Some((a, b)),
-                    Target::Frontier(_) => None,
+                    Target::Frontier(_) | Target::Here(_) => None,
                 },
                 target: Some(v.position),
                 score: v.utility,

@@ -1,8 +1,19 @@
 //! One decision of the joint strategy (candidate generation and scoring) on the thesis' basic
 //! scene, after the initial scan and 30 moves: the issue's "decision time" figure.
+//!
+//! One decision of `whole-map` (occupancy grid, path layer, every reachable viewpoint scored,
+//! the tour) against the size of the map: the basic scene and three maps of `--suite shared`
+//! (`../shared/data`, relative to the working directory), up to the largest by explorable
+//! region, `maps/stage_bitmaps/hospital.yaml` (140.0 × 53.4 m, 3760 m² of region,
+//! docs/maps.md). Each is timed after the initial scan and [`WHOLE_MAP_MOVES`] moves of
+//! `whole-map` itself (a real run: corner sensor, perfect odometry, as for joint above), on a
+//! clone of that run's explorer and strategy, so that the decision sees a map and a strategy
+//! state as a run has them. The shared maps are skipped, with a message, when `../shared` is
+//! absent. `VANTAGE_DECISION_MAPS=basic,../shared/data/…` chooses the maps.
 
-use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
+use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use vantage::run::{RunSpec, run};
+use vantage_explorer::exploration::strategies::whole_map::WholeMap;
 use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
 use vantage_explorer::exploration::{Explorer, ExplorerConfig};
 use vantage_explorer::localisation::OdometryModel;
@@ -70,9 +81,86 @@ fn decision(c: &mut Criterion) {
     });
 }
 
+/// Moves of `whole-map` before its timed decision.
+const WHOLE_MAP_MOVES: usize = 40;
+
+/// The maps of the whole-map decision, smallest region first; the last is the largest map of
+/// `--suite shared`.
+const WHOLE_MAP_SCENES: [&str; 4] = [
+    "basic",
+    "../shared/data/maps/ipa_bormann2016/lab_ipa.yaml",
+    "../shared/data/maps/ipa_bormann2016/lab_intel.yaml",
+    "../shared/data/maps/stage_bitmaps/hospital.yaml",
+];
+
+fn whole_map_decision(c: &mut Criterion) {
+    let names: Vec<String> = std::env::var("VANTAGE_DECISION_MAPS")
+        .ok()
+        .map(|v| v.split(',').map(|x| x.trim().to_string()).collect())
+        .unwrap_or_else(|| WHOLE_MAP_SCENES.map(String::from).to_vec());
+    let mut group = c.benchmark_group("whole-map decision");
+    group.sample_size(20);
+    for name in names {
+        if name.ends_with(".yaml") && !std::path::Path::new(&name).is_file() {
+            eprintln!(
+                "skipping the whole-map decision on {name}: not found (run from the repository \
+                 root, next to the shared checkout)"
+            );
+            continue;
+        }
+        let mut spec = RunSpec::new(
+            vantage_scene::load(&name, spec_radius()).unwrap_or_else(|e| panic!("{name}: {e}")),
+        );
+        spec.settings.max_moves = Some(WHOLE_MAP_MOVES);
+        spec.settings.record_replay = false;
+        let mut strategy = WholeMap::default();
+        let started = std::time::Instant::now();
+        let result = run(&spec, &mut strategy, |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let explorer = result.explorer;
+        let label = spec.scene.name.clone();
+        eprintln!(
+            "{label}: region {:.0} m², {} moves ({:?}), {} features, {} views, area seen {:.1} % \
+             ({:.1} s to build)",
+            vantage_geometry::signed_area(&spec.scene.region).abs(),
+            result.summary.moves,
+            result.summary.terminated,
+            explorer.map().features().len(),
+            explorer.views().len(),
+            result.summary.area_seen_pct,
+            started.elapsed().as_secs_f64()
+        );
+        match explorer.clone().next_move(&mut strategy.clone()) {
+            Ok(d) => eprintln!(
+                "{label}: the timed decision heads for {:?}, {} legs, {} targets after",
+                d.target,
+                d.plan.len(),
+                d.tour.len()
+            ),
+            Err(t) => eprintln!("{label}: the timed decision ends the run ({t:?})"),
+        }
+        group.bench_with_input(
+            BenchmarkId::from_parameter(&label),
+            &(explorer, strategy),
+            |b, (e, s)| {
+                b.iter_batched(
+                    || (e.clone(), s.clone()),
+                    |(mut e, mut s)| e.next_move(&mut s).map(|d| d.score).unwrap_or(0.0),
+                    BatchSize::LargeInput,
+                )
+            },
+        );
+    }
+    group.finish();
+}
+
+/// The robot radius scenes are validated for (the default robot's).
+fn spec_radius() -> f64 {
+    ExplorerConfig::default().robot.radius_m
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = decision
+    targets = decision, whole_map_decision
 }
 criterion_main!(benches);

@@ -4,7 +4,7 @@
 //
 // Usage: node scripts/browser-test.mjs CHROMIUM REPORT_HTML OPTIONS_JSON
 // OPTIONS_JSON: {"move": 20, "expect": {"area": "43.242", "obstacles": "32.143",
-//                "score": 101.665487}, "screenshot": "out.png", "bench": false,
+//                "score": 101.665487, "plan": {"legs": 2, "tour": 4}}, "screenshot": "out.png", "bench": false,
 //                "profile": "/tmp/dir", "width": 1400, "height": 850}
 // Prints one "ok"/"FAIL" line per check and a final JSON line of measurements; exits 1 when
 // a check failed.
@@ -126,16 +126,26 @@ async function main() {
     check("candidate list shown", rows.length >= 1 && rows.length <= 12, `${rows.length} rows`);
     const best = rows.length ? parseFloat(rows[0][1]) : NaN;
     const want = opt.expect.score;
-    check("best candidate's score = the move's score (moves.csv)",
-      Math.abs(best - want) <= 5e-4 * Math.max(1, Math.abs(want)), `got ${rows.length ? rows[0][1] : "none"}, expected ${want}`);
+    // A planning strategy heads for the next stop of its tour, not always the best-scored view.
+    if (!opt.expect.plan) {
+      check("best candidate's score = the move's score (moves.csv)",
+        Math.abs(best - want) <= 5e-4 * Math.max(1, Math.abs(want)), `got ${rows.length ? rows[0][1] : "none"}, expected ${want}`);
+    }
     const chosen = await evaluate(`!!document.querySelector("#cands-body tr.chosen")`);
     check("chosen candidate highlighted", chosen);
+  }
+  if (opt.expect && opt.expect.plan) {
+    // A planning strategy's move: the readout counts the legs and the tour of replay.json.
+    const { legs, tour } = opt.expect.plan, shown = await text("plan");
+    check("move has a plan (replay.json)", legs > 0, `${legs} legs, ${tour} after`);
+    const want = `${legs} leg${legs === 1 ? "" : "s"} · ${tour} after`;
+    check("#plan readout", shown === want, `got ${shown}, expected ${want}`);
   }
   const cells = await text("cells");
   check("seen-area cells counted", parseInt(cells, 10) > 0, cells);
 
   // Toggle every layer off and on again: the picture changes and comes back, no errors.
-  for (const layer of ["area", "hist", "cands", "lines", "truth", "path", "features", "current", "wedges", "trail"]) {
+  for (const layer of ["area", "hist", "cands", "plan", "lines", "truth", "path", "features", "current", "wedges", "trail"]) {
     const id = "layer-" + layer;
     const exists = await evaluate(`!!document.getElementById("${id}")`);
     check(`layer ${layer} has a toggle`, exists);
@@ -145,7 +155,9 @@ async function main() {
     const toggled = await mapHash();
     await evaluate(`document.getElementById("${id}").click()`); await frame();
     const back = await mapHash();
-    if (["area", "hist", "cands", "lines", "truth", "path"].includes(layer)) {
+    const mustChange = ["area", "hist", "cands", "lines", "truth", "path"];
+    if (opt.expect && opt.expect.plan) mustChange.push("plan");
+    if (mustChange.includes(layer)) {
       check(`layer ${layer} toggles the picture`, toggled !== before && back === before);
     } else {
       check(`layer ${layer} toggles back to the same picture`, back === before);

@@ -9,7 +9,8 @@
 #
 # Usage: scripts/browser-test.sh [VANTAGE_BINARY]   (default: cargo's release build)
 # Environment: BROWSER_TEST_MOVE (default 20), BROWSER_TEST_SCENE (default basic),
-#   BROWSER_TEST_MAX_MOVES (default 20), BROWSER_TEST_SCREENSHOT (also save the screenshot
+#   BROWSER_TEST_MAX_MOVES (default 20), BROWSER_TEST_STRATEGY (default joint; with
+#   whole-map the page must also draw the planned path and tour), BROWSER_TEST_SCREENSHOT (also save the screenshot
 #   there, e.g. docs/figures/replay.png), BROWSER_TEST_WINDOW (default 1400x850),
 #   BROWSER_TEST_REPORT (test this report.html instead of
 #   a fresh run; checks only what needs no moves.csv), BROWSER_TEST_BENCH=1 (time seeking).
@@ -20,6 +21,7 @@ BIN="${1:-$TARGET/release/vantage}"
 MOVE="${BROWSER_TEST_MOVE:-20}"
 SCENE="${BROWSER_TEST_SCENE:-basic}"
 MAX_MOVES="${BROWSER_TEST_MAX_MOVES:-20}"
+STRATEGY="${BROWSER_TEST_STRATEGY:-joint}"
 
 browser=""
 for b in chromium chromium-browser google-chrome; do
@@ -66,14 +68,21 @@ else
     cargo build --release --bin vantage
   fi
   run="$work/run"
-  "$BIN" explore --scene "$SCENE" --max-moves "$MAX_MOVES" --out "$run" >/dev/null
+  "$BIN" explore --scene "$SCENE" --strategy "$STRATEGY" --max-moves "$MAX_MOVES" --out "$run" >/dev/null
   report="$run/report.html"
   test -s "$report" || { echo "error: no report.html written" >&2; exit 1; }
   # Expected values from moves.csv.
   column() { awk -F, -v m="$MOVE" -v name="$1" 'NR==1{for(i=1;i<=NF;i++) if($i==name) c=i; next} $1==m{print $c}' "$run/moves.csv"; }
   area="$(column area_seen_pct)"; obstacles="$(column obstacles_seen_pct)"; score="$(column score)"
   [ -n "$area" ] || { echo "error: move $MOVE is not in moves.csv" >&2; exit 1; }
-  opts="{\"move\": $MOVE, \"expect\": {\"area\": \"$area\", \"obstacles\": \"$obstacles\", \"score\": $score}, \"profile\": \"$work/profile\", \"screenshot\": \"$shot\", \"bench\": $bench, $size}"
+  # The plan layer of a planning strategy: the move's legs and tour as replay.json has them.
+  plan=""
+  if [ "$STRATEGY" = whole-map ]; then
+    plan="$(node -e 'const r = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).moves[+process.argv[2]];
+      process.stdout.write(JSON.stringify({legs: (r.pl || []).length, tour: (r.tr || []).length}))' "$run/replay.json" "$MOVE")"
+    plan=", \"plan\": $plan"
+  fi
+  opts="{\"move\": $MOVE, \"expect\": {\"area\": \"$area\", \"obstacles\": \"$obstacles\", \"score\": $score$plan}, \"profile\": \"$work/profile\", \"screenshot\": \"$shot\", \"bench\": $bench, $size}"
 fi
 
 if node scripts/browser-test.mjs "$browser" "$report" "$opts"; then

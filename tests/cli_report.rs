@@ -121,3 +121,98 @@ fn report_of_a_missing_directory_fails_cleanly() {
     let out = vantage(&["report", "nowhere"], dir.path());
     assert_clean_failure(&out, &["nowhere", "not a directory"]);
 }
+
+/// Even-odd test of `p` against the polygon `outline` (`[[x, y], …]`).
+fn inside(outline: &[serde_json::Value], p: [f64; 2]) -> bool {
+    let pt = |v: &serde_json::Value| [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()];
+    let mut inside = false;
+    for i in 0..outline.len() {
+        let (a, b) = (pt(&outline[i]), pt(&outline[(i + 1) % outline.len()]));
+        if (a[1] > p[1]) != (b[1] > p[1])
+            && p[0] < a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0])
+        {
+            inside = !inside;
+        }
+    }
+    inside
+}
+
+#[test]
+fn replay_of_a_planning_strategy_carries_its_plan_and_tour() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = vantage(
+        &[
+            "explore",
+            "--scene",
+            "basic",
+            "--strategy",
+            "whole-map",
+            "--max-moves",
+            "15",
+            "--out",
+            "run",
+        ],
+        dir.path(),
+    );
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let replay: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(dir.path().join("run/replay.json")).unwrap())
+            .unwrap();
+    let region = replay["region"].as_array().unwrap();
+    let point = |v: &serde_json::Value| [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()];
+    let (mut planned, mut toured) = (0, 0);
+    for (i, m) in replay["moves"].as_array().unwrap().iter().enumerate() {
+        let plan: Vec<[f64; 2]> = m["pl"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(point)
+            .collect();
+        let tour: Vec<[f64; 2]> = m["tr"]
+            .as_array()
+            .into_iter()
+            .flatten()
+            .map(point)
+            .collect();
+        if m["scan"].as_bool().unwrap() {
+            assert!(
+                plan.is_empty() && tour.is_empty(),
+                "move {i}: a scan has no plan"
+            );
+        }
+        for p in plan.iter().chain(&tour) {
+            assert!(inside(region, *p), "move {i}: {p:?} outside the region");
+        }
+        if let Some(&last) = plan.last() {
+            planned += 1;
+            let target = point(&m["target"]);
+            let gap = (last[0] - target[0]).hypot(last[1] - target[1]);
+            assert!(gap < 0.01, "move {i}: plan ends {gap} m from the target");
+        }
+        if !tour.is_empty() {
+            toured += 1;
+            // The tour is of other targets: none is this move's.
+            let target = point(&m["target"]);
+            assert!(
+                tour.iter()
+                    .all(|t| (t[0] - target[0]).hypot(t[1] - target[1]) > 1e-3),
+                "move {i}: the tour repeats the target"
+            );
+        }
+    }
+    assert!(planned >= 5, "{planned} moves with a plan");
+    assert!(toured >= 1, "{toured} moves with a tour");
+}
+
+#[test]
+fn replay_of_a_one_move_strategy_has_no_plan_keys() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = vantage(&["explore", "--max-moves", "6", "--out", "run"], dir.path());
+    assert!(out.status.success());
+    let text = std::fs::read_to_string(dir.path().join("run/replay.json")).unwrap();
+    assert!(!text.contains("\"pl\"") && !text.contains("\"tr\""));
+}

@@ -42,6 +42,13 @@
 //! With a camera that reports the floor boundary, step `k`'s `wf` lists the wall faces the
 //! map gained, `[x1, y1, x2, y2]`, and `fp` the view's floor profile: where each ray's floor
 //! ends, `[x, y, kind]` (0 a wall, 1 open floor, 2 a wall nearer than the image shows).
+//!
+//! # The plan
+//!
+//! A strategy that plans over the whole map (`whole-map`) gives each move's brief its planned
+//! path, `pl`: the corners of the straight legs from the robot's position before the move to
+//! the target; and its tour, `tr`: the targets it means to visit after this one, in order.
+//! Both are left out for strategies that plan one move at a time.
 
 mod layers;
 
@@ -282,6 +289,15 @@ pub struct MoveBrief {
     /// positions to the centimetre, headings to 10⁻² rad, scores to four significant digits.
     #[serde(rename = "c", default, skip_serializing_if = "Vec::is_empty")]
     pub considered: Vec<ReplayCandidate>,
+    /// The planned path from the robot's position before the move to the target, as the
+    /// corners after the robot's (straight legs), `[x_m, y_m]` to the millimetre; empty for
+    /// strategies that plan one move at a time.
+    #[serde(rename = "pl", default, skip_serializing_if = "Vec::is_empty")]
+    pub plan: Vec<[f64; 2]>,
+    /// The targets after this one in the planner's visiting order, `[x_m, y_m]` to the
+    /// millimetre; empty for strategies without a tour.
+    #[serde(rename = "tr", default, skip_serializing_if = "Vec::is_empty")]
+    pub tour: Vec<[f64; 2]>,
 }
 
 /// Candidates kept per move in the replay (of the strategy's up to
@@ -300,6 +316,14 @@ fn significant(v: f64, digits: i32) -> f64 {
     }
     let e = v.abs().log10().floor() as i32;
     round_to(v, digits - 1 - e)
+}
+
+/// Points to the millimetre, as `[x_m, y_m]`.
+fn points_mm(points: &[vantage_geometry::Vec2]) -> Vec<[f64; 2]> {
+    points
+        .iter()
+        .map(|p| [round_to(p.x, 3), round_to(p.y, 3)])
+        .collect()
 }
 
 /// The contents of `replay.json`.
@@ -394,6 +418,8 @@ impl ReplayFile {
                             )
                         })
                         .collect(),
+                    plan: points_mm(&m.decision.plan),
+                    tour: points_mm(&m.decision.tour),
                 }
             })
             .collect();

@@ -9,7 +9,8 @@
 //! `whole-map` itself (a real run: corner sensor, perfect odometry, as for joint above), on a
 //! clone of that run's explorer and strategy, so that the decision sees a map and a strategy
 //! state as a run has them. The shared maps are skipped, with a message, when `../shared` is
-//! absent. `VANTAGE_DECISION_MAPS=basic,../shared/data/…` chooses the maps.
+//! absent. `VANTAGE_DECISION_MAPS=basic,../shared/data/…` chooses the maps and
+//! `VANTAGE_DECISION_MOVES=N` the moves before the timed decision.
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use vantage::run::{RunSpec, run};
@@ -81,7 +82,7 @@ fn decision(c: &mut Criterion) {
     });
 }
 
-/// Moves of `whole-map` before its timed decision.
+/// Moves of `whole-map` before its timed decision, unless `VANTAGE_DECISION_MOVES` says.
 const WHOLE_MAP_MOVES: usize = 40;
 
 /// The maps of the whole-map decision, smallest region first; the last is the largest map of
@@ -98,6 +99,10 @@ fn whole_map_decision(c: &mut Criterion) {
         .ok()
         .map(|v| v.split(',').map(|x| x.trim().to_string()).collect())
         .unwrap_or_else(|| WHOLE_MAP_SCENES.map(String::from).to_vec());
+    let moves = std::env::var("VANTAGE_DECISION_MOVES")
+        .ok()
+        .and_then(|v| v.trim().parse().ok())
+        .unwrap_or(WHOLE_MAP_MOVES);
     let mut group = c.benchmark_group("whole-map decision");
     group.sample_size(20);
     for name in names {
@@ -111,13 +116,13 @@ fn whole_map_decision(c: &mut Criterion) {
         let mut spec = RunSpec::new(
             vantage_scene::load(&name, spec_radius()).unwrap_or_else(|e| panic!("{name}: {e}")),
         );
-        spec.settings.max_moves = Some(WHOLE_MAP_MOVES);
+        spec.settings.max_moves = Some(moves);
         spec.settings.record_replay = false;
         let mut strategy = WholeMap::default();
         let started = std::time::Instant::now();
         let result = run(&spec, &mut strategy, |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
         let explorer = result.explorer;
-        let label = spec.scene.name.clone();
+        let label = format!("{} after {moves} moves", spec.scene.name);
         eprintln!(
             "{label}: region {:.0} m², {} moves ({:?}), {} features, {} views, area seen {:.1} % \
              ({:.1} s to build)",

@@ -10,7 +10,8 @@
 # Usage: scripts/browser-test.sh [VANTAGE_BINARY]   (default: cargo's release build)
 # Environment: BROWSER_TEST_MOVE (default 20), BROWSER_TEST_SCENE (default basic),
 #   BROWSER_TEST_MAX_MOVES (default 20), BROWSER_TEST_STRATEGY (default joint; with
-#   whole-map the page must also draw the planned path and tour), BROWSER_TEST_SCREENSHOT (also save the screenshot
+#   whole-map the page must also draw the planned path and tour, at the last move with a plan
+#   unless BROWSER_TEST_MOVE is given), BROWSER_TEST_SCREENSHOT (also save the screenshot
 #   there, e.g. docs/figures/replay.png), BROWSER_TEST_WINDOW (default 1400x850),
 #   BROWSER_TEST_REPORT (test this report.html instead of
 #   a fresh run; checks only what needs no moves.csv), BROWSER_TEST_BENCH=1 (time seeking).
@@ -71,6 +72,12 @@ else
   "$BIN" explore --scene "$SCENE" --strategy "$STRATEGY" --max-moves "$MAX_MOVES" --out "$run" >/dev/null
   report="$run/report.html"
   test -s "$report" || { echo "error: no report.html written" >&2; exit 1; }
+  if [ "$STRATEGY" = whole-map ] && [ -z "${BROWSER_TEST_MOVE:-}" ]; then
+    # The last move with a planned path (a turn on the spot has none).
+    MOVE="$(node -e 'const m = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).moves;
+      let k = -1; m.forEach((b, i) => { if (b.pl && b.pl.length) k = i; }); process.stdout.write(String(k))' "$run/replay.json")"
+    [ "$MOVE" -ge 0 ] || { echo "error: no move of the whole-map run has a plan in replay.json" >&2; exit 1; }
+  fi
   # Expected values from moves.csv.
   column() { awk -F, -v m="$MOVE" -v name="$1" 'NR==1{for(i=1;i<=NF;i++) if($i==name) c=i; next} $1==m{print $c}' "$run/moves.csv"; }
   area="$(column area_seen_pct)"; obstacles="$(column obstacles_seen_pct)"; score="$(column score)"

@@ -5,7 +5,9 @@
 //!   histograms drawn as two lines slightly offset to either side, grey for the clockwise side and
 //!   blue for the counter-clockwise one, darker where more views are stored (Fig 4.8's
 //!   convention); the wall faces seen on the floor boundary (orange); the features; the path
-//!   with every view's direction.
+//!   with every view's direction; for a strategy that plans over the whole map, the last
+//!   decision's planned path (from the robot's position before that move), a ring at its target
+//!   and its tour on from there (teal).
 //! - **Area**: the available area coloured by what ground truth says was seen (green) or not
 //!   (sand); over it the explorer's own seen-area histogram (grey, darker for more views) and the
 //!   floor it has proven free (blue outline cells are not drawn: blue fill).
@@ -85,6 +87,7 @@ pub fn draw_run_map(result: &RunResult, scene: &vantage_scene::Scene, out: &Path
             canvas.circle(map.anchor(f.id), 0.06, style::FEATURE, true)?;
         }
         draw_path(&canvas, result)?;
+        draw_last_plan(&canvas, result)?;
         canvas.finish()?;
     }
 
@@ -147,6 +150,39 @@ fn draw_path(canvas: &MapCanvas<'_>, result: &RunResult) -> Result<()> {
         canvas.line(pair[0], pair[1], style::PATH, 2)?;
     }
     draw_views(canvas, &result.true_views)
+}
+
+/// The last decision's plan and tour, if its strategy made them (nothing otherwise).
+fn draw_last_plan(canvas: &MapCanvas<'_>, result: &RunResult) -> Result<()> {
+    let Some(last) = result.moves.last() else {
+        return Ok(());
+    };
+    let d = &last.decision;
+    if d.plan.is_empty() && d.tour.is_empty() {
+        return Ok(());
+    }
+    // `true_path[k]` is the robot's pose before move `k`.
+    let before = result.true_path.get(result.moves.len() - 1);
+    let path: Vec<Vec2> = before
+        .map(|p| p.position)
+        .into_iter()
+        .chain(d.plan.iter().copied())
+        .collect();
+    for pair in path.windows(2) {
+        canvas.line(pair[0], pair[1], style::PLAN, 3)?;
+    }
+    let target = d.target.or(d.plan.last().copied());
+    if let Some(t) = target {
+        canvas.circle(t, 0.15, style::PLAN, false)?;
+    }
+    let tour: Vec<Vec2> = target.into_iter().chain(d.tour.iter().copied()).collect();
+    for pair in tour.windows(2) {
+        canvas.line(pair[0], pair[1], style::PLAN, 1)?;
+    }
+    for t in &d.tour {
+        canvas.circle(*t, 0.08, style::PLAN, true)?;
+    }
+    Ok(())
 }
 
 fn draw_views(canvas: &MapCanvas<'_>, views: &[Pose]) -> Result<()> {

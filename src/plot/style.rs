@@ -17,6 +17,8 @@ pub const WALL_FACE: RGBColor = RGBColor(235, 130, 0);
 pub const LINE_CW: RGBColor = RGBColor(0, 0, 0);
 /// Construction lines on their counter-clockwise side (thesis Fig 4.8: blue levels).
 pub const LINE_CCW: RGBColor = RGBColor(20, 60, 220);
+/// A planner's path, target and tour (as in report.html).
+pub const PLAN: RGBColor = RGBColor(14, 154, 167);
 /// Background.
 pub const BACKGROUND: RGBColor = RGBColor(255, 255, 255);
 

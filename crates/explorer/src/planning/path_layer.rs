@@ -4,8 +4,14 @@
 //!
 //! A cell is *traversable* when it is free and a disc of the robot's radius plus the safety
 //! margin at its centre clears the region boundary and the map (obstacle lines, feature pairs,
-//! wall faces), and covers only known cells; under [`PathRule::Certified`] the disc must also
-//! lie on certified floor. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
+//! wall faces), and covers only known cells (seen or proven free).
+//!
+//! The layer plans over known floor; the path rule judges the legs the robot drives. Under
+//! [`PathRule::Certified`] that means: a path may lead over floor seen but not yet proven
+//! free, and the robot drives only its first leg that the rule accepts
+//! ([`PathLayer::smoothed`]), up to the proven floor's edge, and looks from there, which
+//! proves more. (A layer over proven floor alone cannot plan past the edge of what the last
+//! views proved, and on `complex` left the robot 9 m² to plan in.) Dijkstra (the `pathfinding` crate) runs from the robot's cell over
 //! 8-connected traversable cells; a diagonal step needs both cells beside it traversable, so a
 //! path never cuts a corner of an untraversable cell.
 //!
@@ -14,7 +20,7 @@
 //! largest shared map costs a few milliseconds (see `benches/`).
 
 use super::occupancy_grid::{CellState, OccupancyGrid};
-use crate::exploration::safety::{PathRule, path_is_safe};
+use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
 use std::collections::HashMap;
@@ -50,15 +56,6 @@ pub fn traversable(
     ]
     .into_iter()
     .all(known)
-    {
-        return false;
-    }
-    // Under the certified rule a path may cross certified floor only: so may the grid path.
-    // Discs of r + d²/8r at two cell centres d ≤ √2 cells apart cover the capsule of radius r
-    // between them, so the drive between adjacent cells is certified too.
-    let d = std::f64::consts::SQRT_2 * area.cell_m();
-    if ctx.config.safety.path_rule == PathRule::Certified
-        && !ctx.free.disc_is_free(p, r + d * d / (8.0 * r.max(1e-3)))
     {
         return false;
     }

@@ -41,6 +41,9 @@ use vantage_geometry::{Vec2, angle_between};
 
 /// Moves without shortening the path to the target before it is given up.
 pub const PATIENCE: usize = 3;
+/// Quarter turns a robot with no safe first leg to any target makes before the run ends
+/// [`Termination::Unreachable`]: one full look round.
+pub const LOOK_TURNS: usize = 4;
 /// Shortening of the path that counts as progress, metres.
 const PROGRESS_M: f64 = 0.05;
 /// Radius D of eq 4.4 for the planner's Ip, metres (the thesis' 3 × 1.2 m).
@@ -68,6 +71,9 @@ pub struct WholeMap {
     /// Where the robot has looked from at a target.
     visited: Visited,
     committed: Option<Commitment>,
+    /// Quarter turns made in a row because no target had a safe first leg.
+    #[serde(default)]
+    looks: usize,
 }
 
 impl Default for WholeMap {
@@ -84,6 +90,7 @@ impl WholeMap {
             importance: ViewImprovement::new(Measure::Joint),
             visited: Visited::default(),
             committed: None,
+            looks: 0,
         }
     }
 
@@ -277,6 +284,7 @@ impl Strategy for WholeMap {
                 .take(TOUR_SIZE - 1)
                 .map(|&k| informative[k].position)
                 .collect();
+            self.looks = 0;
             return Ok(Decision {
                 mv,
                 label: self.name().to_string(),
@@ -307,6 +315,19 @@ impl Strategy for WholeMap {
                 leg: Default::default(),
                 plan,
                 tour,
+            });
+        }
+        // No target has a safe first leg from here. Turning is always safe, and a view in a
+        // new direction proves more floor free and may show a way: look round in quarter
+        // turns before giving up.
+        if self.looks < LOOK_TURNS {
+            self.looks += 1;
+            return Ok(Decision {
+                mv: Move::rotate(std::f64::consts::FRAC_PI_2),
+                label: format!("{}-look", self.name()),
+                candidates: informative.len(),
+                considered,
+                ..Decision::default()
             });
         }
         Err(Termination::Unreachable)

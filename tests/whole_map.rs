@@ -1,0 +1,86 @@
+//! The whole-map planner (`whole-map`, §6.2) on the built-in scenes: it explores to its own
+//! end, says why it ended, plans paths that end at its targets, and repeats itself exactly.
+//! Heavy: run with `--release`.
+
+use vantage::run::{RunResult, RunSpec, run};
+use vantage_explorer::exploration::Termination;
+use vantage_explorer::exploration::strategies::{self, StrategyOptions};
+use vantage_explorer::robot::RobotConfig;
+use vantage_scene::load;
+
+fn explore(scene: &str, sensor: &str, max_moves: usize) -> RunResult {
+    let scene = load(scene, RobotConfig::default().radius_m).expect("built-in scene");
+    let mut spec = RunSpec::new(scene);
+    spec.settings.max_moves = Some(max_moves);
+    spec.settings.set_sensor(sensor).expect("sensor");
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
+    run(&spec, s.as_mut(), |_| {}).expect("run")
+}
+
+#[test]
+fn whole_map_explores_basic_to_its_own_end_with_each_sensor() {
+    for sensor in ["corners", "corners+floor"] {
+        let result = explore("basic", sensor, 400);
+        let sum = &result.summary;
+        println!(
+            "basic / {sensor}: {} moves, {:.1} m, {:.1} %, {:?}",
+            sum.moves, sum.distance_m, sum.area_seen_pct, sum.terminated
+        );
+        assert_eq!(sum.collisions, 0, "{sensor}");
+        assert!(sum.area_seen_pct >= 99.0, "{sensor}: {}", sum.area_seen_pct);
+        // It stops by its own rule, long before the cap.
+        assert!(
+            matches!(
+                sum.terminated,
+                Termination::Complete | Termination::Unreachable
+            ),
+            "{sensor}: {:?}",
+            sum.terminated
+        );
+        assert!(sum.moves < 200, "{sensor}: {} moves", sum.moves);
+    }
+}
+
+#[test]
+fn plans_lead_to_the_target_and_tours_list_other_targets() {
+    let result = explore("hidden-room", "corners", 60);
+    let region = &result.explorer.region().clone();
+    let mut planned = 0;
+    for m in result.moves.iter().filter(|m| !m.scan) {
+        let d = &m.decision;
+        if d.plan.is_empty() {
+            continue;
+        }
+        planned += 1;
+        let target = d.target.expect("a planned move has a target");
+        let end = *d.plan.last().expect("non-empty");
+        assert!((end - target).length() < 1e-9, "{end:?} vs {target:?}");
+        assert!(d.plan.iter().all(|p| region.contains(*p)), "{:?}", d.plan);
+        // The move drives the plan's first leg, and no further than a leg.
+        assert!(d.mv.drive_m <= 2.0 + 1e-9, "{:?}", d.mv);
+        assert!(
+            d.tour.iter().all(|t| (*t - target).length() > 1e-9),
+            "the tour repeats the target"
+        );
+        let parts: Vec<&str> = d.parts.iter().map(|(n, _)| n.as_str()).collect();
+        for name in ["IJ", "time_s", "path_m"] {
+            assert!(parts.contains(&name), "{parts:?}");
+        }
+        assert!(d.score.is_finite() && d.score >= 0.0, "{}", d.score);
+    }
+    assert!(planned >= 5, "only {planned} planned moves");
+}
+
+#[test]
+fn the_same_run_twice_gives_the_same_moves() {
+    let a = explore("complex", "corners", 40);
+    let b = explore("complex", "corners", 40);
+    let key = |r: &RunResult| {
+        r.moves
+            .iter()
+            .map(|m| serde_json::to_string(&m.decision).expect("json"))
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(key(&a), key(&b));
+    assert_eq!(a.summary.distance_m, b.summary.distance_m);
+}

@@ -82,5 +82,8 @@ fn the_same_run_twice_gives_the_same_moves() {
             .collect::<Vec<_>>()
     };
     assert_eq!(key(&a), key(&b));
-    assert_eq!(a.summary.distance_m, b.summary.distance_m);
+    assert_eq!(
+        a.summary.distance_m.to_bits(),
+        b.summary.distance_m.to_bits()
+    );
 }

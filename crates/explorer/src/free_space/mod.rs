@@ -403,6 +403,28 @@ impl FreeSpace {
         true
     }
 
+    /// True when a disc of `radius_m` at `p` lies in certified free space (widened by a
+    /// cell's diagonal, as [`Self::path_is_free`] is, and with no slack: nobody stands there).
+    pub fn disc_is_free(&self, p: Vec2, radius_m: f64) -> bool {
+        let radius_m = radius_m + self.grid.cell_m * std::f64::consts::SQRT_2;
+        let step = self.grid.cell_m * 0.7;
+        let n = (radius_m / step).ceil() as i64;
+        for j in -n..=n {
+            for i in -n..=n {
+                let off = Vec2::new(i as f64, j as f64) * step;
+                if off.length() <= radius_m && !self.is_free(p + off) {
+                    return false;
+                }
+            }
+        }
+        // The rim, which the lattice of samples can miss by up to a step.
+        let rim = (std::f64::consts::TAU * radius_m / step).ceil().max(8.0) as usize;
+        (0..rim).all(|k| {
+            let a = std::f64::consts::TAU * k as f64 / rim as f64;
+            self.is_free(p + Vec2::from_angle(a) * radius_m)
+        })
+    }
+
     /// Every free cell's lower-left corner, for pictures.
     pub fn cells(&self) -> impl Iterator<Item = Vec2> + '_ {
         (0..self.free.len())

@@ -6,12 +6,17 @@
 //! margin at its centre clears the region boundary and the map (obstacle lines, feature pairs,
 //! wall faces), and covers only known cells (seen or proven free).
 //!
-//! The layer plans over known floor; the path rule judges the legs the robot drives. Under
-//! [`PathRule::Certified`] that means: a path may lead over floor seen but not yet proven
-//! free, and the robot drives only its first leg that the rule accepts
-//! ([`PathLayer::smoothed`]), up to the proven floor's edge, and looks from there, which
-//! proves more. (A layer over proven floor alone cannot plan past the edge of what the last
-//! views proved, and on `complex` left the robot 9 m² to plan in.) Dijkstra (the `pathfinding` crate) runs from the robot's cell over
+//! Under [`PathRule::Certified`] a strategy chooses what the layer plans over ([`PlanOver`]):
+//! - [`PlanOver::ProvenFloor`]: the disc must also lie on floor proven free, so every path
+//!   the layer finds can be driven now. The frontier peers plan so: they choose a goal by
+//!   its path, and a goal behind unproven floor would be blacklisted as unreachable.
+//! - [`PlanOver::KnownFloor`]: a path may lead over floor seen but not yet proven free; the
+//!   robot drives only its first leg the rule accepts ([`PathLayer::smoothed`]), up to the
+//!   proven floor's edge, and looks from there, which proves more. The whole-map planner
+//!   plans so: over proven floor alone it could not plan past the edge of what the last
+//!   views proved (on `complex` with the floor boundary that left it 9 m² to plan in).
+//!
+//! Under the other rules both are the same. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
 //! 8-connected traversable cells; a diagonal step needs both cells beside it traversable, so a
 //! path never cuts a corner of an untraversable cell.
 //!
@@ -20,7 +25,7 @@
 //! largest shared map costs a few milliseconds (see `benches/`).
 
 use super::occupancy_grid::{CellState, OccupancyGrid};
-use crate::exploration::safety::path_is_safe;
+use crate::exploration::safety::{PathRule, path_is_safe};
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
 use std::collections::HashMap;
@@ -29,14 +34,24 @@ use vantage_geometry::{Grid, Vec2};
 /// Cost units per metre (Dijkstra needs integer costs).
 pub const COST_PER_M: f64 = 1000.0;
 
+/// What the path layer plans over under [`PathRule::Certified`] (see the module doc).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlanOver {
+    /// Floor proven free only: every path found can be driven now.
+    ProvenFloor,
+    /// Known floor: seen or proven; only the legs driven must be proven.
+    KnownFloor,
+}
+
 /// True when a disc of `radius_m` at `p` clears the region boundary and the map, and covers
-/// only known cells.
+/// only known cells (and, planning over proven floor under the certified rule, lies on it).
 pub fn traversable(
     ctx: &StrategyContext<'_>,
     area: &AreaHistogram,
     grid: &OccupancyGrid,
     p: Vec2,
     radius_m: f64,
+    over: PlanOver,
 ) -> bool {
     if !ctx.region.contains(p) || ctx.region.boundary_distance(p) < radius_m {
         return false;
@@ -56,6 +71,15 @@ pub fn traversable(
     ]
     .into_iter()
     .all(known)
+    {
+        return false;
+    }
+    // Discs of r + d²/8r at two cell centres d ≤ √2 cells apart cover the capsule of radius r
+    // between them, so the drive between adjacent proven cells is proven too.
+    let d = std::f64::consts::SQRT_2 * area.cell_m();
+    if over == PlanOver::ProvenFloor
+        && ctx.config.safety.path_rule == PathRule::Certified
+        && !ctx.free.disc_is_free(p, r + d * d / (8.0 * r.max(1e-3)))
     {
         return false;
     }
@@ -81,12 +105,13 @@ impl PathLayer {
         area: &AreaHistogram,
         occupancy: &OccupancyGrid,
         robot: Vec2,
+        over: PlanOver,
     ) -> Option<Self> {
         let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
         let trav: Vec<bool> = (0..occupancy.cells.len())
             .map(|i| {
                 occupancy.cells[i] == CellState::Free
-                    && traversable(ctx, area, occupancy, area.centre(i), radius)
+                    && traversable(ctx, area, occupancy, area.centre(i), radius, over)
             })
             .collect();
         let start = area.cell_of(robot)?;

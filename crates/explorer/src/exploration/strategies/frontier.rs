@@ -71,7 +71,7 @@ use crate::exploration::Termination;
 use crate::exploration::safety::path_is_safe;
 use crate::exploration::strategy::{Decision, Strategy, StrategyContext};
 use crate::planning::occupancy_grid::OccupancyGrid;
-use crate::planning::path_layer::{COST_PER_M, PathLayer};
+use crate::planning::path_layer::{COST_PER_M, PathLayer, PlanOver};
 use crate::robot::Move;
 use crate::view_memory::ViewMemory;
 use vantage_geometry::Vec2;
@@ -200,7 +200,7 @@ impl FrontierStrategy {
         let area = memory.area();
         let grid = OccupancyGrid::build(ctx, area);
         let robot = ctx.robot.position;
-        let Some(layer) = PathLayer::build(ctx, area, &grid, robot) else {
+        let Some(layer) = PathLayer::build(ctx, area, &grid, robot, PlanOver::ProvenFloor) else {
             return Err(Termination::NoCandidate);
         };
         let start = layer.start();

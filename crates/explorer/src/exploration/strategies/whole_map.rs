@@ -29,7 +29,7 @@ use crate::exploration::strategy::{
 };
 use crate::measures::similarity::ViewPositions;
 use crate::planning::occupancy_grid::OccupancyGrid;
-use crate::planning::path_layer::PathLayer;
+use crate::planning::path_layer::{PathLayer, PlanOver};
 use crate::planning::tour::open_tour;
 use crate::planning::viewpoints::{
     PlannerSettings, Scoring, TOUR_SIZE, Target, VISITED_RADIUS_M, Viewpoint, Visited,
@@ -192,7 +192,13 @@ impl Strategy for WholeMap {
         }
         let area = memory.area();
         let occupancy = OccupancyGrid::build(ctx, area);
-        let Some(layer) = PathLayer::build(ctx, area, &occupancy, ctx.robot.position) else {
+        let Some(layer) = PathLayer::build(
+            ctx,
+            area,
+            &occupancy,
+            ctx.robot.position,
+            PlanOver::KnownFloor,
+        ) else {
             return Err(Termination::NoCandidate);
         };
         let views = ViewPositions::new(ctx.views.iter());

@@ -14,7 +14,8 @@
 //!   robot drives only its first leg the rule accepts ([`PathLayer::smoothed`]), up to the
 //!   proven floor's edge, and looks from there, which proves more. The whole-map planner
 //!   plans so: over proven floor alone it could not plan past the edge of what the last
-//!   views proved (on `complex` with the floor boundary that left it 9 m² to plan in).
+//!   views proved, and a narrow passage seen but not yet proven left it a few square metres
+//!   to plan in.
 //!
 //! Under the other rules both are the same. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
 //! 8-connected traversable cells; a diagonal step needs both cells beside it traversable, so a

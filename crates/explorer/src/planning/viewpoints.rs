@@ -1,5 +1,6 @@
-//! Viewpoints anywhere reachable, each scored with the joint improvement IJ (eq 5.1) as its
-//! gain and weighed against the time it takes to get there (thesis §6.2).
+//! Viewpoints anywhere reachable, each scored with the information terms of the joint
+//! improvement (eq 5.1) as its gain and weighed against the time it takes to get there
+//! (thesis §6.2).
 //!
 //! # Where the viewpoints are
 //!
@@ -9,8 +10,8 @@
 //!   [[`PlannerSettings::standoff_min_m`], [`PlannerSettings::standoff_max_m`]]; facing the
 //!   line. Lines longer than twice the longest stand-off get three viewpoints, at a quarter,
 //!   half and three quarters of their length. Where that point is not reachable, nearer
-//!   points and points turned up to 60° off the perpendicular are tried. This is the opening case of Chapter 3
-//!   (eq 3.12: the position that maximises the angle the opening subtends lies on its
+//!   points and points turned up to 60° off the perpendicular are tried. This is the
+//!   opening case of Chapter 3 (eq 3.12: the position that maximises the angle the opening subtends lies on its
 //!   perpendicular bisector) with the distance left free, as §6.2 asks; the point is then
 //!   moved to the nearest reachable cell of the path layer within
 //!   [`PlannerSettings::snap_m`].
@@ -22,16 +23,23 @@
 //!   frontier with no reachable cell that near is looked at from the reachable cells nearest
 //!   [`FRONTIER_SAMPLES`] of its cells within the camera's range. (The frontier
 //!   peers stand within 1 m of a frontier; a camera sees it from farther, and under the
-//!   certified rule the proven floor often ends more than 1 m short of the seen area.)
+//!   certified rule the proven floor can end metres short of the seen area, as at the
+//!   mouth of a corridor seen but not yet looked down.)
 //! - **Here.** The robot's own cell, facing each of eight headings: a turn costs no
 //!   distance and little time, so a view that a turn alone would improve is taken first.
 //!
 //! # Gain
 //!
-//! The gain is eq 5.1 with E5, `IJ = Oi · (Ĩo + Ĩa + 1 − Ĩp)`, evaluated at the viewpoint with
-//! the view memory as it is, plus, for a **hypothesis** — an obstacle line no line of sight
-//! has tested (Co = 1) — the unseen area behind it (normalised like Ia) that a view testing
-//! it would open. Deviations, each for a reason:
+//! The gain is `Oi · (Ĩo + Ĩa)`, eq 5.1's information terms, evaluated at the viewpoint with
+//! the view memory as it is, the views predicted through **hypotheses** — obstacle lines no
+//! line of sight has crossed and no target view has seen well ([`is_hypothesis`]) — so that
+//! a view which would test one scores the unseen area behind it. Deviations, each for a
+//! reason:
+//! - E5's `1 − Ĩp` is left out. It is a constant offset that does not change the thesis'
+//!   local argmax (every candidate costs the same there), but under a cost discount it
+//!   rewards nearness whatever a view would show; and Ĩp, a count of views nearby, vetoes
+//!   views of much unseen floor only because the robot has passed near. Io and Ia already
+//!   discount what earlier views saw (their products over views, eqs 4.2–4.3).
 //! - `Oi` enters relative to the initial importance (100) and capped at
 //!   [`PlannerSettings::max_importance_ratio`]: importance grows by the surprise in m² with
 //!   no bound (§5.2.1), and uncapped, one surprise would be worth crossing the building for.
@@ -39,13 +47,15 @@
 //! - Within [`LOCAL_REACH_M`] of the robot (the thesis' longest move) Io is eq 4.2; farther
 //!   away it counts only the bins of the side no view has seen. Seeing a seen wall from a
 //!   better angle is worth a step, as in Chapter 5, but not a trip across the building: with
-//!   the full Io the robot on Explore-Bench's `corridor` spent 33 m re-viewing walls near it
-//!   while a frontier worth twice their gain waited 17 m away.
+//!   the full Io, re-views of the walls near the robot outbid a far frontier worth twice as
+//!   much once the discount was applied.
 //! - A viewpoint is **informative** only when it would see at least
 //!   [`PlannerSettings::min_new_m2`] of unseen area, improve its side's histogram by
-//!   Ĩo ≥ [`PlannerSettings::min_io_n`], or test a hypothesis hiding that much area; and its
-//!   gain must reach [`PlannerSettings::min_gain`]. The `1 − Ĩp` term of IJ is never zero,
-//!   so without this gate every viewpoint would look worth a trip and no run would end.
+//!   Ĩo ≥ [`PlannerSettings::min_io_n`]; and its gain must reach
+//!   [`PlannerSettings::min_gain`]. Ia also rewards seeing seen floor from new directions, so
+//!   without this gate some viewpoint would always look worth a trip and no run would end.
+//!   A frontier goal the robot has not stood at stays informative, at the smallest gain,
+//!   whatever the prediction (the map it uses is incomplete).
 //!
 //! Under [`PathRule::Certified`] with the floor boundary, the floor a view would prove free
 //! (seen, within the boundary's reach, not yet proven) counts beside the unseen area, in the

@@ -1,5 +1,6 @@
 //! `whole-map`: next-best views over the whole known map, weighed against the time to reach
-//! them (thesis §6.2), with the joint improvement of Chapter 5 as the gain.
+//! them (thesis §6.2), with the information terms of Chapter 5's joint improvement as the
+//! gain ([`crate::planning::viewpoints`]).
 //!
 //! Each decision:
 //! 1. feeds the last view back into obstacle importance (§5.2.1), as `joint` does, but only

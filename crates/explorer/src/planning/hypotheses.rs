@@ -40,7 +40,7 @@ pub fn optimistic_occlusion(
     )
 }
 
-/// Relative importance for [`Scoring::importance`]: Oi / 100.
+/// Relative importance for [`super::viewpoints::Scoring::importance`]: Oi / 100.
 pub fn relative_importance(oi: f64) -> f64 {
     oi / INITIAL_IMPORTANCE
 }

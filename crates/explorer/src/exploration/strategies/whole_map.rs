@@ -45,6 +45,8 @@ pub const PATIENCE: usize = 3;
 /// Quarter turns a robot with no safe first leg to any target makes before the run ends
 /// [`Termination::Unreachable`]: one full look round.
 pub const LOOK_TURNS: usize = 4;
+/// A robot facing the start of its path within this looks along it already, radians (20°).
+const LOOK_ALONG_RAD: f64 = 0.35;
 /// Shortening of the path that counts as progress, metres.
 const PROGRESS_M: f64 = 0.05;
 /// Radius D of eq 4.4 for the planner's Ip, metres (the thesis' 3 × 1.2 m).
@@ -160,7 +162,16 @@ impl WholeMap {
             }
             return Some((Move::rotate(turn), Vec::new(), true));
         }
-        let legs = layer.smoothed(ctx, robot.position, v.cell, self.settings.max_leg_m)?;
+        let Some(legs) = layer.smoothed(ctx, robot.position, v.cell, self.settings.max_leg_m)
+        else {
+            // No safe first leg: the floor ahead on the path is not proven yet. Face the path
+            // and look (the view proves the floor it sees); if the robot already faces it,
+            // the target is out of reach from here.
+            let first = layer.centre(*layer.cells_to(v.cell).first()?);
+            let d = first - robot.position;
+            let turn = angle_between(robot.heading_rad, d.y.atan2(d.x));
+            return (turn.abs() > LOOK_ALONG_RAD).then(|| (Move::rotate(turn), Vec::new(), false));
+        };
         let w = *legs.first()?;
         let d = w - robot.position;
         let dir = d.y.atan2(d.x);

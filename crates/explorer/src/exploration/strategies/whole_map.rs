@@ -151,6 +151,7 @@ impl WholeMap {
         &mut self,
         ctx: &StrategyContext<'_>,
         layer: &PathLayer,
+        proven: &dyn Fn() -> Option<PathLayer>,
         v: &Viewpoint,
     ) -> Option<(Move, Vec<Vec2>, bool)> {
         let robot = ctx.robot;
@@ -170,7 +171,21 @@ impl WholeMap {
             let first = layer.centre(*layer.cells_to(v.cell).first()?);
             let d = first - robot.position;
             let turn = angle_between(robot.heading_rad, d.y.atan2(d.x));
-            return (turn.abs() > LOOK_ALONG_RAD).then(|| (Move::rotate(turn), Vec::new(), false));
+            if turn.abs() > LOOK_ALONG_RAD {
+                return Some((Move::rotate(turn), Vec::new(), false));
+            }
+            // Facing it already: go as far towards the target as proven floor allows, to the
+            // proven cell nearest it, and look from there.
+            let proven = proven()?;
+            let cell = proven.nearest_reachable(v.position, ctx.config.robot.range_m)?;
+            if cell == proven.start() {
+                return None;
+            }
+            let legs = proven.smoothed(ctx, robot.position, cell, self.settings.max_leg_m)?;
+            let w = *legs.first()?;
+            let d = w - robot.position;
+            let dir = d.y.atan2(d.x);
+            return Some((Move::towards(&robot, dir, d.length(), dir), legs, false));
         };
         let w = *legs.first()?;
         let d = w - robot.position;
@@ -255,6 +270,15 @@ impl Strategy for WholeMap {
                 .collect(),
         );
         let order = self.preference(&informative);
+        let proven = || {
+            PathLayer::build(
+                ctx,
+                area,
+                &occupancy,
+                ctx.robot.position,
+                PlanOver::ProvenFloor,
+            )
+        };
         for (rank, &i) in order.iter().enumerate() {
             let v = &informative[i];
             if self.visited.excludes(v.position, v.heading_rad) {
@@ -280,7 +304,7 @@ impl Strategy for WholeMap {
                 self.committed = None;
                 continue;
             }
-            let Some((mv, plan, arriving)) = self.move_towards(ctx, &layer, v) else {
+            let Some((mv, plan, arriving)) = self.move_towards(ctx, &layer, &proven, v) else {
                 self.visited.push(v.position, v.heading_rad);
                 continue;
             };

@@ -7,6 +7,7 @@
 //! | [`occupancy_grid`] | free, unknown and occupied cells of what the explorer knows, and the frontiers between them |
 //! | [`path_layer`] | traversable cells, shortest paths (Dijkstra) and paths smoothed to safe straight legs |
 //! | [`viewpoints`] | viewpoints anywhere reachable, their gain (IJ, eq 5.1) and utility against the time to reach them |
+//! | [`frontier_viewpoints`] | the viewpoints on the boundary of the seen area |
 //! | [`hypotheses`] | obstacle lines nothing has tested, and the occlusion views are predicted with |
 //! | [`settings`] | the planner's settings and their defaults |
 //! | [`visited`] | where the robot has looked from, so that no viewpoint is chosen twice |
@@ -14,6 +15,7 @@
 //!
 //! The strategy that uses them is [`crate::exploration::strategies::whole_map`].
 
+pub mod frontier_viewpoints;
 pub mod hypotheses;
 pub mod motion;
 pub mod occupancy_grid;

@@ -54,6 +54,13 @@ const SIMILARITY_RADIUS_M: f64 = 3.6;
 /// Headings this close count as facing the target's heading, radians (2°).
 const FACING_RAD: f64 = 0.035;
 
+/// The path layer over proven floor, built at most once a decision and only when a
+/// target's path needs it.
+struct ProvenLayer<'a> {
+    cell: std::cell::OnceCell<Option<PathLayer>>,
+    build: &'a dyn Fn() -> Option<PathLayer>,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct Commitment {
     target: Target,
@@ -151,7 +158,7 @@ impl WholeMap {
         &mut self,
         ctx: &StrategyContext<'_>,
         layer: &PathLayer,
-        proven: &dyn Fn() -> Option<PathLayer>,
+        proven: &ProvenLayer<'_>,
         v: &Viewpoint,
     ) -> Option<(Move, Vec<Vec2>, bool)> {
         let robot = ctx.robot;
@@ -176,7 +183,7 @@ impl WholeMap {
             }
             // Facing it already: go as far towards the target as proven floor allows, to the
             // proven cell nearest it, and look from there.
-            let proven = proven()?;
+            let proven = proven.cell.get_or_init(proven.build).as_ref()?;
             let cell = proven.nearest_reachable(v.position, ctx.config.robot.range_m)?;
             if cell == proven.start() {
                 return None;
@@ -270,7 +277,7 @@ impl Strategy for WholeMap {
                 .collect(),
         );
         let order = self.preference(&informative);
-        let proven = || {
+        let build = || {
             PathLayer::build(
                 ctx,
                 area,
@@ -278,6 +285,10 @@ impl Strategy for WholeMap {
                 ctx.robot.position,
                 PlanOver::ProvenFloor,
             )
+        };
+        let proven = ProvenLayer {
+            cell: std::cell::OnceCell::new(),
+            build: &build,
         };
         for (rank, &i) in order.iter().enumerate() {
             let v = &informative[i];

@@ -13,13 +13,15 @@
 //! (so its view memory is current, as during a run).
 //!
 //! Adding a view is timed in two parts, as `Explorer::observe` and `Explorer::apply_odometry`
-//! do them from one more seeded random position: the robot's body, the free space and the world
-//! map; and bringing a current view memory up to date with the new view (the sensor's own work
-//! is done before timing).
+//! do them, for one seeded random position after another added to a live copy of the state (as
+//! in a run, where the map's lists keep spare room): the robot's body, the free space and the
+//! world map; and bringing a current view memory up to date with the new view (the sensor's own
+//! work is not timed).
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
+use std::time::{Duration, Instant};
 use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
 use vantage_explorer::exploration::{
     BODY_FRACTION, ExplorerConfig, FREE_CELL_M, Strategy, StrategyContext,
@@ -209,31 +211,48 @@ fn scaling(c: &mut Criterion) {
     group.sample_size(10);
     for (n, scene, state) in &scenes {
         let config = state.config;
-        let mut sensor = CornerSensor::new(
-            config.robot.fov_rad,
-            config.robot.range_m,
-            CornerNoise::default(),
-            2,
-        );
-        let mut rng = ChaCha8Rng::seed_from_u64(*n as u64 + 1);
-        let (robot, corners) = next_view(scene, state, &mut sensor, &mut rng);
+        // Views are added to a live copy of the state, one more seeded random view each
+        // iteration, as during a run (the state grows by the views the benchmark adds, a few
+        // per cent of those it was built from).
+        let views = |seed: u64| {
+            let sensor = CornerSensor::new(
+                config.robot.fov_rad,
+                config.robot.range_m,
+                CornerNoise::default(),
+                2,
+            );
+            (sensor, ChaCha8Rng::seed_from_u64(seed))
+        };
+        let mut live = state.clone();
+        let (mut sensor, mut rng) = views(*n as u64 + 1);
         group.bench_function(BenchmarkId::new("world map and free space", n), |b| {
-            b.iter_batched(
-                || state.clone(),
-                |mut s| add_view(&mut s, robot, &corners),
-                BatchSize::LargeInput,
-            )
+            b.iter_custom(|iters| {
+                let mut spent = Duration::ZERO;
+                for _ in 0..iters {
+                    let (robot, corners) = next_view(scene, &live, &mut sensor, &mut rng);
+                    let started = Instant::now();
+                    add_view(&mut live, robot, &corners);
+                    spent += started.elapsed();
+                }
+                spent
+            })
         });
-        // The memory as the explorer keeps it, current with the state before the view.
-        let memory = state.memory.clone();
-        let mut after = state.clone();
-        add_view(&mut after, robot, &corners);
+        // The memory as the explorer keeps it: current with the state before each view.
+        let mut live = state.clone();
+        let (mut sensor, mut rng) = views(*n as u64 + 1);
         group.bench_function(BenchmarkId::new("view memory", n), |b| {
-            b.iter_batched(
-                || memory.clone(),
-                |mut m| m.update(&after.region, &after.map, &after.views, &config.robot),
-                BatchSize::LargeInput,
-            )
+            b.iter_custom(|iters| {
+                let mut spent = Duration::ZERO;
+                for _ in 0..iters {
+                    let (robot, corners) = next_view(scene, &live, &mut sensor, &mut rng);
+                    add_view(&mut live, robot, &corners);
+                    let started = Instant::now();
+                    live.memory
+                        .update(&live.region, &live.map, &live.views, &config.robot);
+                    spent += started.elapsed();
+                }
+                spent
+            })
         });
     }
     group.finish();

@@ -4,13 +4,14 @@
 //! For every pair of features the map has evaluated (mesh edges and tested diagonals) it caches
 //! the visibility lines that cross it and whether the robot's body has been through it; Co
 //! follows from the crossing features' current Cf. The cache is extended with each view's new
-//! sight lines and body paths, and dropped when a feature's mesh vertex moves (sight lines end
-//! at feature positions).
+//! sight lines and body paths; when a feature's mesh vertex moves, the entries of the pairs at
+//! it and near its lines of sight are dropped (sight lines end at feature positions).
 
+use super::changes::Dirty;
 use super::confidence::{self, obstacle_confidence};
 use super::{FeatureId, WorldMap, edge_key};
 use serde::{Deserialize, Serialize};
-use std::collections::BTreeMap;
+use std::collections::BTreeSet;
 use vantage_geometry::{Segment, Vec2, segment_capsule_clearance, segments_intersect_properly};
 
 /// What crosses one feature pair: the visibility lines (indices into the map's list, ascending)
@@ -70,6 +71,10 @@ impl WorldMap {
         let floor = self
             .floor
             .rays_crossing(&line, self.config.crossing_margin_m);
+        let features: Vec<FeatureId> = sights
+            .iter()
+            .map(|&s| self.sight_lines[s as usize].feature)
+            .collect();
         self.crossings.insert(
             key,
             Evidence {
@@ -78,7 +83,11 @@ impl WorldMap {
                 floor,
             },
         );
-        self.index_mut().crossings.set(key, &line, 0.0);
+        let index = self.index_mut();
+        index.crossings.set(key, &line, 0.0);
+        for f in features {
+            index.crossed_by.entry(f).or_default().insert(key);
+        }
     }
 
     /// Eq 4.1 for the pair `a–b` (a mesh edge or a candidate diagonal), with current Cf values
@@ -122,25 +131,55 @@ impl WorldMap {
         for key in keys {
             if self.body_crosses(&path, key)
                 && let Some(e) = self.crossings.get_mut(&key)
+                && !e.body
             {
                 e.body = true;
+                self.mark_pair(key);
             }
         }
         self.pairs.add_body(&path.0, path.1);
         let i = self.body_paths.len() as u32;
         self.body_paths.push(path);
         self.index_mut().bodies.set(i, &path.0, radius_m);
-        self.test_diagonals();
-        self.refresh_lines();
+        self.redecide();
+    }
+
+    /// The diagonal test (§4.2.2) and then Co of the lines (eq 4.1), re-decided where the map
+    /// changed since last time ([`super::changes`]). Returns the flips made.
+    pub(super) fn redecide(&mut self) -> usize {
+        let (flips, touched, undecided) = self.test_diagonals();
+        self.refresh_lines(&touched);
+        self.dirty = undecided;
+        flips
+    }
+
+    /// Marks the ends of a pair whose Co may have changed.
+    pub(super) fn mark_pair(&mut self, (a, b): (FeatureId, FeatureId)) {
+        self.dirty.mark([a, b]);
     }
 
     /// §4.2.2: for each quadrilateral, keep as its diagonal the line more likely to be an
-    /// obstacle (higher Co); ties keep the current (Delaunay) one. Returns the flips made.
-    pub(super) fn test_diagonals(&mut self) -> usize {
+    /// obstacle (higher Co); ties keep the current (Delaunay) one. Passes over the
+    /// quadrilaterals in a fixed order until one flips nothing; each pass visits those with a
+    /// corner marked dirty or touched by the previous pass, and those whose flip the mesh
+    /// refused (a pass over all of them would try those again).
+    ///
+    /// Returns the flips made, the corners to refresh the lines at (everything marked or
+    /// touched), and the corners the next test must visit again (touched by the last pass, or
+    /// of a refused flip).
+    fn test_diagonals(&mut self) -> (usize, Dirty, Dirty) {
         let mut flips = 0;
+        let mut scope = self.dirty.clone();
+        let mut touched_all = self.dirty.clone();
+        let mut undecided = Dirty::none();
         for _ in 0..self.config.max_diagonal_passes {
+            let quads = match &scope {
+                Dirty::All => self.mesh.quads(),
+                Dirty::Some(ids) => self.mesh.quads_touching(ids),
+            };
+            let mut touched = Dirty::none();
             let mut changed = false;
-            for quad in self.mesh.quads() {
+            for quad in quads {
                 if !self.mesh.has_edge(quad.a, quad.b) {
                     continue; // an earlier flip in this pass removed it
                 }
@@ -151,44 +190,67 @@ impl WorldMap {
                 }
                 let co_ab = self.co_of(quad.a, quad.b);
                 let co_cd = self.co_of(quad.c, quad.d);
-                if co_cd > co_ab + 1e-9 && self.mesh.flip(&quad) {
-                    flips += 1;
-                    changed = true;
+                if co_cd > co_ab + 1e-9 {
+                    let corners = [quad.a, quad.b, quad.c, quad.d];
+                    let (done, reach) = self.mesh.watched(&corners, &[], |m| m.flip(&quad));
+                    touched.mark_touched(reach);
+                    if done {
+                        flips += 1;
+                        changed = true;
+                    } else {
+                        touched.mark(corners);
+                    }
                 }
             }
+            touched_all.merge(&touched);
+            undecided = touched.clone();
             if !changed {
                 break;
             }
+            scope = touched;
         }
-        flips
+        (flips, touched_all, undecided)
     }
 
-    /// Co of every mesh edge (eq 4.1), and the line index brought up to date.
-    pub(super) fn refresh_lines(&mut self) {
-        let edges = self.mesh.edges();
-        let mut lines = BTreeMap::new();
-        for (a, b) in edges {
-            let co = self.co_of(a, b);
-            lines.insert((a, b), co);
-        }
-        let gone: Vec<_> = self
-            .lines
-            .keys()
-            .filter(|k| !lines.contains_key(k))
-            .copied()
-            .collect();
-        self.lines = lines;
-        let segments: Vec<_> = self
-            .lines
-            .keys()
-            .map(|&k| (k, self.pair_segment(k)))
-            .collect();
-        let index = self.index_mut();
-        for key in gone {
-            index.lines.remove(key);
-        }
-        for (key, segment) in segments {
-            index.lines.set(key, &segment, 0.0);
+    /// Co of every mesh edge with an end in `at` (eq 4.1), lines that left the mesh there
+    /// dropped, and the line index brought up to date.
+    fn refresh_lines(&mut self, at: &Dirty) {
+        let keys: BTreeSet<(FeatureId, FeatureId)> = match at {
+            Dirty::All => self
+                .lines
+                .keys()
+                .copied()
+                .chain(self.mesh.edges())
+                .collect(),
+            Dirty::Some(ids) => {
+                let mut keys = BTreeSet::new();
+                for &v in ids {
+                    if let Some(old) = self.index().lines_at.get(&v) {
+                        keys.extend(old.iter().map(|&u| edge_key(v, u)));
+                    }
+                    keys.extend(self.mesh.neighbours(v).into_iter().map(|u| edge_key(v, u)));
+                }
+                keys
+            }
+        };
+        for key in keys {
+            if self.mesh.has_edge(key.0, key.1) {
+                let co = self.co_of(key.0, key.1);
+                self.lines.insert(key, co);
+                let segment = self.pair_segment(key);
+                let index = self.index_mut();
+                index.lines.set(key, &segment, 0.0);
+                index.lines_at.entry(key.0).or_default().insert(key.1);
+                index.lines_at.entry(key.1).or_default().insert(key.0);
+            } else if self.lines.remove(&key).is_some() {
+                let index = self.index_mut();
+                index.lines.remove(key);
+                for (v, u) in [key, (key.1, key.0)] {
+                    if let Some(set) = index.lines_at.get_mut(&v) {
+                        set.remove(&u);
+                    }
+                }
+            }
         }
     }
 }

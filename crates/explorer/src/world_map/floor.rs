@@ -108,6 +108,15 @@ impl FloorLayer {
             .count() as u32
     }
 
+    /// True when a free ray crosses `line` at least its margin (and `margin_m`) inside the
+    /// ends of both.
+    pub(super) fn any_ray_crosses(&self, line: &Segment, margin_m: f64) -> bool {
+        self.index().rays.any_near(line, 0.0, |i| {
+            let (ray, m) = &self.rays[i as usize];
+            vantage_geometry::segments_intersect_properly(ray, line, m.max(margin_m))
+        })
+    }
+
     /// Adds a free ray; returns its index.
     pub(super) fn add_ray(&mut self, ray: Segment, margin_m: f64) -> u32 {
         let i = self.rays.len() as u32;
@@ -177,6 +186,7 @@ impl WorldMap {
                     && let Some(e) = self.crossings.get_mut(&key)
                 {
                     e.floor += 1;
+                    self.mark_pair(key);
                 }
             }
             self.pairs.add_sight(ray.a, ray.b, FeatureId::MAX, margin_m);
@@ -185,8 +195,7 @@ impl WorldMap {
             .into_iter()
             .filter(|f| self.floor.add_face(*f))
             .count();
-        self.test_diagonals();
-        self.refresh_lines();
+        self.redecide();
         added
     }
 }

@@ -11,7 +11,7 @@
 use super::feature::FeatureId;
 use super::{Segment, Vec2, WorldMap};
 use rstar::{AABB, RTree, RTreeObject};
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 
 /// How much a query box is widened beyond the exact test's reach, metres: 1 µm plus 1e-9 of the
 /// coordinates' size, far above the rounding of the segment tests, far below anything they
@@ -94,9 +94,17 @@ impl<K: Copy + Ord + std::fmt::Debug> BoxIndex<K> {
         }
     }
 
-    /// Forgets every key.
-    pub(super) fn clear(&mut self) {
-        *self = Self::default();
+    /// True when `test` holds for a key whose box meets the box of `s` widened by `by` (and by
+    /// [`slack_m`]); stops at the first, in no particular order.
+    pub(super) fn any_near(&self, s: &Segment, by: f64, mut test: impl FnMut(K) -> bool) -> bool {
+        if !(by.is_finite() && s.a.is_finite() && s.b.is_finite()) {
+            return self.boxes.keys().any(|&k| test(k));
+        }
+        let by = by.max(0.0) + slack_m(s.a.min(s.b), s.a.max(s.b));
+        let (lo, hi) = segment_box(s, by);
+        self.tree
+            .locate_in_envelope_intersecting(AABB::from_corners(lo, hi))
+            .any(|e| test(e.key))
     }
 
     /// The keys whose boxes meet the box of `s` widened by `by` (and by [`slack_m`]), ascending.
@@ -135,6 +143,11 @@ pub(super) struct MapIndex {
     pub(super) bodies: BoxIndex<u32>,
     /// Feature pairs with cached crossings, by their anchors.
     pub(super) crossings: BoxIndex<(FeatureId, FeatureId)>,
+    /// Per feature, the other ends of its current construction lines.
+    pub(super) lines_at: BTreeMap<FeatureId, BTreeSet<FeatureId>>,
+    /// Per feature, the cached pairs one of its sight lines crosses (a superset: a pair dropped
+    /// from the cache may stay listed).
+    pub(super) crossed_by: BTreeMap<FeatureId, BTreeSet<(FeatureId, FeatureId)>>,
 }
 
 impl MapIndex {
@@ -147,6 +160,18 @@ impl MapIndex {
         let mut sights_of = vec![Vec::new(); map.features.len()];
         for (i, s) in map.sight_lines.iter().enumerate() {
             sights_of[s.feature as usize].push(i as u32);
+        }
+        let mut lines_at: BTreeMap<FeatureId, BTreeSet<FeatureId>> = BTreeMap::new();
+        for &(a, b) in map.lines.keys() {
+            lines_at.entry(a).or_default().insert(b);
+            lines_at.entry(b).or_default().insert(a);
+        }
+        let mut crossed_by: BTreeMap<FeatureId, BTreeSet<(FeatureId, FeatureId)>> = BTreeMap::new();
+        for (&key, evidence) in &map.crossings {
+            for &s in &evidence.sights {
+                let feature = map.sight_lines[s as usize].feature;
+                crossed_by.entry(feature).or_default().insert(key);
+            }
         }
         Self {
             positions: BoxIndex::bulk(map.features.iter().map(|f| (f.id, point(f.position), 0.0))),
@@ -168,6 +193,8 @@ impl MapIndex {
                     .map(|(i, &(s, r))| (i as u32, s, r)),
             ),
             crossings: BoxIndex::bulk(map.crossings.keys().map(|&k| (k, line(k), 0.0))),
+            lines_at,
+            crossed_by,
         }
     }
 }

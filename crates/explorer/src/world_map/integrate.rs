@@ -10,6 +10,7 @@ use super::{
     WorldMap, feature, is_covariance, pairs,
 };
 use crate::robot::PoseUncertainty;
+use std::collections::BTreeSet;
 use vantage_geometry::{
     Pose, Segment, Vec2, segment_capsule_clearance, segments_intersect_properly,
 };
@@ -51,12 +52,27 @@ impl WorldMap {
         self.views.push(MapView { camera });
         let mut update = MapUpdate::default();
         let observed_now = self.fuse(observations, view_index, &mut update);
-        self.count_sightings(&observed_now, camera, fov_rad, range_m);
+        let seen = self.count_sightings(&observed_now, camera, fov_rad, range_m);
         self.update_mesh(&mut update)?;
         self.add_sight_lines(&update, camera.position, doubt);
-        // The diagonal test (§4.2.2), then Co of every line.
-        update.flips = self.test_diagonals();
-        self.refresh_lines();
+        // Cf of every feature observed or seen changed, and with it Co of the pairs its lines
+        // of sight cross.
+        for id in update.observed.iter().chain(&seen) {
+            let pairs: Vec<_> = self
+                .index()
+                .crossed_by
+                .get(id)
+                .into_iter()
+                .flatten()
+                .copied()
+                .filter(|key| self.crossings.contains_key(key))
+                .collect();
+            for key in pairs {
+                self.mark_pair(key);
+            }
+        }
+        // The diagonal test (§4.2.2), then Co of the lines.
+        update.flips = self.redecide();
         Ok(update)
     }
 
@@ -122,8 +138,16 @@ impl WorldMap {
     }
 
     /// Step 2, S of eq 2.13: every feature whose place was in view (observed, or in the field
-    /// of view, in range and not hidden behind a known obstacle) was "seen" once more.
-    fn count_sightings(&mut self, observed_now: &[bool], camera: Pose, fov_rad: f64, range_m: f64) {
+    /// of view, in range and not hidden behind a known obstacle) was "seen" once more. Returns
+    /// those features.
+    fn count_sightings(
+        &mut self,
+        observed_now: &[bool],
+        camera: Pose,
+        fov_rad: f64,
+        range_m: f64,
+    ) -> Vec<FeatureId> {
+        let mut seen = Vec::new();
         let half = (fov_rad / 2.0 - self.config.seen_fov_margin_rad).max(0.0);
         for (id, &observed) in observed_now.iter().enumerate() {
             let in_view = observed || {
@@ -135,36 +159,68 @@ impl WorldMap {
             };
             if in_view {
                 self.features[id].seen += 1;
+                seen.push(id as FeatureId);
             }
         }
+        seen
     }
 
     /// Step 3, the mesh (Fig 4.1): move features whose estimate moved, insert new ones.
     fn update_mesh(&mut self, update: &mut MapUpdate) -> Result<(), MapError> {
         for id in 0..self.features.len() {
-            let is_new = update.new_features.contains(&(id as FeatureId));
+            let fid = id as FeatureId;
+            let is_new = update.new_features.contains(&fid);
             let p = self.features[id].position;
             if is_new {
-                if let Err(MeshError::OutOfRange(..)) = self.mesh.insert(id as FeatureId, p) {
+                let seeds = self.mesh.corners_around(p).unwrap_or_default();
+                let (inserted, touched) = self.mesh.watched(&seeds, &[fid], |m| m.insert(fid, p));
+                self.dirty.mark_touched(touched);
+                if let Err(MeshError::OutOfRange(..)) = inserted {
                     return Err(MapError::NonFinite("feature position"));
                 }
-            } else if (p - self.anchors[id]).length() > self.config.anchor_move_m
-                && self.mesh.move_vertex(id as FeatureId, p).is_ok()
-            {
+            } else if (p - self.anchors[id]).length() > self.config.anchor_move_m {
+                let mut seeds = vec![fid];
+                seeds.extend(self.mesh.corners_around(p).unwrap_or_default());
+                let (moved, touched) = self.mesh.watched(&seeds, &[], |m| m.move_vertex(fid, p));
+                self.dirty.mark_touched(touched);
                 // A move the mesh refuses (the estimate landed exactly on another feature)
                 // keeps the old anchor; the next view that moves the estimate tries again.
-                self.anchors[id] = p;
-                update.moved.push(id as FeatureId);
-                self.reindex_anchor(id as FeatureId);
+                if moved.is_ok() {
+                    // Visibility lines end at feature positions: the cached crossings of the
+                    // pairs at this feature and near its lines of sight, before and after the
+                    // move, may change.
+                    self.forget_crossings_at(fid);
+                    self.dirty.mark([fid]);
+                    self.anchors[id] = p;
+                    update.moved.push(fid);
+                    self.reindex_anchor(fid);
+                    self.forget_crossings_at(fid);
+                }
             }
         }
-        if !update.moved.is_empty() {
-            // Visibility lines end at feature positions: when one moves, every cached crossing
-            // may change.
-            self.crossings.clear();
-            self.index_mut().crossings.clear();
-        }
         Ok(())
+    }
+
+    /// Drops the cached crossings of the pairs at feature `id` and of those near its lines of
+    /// sight (both as the anchor stands now), marking their ends.
+    fn forget_crossings_at(&mut self, id: FeatureId) {
+        let at = self.anchors[id as usize];
+        let index = self.index();
+        let mut keys: BTreeSet<(FeatureId, FeatureId)> = index
+            .crossings
+            .near(&Segment::new(at, at), 0.0)
+            .into_iter()
+            .filter(|&(a, b)| a == id || b == id)
+            .collect();
+        for &s in &index.sights_of[id as usize] {
+            keys.extend(index.crossings.near(&self.sight_segment(s), 0.0));
+        }
+        for key in keys {
+            if self.crossings.remove(&key).is_some() {
+                self.index_mut().crossings.remove(key);
+                self.mark_pair(key);
+            }
+        }
     }
 
     /// Brings the indexes up to date with a feature's new anchor: its point and its sight
@@ -209,6 +265,13 @@ impl WorldMap {
                     && let Some(list) = self.crossings.get_mut(&key)
                 {
                     list.sights.push(s);
+                    let feature = self.sight_lines[s as usize].feature;
+                    self.mark_pair(key);
+                    self.index_mut()
+                        .crossed_by
+                        .entry(feature)
+                        .or_default()
+                        .insert(key);
                 }
             }
         }
@@ -301,7 +364,7 @@ impl WorldMap {
     fn pair_is_crossed(&self, pair: &Segment, a: FeatureId, b: FeatureId) -> bool {
         let index = self.index();
         let crossing_margin_m = self.config.crossing_margin_m;
-        index.sights.near(pair, 0.0).into_iter().any(|s| {
+        index.sights.any_near(pair, 0.0, |s| {
             let line = &self.sight_lines[s as usize];
             self.clearing[line.feature as usize]
                 && line.feature != a
@@ -311,9 +374,9 @@ impl WorldMap {
                     pair,
                     line.margin_m.max(crossing_margin_m),
                 )
-        }) || index.bodies.near(pair, 0.0).into_iter().any(|i| {
+        }) || index.bodies.any_near(pair, 0.0, |i| {
             let (path, radius_m) = &self.body_paths[i as usize];
             segment_capsule_clearance(path, pair) < *radius_m
-        }) || self.floor.rays_crossing(pair, crossing_margin_m) > 0
+        }) || self.floor.any_ray_crosses(pair, crossing_margin_m)
     }
 }

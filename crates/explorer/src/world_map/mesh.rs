@@ -13,7 +13,10 @@
 
 use super::feature::FeatureId;
 use spade::handles::{FixedUndirectedEdgeHandle, FixedVertexHandle};
-use spade::{ConstrainedDelaunayTriangulation, HasPosition, Point2, Triangulation};
+use spade::{
+    ConstrainedDelaunayTriangulation, HasPosition, Point2, PositionInTriangulation, Triangulation,
+};
+use std::collections::{BTreeMap, BTreeSet};
 use vantage_geometry::Vec2;
 
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
@@ -193,6 +196,12 @@ impl Mesh {
         self.handles.get(id as usize).copied().flatten()
     }
 
+    /// The handle of `id` when it is a vertex of the mesh.
+    fn live_handle(&self, id: FeatureId) -> Option<FixedVertexHandle> {
+        self.handle(id)
+            .filter(|h| h.index() < self.cdt.num_vertices() && self.cdt.vertex(*h).data().id == id)
+    }
+
     fn undirected(&self, a: FeatureId, b: FeatureId) -> Option<FixedUndirectedEdgeHandle> {
         let (ha, hb) = (self.handle(a)?, self.handle(b)?);
         self.cdt
@@ -205,21 +214,64 @@ impl Mesh {
         let mut out: Vec<Quad> = self
             .cdt
             .undirected_edges()
-            .filter_map(|e| {
-                let d = e.as_directed();
-                let c = d.opposite_vertex()?;
-                let o = d.rev().opposite_vertex()?;
-                let (a, b) = edge_key(d.from().data().id, d.to().data().id);
-                Some(Quad {
-                    a,
-                    b,
-                    c: c.data().id,
-                    d: o.data().id,
-                })
-            })
+            .filter_map(|e| quad_of(e.as_directed()))
             .collect();
         out.sort_unstable_by_key(|q| (q.a, q.b));
         out
+    }
+
+    /// The quadrilaterals of [`Mesh::quads`] that have a corner in `ids` (as an end of their
+    /// edge or as an opposite corner), in the same order.
+    pub fn quads_touching(&self, ids: &BTreeSet<FeatureId>) -> Vec<Quad> {
+        let mut out = BTreeMap::new();
+        for &id in ids {
+            let Some(h) = self.live_handle(id) else {
+                continue;
+            };
+            for e in self.cdt.vertex(h).out_edges() {
+                // The edge itself, and the edge opposite `id` in the triangle on its left.
+                for edge in [e, e.next()] {
+                    if let Some(q) = quad_of(edge.as_undirected().as_directed()) {
+                        out.insert((q.a, q.b), q);
+                    }
+                }
+            }
+        }
+        out.into_values().collect()
+    }
+
+    /// The features joined to `id` by an edge, ascending (none when `id` is not in the mesh).
+    pub fn neighbours(&self, id: FeatureId) -> Vec<FeatureId> {
+        let Some(h) = self.live_handle(id) else {
+            return Vec::new();
+        };
+        let mut out: Vec<FeatureId> = self
+            .cdt
+            .vertex(h)
+            .out_edges()
+            .map(|e| e.to().data().id)
+            .collect();
+        out.sort_unstable();
+        out
+    }
+
+    /// The corners of the triangle or edge where a feature at `position` would enter the
+    /// mesh (outside the convex hull: the ends of a hull edge it faces); `None` when there is
+    /// no triangle yet.
+    pub fn corners_around(&self, position: Vec2) -> Option<Vec<FeatureId>> {
+        let vertex = |h| self.cdt.vertex(h).data().id;
+        match self.cdt.locate(Point2::new(position.x, position.y)) {
+            PositionInTriangulation::OnFace(f) => {
+                Some(self.cdt.face(f).vertices().map(|v| v.data().id).to_vec())
+            }
+            PositionInTriangulation::OnEdge(e)
+            | PositionInTriangulation::OutsideOfConvexHull(e) => {
+                let [a, b] = self.cdt.directed_edge(e).vertices();
+                Some(vec![a.data().id, b.data().id])
+            }
+            PositionInTriangulation::OnVertex(h) => Some(vec![vertex(h)]),
+            PositionInTriangulation::NoTriangulation => None,
+        }
     }
 
     /// Replaces the edge `a–b` by the other diagonal `c–d` of its quadrilateral (§4.2.2).
@@ -264,6 +316,22 @@ impl Mesh {
         }
         count == self.cdt.num_vertices() && euler_holds(&self.cdt)
     }
+}
+
+/// The quadrilateral of an edge (in the direction spade gives its undirected edge) with a
+/// triangle on both sides.
+fn quad_of(
+    d: spade::handles::DirectedEdgeHandle<'_, MeshVertex, (), spade::CdtEdge<()>, ()>,
+) -> Option<Quad> {
+    let c = d.opposite_vertex()?;
+    let o = d.rev().opposite_vertex()?;
+    let (a, b) = edge_key(d.from().data().id, d.to().data().id);
+    Some(Quad {
+        a,
+        b,
+        c: c.data().id,
+        d: o.data().id,
+    })
 }
 
 /// Euler's formula for a planar triangulation: V − E + F = 2 (F counts the outer face), or the

@@ -8,6 +8,8 @@
 //! 3. add the view's visibility lines and recompute Co of every construction line (eq 4.1);
 //! 4. test the diagonals of every quadrilateral and keep the more likely obstacle (§4.2.2);
 //!
+//! where steps 3 and 4 re-decide only the lines and quadrilaterals the view can have changed,
+//! with the result of re-deciding them all ([`changes`]), so a view costs what is near it;
 //! and answers the planner's questions: which lines are obstacles (Co ≥ 0.7), is a straight
 //! path of the robot feasible (§4.2.1), is a point visible from a position.
 //!
@@ -23,6 +25,7 @@
 //! higher feature id), which carry separate view histograms and importance (§4.4, §5.2.1).
 
 mod association;
+mod changes;
 pub mod confidence;
 mod config;
 mod evidence;
@@ -124,6 +127,10 @@ pub struct WorldMap {
     /// Co of the current mesh edges.
     #[serde(with = "crate::serde_pairs")]
     lines: BTreeMap<(FeatureId, FeatureId), f64>,
+    /// The corners whose quadrilaterals and lines the next diagonal test and line refresh
+    /// must re-decide (see [`changes`]).
+    #[serde(default)]
+    dirty: changes::Dirty,
     /// Spatial indexes of the above (derived data, rebuilt on first use after loading).
     #[serde(skip)]
     index: std::sync::OnceLock<index::MapIndex>,
@@ -197,6 +204,13 @@ impl WorldMap {
     /// The position of a feature as used by the mesh (its anchor).
     pub fn anchor(&self, id: FeatureId) -> Vec2 {
         self.anchors[id as usize]
+    }
+
+    /// Makes the next update re-decide every quadrilateral and line, as if everything had
+    /// changed (for tests: the result must be the same as re-deciding where the map changed).
+    #[doc(hidden)]
+    pub fn redecide_everywhere(&mut self) {
+        self.dirty = changes::Dirty::All;
     }
 
     /// The mesh (for inspection and tests).

@@ -295,3 +295,58 @@ fn floor_seen_through_an_opening_disproves_it_and_a_wall_face_blocks_paths() {
     assert!(!walled.path_is_safe(Vec2::new(0.0, -1.5), Vec2::new(0.0, 0.0), 0.25));
     assert!(walled.path_is_safe(Vec2::new(0.0, -1.5), Vec2::new(0.0, -1.0), 0.25));
 }
+
+/// Re-deciding only where a view changed the map gives the map a full pass over every
+/// quadrilateral and line gives, view after view: noisy observations (features move), missed
+/// detections (Cf falls), body paths through the mesh.
+#[test]
+fn redeciding_where_the_map_changed_equals_redeciding_everywhere() {
+    use rand::{Rng, SeedableRng};
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+    let corners: Vec<Vec2> = (0..80)
+        .map(|_| Vec2::new(rng.random_range(0.0..20.0), rng.random_range(0.0..20.0)))
+        .collect();
+    let sigma = 0.02;
+    let mut local = WorldMap::new(WorldMapConfig::default());
+    let mut everywhere = local.clone();
+    let mut flips = 0;
+    for view in 0..400 {
+        let at = Vec2::new(rng.random_range(0.0..20.0), rng.random_range(0.0..20.0));
+        if view % 5 == 4 {
+            let to = at + Vec2::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+            local.add_body_path(at, to, 0.1);
+            everywhere.redecide_everywhere();
+            everywhere.add_body_path(at, to, 0.1);
+        }
+        let camera = Pose::new(at.x, at.y, rng.random_range(-3.1..3.1));
+        let mut seen = Vec::new();
+        for &c in &corners {
+            if (c - at).length() < 6.0 && camera.bearing_to(c).abs() < 0.6 && rng.random_bool(0.8) {
+                let error = Vec2::new(
+                    rng.random_range(-sigma..sigma),
+                    rng.random_range(-sigma..sigma),
+                );
+                seen.push(FeatureObservation {
+                    position: c + error,
+                    covariance: [[sigma * sigma, 0.0], [0.0, sigma * sigma]],
+                    confidence: None,
+                });
+            }
+        }
+        let a = local.integrate(camera, 1.2, 6.0, &seen).unwrap();
+        everywhere.redecide_everywhere();
+        let b = everywhere.integrate(camera, 1.2, 6.0, &seen).unwrap();
+        assert_eq!(a, b, "view {view}");
+        assert_eq!(
+            local.mesh().edges(),
+            everywhere.mesh().edges(),
+            "view {view}"
+        );
+        assert_eq!(local.lines, everywhere.lines, "view {view}");
+        flips += a.flips;
+    }
+    assert!(
+        flips > 20,
+        "the test exercises the diagonal test ({flips} flips)"
+    );
+}

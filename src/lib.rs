@@ -16,6 +16,7 @@
 //! truth.
 
 pub mod bench;
+pub mod camera_mapping;
 pub mod export;
 pub mod named_strategy;
 pub mod output;

@@ -1,13 +1,12 @@
 //! End-to-end tests of the vision map builder (thesis Chapter 2) on rendered images.
 
 use std::f64::consts::FRAC_PI_2;
+use vantage::camera_mapping::{mapper_for, run};
 use vantage::explorer::localisation::OdometryModel;
 use vantage::explorer::robot::Move;
 use vantage::geometry::Pose;
 use vantage::scene::builtin;
-use vantage::sim::camera_run::{
-    CameraRunConfig, mapper_for, pose_error, run, score_features, straight_traverse,
-};
+use vantage::sim::camera_run::{CameraRunConfig, pose_error, score_features, straight_traverse};
 
 #[test]
 fn straight_traverse_maps_corners_within_five_centimetres() {

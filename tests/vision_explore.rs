@@ -6,14 +6,13 @@
 //! needs two votes, eq 2.13); the vision sensor pairs each view with the 16 before it
 //! (`MapperConfig::pair_window`), scans 32 views and keeps to certified free space.
 
+use vantage::camera_mapping::{mapper_for, run as camera_run};
 use vantage::explorer::robot::Move;
 use vantage::explorer::vision::Mapper;
 use vantage::geometry::Pose;
 use vantage::run::{RunSpec, run};
 use vantage::scene::builtin;
-use vantage::sim::camera_run::{
-    CameraRunConfig, mapper_for, nearest_corner_distance, run as camera_run,
-};
+use vantage::sim::camera_run::{CameraRunConfig, nearest_corner_distance};
 use vantage_explorer::exploration::strategies::{self, StrategyOptions};
 
 /// The features with `Cf > 0` an in-place scan of `views` views maps from the start of

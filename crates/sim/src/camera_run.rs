@@ -1,7 +1,7 @@
-//! A simulated camera run: the robot executes moves (with odometry noise), the camera
-//! ([`FrameCamera`]) renders what it sees, and the caller's vision map builder
-//! ([`vantage_explorer::vision::Mapper`]) maps it. Ground truth stays on this side: the mapper
-//! is given images and odometry only.
+//! A simulated camera run: the robot executes moves (with odometry noise) and the camera
+//! ([`FrameCamera`]) renders what it sees from the true pose. Out come frames and poses only:
+//! mapping them is the explorer's business (its Chapter 2 map builder is handed the images and
+//! the odometry poses, never the truth), so this crate renders the experiment and scores it.
 //!
 //! Also the ground-truth scores of a vision map: the distance of each mapped feature to the
 //! nearest true corner ([`Scene::vertices`]).
@@ -14,10 +14,9 @@ use serde::{Deserialize, Serialize};
 use vantage_explorer::localisation::OdometryModel;
 use vantage_explorer::robot::{Move, RobotConfig};
 use vantage_explorer::vision::camera::camera_pose_with_pan;
-use vantage_explorer::vision::{FrameOutput, MappedFeature, Mapper, MapperConfig};
+use vantage_explorer::vision::{MappedFeature, ScanLines};
 use vantage_geometry::{Pose, Vec2, wrap_angle};
 use vantage_scene::Scene;
-
 /// How the run is set up.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct CameraRunConfig {
@@ -45,15 +44,15 @@ impl Default for CameraRunConfig {
     }
 }
 
-/// One frame of a run.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// One frame of a run: where the camera was, where odometry says it was, and what it saw.
+#[derive(Debug, Clone, PartialEq)]
 pub struct RunFrame {
     /// The true camera pose.
     pub true_camera_in_world: Pose,
     /// The camera pose by odometry alone.
     pub odometry_camera_in_world: Pose,
-    /// What the mapper produced.
-    pub output: FrameOutput,
+    /// The image's central scan lines, rendered from the true pose.
+    pub lines: ScanLines,
 }
 
 /// `frames − 1` straight drives of `step_m` (the first image is taken before moving).
@@ -67,52 +66,33 @@ pub fn straight_traverse(frames: usize, step_m: f64) -> Vec<Move> {
         .collect()
 }
 
-/// Runs the robot from `start` through `moves`, an image after each (and one at the start).
-/// `on_frame` sees each frame as it is made (for pictures); the full log is returned.
-pub fn run(
-    scene: &Scene,
+/// The frames of the robot's run from `start` through `moves`: one at the start and one after
+/// each move, rendered as they are asked for.
+pub fn frames<'a>(
+    scene: &'a Scene,
     start: Pose,
-    moves: &[Move],
+    moves: &'a [Move],
     config: &CameraRunConfig,
-    mapper: &mut Mapper,
-    mut on_frame: impl FnMut(&RunFrame, &Mapper),
-) -> Vec<RunFrame> {
+) -> impl Iterator<Item = RunFrame> + 'a {
     let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
-    let mut truth = start;
-    let mut odometry = start;
+    let (noise, pan_rad) = (config.noise, config.pan_rad);
     let camera_in_robot = config.robot.camera_in_robot();
     let mut camera = FrameCamera::with_render(config.render);
-    let mut log = Vec::with_capacity(moves.len() + 1);
-    for i in 0..=moves.len() {
+    let (mut truth, mut odometry) = (start, start);
+    (0..=moves.len()).map(move |i| {
         if i > 0 {
             let commanded = moves[i - 1];
-            truth = crate::robot::executed_with_errors(&config.noise, &commanded, &mut rng)
-                .apply(&truth);
+            truth = crate::robot::executed_with_errors(&noise, &commanded, &mut rng).apply(&truth);
             odometry = commanded.apply(&odometry);
         }
-        let true_camera = camera_pose_with_pan(&truth, camera_in_robot, config.pan_rad);
-        let odo_camera = camera_pose_with_pan(&odometry, camera_in_robot, config.pan_rad);
-        let lines = camera.capture(scene, &true_camera);
-        let output = mapper.process_frame(&lines, odo_camera);
-        let frame = RunFrame {
+        let true_camera = camera_pose_with_pan(&truth, camera_in_robot, pan_rad);
+        let odometry_camera = camera_pose_with_pan(&odometry, camera_in_robot, pan_rad);
+        RunFrame {
+            lines: camera.capture(scene, &true_camera),
             true_camera_in_world: true_camera,
-            odometry_camera_in_world: odo_camera,
-            output,
-        };
-        on_frame(&frame, mapper);
-        log.push(frame);
-    }
-    log
-}
-
-/// A mapper configured for a run's camera.
-pub fn mapper_for(config: &CameraRunConfig) -> Mapper {
-    let mut mc = MapperConfig {
-        intrinsics: config.render.intrinsics,
-        ..MapperConfig::default()
-    };
-    mc.accumulator.range_m = config.robot.range_m;
-    Mapper::new(mc)
+            odometry_camera_in_world: odometry_camera,
+        }
+    })
 }
 
 /// Ground-truth scores of a vision map.
@@ -160,4 +140,39 @@ pub fn pose_error(estimate: &Pose, truth: &Pose) -> (f64, f64) {
         (estimate.position - truth.position).length(),
         wrap_angle(estimate.heading_rad - truth.heading_rad).abs(),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use vantage_scene::builtin;
+
+    #[test]
+    fn a_run_gives_a_frame_before_and_after_every_move() {
+        let scene = builtin::by_name("basic").expect("built-in scene");
+        let start = Pose::new(4.5, 3.5, 0.5);
+        let moves = straight_traverse(4, 0.1);
+        let exact: Vec<RunFrame> =
+            frames(&scene, start, &moves, &CameraRunConfig::default()).collect();
+        assert_eq!(exact.len(), 4);
+        // Without noise odometry is the truth, and each image is seen from its own pose.
+        for f in &exact {
+            assert_eq!(f.true_camera_in_world, f.odometry_camera_in_world);
+        }
+        assert_ne!(exact[0].lines, exact[3].lines);
+        let noisy = CameraRunConfig {
+            noise: OdometryModel {
+                distance_sigma_fraction: 0.05,
+                ..OdometryModel::default()
+            },
+            ..CameraRunConfig::default()
+        };
+        let drifted: Vec<RunFrame> = frames(&scene, start, &moves, &noisy).collect();
+        let last = drifted.last().expect("frames");
+        assert_eq!(
+            last.odometry_camera_in_world,
+            exact[3].odometry_camera_in_world
+        );
+        assert_ne!(last.true_camera_in_world, last.odometry_camera_in_world);
+    }
 }

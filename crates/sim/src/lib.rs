@@ -6,7 +6,7 @@
 //!
 //! | module | thesis | what |
 //! |---|---|---|
-//! | [`camera_run`] | Ch 2 | a simulated camera run through the vision map builder, and its ground-truth scores |
+//! | [`camera_run`] | Ch 2 | a simulated camera run (frames and poses, for the explorer's map builder to map), and the ground-truth scores of a vision map |
 //! | [`floor_truth`] | — (ours), eq F.1 | the floor boundary's ground truth per ray, scores, random free poses |
 //! | [`render`] | §2.2–2.3 | what the camera sees: central scan lines or full RGB frames, seeded noise |
 //! | [`sensor`] | §1.4, §4.4, §2.2 | the corner look-up-table sensor, line of sight, the rendering camera |

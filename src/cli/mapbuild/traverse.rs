@@ -6,11 +6,12 @@ use super::super::render::{parse_pose, render_config, save_frame};
 use super::{MapbuildArgs, Mapped, Snapshot, snapshot_frames};
 use anyhow::{Context, Result, bail};
 use std::fmt::Write as _;
+use vantage::camera_mapping::run;
 use vantage::explorer::localisation::OdometryModel;
 use vantage::explorer::vision::{FrameOutput, Mapper, MapperConfig};
 use vantage::geometry::Pose;
 use vantage::scene::Scene;
-use vantage::sim::camera_run::{CameraRunConfig, run, straight_traverse};
+use vantage::sim::camera_run::{CameraRunConfig, straight_traverse};
 use vantage::sim::render::render_frame;
 
 /// Maps the straight traverse through `scene` that `args` describes.

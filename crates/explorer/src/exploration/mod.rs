@@ -25,7 +25,7 @@ pub use strategy::{Decision, Leg, Strategy, StrategyContext};
 pub use strategy_state::StrategyState;
 
 use crate::free_space::FreeSpace;
-use crate::localisation::{Localiser, observation_covariance};
+use crate::localisation::{Localiser, VIEW_DOUBT_SIGMAS, doubt_margin, observation_covariance};
 use crate::observation::{CornerObservation, FloorProfile};
 use crate::region::Region;
 use crate::robot::{Move, PoseUncertainty};
@@ -256,6 +256,7 @@ impl Explorer {
         let in_world = place_corners(corners, camera);
         let doubt = self.localiser.doubt(&self.config.motion.odometry);
         let pose_doubt = doubt.unwrap_or_default();
+        let view_margin = doubt_margin(&pose_doubt, VIEW_DOUBT_SIGMAS);
         self.free.add_station_view(
             crate::free_space::StationView {
                 robot: self.robot_estimate.position,
@@ -264,8 +265,8 @@ impl Explorer {
                 fov_rad: self.config.robot.fov_rad,
                 range_m: self.config.robot.range_m,
                 body_radius_m: self.config.robot.radius_m,
-                doubt_m: 2.0 * pose_doubt.position_sigma_m,
-                doubt_rad: 2.0 * pose_doubt.heading_sigma_rad,
+                doubt_m: view_margin.position_m,
+                doubt_rad: view_margin.heading_rad,
             },
             &in_world,
         );
@@ -274,8 +275,8 @@ impl Explorer {
                 &camera,
                 floor,
                 &in_world,
-                2.0 * pose_doubt.position_sigma_m,
-                2.0 * pose_doubt.heading_sigma_rad,
+                view_margin.position_m,
+                view_margin.heading_rad,
             );
         }
         let sigma2 = self.config.sensing.observation_sigma_m.powi(2);
@@ -346,8 +347,11 @@ impl Explorer {
             );
             // The floor the body swept is free, up to where the estimate may be wrong.
             let certain_m = self.config.robot.radius_m
-                - self.config.safety.clearance_sigmas
-                    * self.localiser.uncertainty().position_sigma_m;
+                - doubt_margin(
+                    &self.localiser.uncertainty(),
+                    self.config.safety.clearance_sigmas,
+                )
+                .position_m;
             if certain_m > 0.0 {
                 self.free
                     .add_disc_path(before, self.robot_estimate.position, certain_m);

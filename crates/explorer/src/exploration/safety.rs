@@ -214,7 +214,8 @@ pub fn path_is_safe(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> bool {
 /// Clearance for what the robot doubts on a straight path from `from` to `to`, metres, added
 /// to its radius: [`SafetyConfig::clearance_sigmas`] standard deviations of the corner
 /// sensor's position σ, plus the pose doubt's sweep along the path
-/// ([`crate::localisation::clearance_margin_m`]). Zero for a robot without noise.
+/// ([`crate::localisation::clearance_margin_m`], which turns the doubt into metres through
+/// the localiser's [`crate::localisation::doubt_margin`]). Zero for a robot without noise.
 pub fn clearance_margin_m(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> f64 {
     let k = ctx.config.safety.clearance_sigmas.max(0.0);
     let map_m = if ctx.config.sensing.corner_sigma_m.is_finite() {

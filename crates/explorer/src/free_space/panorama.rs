@@ -39,7 +39,9 @@ pub struct StationView {
     /// Radius of the robot's body, metres (the body's own disc is free).
     pub body_radius_m: f64,
     /// How far the pose the view was taken from may be off: 2σ of position, metres, and 2σ
-    /// of heading, radians (zero for a pose the robot believes exact). Every corner is
+    /// of heading, radians (zero for a pose the robot believes exact; the localiser's
+    /// [`doubt_margin`](crate::localisation::doubt_margin) at
+    /// [`VIEW_DOUBT_SIGMAS`](crate::localisation::VIEW_DOUBT_SIGMAS)). Every corner is
     /// placed through that pose, so the certificate keeps these margins on top of the
     /// sensor's: a heading 2° off places a corner 6.5 m away 0.23 m sideways, and a
     /// station whose pose had drifted at 5 % certified the floor across `basic`'s long wall

@@ -46,7 +46,8 @@
 //!
 //! **Clearance** ([`clearance`]). A path is checked with the robot's radius, the fixed safety
 //! margin, and `k` standard deviations of where the robot may really be at the end of the
-//! move ([`clearance_margin_m`]).
+//! move ([`clearance_margin_m`]). What `k` σ of doubt means in metres is one function,
+//! [`doubt_margin`], which the free-space certificates of the views ask too.
 
 pub mod clearance;
 mod localiser;
@@ -56,6 +57,6 @@ pub mod robust_fit;
 pub mod update;
 
 pub use crate::robot::PoseUncertainty;
-pub use clearance::clearance_margin_m;
+pub use clearance::{DoubtMargin, VIEW_DOUBT_SIGMAS, clearance_margin_m, doubt_margin};
 pub use localiser::{Localiser, observation_covariance};
 pub use odometry::OdometryModel;

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct MapperConfig {
-    /// The camera's intrinsics (from [`super::calibration`]).
+    /// The camera's intrinsics (from [`crate::vision::calibration`]).
     pub intrinsics: CameraIntrinsics,
     /// Edge detection.
     pub edges: EdgeConfig,

@@ -1,4 +1,4 @@
-//! Steps 4 and 5 of the map builder: back-project this image's edges from the pose used
+//! Step 4 of the map builder: back-project this image's edges from the pose used
 //! (eq 2.8–2.11), add the evidence of every pair of lines of this view and the views of the
 //! pair window to the accumulator (eq 2.12–2.15), and place the previous view of a pair by
 //! odometry when odometry knows their relative heading better (the parent module's doc,

@@ -58,6 +58,13 @@
 //!
 //! The output of each frame ([`FrameOutput`]) is what the world map needs: the camera pose used,
 //! the current features, and the ids seen in this image (the visibility lines of eq 4.1).
+//!
+//! [`Mapper::process_frame`] runs the steps in order, each a function of its own: step 1 is
+//! `edges::detect_vertical_edges`; step 2 `Mapper::predict`, with the pose algebra in
+//! `covariance` (pure); step 3 in `correction` (the matching gate, the loop-closure prior,
+//! the map's anchor); step 4 in `evidence` (back-projection, the pair geometry, the pair
+//! evidence); steps 5–6 in `merging` (the peaks merged into features, `S`, `V`, `Cf`, the
+//! features seen).
 
 mod config;
 mod correction;

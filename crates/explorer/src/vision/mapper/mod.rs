@@ -125,7 +125,7 @@ pub struct Mapper {
     /// corrected poses agree with each other, for the pair geometry of step 4.
     relative_covariance: [[f64; 3]; 3],
     /// Each feature's anchor: the world covariance of the camera pose it was first mapped
-    /// from, by feature id (see [`Mapper::process_frame`], step 3).
+    /// from, by feature id (see the module doc, step 3).
     anchors: std::collections::BTreeMap<u32, (Vec2, [[f64; 3]; 3])>,
     frames: usize,
     /// The previous image's edges (to back-project them again from another pose).

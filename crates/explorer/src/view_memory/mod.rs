@@ -14,18 +14,23 @@
 pub mod area_histogram;
 pub mod obstacle_histogram;
 pub mod occlusion;
+mod reassess;
+pub mod view_index;
 pub mod view_product;
 
 pub use area_histogram::AreaHistogram;
 pub use obstacle_histogram::{ObstacleHistogram, Side};
 pub use occlusion::OcclusionGrid;
+pub use view_index::ViewIndex;
+
+use reassess::Redraw;
 
 use crate::region::Region;
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use vantage_geometry::{Pose, Segment, Vec2, distance_point_segment};
+use vantage_geometry::{Pose, Segment, distance_point_segment};
 
 /// An obstacle side: the line's feature ids (lower first) and the side.
 pub type SideKey = (FeatureId, FeatureId, Side);
@@ -79,11 +84,28 @@ pub struct ViewMemory {
     obstacles: BTreeMap<SideKey, ObstacleHistogram>,
     area: AreaHistogram,
     signature: Vec<LineSignature>,
+    /// The segments of the lines of `signature` as the occlusion raster holds them (to the
+    /// bit: the raster is redrawn where they differ from the map's). Empty in memories saved
+    /// without it, whose raster is then drawn again in full once.
+    #[serde(default)]
+    drawn: Vec<Segment>,
     /// How many of the map's wall faces the occlusion raster holds (faces are only added).
     #[serde(default)]
     faces_drawn: usize,
     views_recorded: usize,
     rebuilds: usize,
+    /// Indexes derived from the fields above, rebuilt when missing.
+    #[serde(skip)]
+    derived: Derived,
+}
+
+/// What the memory derives from its own fields to answer "where" questions fast.
+#[derive(Debug, Clone, Default)]
+struct Derived {
+    /// One flag per occlusion cell: true where a drawn wall face passes.
+    face: Vec<bool>,
+    /// The positions of the recorded views.
+    views: ViewIndex,
 }
 
 impl ViewMemory {
@@ -96,9 +118,11 @@ impl ViewMemory {
             obstacles: BTreeMap::new(),
             area: AreaHistogram::new(region, config.area_cell_m),
             signature: Vec::new(),
+            drawn: Vec::new(),
             faces_drawn: 0,
             views_recorded: 0,
             rebuilds: 0,
+            derived: Derived::default(),
         }
     }
 
@@ -107,7 +131,8 @@ impl ViewMemory {
     /// New views are added. When the obstacles changed since the last update, the memory is
     /// re-assessed where the change can matter, with the same result as rebuilding it from
     /// every view (every cell and bin keeps its views in view order):
-    /// - the occlusion raster is redrawn, and compared with the old one cell by cell;
+    /// - the occlusion raster is redrawn where lines were removed, added or moved and where
+    ///   faces were added (see [`occlusion`]);
     /// - a past view is *affected* when a changed raster cell lies within its range (plus a
     ///   cell): no other view's rays meet a change, so nothing it saw changes;
     /// - area cells an affected view saw before or sees now are cleared and recorded again
@@ -118,30 +143,29 @@ impl ViewMemory {
         let obstacles: Vec<ConstructionLine> = map.obstacles().collect();
         let signature: Vec<_> = obstacles.iter().map(signature_of).collect();
         let recorded = self.views_recorded.min(views.len());
-        let faces: Vec<Segment> = map.wall_faces().iter().map(|f| f.segment).collect();
+        if self.derived.views.len() != recorded {
+            self.derived.views = ViewIndex::new(views[..recorded].iter().map(|v| v.position));
+        }
+        let faces = map.wall_faces();
         if signature != self.signature || faces.len() != self.faces_drawn {
-            let (lo, hi) = region.bounds();
-            let occlusion = OcclusionGrid::new(
-                lo,
-                hi,
-                self.config.occlusion_cell_m,
-                obstacles.iter().copied(),
-                &faces,
-            );
-            let changed = self.occlusion.changed_cells(&occlusion);
-            let old = std::mem::replace(&mut self.occlusion, occlusion);
+            let redraw = self.redraw(region, map, &obstacles);
             let reach_m = robot.range_m + self.config.occlusion_cell_m;
-            let affected: Vec<&Pose> = views[..recorded]
-                .iter()
-                .filter(|v| {
-                    changed
-                        .iter()
-                        .any(|c| (*c - v.position).length() <= reach_m)
-                })
-                .collect();
-            self.reassess_area(&old, &affected, &views[..recorded], robot);
-            self.reassess_obstacles(&obstacles, &signature, &affected, &views[..recorded], robot);
+            let affected = match &redraw {
+                Redraw::Cells(changes) => self.affected_views(changes, &views[..recorded], reach_m),
+                Redraw::Whole(_) => (0..recorded).collect(),
+            };
+            let affected: Vec<&Pose> = affected.iter().map(|&i| &views[i]).collect();
+            let mut redo = vec![false; self.area.len()];
+            self.mark_seen(&mut redo, &affected, robot);
+            match redraw {
+                Redraw::Cells(changes) => self.occlusion.set_cells(&changes),
+                Redraw::Whole(grid) => self.occlusion = grid,
+            }
+            self.mark_seen(&mut redo, &affected, robot);
+            self.reassess_area(&redo, &views[..recorded], robot);
+            self.reassess_obstacles(map, &obstacles, &signature, &affected, views, robot);
             self.signature = signature;
+            self.drawn = obstacles.iter().map(|l| l.segment).collect();
             self.faces_drawn = faces.len();
             self.rebuilds += 1;
         }
@@ -150,99 +174,12 @@ impl ViewMemory {
                 self.area
                     .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion);
             self.area.record(view.position, &cells);
-            for l in &obstacles {
-                self.record_line_view(l, view, robot);
+            for l in map.obstacles_near(view.position, robot.range_m) {
+                self.record_line_view(&l, view, robot);
             }
+            self.derived.views.push(view.position);
         }
         self.views_recorded = views.len();
-    }
-
-    /// Clears and records again every area cell one of `affected` saw under `old` or sees
-    /// now, from every view of `recorded` in order.
-    fn reassess_area(
-        &mut self,
-        old: &OcclusionGrid,
-        affected: &[&Pose],
-        recorded: &[Pose],
-        robot: &RobotConfig,
-    ) {
-        let mut redo = vec![false; self.area.len()];
-        let mut any = false;
-        for v in affected {
-            for occlusion in [old, &self.occlusion] {
-                for i in self
-                    .area
-                    .visible_cells(v, robot.fov_rad, robot.range_m, occlusion)
-                {
-                    redo[i] = true;
-                    any = true;
-                }
-            }
-        }
-        if !any {
-            return;
-        }
-        self.area.clear(&redo);
-        let (lo, hi) = self.area.bounds_of(&redo);
-        let reach_m = robot.range_m + self.area.cell_m();
-        for view in recorded {
-            let p = view.position;
-            let outside = Vec2::new(
-                (lo.x - p.x).max(p.x - hi.x).max(0.0),
-                (lo.y - p.y).max(p.y - hi.y).max(0.0),
-            );
-            if outside.length() > reach_m {
-                continue;
-            }
-            let cells: Vec<usize> = self
-                .area
-                .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion)
-                .into_iter()
-                .filter(|&i| redo[i])
-                .collect();
-            self.area.record(view.position, &cells);
-        }
-    }
-
-    /// Keeps the histograms of obstacles that are unchanged and out of every affected view's
-    /// range; records the others again from every view of `recorded` in order.
-    fn reassess_obstacles(
-        &mut self,
-        obstacles: &[ConstructionLine],
-        signature: &[LineSignature],
-        affected: &[&Pose],
-        recorded: &[Pose],
-        robot: &RobotConfig,
-    ) {
-        let kept: std::collections::BTreeSet<LineSignature> =
-            self.signature.iter().copied().collect();
-        let mut previous = std::mem::take(&mut self.obstacles);
-        for (l, sig) in obstacles.iter().zip(signature) {
-            let near_change = affected
-                .iter()
-                .any(|v| distance_point_segment(v.position, &l.segment) <= robot.range_m);
-            let sides = [Side::Left, Side::Right].map(|s| (l.a, l.b, s));
-            if kept.contains(sig) && !near_change {
-                for key in sides {
-                    if let Some(h) = previous.remove(&key) {
-                        self.obstacles.insert(key, h);
-                    }
-                }
-                continue;
-            }
-            let n = obstacle_histogram::bin_count(l, self.config.obstacle_bin_m);
-            for key in sides {
-                self.obstacles.insert(
-                    key,
-                    ObstacleHistogram {
-                        bins: vec![Vec::new(); n],
-                    },
-                );
-            }
-            for view in recorded {
-                self.record_line_view(l, view, robot);
-            }
-        }
     }
 
     /// Records what `view` saw of the obstacle `l`: the bins of the side it stands on.

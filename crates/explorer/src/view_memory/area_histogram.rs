@@ -118,11 +118,27 @@ impl AreaHistogram {
         range_m: f64,
         occlusion: &OcclusionGrid,
     ) -> Vec<usize> {
+        self.visible_cells_along(camera, fov_rad, range_m, occlusion, |_| true)
+    }
+
+    /// The cells [`Self::visible_cells`] finds along the rays whose direction (radians, world
+    /// frame) `ray` accepts: the cells a camera sees in some directions only.
+    pub fn visible_cells_along(
+        &self,
+        camera: &Pose,
+        fov_rad: f64,
+        range_m: f64,
+        occlusion: &OcclusionGrid,
+        ray: impl Fn(f64) -> bool,
+    ) -> Vec<usize> {
         // Rays close enough that neighbouring rays are at most half a cell apart at full range.
         let rays = ((fov_rad * range_m / (self.grid.cell_m * 0.5)).ceil() as usize).clamp(4, 2048);
         let mut cells = Vec::new();
         for r in 0..=rays {
             let a = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
+            if !ray(a) {
+                continue;
+            }
             // A ray samples each cell several times in a row: keep one of each run, so the
             // final sort sees a few entries per cell rather than one per sample.
             let mut last = usize::MAX;

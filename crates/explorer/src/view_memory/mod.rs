@@ -14,7 +14,9 @@
 pub mod area_histogram;
 pub mod obstacle_histogram;
 pub mod occlusion;
-mod reassess;
+pub(crate) mod reassess;
+pub(crate) mod reassess_obstacles;
+pub mod shadow;
 pub mod view_index;
 pub mod view_product;
 
@@ -23,7 +25,7 @@ pub use obstacle_histogram::{ObstacleHistogram, Side};
 pub use occlusion::OcclusionGrid;
 pub use view_index::ViewIndex;
 
-use reassess::Redraw;
+use reassess::{Change, Redraw};
 
 use crate::region::Region;
 use crate::robot::RobotConfig;
@@ -34,6 +36,10 @@ use vantage_geometry::{Pose, Segment, distance_point_segment};
 
 /// An obstacle side: the line's feature ids (lower first) and the side.
 pub type SideKey = (FeatureId, FeatureId, Side);
+
+/// How far past the range a new view's lines lose their purity, metres (see
+/// [`ViewMemory::update`]): far more than a segment moves without changing its signature.
+const PURITY_MARGIN_M: f64 = 0.01;
 
 /// An obstacle as the memory knows it: its ids and its end points to the millimetre.
 type LineSignature = (FeatureId, FeatureId, [i64; 4]);
@@ -89,6 +95,11 @@ pub struct ViewMemory {
     /// without it, whose raster is then drawn again in full once.
     #[serde(default)]
     drawn: Vec<Segment>,
+    /// For each obstacle whose histograms were recorded, from every view, with one segment:
+    /// that segment (see [`reassess`]). Empty in memories saved without it, whose histograms
+    /// are then recorded again in full where a change can matter.
+    #[serde(default, with = "crate::serde_pairs")]
+    pure: BTreeMap<(FeatureId, FeatureId), Segment>,
     /// How many of the map's wall faces the occlusion raster holds (faces are only added).
     #[serde(default)]
     faces_drawn: usize,
@@ -106,6 +117,9 @@ struct Derived {
     face: Vec<bool>,
     /// The positions of the recorded views.
     views: ViewIndex,
+    /// For the obstacle sides recorded since the memory was made or loaded: per bin, the
+    /// index of the view of each stored angle.
+    bin_views: BTreeMap<SideKey, Vec<Vec<u32>>>,
 }
 
 impl ViewMemory {
@@ -119,6 +133,7 @@ impl ViewMemory {
             area: AreaHistogram::new(region, config.area_cell_m),
             signature: Vec::new(),
             drawn: Vec::new(),
+            pure: BTreeMap::new(),
             faces_drawn: 0,
             views_recorded: 0,
             rebuilds: 0,
@@ -135,10 +150,13 @@ impl ViewMemory {
     ///   faces were added (see [`occlusion`]);
     /// - a past view is *affected* when a changed raster cell lies within its range (plus a
     ///   cell): no other view's rays meet a change, so nothing it saw changes;
-    /// - area cells an affected view saw before or sees now are cleared and recorded again
-    ///   from every view in order;
+    /// - area cells an affected view saw before or sees now along a ray that meets a cell
+    ///   turned free or occupied are cleared, and recorded again from every view in order
+    ///   (along the rays that can meet them, see [`shadow`]);
     /// - the histograms of new or moved obstacles, and of obstacles within range of an
-    ///   affected view, are recorded again from every view; the others are kept.
+    ///   affected view unless pure (see [`reassess_obstacles`]), are recorded again from every
+    ///   view; in pure ones, the angles of affected views whose sight line to a bin may cross
+    ///   a changed cell are recorded again; the others are kept.
     pub fn update(&mut self, region: &Region, map: &WorldMap, views: &[Pose], robot: &RobotConfig) {
         let obstacles: Vec<ConstructionLine> = map.obstacles().collect();
         let signature: Vec<_> = obstacles.iter().map(signature_of).collect();
@@ -150,32 +168,50 @@ impl ViewMemory {
         if signature != self.signature || faces.len() != self.faces_drawn {
             let redraw = self.redraw(region, map, &obstacles);
             let reach_m = robot.range_m + self.config.occlusion_cell_m;
-            let affected = match &redraw {
-                Redraw::Cells(changes) => self.affected_views(changes, &views[..recorded], reach_m),
-                Redraw::Whole(_) => (0..recorded).collect(),
+            let (affected, change) = match &redraw {
+                Redraw::Cells(changes) => (
+                    self.affected_views(changes, &views[..recorded], reach_m),
+                    self.change_blocks(changes),
+                ),
+                Redraw::Whole(_) => ((0..recorded).collect(), Change::everywhere()),
             };
-            let affected: Vec<&Pose> = affected.iter().map(|&i| &views[i]).collect();
+            let affected_at = affected;
+            let affected: Vec<&Pose> = affected_at.iter().map(|&i| &views[i]).collect();
             let mut redo = vec![false; self.area.len()];
-            self.mark_seen(&mut redo, &affected, robot);
+            self.mark_seen(&mut redo, &affected, &change.opening, robot);
             match redraw {
                 Redraw::Cells(changes) => self.occlusion.set_cells(&changes),
                 Redraw::Whole(grid) => self.occlusion = grid,
             }
-            self.mark_seen(&mut redo, &affected, robot);
+            self.mark_seen(&mut redo, &affected, &change.opening, robot);
             self.reassess_area(&redo, &views[..recorded], robot);
-            self.reassess_obstacles(map, &obstacles, &signature, &affected, views, robot);
+            self.reassess_obstacles(
+                map,
+                &obstacles,
+                &signature,
+                &affected_at,
+                &change.any,
+                views,
+                robot,
+            );
             self.signature = signature;
             self.drawn = obstacles.iter().map(|l| l.segment).collect();
             self.faces_drawn = faces.len();
             self.rebuilds += 1;
         }
-        for view in &views[recorded..] {
+        for (index, view) in views.iter().enumerate().skip(recorded) {
             let cells =
                 self.area
                     .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion);
             self.area.record(view.position, &cells);
-            for l in map.obstacles_near(view.position, robot.range_m) {
-                self.record_line_view(&l, view, robot);
+            // A line is recorded from this view with its current segment: its histogram is pure
+            // only if that is the segment its other views were recorded with. Lines just out
+            // of range count too: at another segment they might have been in range.
+            for l in map.obstacles_near(view.position, robot.range_m + PURITY_MARGIN_M) {
+                if self.pure.get(&(l.a, l.b)) != Some(&l.segment) {
+                    self.pure.remove(&(l.a, l.b));
+                }
+                self.record_line_view(&l, view, index, robot);
             }
             self.derived.views.push(view.position);
         }
@@ -183,7 +219,13 @@ impl ViewMemory {
     }
 
     /// Records what `view` saw of the obstacle `l`: the bins of the side it stands on.
-    fn record_line_view(&mut self, l: &ConstructionLine, view: &Pose, robot: &RobotConfig) {
+    fn record_line_view(
+        &mut self,
+        l: &ConstructionLine,
+        view: &Pose,
+        index: usize,
+        robot: &RobotConfig,
+    ) {
         if distance_point_segment(view.position, &l.segment) > robot.range_m {
             return;
         }
@@ -198,9 +240,13 @@ impl ViewMemory {
             robot.range_m,
             &self.occlusion,
         );
+        let mut ids = self.derived.bin_views.get_mut(&(l.a, l.b, side));
         if let Some(h) = self.obstacles.get_mut(&(l.a, l.b, side)) {
             for (i, xi) in seen {
                 h.bins[i].push(xi);
+                if let Some(ids) = ids.as_mut() {
+                    ids[i].push(index as u32);
+                }
             }
         }
     }

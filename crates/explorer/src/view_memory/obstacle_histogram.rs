@@ -94,19 +94,37 @@ pub fn visible_bins(
     range_m: f64,
     occlusion: &OcclusionGrid,
 ) -> Vec<(usize, f64)> {
-    let half = fov_rad / 2.0;
     centres
         .iter()
         .enumerate()
         .filter_map(|(i, &c)| {
-            let d = (c - camera.position).length();
-            if d > range_m || camera.bearing_to(c).abs() > half {
-                return None;
-            }
-            let xi = view_angle(line, side, c, camera.position)?;
-            occlusion
-                .visible(camera.position, c, Some((line.a, line.b)), BIN_END_SLACK_M)
-                .then_some((i, xi))
+            bin_view(line, side, c, camera, fov_rad, range_m, occlusion).map(|xi| (i, xi))
         })
         .collect()
+}
+
+/// The angle ξ a camera pose sees the bin centred at `centre` of `side` from, when it sees it
+/// (in field of view and range, unoccluded).
+pub fn bin_view(
+    line: &ConstructionLine,
+    side: Side,
+    centre: Vec2,
+    camera: &Pose,
+    fov_rad: f64,
+    range_m: f64,
+    occlusion: &OcclusionGrid,
+) -> Option<f64> {
+    let d = (centre - camera.position).length();
+    if d > range_m || camera.bearing_to(centre).abs() > fov_rad / 2.0 {
+        return None;
+    }
+    let xi = view_angle(line, side, centre, camera.position)?;
+    occlusion
+        .visible(
+            camera.position,
+            centre,
+            Some((line.a, line.b)),
+            BIN_END_SLACK_M,
+        )
+        .then_some(xi)
 }

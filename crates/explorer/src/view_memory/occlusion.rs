@@ -23,7 +23,8 @@ pub struct OcclusionGrid {
     cells: Vec<(FeatureId, FeatureId)>,
 }
 
-const FREE: (FeatureId, FeatureId) = (FeatureId::MAX, FeatureId::MAX);
+/// The tag of cells no obstacle passes through.
+pub const FREE: CellTag = (FeatureId::MAX, FeatureId::MAX);
 
 /// The tag of cells a wall face of the floor boundary passes through.
 const FACE: (FeatureId, FeatureId) = (FeatureId::MAX - 1, FeatureId::MAX - 1);
@@ -65,6 +66,11 @@ impl OcclusionGrid {
     /// The grid's layout.
     pub fn grid(&self) -> &Grid {
         &self.grid
+    }
+
+    /// What cell `i` holds.
+    pub fn tag(&self, i: usize) -> CellTag {
+        self.cells[i]
     }
 
     /// One flag per cell: true where one of `faces` passes through it.

@@ -6,8 +6,9 @@
 //! an R*-tree of view positions finds near them, the obstacles the world map's index finds
 //! near those views.
 
-use super::occlusion::{CellTag, OcclusionGrid, SHARED_CELL_REACH};
-use super::{LineSignature, ObstacleHistogram, Side, ViewMemory, obstacle_histogram};
+use super::ViewMemory;
+use super::occlusion::{CellTag, FREE, OcclusionGrid, SHARED_CELL_REACH};
+use super::shadow::Blocks;
 use crate::region::Region;
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
@@ -25,6 +26,28 @@ pub(super) enum Redraw {
 /// Side of the squares changed raster cells are grouped in to find the views near them,
 /// metres.
 const BLOCK_M: f64 = 1.0;
+
+/// Side of the squares changed cells are grouped in to find the rays that meet them, metres.
+const SHADOW_BLOCK_M: f64 = 0.5;
+
+/// Where the raster changed.
+pub(super) struct Change {
+    /// Cells that turned free or stopped being free: where rays marching to the first
+    /// obstacle may now go farther or less far.
+    pub opening: Blocks,
+    /// Every changed cell: where a sight line ignoring one obstacle may now be blocked or not.
+    pub any: Blocks,
+}
+
+impl Change {
+    /// A change of every cell.
+    pub fn everywhere() -> Self {
+        Self {
+            opening: Blocks::everywhere(),
+            any: Blocks::everywhere(),
+        }
+    }
+}
 
 impl ViewMemory {
     /// The raster's change for the map's current obstacles and wall faces: the cells of the
@@ -134,87 +157,82 @@ impl ViewMemory {
         affected.into_iter().collect()
     }
 
-    /// Marks in `redo` (one flag per area cell) the cells `views` see under the current raster.
-    pub(super) fn mark_seen(&self, redo: &mut [bool], views: &[&Pose], robot: &RobotConfig) {
+    /// The blocks of the raster cells `changes` will change (before they are set).
+    pub(super) fn change_blocks(&self, changes: &[(usize, CellTag)]) -> Change {
+        let grid = self.occlusion.grid();
+        let cell_m = grid.cell_m;
+        let opening = changes
+            .iter()
+            .filter(|&&(i, t)| (self.occlusion.tag(i) == FREE) != (t == FREE))
+            .map(|&(i, _)| grid.centre(i));
+        Change {
+            opening: Blocks::new(opening, cell_m, SHADOW_BLOCK_M),
+            any: Blocks::new(
+                changes.iter().map(|&(i, _)| grid.centre(i)),
+                cell_m,
+                SHADOW_BLOCK_M,
+            ),
+        }
+    }
+
+    /// Marks in `redo` (one flag per area cell) the cells `views` see, under the current
+    /// raster, along the rays that meet a block of `opening`: the cells whose visibility from
+    /// those views a change of the cells in `opening` can alter.
+    pub(super) fn mark_seen(
+        &self,
+        redo: &mut [bool],
+        views: &[&Pose],
+        opening: &Blocks,
+        robot: &RobotConfig,
+    ) {
         for v in views {
-            for i in self
-                .area
-                .visible_cells(v, robot.fov_rad, robot.range_m, &self.occlusion)
-            {
+            let shadow = opening.seen_by(v, robot.fov_rad, robot.range_m);
+            if shadow.is_empty() {
+                continue;
+            }
+            for i in self.area.visible_cells_along(
+                v,
+                robot.fov_rad,
+                robot.range_m,
+                &self.occlusion,
+                |a| shadow.contains(a),
+            ) {
                 redo[i] = true;
             }
         }
     }
 
     /// Clears the area cells marked in `redo` and records them again from every view of
-    /// `recorded` in order.
+    /// `recorded` in order (marching only the rays that can meet a marked cell).
     pub(super) fn reassess_area(&mut self, redo: &[bool], recorded: &[Pose], robot: &RobotConfig) {
         if !redo.iter().any(|r| *r) {
             return;
         }
         self.area.clear(redo);
         let (lo, hi) = self.area.bounds_of(redo);
+        let blocks = Blocks::new(
+            (0..redo.len())
+                .filter(|&i| redo[i])
+                .map(|i| self.area.centre(i)),
+            self.area.cell_m(),
+            SHADOW_BLOCK_M,
+        );
         let reach_m = robot.range_m + self.area.cell_m();
         for i in self.derived.views.near_box(lo, hi, reach_m) {
             let view = &recorded[i];
+            let shadow = blocks.seen_by(view, robot.fov_rad, robot.range_m);
+            if shadow.is_empty() {
+                continue;
+            }
             let cells: Vec<usize> = self
                 .area
-                .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion)
+                .visible_cells_along(view, robot.fov_rad, robot.range_m, &self.occlusion, |a| {
+                    shadow.contains(a)
+                })
                 .into_iter()
                 .filter(|&i| redo[i])
                 .collect();
             self.area.record(view.position, &cells);
-        }
-    }
-
-    /// Drops the histograms of removed obstacles, keeps those of obstacles that are unchanged
-    /// and out of every affected view's range, and records the others again from every view
-    /// of `views` the memory recorded, in order.
-    pub(super) fn reassess_obstacles(
-        &mut self,
-        map: &WorldMap,
-        obstacles: &[ConstructionLine],
-        signature: &[LineSignature],
-        affected: &[&Pose],
-        views: &[Pose],
-        robot: &RobotConfig,
-    ) {
-        let old: BTreeSet<LineSignature> = self.signature.iter().copied().collect();
-        let current: BTreeSet<(FeatureId, FeatureId)> =
-            obstacles.iter().map(|l| (l.a, l.b)).collect();
-        self.obstacles
-            .retain(|&(a, b, _), _| current.contains(&(a, b)));
-        let mut redo: BTreeSet<(FeatureId, FeatureId)> = signature
-            .iter()
-            .filter(|sig| !old.contains(sig))
-            .map(|sig| (sig.0, sig.1))
-            .collect();
-        for v in affected {
-            redo.extend(
-                map.obstacles_near(v.position, robot.range_m)
-                    .map(|l| (l.a, l.b)),
-            );
-        }
-        let recorded = self.derived.views.len();
-        for key in redo {
-            let Ok(k) = obstacles.binary_search_by_key(&key, |l| (l.a, l.b)) else {
-                continue;
-            };
-            let l = obstacles[k];
-            let n = obstacle_histogram::bin_count(&l, self.config.obstacle_bin_m);
-            for side in [Side::Left, Side::Right] {
-                self.obstacles.insert(
-                    (l.a, l.b, side),
-                    ObstacleHistogram {
-                        bins: vec![Vec::new(); n],
-                    },
-                );
-            }
-            for i in self.derived.views.near_segment(&l.segment, robot.range_m) {
-                if i < recorded {
-                    self.record_line_view(&l, &views[i], robot);
-                }
-            }
         }
     }
 }

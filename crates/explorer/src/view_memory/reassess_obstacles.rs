@@ -1,0 +1,185 @@
+//! Re-assessing the obstacle histograms after the obstacles changed (see
+//! [`ViewMemory::update`]).
+//!
+//! The histograms of a new or moved obstacle are recorded again from every view. So are those
+//! of an obstacle within range of an affected view, unless they are *pure*: recorded, from
+//! every view, with the obstacle's current segment. A pure histogram holds what every view saw
+//! under the raster before the change (a view whose range a change reached had the obstacle
+//! recorded again), so only bins whose sight line from an affected view may cross a changed
+//! cell ([`Shadow`](super::shadow::Shadow)) can differ from a new record: those bins are
+//! recorded again from every view, the others kept.
+
+use super::obstacle_histogram::{self, bin_centres, bin_view};
+use super::shadow::Blocks;
+use super::{LineSignature, ObstacleHistogram, Side, ViewMemory};
+use crate::robot::RobotConfig;
+use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
+use std::collections::{BTreeMap, BTreeSet};
+use vantage_geometry::{Pose, distance_point_segment, wrap_angle};
+
+type LineKey = (FeatureId, FeatureId);
+
+impl ViewMemory {
+    /// Drops the histograms of removed obstacles and brings the others up to date with the
+    /// raster after a change of the cells in `changed`, for the past views of `views` the
+    /// memory recorded (`affected` are those whose range reaches a changed cell).
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn reassess_obstacles(
+        &mut self,
+        map: &WorldMap,
+        obstacles: &[ConstructionLine],
+        signature: &[LineSignature],
+        affected: &[usize],
+        changed: &Blocks,
+        views: &[Pose],
+        robot: &RobotConfig,
+    ) {
+        let old: BTreeSet<LineSignature> = self.signature.iter().copied().collect();
+        let current: BTreeSet<LineKey> = obstacles.iter().map(|l| (l.a, l.b)).collect();
+        self.obstacles
+            .retain(|&(a, b, _), _| current.contains(&(a, b)));
+        self.pure.retain(|k, _| current.contains(k));
+        self.derived
+            .bin_views
+            .retain(|&(a, b, _), _| current.contains(&(a, b)));
+        let mut full: BTreeSet<LineKey> = signature
+            .iter()
+            .filter(|sig| !old.contains(sig))
+            .map(|sig| (sig.0, sig.1))
+            .collect();
+        // Per line to patch, per bin, the affected views (in order) whose sight line to the
+        // bin may cross a changed cell.
+        let mut bins: BTreeMap<LineKey, BTreeMap<usize, Vec<u32>>> = BTreeMap::new();
+        let bin_m = self.config.obstacle_bin_m;
+        for &v in affected {
+            let view = &views[v];
+            let shadow = changed.seen_by(view, robot.fov_rad, robot.range_m);
+            if shadow.is_empty() {
+                continue;
+            }
+            for l in map.obstacles_near(view.position, robot.range_m) {
+                let key = (l.a, l.b);
+                if full.contains(&key) {
+                    continue;
+                }
+                if self.pure.get(&key) != Some(&l.segment)
+                    || !self.derived.bin_views.contains_key(&(l.a, l.b, Side::Left))
+                {
+                    full.insert(key);
+                    continue;
+                }
+                if !shadow.meets(view.position, &l.segment)
+                    || l.segment.side_of(view.position).abs() < 1e-9
+                {
+                    continue;
+                }
+                let flags = bins.entry(key).or_default();
+                // A bin out of the field of view or range, or on the other side, is not seen
+                // whatever the raster holds (the segment is the one it was recorded with).
+                let half_fov = robot.fov_rad / 2.0;
+                for (b, c) in bin_centres(&l, bin_m).iter().enumerate() {
+                    let w = *c - view.position;
+                    let d = w.length();
+                    if d > robot.range_m {
+                        continue;
+                    }
+                    let a = w.y.atan2(w.x);
+                    if shadow.contains_before(a, d)
+                        && wrap_angle(a - view.heading_rad).abs() <= half_fov + 1e-9
+                    {
+                        flags.entry(b).or_default().push(v as u32);
+                    }
+                }
+            }
+        }
+        let line = |key: &LineKey| {
+            obstacles
+                .binary_search_by_key(key, |l| (l.a, l.b))
+                .ok()
+                .map(|k| obstacles[k])
+        };
+        for key in &full {
+            if let Some(l) = line(key) {
+                self.record_line_again(&l, views, robot);
+            }
+        }
+        for (key, flags) in &bins {
+            if let Some(l) = line(key) {
+                self.record_bins_again(&l, flags, views, robot);
+            }
+        }
+    }
+
+    /// Records the histograms of `l` again from every recorded view of `views`, in order.
+    fn record_line_again(&mut self, l: &ConstructionLine, views: &[Pose], robot: &RobotConfig) {
+        let n = obstacle_histogram::bin_count(l, self.config.obstacle_bin_m);
+        for side in [Side::Left, Side::Right] {
+            self.obstacles.insert(
+                (l.a, l.b, side),
+                ObstacleHistogram {
+                    bins: vec![Vec::new(); n],
+                },
+            );
+        }
+        for side in [Side::Left, Side::Right] {
+            self.derived
+                .bin_views
+                .insert((l.a, l.b, side), vec![Vec::new(); n]);
+        }
+        for i in self.derived.views.near_segment(&l.segment, robot.range_m) {
+            self.record_line_view(l, &views[i], i, robot);
+        }
+        self.pure.insert((l.a, l.b), l.segment);
+    }
+
+    /// Records again, on both sides of `l`, what the views of `flags` (per bin, view indices
+    /// in order) see of each bin; every other view keeps its angle.
+    fn record_bins_again(
+        &mut self,
+        l: &ConstructionLine,
+        flags: &BTreeMap<usize, Vec<u32>>,
+        views: &[Pose],
+        robot: &RobotConfig,
+    ) {
+        let centres = bin_centres(l, self.config.obstacle_bin_m);
+        for side in [Side::Left, Side::Right] {
+            let key = (l.a, l.b, side);
+            let (Some(h), Some(ids)) = (
+                self.obstacles.get_mut(&key),
+                self.derived.bin_views.get_mut(&key),
+            ) else {
+                continue;
+            };
+            for (&b, again) in flags {
+                let mut entries: Vec<(u32, f64)> = ids[b]
+                    .iter()
+                    .copied()
+                    .zip(h.bins[b].iter().copied())
+                    .filter(|(v, _)| again.binary_search(v).is_err())
+                    .collect();
+                for &v in again {
+                    let view = &views[v as usize];
+                    if Side::of(l, view.position) != side
+                        || distance_point_segment(view.position, &l.segment) > robot.range_m
+                    {
+                        continue;
+                    }
+                    if let Some(xi) = bin_view(
+                        l,
+                        side,
+                        centres[b],
+                        view,
+                        robot.fov_rad,
+                        robot.range_m,
+                        &self.occlusion,
+                    ) {
+                        entries.push((v, xi));
+                    }
+                }
+                entries.sort_by_key(|e| e.0);
+                ids[b] = entries.iter().map(|e| e.0).collect();
+                h.bins[b] = entries.iter().map(|e| e.1).collect();
+            }
+        }
+    }
+}

@@ -154,9 +154,9 @@ impl ViewMemory {
     ///   turned free or occupied are cleared, and recorded again from every view in order
     ///   (along the rays that can meet them, see [`shadow`]);
     /// - the histograms of new or moved obstacles, and of obstacles within range of an
-    ///   affected view unless pure (see [`reassess_obstacles`]), are recorded again from every
-    ///   view; in pure ones, the angles of affected views whose sight line to a bin may cross
-    ///   a changed cell are recorded again; the others are kept.
+    ///   affected view unless pure (see the module `reassess_obstacles`), are recorded again
+    ///   from every view; in pure ones, the angles of affected views whose sight line to a bin
+    ///   may cross a changed cell are recorded again; the others are kept.
     pub fn update(&mut self, region: &Region, map: &WorldMap, views: &[Pose], robot: &RobotConfig) {
         let obstacles: Vec<ConstructionLine> = map.obstacles().collect();
         let signature: Vec<_> = obstacles.iter().map(signature_of).collect();

@@ -14,21 +14,32 @@
 pub mod area_histogram;
 pub mod obstacle_histogram;
 pub mod occlusion;
+pub(crate) mod reassess;
+pub(crate) mod reassess_obstacles;
+pub mod shadow;
+pub mod view_index;
 pub mod view_product;
 
 pub use area_histogram::AreaHistogram;
 pub use obstacle_histogram::{ObstacleHistogram, Side};
 pub use occlusion::OcclusionGrid;
+pub use view_index::ViewIndex;
+
+use reassess::{Change, Redraw};
 
 use crate::region::Region;
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
-use vantage_geometry::{Pose, Segment, Vec2, distance_point_segment};
+use vantage_geometry::{Pose, Segment, distance_point_segment};
 
 /// An obstacle side: the line's feature ids (lower first) and the side.
 pub type SideKey = (FeatureId, FeatureId, Side);
+
+/// How far past the range a new view's lines lose their purity, metres (see
+/// [`ViewMemory::update`]): far more than a segment moves without changing its signature.
+const PURITY_MARGIN_M: f64 = 0.01;
 
 /// An obstacle as the memory knows it: its ids and its end points to the millimetre.
 type LineSignature = (FeatureId, FeatureId, [i64; 4]);
@@ -79,11 +90,36 @@ pub struct ViewMemory {
     obstacles: BTreeMap<SideKey, ObstacleHistogram>,
     area: AreaHistogram,
     signature: Vec<LineSignature>,
+    /// The segments of the lines of `signature` as the occlusion raster holds them (to the
+    /// bit: the raster is redrawn where they differ from the map's). Empty in memories saved
+    /// without it, whose raster is then drawn again in full once.
+    #[serde(default)]
+    drawn: Vec<Segment>,
+    /// For each obstacle whose histograms were recorded, from every view, with one segment:
+    /// that segment (see [`reassess`]). Empty in memories saved without it, whose histograms
+    /// are then recorded again in full where a change can matter.
+    #[serde(default, with = "crate::serde_pairs")]
+    pure: BTreeMap<(FeatureId, FeatureId), Segment>,
     /// How many of the map's wall faces the occlusion raster holds (faces are only added).
     #[serde(default)]
     faces_drawn: usize,
     views_recorded: usize,
     rebuilds: usize,
+    /// Indexes derived from the fields above, rebuilt when missing.
+    #[serde(skip)]
+    derived: Derived,
+}
+
+/// What the memory derives from its own fields to answer "where" questions fast.
+#[derive(Debug, Clone, Default)]
+struct Derived {
+    /// One flag per occlusion cell: true where a drawn wall face passes.
+    face: Vec<bool>,
+    /// The positions of the recorded views.
+    views: ViewIndex,
+    /// For the obstacle sides recorded since the memory was made or loaded: per bin, the
+    /// index of the view of each stored angle.
+    bin_views: BTreeMap<SideKey, Vec<Vec<u32>>>,
 }
 
 impl ViewMemory {
@@ -96,9 +132,12 @@ impl ViewMemory {
             obstacles: BTreeMap::new(),
             area: AreaHistogram::new(region, config.area_cell_m),
             signature: Vec::new(),
+            drawn: Vec::new(),
+            pure: BTreeMap::new(),
             faces_drawn: 0,
             views_recorded: 0,
             rebuilds: 0,
+            derived: Derived::default(),
         }
     }
 
@@ -107,146 +146,86 @@ impl ViewMemory {
     /// New views are added. When the obstacles changed since the last update, the memory is
     /// re-assessed where the change can matter, with the same result as rebuilding it from
     /// every view (every cell and bin keeps its views in view order):
-    /// - the occlusion raster is redrawn, and compared with the old one cell by cell;
+    /// - the occlusion raster is redrawn where lines were removed, added or moved and where
+    ///   faces were added (see [`occlusion`]);
     /// - a past view is *affected* when a changed raster cell lies within its range (plus a
     ///   cell): no other view's rays meet a change, so nothing it saw changes;
-    /// - area cells an affected view saw before or sees now are cleared and recorded again
-    ///   from every view in order;
+    /// - area cells an affected view saw before or sees now along a ray that meets a cell
+    ///   turned free or occupied are cleared, and recorded again from every view in order
+    ///   (along the rays that can meet them, see [`shadow`]);
     /// - the histograms of new or moved obstacles, and of obstacles within range of an
-    ///   affected view, are recorded again from every view; the others are kept.
+    ///   affected view unless pure (see the module `reassess_obstacles`), are recorded again
+    ///   from every view; in pure ones, the angles of affected views whose sight line to a bin
+    ///   may cross a changed cell are recorded again; the others are kept.
     pub fn update(&mut self, region: &Region, map: &WorldMap, views: &[Pose], robot: &RobotConfig) {
         let obstacles: Vec<ConstructionLine> = map.obstacles().collect();
         let signature: Vec<_> = obstacles.iter().map(signature_of).collect();
         let recorded = self.views_recorded.min(views.len());
-        let faces: Vec<Segment> = map.wall_faces().iter().map(|f| f.segment).collect();
+        if self.derived.views.len() != recorded {
+            self.derived.views = ViewIndex::new(views[..recorded].iter().map(|v| v.position));
+        }
+        let faces = map.wall_faces();
         if signature != self.signature || faces.len() != self.faces_drawn {
-            let (lo, hi) = region.bounds();
-            let occlusion = OcclusionGrid::new(
-                lo,
-                hi,
-                self.config.occlusion_cell_m,
-                obstacles.iter().copied(),
-                &faces,
-            );
-            let changed = self.occlusion.changed_cells(&occlusion);
-            let old = std::mem::replace(&mut self.occlusion, occlusion);
+            let redraw = self.redraw(region, map, &obstacles);
             let reach_m = robot.range_m + self.config.occlusion_cell_m;
-            let affected: Vec<&Pose> = views[..recorded]
-                .iter()
-                .filter(|v| {
-                    changed
-                        .iter()
-                        .any(|c| (*c - v.position).length() <= reach_m)
-                })
-                .collect();
-            self.reassess_area(&old, &affected, &views[..recorded], robot);
-            self.reassess_obstacles(&obstacles, &signature, &affected, &views[..recorded], robot);
+            let (affected, change) = match &redraw {
+                Redraw::Cells(changes) => (
+                    self.affected_views(changes, &views[..recorded], reach_m),
+                    self.change_blocks(changes),
+                ),
+                Redraw::Whole(_) => ((0..recorded).collect(), Change::everywhere()),
+            };
+            let affected_at = affected;
+            let affected: Vec<&Pose> = affected_at.iter().map(|&i| &views[i]).collect();
+            let mut redo = vec![false; self.area.len()];
+            self.mark_seen(&mut redo, &affected, &change.opening, robot);
+            match redraw {
+                Redraw::Cells(changes) => self.occlusion.set_cells(&changes),
+                Redraw::Whole(grid) => self.occlusion = grid,
+            }
+            self.mark_seen(&mut redo, &affected, &change.opening, robot);
+            self.reassess_area(&redo, &views[..recorded], robot);
+            self.reassess_obstacles(
+                map,
+                &obstacles,
+                &signature,
+                &affected_at,
+                &change.any,
+                views,
+                robot,
+            );
             self.signature = signature;
+            self.drawn = obstacles.iter().map(|l| l.segment).collect();
             self.faces_drawn = faces.len();
             self.rebuilds += 1;
         }
-        for view in &views[recorded..] {
+        for (index, view) in views.iter().enumerate().skip(recorded) {
             let cells =
                 self.area
                     .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion);
             self.area.record(view.position, &cells);
-            for l in &obstacles {
-                self.record_line_view(l, view, robot);
+            // A line is recorded from this view with its current segment: its histogram is pure
+            // only if that is the segment its other views were recorded with. Lines just out
+            // of range count too: at another segment they might have been in range.
+            for l in map.obstacles_near(view.position, robot.range_m + PURITY_MARGIN_M) {
+                if self.pure.get(&(l.a, l.b)) != Some(&l.segment) {
+                    self.pure.remove(&(l.a, l.b));
+                }
+                self.record_line_view(&l, view, index, robot);
             }
+            self.derived.views.push(view.position);
         }
         self.views_recorded = views.len();
     }
 
-    /// Clears and records again every area cell one of `affected` saw under `old` or sees
-    /// now, from every view of `recorded` in order.
-    fn reassess_area(
-        &mut self,
-        old: &OcclusionGrid,
-        affected: &[&Pose],
-        recorded: &[Pose],
-        robot: &RobotConfig,
-    ) {
-        let mut redo = vec![false; self.area.len()];
-        let mut any = false;
-        for v in affected {
-            for occlusion in [old, &self.occlusion] {
-                for i in self
-                    .area
-                    .visible_cells(v, robot.fov_rad, robot.range_m, occlusion)
-                {
-                    redo[i] = true;
-                    any = true;
-                }
-            }
-        }
-        if !any {
-            return;
-        }
-        self.area.clear(&redo);
-        let (lo, hi) = self.area.bounds_of(&redo);
-        let reach_m = robot.range_m + self.area.cell_m();
-        for view in recorded {
-            let p = view.position;
-            let outside = Vec2::new(
-                (lo.x - p.x).max(p.x - hi.x).max(0.0),
-                (lo.y - p.y).max(p.y - hi.y).max(0.0),
-            );
-            if outside.length() > reach_m {
-                continue;
-            }
-            let cells: Vec<usize> = self
-                .area
-                .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion)
-                .into_iter()
-                .filter(|&i| redo[i])
-                .collect();
-            self.area.record(view.position, &cells);
-        }
-    }
-
-    /// Keeps the histograms of obstacles that are unchanged and out of every affected view's
-    /// range; records the others again from every view of `recorded` in order.
-    fn reassess_obstacles(
-        &mut self,
-        obstacles: &[ConstructionLine],
-        signature: &[LineSignature],
-        affected: &[&Pose],
-        recorded: &[Pose],
-        robot: &RobotConfig,
-    ) {
-        let kept: std::collections::BTreeSet<LineSignature> =
-            self.signature.iter().copied().collect();
-        let mut previous = std::mem::take(&mut self.obstacles);
-        for (l, sig) in obstacles.iter().zip(signature) {
-            let near_change = affected
-                .iter()
-                .any(|v| distance_point_segment(v.position, &l.segment) <= robot.range_m);
-            let sides = [Side::Left, Side::Right].map(|s| (l.a, l.b, s));
-            if kept.contains(sig) && !near_change {
-                for key in sides {
-                    if let Some(h) = previous.remove(&key) {
-                        self.obstacles.insert(key, h);
-                    }
-                }
-                continue;
-            }
-            let n = obstacle_histogram::bin_count(l, self.config.obstacle_bin_m);
-            for key in sides {
-                self.obstacles.insert(
-                    key,
-                    ObstacleHistogram {
-                        bins: vec![Vec::new(); n],
-                    },
-                );
-            }
-            for view in recorded {
-                self.record_line_view(l, view, robot);
-            }
-        }
-    }
-
     /// Records what `view` saw of the obstacle `l`: the bins of the side it stands on.
-    fn record_line_view(&mut self, l: &ConstructionLine, view: &Pose, robot: &RobotConfig) {
+    fn record_line_view(
+        &mut self,
+        l: &ConstructionLine,
+        view: &Pose,
+        index: usize,
+        robot: &RobotConfig,
+    ) {
         if distance_point_segment(view.position, &l.segment) > robot.range_m {
             return;
         }
@@ -261,9 +240,13 @@ impl ViewMemory {
             robot.range_m,
             &self.occlusion,
         );
+        let mut ids = self.derived.bin_views.get_mut(&(l.a, l.b, side));
         if let Some(h) = self.obstacles.get_mut(&(l.a, l.b, side)) {
             for (i, xi) in seen {
                 h.bins[i].push(xi);
+                if let Some(ids) = ids.as_mut() {
+                    ids[i].push(index as u32);
+                }
             }
         }
     }

@@ -1,0 +1,238 @@
+//! Re-assessing the view memory after the obstacles changed (see [`ViewMemory::update`]): the
+//! occlusion raster redrawn where lines and faces changed, the past views whose range reaches
+//! a changed cell, and the area cells and obstacle histograms those views bear on.
+//!
+//! Every step touches only what lies near the change: the raster's changed drawings, the views
+//! an R*-tree of view positions finds near them, the obstacles the world map's index finds
+//! near those views.
+
+use super::ViewMemory;
+use super::occlusion::{CellTag, FREE, OcclusionGrid, SHARED_CELL_REACH};
+use super::shadow::Blocks;
+use crate::region::Region;
+use crate::robot::RobotConfig;
+use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
+use std::collections::{BTreeMap, BTreeSet};
+use vantage_geometry::{Grid, Pose, Segment, Vec2};
+
+/// How the occlusion raster changes.
+pub(super) enum Redraw {
+    /// These cells take these tags (the raster keeps its layout).
+    Cells(Vec<(usize, CellTag)>),
+    /// The raster is replaced (its layout changed, or the drawn segments are unknown).
+    Whole(OcclusionGrid),
+}
+
+/// Side of the squares changed raster cells are grouped in to find the views near them,
+/// metres.
+const BLOCK_M: f64 = 1.0;
+
+/// Side of the squares changed cells are grouped in to find the rays that meet them, metres.
+const SHADOW_BLOCK_M: f64 = 0.5;
+
+/// Where the raster changed.
+pub(super) struct Change {
+    /// Cells that turned free or stopped being free: where rays marching to the first
+    /// obstacle may now go farther or less far.
+    pub opening: Blocks,
+    /// Every changed cell: where a sight line ignoring one obstacle may now be blocked or not.
+    pub any: Blocks,
+}
+
+impl Change {
+    /// A change of every cell.
+    pub fn everywhere() -> Self {
+        Self {
+            opening: Blocks::everywhere(),
+            any: Blocks::everywhere(),
+        }
+    }
+}
+
+impl ViewMemory {
+    /// The raster's change for the map's current obstacles and wall faces: the cells of the
+    /// drawings of removed, added and moved lines and of new faces, redrawn.
+    pub(super) fn redraw(
+        &mut self,
+        region: &Region,
+        map: &WorldMap,
+        obstacles: &[ConstructionLine],
+    ) -> Redraw {
+        let faces: Vec<Segment> = map.wall_faces().iter().map(|f| f.segment).collect();
+        let (lo, hi) = region.bounds();
+        let cell_m = self.config.occlusion_cell_m;
+        let same_layout = Grid::covering(lo, hi, cell_m, 1, 20_000) == *self.occlusion.grid();
+        if !same_layout
+            || self.drawn.len() != self.signature.len()
+            || faces.len() < self.faces_drawn
+        {
+            let full = OcclusionGrid::new(lo, hi, cell_m, obstacles.iter().copied(), &faces);
+            self.derived.face = full.face_cells(&faces);
+            return match self.occlusion.differences(&full) {
+                Some(changes) => Redraw::Cells(changes),
+                None => Redraw::Whole(full),
+            };
+        }
+        if self.derived.face.len() != self.occlusion.grid().len() {
+            self.derived.face = self.occlusion.face_cells(&faces[..self.faces_drawn]);
+        }
+        let added_faces = &faces[self.faces_drawn..];
+        self.occlusion
+            .mark_faces(&mut self.derived.face, added_faces);
+        let mut dirty: Vec<Segment> = added_faces.to_vec();
+        let old: BTreeMap<(FeatureId, FeatureId), Segment> = self
+            .signature
+            .iter()
+            .zip(&self.drawn)
+            .map(|(sig, s)| ((sig.0, sig.1), *s))
+            .collect();
+        let mut kept = 0;
+        for l in obstacles {
+            match old.get(&(l.a, l.b)) {
+                Some(s) if *s == l.segment => kept += 1,
+                Some(s) => {
+                    kept += 1;
+                    dirty.extend([*s, l.segment]);
+                }
+                None => dirty.push(l.segment),
+            }
+        }
+        if kept < old.len() {
+            let current: BTreeSet<(FeatureId, FeatureId)> =
+                obstacles.iter().map(|l| (l.a, l.b)).collect();
+            dirty.extend(
+                old.iter()
+                    .filter(|(k, _)| !current.contains(k))
+                    .map(|(_, s)| *s),
+            );
+        }
+        let mut near: BTreeMap<(FeatureId, FeatureId), ConstructionLine> = BTreeMap::new();
+        for s in &dirty {
+            for l in map.obstacles_near_path(s.a, s.b, SHARED_CELL_REACH * cell_m) {
+                near.insert((l.a, l.b), l);
+            }
+        }
+        let near: Vec<ConstructionLine> = near.into_values().collect();
+        Redraw::Cells(
+            self.occlusion
+                .redrawn_cells(&dirty, &near, &self.derived.face),
+        )
+    }
+
+    /// The indices of the views of `recorded` within `reach_m` of the centre of a changed
+    /// raster cell, in view order.
+    pub(super) fn affected_views(
+        &self,
+        changes: &[(usize, CellTag)],
+        recorded: &[Pose],
+        reach_m: f64,
+    ) -> Vec<usize> {
+        let grid = self.occlusion.grid();
+        let mut blocks: BTreeMap<(i64, i64), Vec<Vec2>> = BTreeMap::new();
+        for &(i, _) in changes {
+            let c = grid.centre(i);
+            let key = (
+                (c.x / BLOCK_M).floor() as i64,
+                (c.y / BLOCK_M).floor() as i64,
+            );
+            blocks.entry(key).or_default().push(c);
+        }
+        let mut affected = BTreeSet::new();
+        for ((bx, by), centres) in &blocks {
+            let lo = Vec2::new(*bx as f64, *by as f64) * BLOCK_M;
+            for v in self
+                .derived
+                .views
+                .near_box(lo, lo + Vec2::splat(BLOCK_M), reach_m)
+            {
+                if !affected.contains(&v)
+                    && centres
+                        .iter()
+                        .any(|c| (*c - recorded[v].position).length() <= reach_m)
+                {
+                    affected.insert(v);
+                }
+            }
+        }
+        affected.into_iter().collect()
+    }
+
+    /// The blocks of the raster cells `changes` will change (before they are set).
+    pub(super) fn change_blocks(&self, changes: &[(usize, CellTag)]) -> Change {
+        let grid = self.occlusion.grid();
+        let cell_m = grid.cell_m;
+        let opening = changes
+            .iter()
+            .filter(|&&(i, t)| (self.occlusion.tag(i) == FREE) != (t == FREE))
+            .map(|&(i, _)| grid.centre(i));
+        Change {
+            opening: Blocks::new(opening, cell_m, SHADOW_BLOCK_M),
+            any: Blocks::new(
+                changes.iter().map(|&(i, _)| grid.centre(i)),
+                cell_m,
+                SHADOW_BLOCK_M,
+            ),
+        }
+    }
+
+    /// Marks in `redo` (one flag per area cell) the cells `views` see, under the current
+    /// raster, along the rays that meet a block of `opening`: the cells whose visibility from
+    /// those views a change of the cells in `opening` can alter.
+    pub(super) fn mark_seen(
+        &self,
+        redo: &mut [bool],
+        views: &[&Pose],
+        opening: &Blocks,
+        robot: &RobotConfig,
+    ) {
+        for v in views {
+            let shadow = opening.seen_by(v, robot.fov_rad, robot.range_m);
+            if shadow.is_empty() {
+                continue;
+            }
+            for i in self.area.visible_cells_along(
+                v,
+                robot.fov_rad,
+                robot.range_m,
+                &self.occlusion,
+                |a| shadow.contains(a),
+            ) {
+                redo[i] = true;
+            }
+        }
+    }
+
+    /// Clears the area cells marked in `redo` and records them again from every view of
+    /// `recorded` in order (marching only the rays that can meet a marked cell).
+    pub(super) fn reassess_area(&mut self, redo: &[bool], recorded: &[Pose], robot: &RobotConfig) {
+        if !redo.iter().any(|r| *r) {
+            return;
+        }
+        self.area.clear(redo);
+        let (lo, hi) = self.area.bounds_of(redo);
+        let blocks = Blocks::new(
+            (0..redo.len())
+                .filter(|&i| redo[i])
+                .map(|i| self.area.centre(i)),
+            self.area.cell_m(),
+            SHADOW_BLOCK_M,
+        );
+        let reach_m = robot.range_m + self.area.cell_m();
+        for i in self.derived.views.near_box(lo, hi, reach_m) {
+            let view = &recorded[i];
+            let shadow = blocks.seen_by(view, robot.fov_rad, robot.range_m);
+            if shadow.is_empty() {
+                continue;
+            }
+            let cells: Vec<usize> = self
+                .area
+                .visible_cells_along(view, robot.fov_rad, robot.range_m, &self.occlusion, |a| {
+                    shadow.contains(a)
+                })
+                .into_iter()
+                .filter(|&i| redo[i])
+                .collect();
+            self.area.record(view.position, &cells);
+        }
+    }
+}

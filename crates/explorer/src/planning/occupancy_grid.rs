@@ -35,7 +35,7 @@ pub struct OccupancyGrid {
 
 /// Per cell of `grid`: its centre lies closer than `band` to one of `segments` (each segment
 /// visits only the cells of its box widened by `band`).
-fn cells_near(grid: &Grid, segments: &[Segment], band: f64) -> Vec<bool> {
+pub(super) fn cells_near(grid: &Grid, segments: &[Segment], band: f64) -> Vec<bool> {
     let mut near = vec![false; grid.len()];
     let span = |v: f64, n: usize| ((v / grid.cell_m).floor().max(0.0) as usize).min(n - 1);
     for s in segments {

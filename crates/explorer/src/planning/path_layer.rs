@@ -25,12 +25,12 @@
 //! map as they are then: the grid is the area histogram's (0.25 m), and a decision on the
 //! largest shared map costs a few milliseconds (see `benches/`).
 
-use super::occupancy_grid::{CellState, OccupancyGrid};
+use super::occupancy_grid::{CellState, OccupancyGrid, cells_near};
 use crate::exploration::safety::{PathRule, path_is_safe};
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
 use std::collections::HashMap;
-use vantage_geometry::{Grid, Vec2};
+use vantage_geometry::{Grid, Segment, Vec2};
 
 /// Cost units per metre (Dijkstra needs integer costs).
 pub const COST_PER_M: f64 = 1000.0;
@@ -54,7 +54,20 @@ pub fn traversable(
     radius_m: f64,
     over: PlanOver,
 ) -> bool {
-    if !ctx.region.contains(p) || ctx.region.boundary_distance(p) < radius_m {
+    let clears_boundary = ctx.region.boundary_distance(p) >= radius_m;
+    clears_boundary && traversable_within(ctx, area, grid, p, radius_m, over)
+}
+
+/// [`traversable`] for a point whose disc is known to clear the region's boundary.
+fn traversable_within(
+    ctx: &StrategyContext<'_>,
+    area: &AreaHistogram,
+    grid: &OccupancyGrid,
+    p: Vec2,
+    radius_m: f64,
+    over: PlanOver,
+) -> bool {
+    if !ctx.region.contains(p) {
         return false;
     }
     // Known, not necessarily free: clearance from obstacle lines is the map's test below.
@@ -87,6 +100,16 @@ pub fn traversable(
     ctx.map.path_is_safe(p, p + Vec2::X * 1e-6, radius_m)
 }
 
+/// The edges of the region's polygon, as [`crate::region::Region::boundary_distance`] measures
+/// them.
+fn region_edges(ctx: &StrategyContext<'_>) -> Vec<Segment> {
+    let poly = &ctx.region.polygon;
+    let n = poly.len();
+    (0..n)
+        .map(|i| Segment::new(poly[i], poly[(i + 1) % n]))
+        .collect()
+}
+
 /// Traversable cells and the shortest paths to them from the robot's cell.
 #[derive(Debug, Clone)]
 pub struct PathLayer {
@@ -97,7 +120,13 @@ pub struct PathLayer {
     reached: HashMap<usize, (usize, u64)>,
     /// Reached cells and the start, ascending.
     reachable: Vec<usize>,
+    /// Per cell, the cost of its shortest path ([`UNREACHED`] when it has none): the
+    /// viewpoint searches look up every cell around a point.
+    cost: Vec<u64>,
 }
+
+/// [`PathLayer::cost`] of a cell with no path.
+const UNREACHED: u64 = u64::MAX;
 
 impl PathLayer {
     /// The layer for the robot at `robot`, or `None` when the robot stands outside the grid.
@@ -109,10 +138,15 @@ impl PathLayer {
         over: PlanOver,
     ) -> Option<Self> {
         let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
+        // The cells whose disc reaches the region's boundary, from each boundary edge's
+        // neighbourhood: the test of every cell against every edge would cost the map's
+        // cells times its boundary's edges.
+        let near_boundary = cells_near(&occupancy.grid, &region_edges(ctx), radius);
         let trav: Vec<bool> = (0..occupancy.cells.len())
             .map(|i| {
                 occupancy.cells[i] == CellState::Free
-                    && traversable(ctx, area, occupancy, area.centre(i), radius, over)
+                    && !near_boundary[i]
+                    && traversable_within(ctx, area, occupancy, area.centre(i), radius, over)
             })
             .collect();
         let start = area.cell_of(robot)?;
@@ -137,12 +171,18 @@ impl PathLayer {
         reachable.push(start);
         reachable.sort_unstable();
         reachable.dedup();
+        let mut cost = vec![UNREACHED; occupancy.cells.len()];
+        for (&i, &(_, c)) in &reached {
+            cost[i] = c;
+        }
+        cost[start] = 0;
         Some(Self {
             grid: occupancy.grid,
             traversable: trav,
             start,
             reached,
             reachable,
+            cost,
         })
     }
 
@@ -164,11 +204,7 @@ impl PathLayer {
     /// The cost of the shortest path to cell `i` in [`COST_PER_M`] units, `None` when it is
     /// not reachable.
     pub fn cost_units(&self, i: usize) -> Option<u64> {
-        if i == self.start {
-            Some(0)
-        } else {
-            self.reached.get(&i).map(|(_, c)| *c)
-        }
+        self.cost.get(i).copied().filter(|&c| c != UNREACHED)
     }
 
     /// The length of the shortest path to cell `i`, metres.

@@ -9,14 +9,18 @@
 //! `whole-map` itself (a real run: corner sensor, perfect odometry, as for joint above), on a
 //! clone of that run's explorer and strategy, so that the decision sees a map and a strategy
 //! state as a run has them. The shared maps are skipped, with a message, when `../shared` is
-//! absent. `VANTAGE_DECISION_MAPS=basic,../shared/data/…` chooses the maps and
-//! `VANTAGE_DECISION_MOVES=N` the moves before the timed decision.
+//! absent. `VANTAGE_DECISION_MAPS=basic,../shared/data/…` chooses the maps,
+//! `VANTAGE_DECISION_MOVES=N` the moves before the timed decision, and
+//! `VANTAGE_DECISION_SENSOR=corners+floor` the sensor (one of `--sensor`'s names; the
+//! camera's data sheet is applied as `explore` applies it, and the path rule is
+//! `certified`, as in the whole-map runs with the floor boundary). The label names a sensor
+//! other than the default corner sensor.
 
 use criterion::{BatchSize, BenchmarkId, Criterion, criterion_group, criterion_main};
 use vantage::run::{RunSpec, run};
 use vantage_explorer::exploration::strategies::whole_map::WholeMap;
 use vantage_explorer::exploration::strategies::{Measure, ViewImprovement};
-use vantage_explorer::exploration::{Explorer, ExplorerConfig};
+use vantage_explorer::exploration::{Explorer, ExplorerConfig, PathRule};
 use vantage_explorer::localisation::OdometryModel;
 use vantage_explorer::region::Region;
 use vantage_scene::builtin;
@@ -103,6 +107,10 @@ fn whole_map_decision(c: &mut Criterion) {
         .ok()
         .and_then(|v| v.trim().parse().ok())
         .unwrap_or(WHOLE_MAP_MOVES);
+    let sensor = std::env::var("VANTAGE_DECISION_SENSOR")
+        .ok()
+        .map(|v| v.trim().to_string())
+        .filter(|v| !v.is_empty() && v != "corners");
     let mut group = c.benchmark_group("whole-map decision");
     group.sample_size(20);
     for name in names {
@@ -118,11 +126,21 @@ fn whole_map_decision(c: &mut Criterion) {
         );
         spec.settings.max_moves = Some(moves);
         spec.settings.record_replay = false;
+        if let Some(sensor) = &sensor {
+            spec.settings
+                .set_sensor(sensor)
+                .unwrap_or_else(|e| panic!("VANTAGE_DECISION_SENSOR: {e}"));
+            spec.settings.tell_explorer_the_robot();
+            spec.settings.explorer.safety.path_rule = PathRule::Certified;
+        }
         let mut strategy = WholeMap::default();
         let started = std::time::Instant::now();
         let result = run(&spec, &mut strategy, |_| {}).unwrap_or_else(|e| panic!("{name}: {e}"));
         let explorer = result.explorer;
-        let label = format!("{} after {moves} moves", spec.scene.name);
+        let label = match &sensor {
+            Some(sensor) => format!("{} after {moves} moves, {sensor}", spec.scene.name),
+            None => format!("{} after {moves} moves", spec.scene.name),
+        };
         eprintln!(
             "{label}: region {:.0} m², {} moves ({:?}), {} features, {} views, area seen {:.1} % \
              ({:.1} s to build)",

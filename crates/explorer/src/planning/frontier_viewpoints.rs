@@ -3,7 +3,7 @@
 //! and the heading from which the most unseen area shows.
 
 use super::occupancy_grid::OccupancyGrid;
-use super::viewpoints::{Scoring, Target, Viewpoint, Visited, heading_of};
+use super::viewpoints::{InView, Scoring, Target, Viewpoint, Visited, heading_of};
 use crate::exploration::strategies::frontier::MIN_FRONTIER_SIZE_M;
 use rayon::prelude::*;
 use vantage_geometry::Vec2;
@@ -87,19 +87,20 @@ impl Scoring<'_> {
             .copied()
             .collect();
         picks.dedup();
+        // The heading is chosen by what the view would see; only the chosen one is scored
+        // in full (every goal is reachable, so every view has a score).
         picks
             .iter()
             .flat_map(|&goal| {
                 (0..8)
                     .filter(move |&k| !visited.excludes(self.layer.centre(goal), heading_of(k)))
-                    .filter_map(move |k| {
-                        self.score(Target::Frontier(first_cell), goal, heading_of(k), None)
-                    })
+                    .map(move |k| self.in_view(goal, heading_of(k)))
             })
-            .fold(None, |best: Option<Viewpoint>, v| match best {
+            .fold(None, |best: Option<InView>, v| match best {
                 Some(b) if b.new_m2 + b.proves_m2 >= v.new_m2 + v.proves_m2 => Some(b),
                 _ => Some(v),
             })
+            .and_then(|view| self.score_view(Target::Frontier(first_cell), None, view))
             .map(|v| self.unvisited_frontier(v, visited))
     }
 

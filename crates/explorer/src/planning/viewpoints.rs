@@ -169,6 +169,23 @@ pub struct Viewpoint {
     pub informative: bool,
 }
 
+/// What a view from a cell would see: the first part of scoring it, enough to compare the
+/// headings of a frontier goal ([`Scoring::in_view`]).
+pub(super) struct InView {
+    /// The cell the robot stands on.
+    pub cell: usize,
+    /// View heading, radians.
+    pub heading_rad: f64,
+    /// The camera's pose.
+    pub camera: Pose,
+    /// Area cells in view.
+    pub cells: Vec<usize>,
+    /// [`Viewpoint::new_m2`].
+    pub new_m2: f64,
+    /// [`Viewpoint::proves_m2`].
+    pub proves_m2: f64,
+}
+
 /// Everything a decision's viewpoints are scored against.
 pub struct Scoring<'a> {
     /// The explorer's knowledge.
@@ -215,11 +232,15 @@ impl Scoring<'_> {
         heading_rad: f64,
         line: Option<&ConstructionLine>,
     ) -> Option<Viewpoint> {
+        self.score_view(target, line, self.in_view(cell, heading_rad))
+    }
+
+    /// What a view from `cell` facing `heading_rad` would see.
+    pub(super) fn in_view(&self, cell: usize, heading_rad: f64) -> InView {
         let robot_cfg = &self.ctx.config.robot;
         let area = self.memory.area();
-        let position = self.layer.centre(cell);
         let pose = Pose {
-            position,
+            position: self.layer.centre(cell),
             heading_rad,
         };
         let camera = robot_cfg.camera_pose(&pose);
@@ -250,6 +271,35 @@ impl Scoring<'_> {
             }
             _ => 0.0,
         };
+        InView {
+            cell,
+            heading_rad,
+            camera,
+            cells,
+            new_m2,
+            proves_m2,
+        }
+    }
+
+    /// Scores the viewpoint of `view`.
+    pub(super) fn score_view(
+        &self,
+        target: Target,
+        line: Option<&ConstructionLine>,
+        view: InView,
+    ) -> Option<Viewpoint> {
+        let robot_cfg = &self.ctx.config.robot;
+        let area = self.memory.area();
+        let InView {
+            cell,
+            heading_rad,
+            camera,
+            cells,
+            new_m2,
+            proves_m2,
+        } = view;
+        let position = self.layer.centre(cell);
+        let cell_m2 = area.cell_m().powi(2);
         let (io, oi_rel, untested) = match (target, line) {
             (Target::Side(key), Some(line)) => {
                 let centres = bin_centres(line, self.memory.config().obstacle_bin_m);

@@ -6,10 +6,11 @@
 //! (`../shared/data`, relative to the working directory), up to the largest by explorable
 //! region, `maps/stage_bitmaps/hospital.yaml` (140.0 × 53.4 m, 3760 m² of region,
 //! docs/maps.md). Each is timed after the initial scan and [`WHOLE_MAP_MOVES`] moves of
-//! `whole-map` itself (a real run: corner sensor, perfect odometry, as for joint above), on a
-//! clone of that run's explorer and strategy, so that the decision sees a map and a strategy
-//! state as a run has them. The shared maps are skipped, with a message, when `../shared` is
-//! absent. `VANTAGE_DECISION_MAPS=basic,../shared/data/…` chooses the maps,
+//! `whole-map` itself (a real run: the corner sensor unless `VANTAGE_DECISION_SENSOR` says,
+//! perfect odometry, as for joint above), on a clone of that run's explorer and strategy, so
+//! that the decision sees a map and a strategy state as a run has them. The shared maps are
+//! skipped, with a message, when `../shared` is absent.
+//! `VANTAGE_DECISION_MAPS=basic,../shared/data/…` chooses the maps,
 //! `VANTAGE_DECISION_MOVES=N` the moves before the timed decision, and
 //! `VANTAGE_DECISION_SENSOR=corners+floor` the sensor (one of `--sensor`'s names; the
 //! camera's data sheet is applied as `explore` applies it, and the path rule is

@@ -17,7 +17,7 @@
 //!   views proved, and a narrow passage seen but not yet proven left it a few square metres
 //!   to plan in.
 //!
-//! Under the other rules both are the same. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
+//! Under the other rules both are the same. Dijkstra ([`super::dijkstra`]) runs from the robot's cell over
 //! 8-connected traversable cells; a diagonal step needs both cells beside it traversable, so a
 //! path never cuts a corner of an untraversable cell.
 //!
@@ -25,12 +25,12 @@
 //! map as they are then: the grid is the area histogram's (0.25 m), and a decision on the
 //! largest shared map costs a few milliseconds (see `benches/`).
 
-use super::occupancy_grid::{CellState, OccupancyGrid};
+use super::dijkstra::{NO_PARENT, ShortestPaths, UNREACHED, shortest_paths};
+use super::occupancy_grid::{CellState, OccupancyGrid, cells_near};
 use crate::exploration::safety::{PathRule, path_is_safe};
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
-use std::collections::HashMap;
-use vantage_geometry::{Grid, Vec2};
+use vantage_geometry::{Grid, Segment, Vec2};
 
 /// Cost units per metre (Dijkstra needs integer costs).
 pub const COST_PER_M: f64 = 1000.0;
@@ -54,9 +54,20 @@ pub fn traversable(
     radius_m: f64,
     over: PlanOver,
 ) -> bool {
-    if !ctx.region.contains(p) || ctx.region.boundary_distance(p) < radius_m {
-        return false;
-    }
+    let within = ctx.region.contains(p) && ctx.region.boundary_distance(p) >= radius_m;
+    within && traversable_within(ctx, area, grid, p, radius_m, over)
+}
+
+/// [`traversable`] for a point inside the region whose disc is known to clear the region's
+/// boundary.
+fn traversable_within(
+    ctx: &StrategyContext<'_>,
+    area: &AreaHistogram,
+    grid: &OccupancyGrid,
+    p: Vec2,
+    radius_m: f64,
+    over: PlanOver,
+) -> bool {
     // Known, not necessarily free: clearance from obstacle lines is the map's test below.
     let known = |q: Vec2| {
         area.cell_of(q)
@@ -87,14 +98,24 @@ pub fn traversable(
     ctx.map.path_is_safe(p, p + Vec2::X * 1e-6, radius_m)
 }
 
+/// The edges of the region's polygon, as [`crate::region::Region::boundary_distance`] measures
+/// them.
+fn region_edges(ctx: &StrategyContext<'_>) -> Vec<Segment> {
+    let poly = &ctx.region.polygon;
+    let n = poly.len();
+    (0..n)
+        .map(|i| Segment::new(poly[i], poly[(i + 1) % n]))
+        .collect()
+}
+
 /// Traversable cells and the shortest paths to them from the robot's cell.
 #[derive(Debug, Clone)]
 pub struct PathLayer {
     grid: Grid,
     traversable: Vec<bool>,
     start: usize,
-    /// Per reached cell (the start excluded): its parent on the shortest path and the cost.
-    reached: HashMap<usize, (usize, u64)>,
+    /// Per cell, the cost of its shortest path and its parent on it.
+    paths: ShortestPaths,
     /// Reached cells and the start, ascending.
     reachable: Vec<usize>,
 }
@@ -109,10 +130,16 @@ impl PathLayer {
         over: PlanOver,
     ) -> Option<Self> {
         let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
+        // The cells whose disc reaches the region's boundary, from each boundary edge's
+        // neighbourhood: the test of every cell against every edge would cost the map's
+        // cells times its boundary's edges. A free cell lies inside the region (the area
+        // histogram's cells are those whose centre the region contains).
+        let near_boundary = cells_near(&occupancy.grid, &region_edges(ctx), radius);
         let trav: Vec<bool> = (0..occupancy.cells.len())
             .map(|i| {
                 occupancy.cells[i] == CellState::Free
-                    && traversable(ctx, area, occupancy, area.centre(i), radius, over)
+                    && !near_boundary[i]
+                    && traversable_within(ctx, area, occupancy, area.centre(i), radius, over)
             })
             .collect();
         let start = area.cell_of(robot)?;
@@ -121,27 +148,25 @@ impl PathLayer {
             (d.length() * COST_PER_M).round() as u64
         };
         let nx = occupancy.grid.nx;
-        let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
-            occupancy
-                .neighbours(i, true)
-                .filter(|&j| {
-                    trav[j]
-                        && (j % nx == i % nx
-                            || j / nx == i / nx
-                            || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
-                })
-                .map(|j| (j, step(i, j)))
-                .collect::<Vec<_>>()
+        let paths = shortest_paths(trav.len(), start, |i, push| {
+            for j in occupancy.neighbours(i, true) {
+                if trav[j]
+                    && (j % nx == i % nx
+                        || j / nx == i / nx
+                        || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
+                {
+                    push(j, step(i, j));
+                }
+            }
         });
-        let mut reachable: Vec<usize> = reached.keys().copied().collect();
-        reachable.push(start);
-        reachable.sort_unstable();
-        reachable.dedup();
+        let reachable: Vec<usize> = (0..trav.len())
+            .filter(|&i| paths.cost[i] != UNREACHED)
+            .collect();
         Some(Self {
             grid: occupancy.grid,
             traversable: trav,
             start,
-            reached,
+            paths,
             reachable,
         })
     }
@@ -164,11 +189,7 @@ impl PathLayer {
     /// The cost of the shortest path to cell `i` in [`COST_PER_M`] units, `None` when it is
     /// not reachable.
     pub fn cost_units(&self, i: usize) -> Option<u64> {
-        if i == self.start {
-            Some(0)
-        } else {
-            self.reached.get(&i).map(|(_, c)| *c)
-        }
+        self.paths.cost.get(i).copied().filter(|&c| c != UNREACHED)
     }
 
     /// The length of the shortest path to cell `i`, metres.
@@ -207,12 +228,12 @@ impl PathLayer {
     /// The cells of the shortest path to `goal`, the start excluded, in driving order; empty
     /// when `goal` is the start or unreachable.
     pub fn cells_to(&self, goal: usize) -> Vec<usize> {
-        if goal == self.start || !self.reached.contains_key(&goal) {
+        if goal == self.start || self.cost_units(goal).is_none() {
             return Vec::new();
         }
         let mut path = vec![goal];
-        while let Some(&(parent, _)) = self.reached.get(path.last().unwrap_or(&self.start)) {
-            if parent == self.start {
+        while let Some(&parent) = self.paths.parent.get(*path.last().unwrap_or(&self.start)) {
+            if parent == self.start || parent == NO_PARENT {
                 break;
             }
             path.push(parent);

@@ -5,7 +5,6 @@
 //! |---|---|
 //! | [`motion`] | the motion model: seconds per move (drive speed, turn rate, time per view) |
 //! | [`occupancy_grid`] | free, unknown and occupied cells of what the explorer knows, and the frontiers between them |
-//! | [`dijkstra`] | shortest paths from one cell to all, parents and costs in arrays |
 //! | [`path_layer`] | traversable cells, shortest paths (Dijkstra) and paths smoothed to safe straight legs |
 //! | [`viewpoints`] | viewpoints anywhere reachable, their gain (IJ, eq 5.1) and utility against the time to reach them |
 //! | [`frontier_viewpoints`] | the viewpoints on the boundary of the seen area |
@@ -16,7 +15,6 @@
 //!
 //! The strategy that uses them is [`crate::exploration::strategies::whole_map`].
 
-pub mod dijkstra;
 pub mod frontier_viewpoints;
 pub mod hypotheses;
 pub mod motion;

@@ -17,7 +17,7 @@
 //!   views proved, and a narrow passage seen but not yet proven left it a few square metres
 //!   to plan in.
 //!
-//! Under the other rules both are the same. Dijkstra ([`super::dijkstra`]) runs from the robot's cell over
+//! Under the other rules both are the same. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
 //! 8-connected traversable cells; a diagonal step needs both cells beside it traversable, so a
 //! path never cuts a corner of an untraversable cell.
 //!
@@ -25,11 +25,11 @@
 //! map as they are then: the grid is the area histogram's (0.25 m), and a decision on the
 //! largest shared map costs a few milliseconds (see `benches/`).
 
-use super::dijkstra::{NO_PARENT, ShortestPaths, UNREACHED, shortest_paths};
 use super::occupancy_grid::{CellState, OccupancyGrid, cells_near};
 use crate::exploration::safety::{PathRule, path_is_safe};
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
+use std::collections::HashMap;
 use vantage_geometry::{Grid, Segment, Vec2};
 
 /// Cost units per metre (Dijkstra needs integer costs).
@@ -54,12 +54,11 @@ pub fn traversable(
     radius_m: f64,
     over: PlanOver,
 ) -> bool {
-    let within = ctx.region.contains(p) && ctx.region.boundary_distance(p) >= radius_m;
-    within && traversable_within(ctx, area, grid, p, radius_m, over)
+    let clears_boundary = ctx.region.boundary_distance(p) >= radius_m;
+    clears_boundary && traversable_within(ctx, area, grid, p, radius_m, over)
 }
 
-/// [`traversable`] for a point inside the region whose disc is known to clear the region's
-/// boundary.
+/// [`traversable`] for a point whose disc is known to clear the region's boundary.
 fn traversable_within(
     ctx: &StrategyContext<'_>,
     area: &AreaHistogram,
@@ -68,6 +67,9 @@ fn traversable_within(
     radius_m: f64,
     over: PlanOver,
 ) -> bool {
+    if !ctx.region.contains(p) {
+        return false;
+    }
     // Known, not necessarily free: clearance from obstacle lines is the map's test below.
     let known = |q: Vec2| {
         area.cell_of(q)
@@ -114,11 +116,17 @@ pub struct PathLayer {
     grid: Grid,
     traversable: Vec<bool>,
     start: usize,
-    /// Per cell, the cost of its shortest path and its parent on it.
-    paths: ShortestPaths,
+    /// Per reached cell (the start excluded): its parent on the shortest path and the cost.
+    reached: HashMap<usize, (usize, u64)>,
     /// Reached cells and the start, ascending.
     reachable: Vec<usize>,
+    /// Per cell, the cost of its shortest path ([`UNREACHED`] when it has none): the
+    /// viewpoint searches look up every cell around a point.
+    cost: Vec<u64>,
 }
+
+/// [`PathLayer::cost`] of a cell with no path.
+const UNREACHED: u64 = u64::MAX;
 
 impl PathLayer {
     /// The layer for the robot at `robot`, or `None` when the robot stands outside the grid.
@@ -132,8 +140,7 @@ impl PathLayer {
         let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
         // The cells whose disc reaches the region's boundary, from each boundary edge's
         // neighbourhood: the test of every cell against every edge would cost the map's
-        // cells times its boundary's edges. A free cell lies inside the region (the area
-        // histogram's cells are those whose centre the region contains).
+        // cells times its boundary's edges.
         let near_boundary = cells_near(&occupancy.grid, &region_edges(ctx), radius);
         let trav: Vec<bool> = (0..occupancy.cells.len())
             .map(|i| {
@@ -148,26 +155,34 @@ impl PathLayer {
             (d.length() * COST_PER_M).round() as u64
         };
         let nx = occupancy.grid.nx;
-        let paths = shortest_paths(trav.len(), start, |i, push| {
-            for j in occupancy.neighbours(i, true) {
-                if trav[j]
-                    && (j % nx == i % nx
-                        || j / nx == i / nx
-                        || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
-                {
-                    push(j, step(i, j));
-                }
-            }
+        let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
+            occupancy
+                .neighbours(i, true)
+                .filter(|&j| {
+                    trav[j]
+                        && (j % nx == i % nx
+                            || j / nx == i / nx
+                            || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
+                })
+                .map(|j| (j, step(i, j)))
+                .collect::<Vec<_>>()
         });
-        let reachable: Vec<usize> = (0..trav.len())
-            .filter(|&i| paths.cost[i] != UNREACHED)
-            .collect();
+        let mut reachable: Vec<usize> = reached.keys().copied().collect();
+        reachable.push(start);
+        reachable.sort_unstable();
+        reachable.dedup();
+        let mut cost = vec![UNREACHED; occupancy.cells.len()];
+        for (&i, &(_, c)) in &reached {
+            cost[i] = c;
+        }
+        cost[start] = 0;
         Some(Self {
             grid: occupancy.grid,
             traversable: trav,
             start,
-            paths,
+            reached,
             reachable,
+            cost,
         })
     }
 
@@ -189,7 +204,7 @@ impl PathLayer {
     /// The cost of the shortest path to cell `i` in [`COST_PER_M`] units, `None` when it is
     /// not reachable.
     pub fn cost_units(&self, i: usize) -> Option<u64> {
-        self.paths.cost.get(i).copied().filter(|&c| c != UNREACHED)
+        self.cost.get(i).copied().filter(|&c| c != UNREACHED)
     }
 
     /// The length of the shortest path to cell `i`, metres.
@@ -228,12 +243,12 @@ impl PathLayer {
     /// The cells of the shortest path to `goal`, the start excluded, in driving order; empty
     /// when `goal` is the start or unreachable.
     pub fn cells_to(&self, goal: usize) -> Vec<usize> {
-        if goal == self.start || self.cost_units(goal).is_none() {
+        if goal == self.start || !self.reached.contains_key(&goal) {
             return Vec::new();
         }
         let mut path = vec![goal];
-        while let Some(&parent) = self.paths.parent.get(*path.last().unwrap_or(&self.start)) {
-            if parent == self.start || parent == NO_PARENT {
+        while let Some(&(parent, _)) = self.reached.get(path.last().unwrap_or(&self.start)) {
+            if parent == self.start {
                 break;
             }
             path.push(parent);

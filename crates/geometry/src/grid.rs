@@ -73,6 +73,7 @@ impl Grid {
     }
 
     /// Column and row of the cell holding `p`, if inside the grid.
+    #[inline]
     pub fn coords(&self, p: Vec2) -> Option<(usize, usize)> {
         let q = (p - self.origin) / self.cell_m;
         if !(q.x >= 0.0 && q.y >= 0.0) {
@@ -83,6 +84,7 @@ impl Grid {
     }
 
     /// The cell holding `p`, if inside the grid.
+    #[inline]
     pub fn index(&self, p: Vec2) -> Option<usize> {
         self.coords(p).map(|(x, y)| y * self.nx + x)
     }

@@ -185,21 +185,21 @@ impl AreaHistogram {
         self.seen.is_empty()
     }
 
-    /// Forgets every view of the cells marked in `mask` (one flag per cell).
-    pub fn clear(&mut self, mask: &[bool]) {
-        for (i, _) in mask.iter().enumerate().filter(|(_, m)| **m) {
+    /// Forgets every view of `cells`.
+    pub fn clear_cells(&mut self, cells: &[usize]) {
+        for &i in cells {
             self.directions[i] = Vec::new();
             self.seen[i] = 0;
             self.full[i] = false;
         }
     }
 
-    /// The box spanned by the centres of the cells marked in `mask` (an empty box, lower
-    /// corner above the upper, when none is).
-    pub fn bounds_of(&self, mask: &[bool]) -> (Vec2, Vec2) {
+    /// The box spanned by the centres of `cells` (an empty box, lower corner above the upper,
+    /// when there are none).
+    pub fn bounds_of_cells(&self, cells: &[usize]) -> (Vec2, Vec2) {
         let mut lo = Vec2::splat(f64::INFINITY);
         let mut hi = Vec2::splat(f64::NEG_INFINITY);
-        for (i, _) in mask.iter().enumerate().filter(|(_, m)| **m) {
+        for &i in cells {
             let c = self.centre(i);
             lo = lo.min(c);
             hi = hi.max(c);

@@ -25,7 +25,7 @@ pub use obstacle_histogram::{ObstacleHistogram, Side};
 pub use occlusion::OcclusionGrid;
 pub use view_index::ViewIndex;
 
-use reassess::{Change, Redraw};
+use reassess::{Change, Redo, Redraw};
 
 use crate::region::Region;
 use crate::robot::RobotConfig;
@@ -177,14 +177,14 @@ impl ViewMemory {
             };
             let affected_at = affected;
             let affected: Vec<&Pose> = affected_at.iter().map(|&i| &views[i]).collect();
-            let mut redo = vec![false; self.area.len()];
+            let mut redo = Redo::new(self.area.len());
             self.mark_seen(&mut redo, &affected, &change.opening, robot);
             match redraw {
                 Redraw::Cells(changes) => self.occlusion.set_cells(&changes),
                 Redraw::Whole(grid) => self.occlusion = grid,
             }
             self.mark_seen(&mut redo, &affected, &change.opening, robot);
-            self.reassess_area(&redo, &views[..recorded], robot);
+            self.reassess_area(&mut redo, &views[..recorded], robot);
             self.reassess_obstacles(
                 map,
                 &obstacles,

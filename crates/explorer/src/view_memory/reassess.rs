@@ -49,6 +49,30 @@ impl Change {
     }
 }
 
+/// The area cells to clear and record again: a flag per cell, and the flagged cells in the
+/// order they were flagged (so that the work is proportional to them, not to the region).
+pub(super) struct Redo {
+    flags: Vec<bool>,
+    cells: Vec<usize>,
+}
+
+impl Redo {
+    /// Nothing flagged among `len` cells.
+    pub(super) fn new(len: usize) -> Self {
+        Self {
+            flags: vec![false; len],
+            cells: Vec::new(),
+        }
+    }
+
+    fn flag(&mut self, i: usize) {
+        if !self.flags[i] {
+            self.flags[i] = true;
+            self.cells.push(i);
+        }
+    }
+}
+
 impl ViewMemory {
     /// The raster's change for the map's current obstacles and wall faces: the cells of the
     /// drawings of removed, added and moved lines and of new faces, redrawn.
@@ -58,14 +82,18 @@ impl ViewMemory {
         map: &WorldMap,
         obstacles: &[ConstructionLine],
     ) -> Redraw {
-        let faces: Vec<Segment> = map.wall_faces().iter().map(|f| f.segment).collect();
+        let wall_faces = map.wall_faces();
+        let segments = |faces: &[crate::world_map::WallFace]| -> Vec<Segment> {
+            faces.iter().map(|f| f.segment).collect()
+        };
         let (lo, hi) = region.bounds();
         let cell_m = self.config.occlusion_cell_m;
         let same_layout = Grid::covering(lo, hi, cell_m, 1, 20_000) == *self.occlusion.grid();
         if !same_layout
             || self.drawn.len() != self.signature.len()
-            || faces.len() < self.faces_drawn
+            || wall_faces.len() < self.faces_drawn
         {
+            let faces = segments(wall_faces);
             let full = OcclusionGrid::new(lo, hi, cell_m, obstacles.iter().copied(), &faces);
             self.derived.face = full.face_cells(&faces);
             return match self.occlusion.differences(&full) {
@@ -74,37 +102,42 @@ impl ViewMemory {
             };
         }
         if self.derived.face.len() != self.occlusion.grid().len() {
-            self.derived.face = self.occlusion.face_cells(&faces[..self.faces_drawn]);
+            self.derived.face = self
+                .occlusion
+                .face_cells(&segments(&wall_faces[..self.faces_drawn]));
         }
-        let added_faces = &faces[self.faces_drawn..];
+        let added_faces = segments(&wall_faces[self.faces_drawn..]);
         self.occlusion
-            .mark_faces(&mut self.derived.face, added_faces);
-        let mut dirty: Vec<Segment> = added_faces.to_vec();
-        let old: BTreeMap<(FeatureId, FeatureId), Segment> = self
-            .signature
-            .iter()
-            .zip(&self.drawn)
-            .map(|(sig, s)| ((sig.0, sig.1), *s))
-            .collect();
-        let mut kept = 0;
-        for l in obstacles {
-            match old.get(&(l.a, l.b)) {
-                Some(s) if *s == l.segment => kept += 1,
-                Some(s) => {
-                    kept += 1;
-                    dirty.extend([*s, l.segment]);
+            .mark_faces(&mut self.derived.face, &added_faces);
+        // The drawings of removed, added and moved lines: one merge of the old and the current
+        // obstacles, both in line-key order (the cells they cover are what counts, not the
+        // order of the drawings).
+        let mut dirty = added_faces;
+        let (old, drawn) = (&self.signature, &self.drawn);
+        let (mut i, mut j) = (0, 0);
+        loop {
+            match (old.get(i), obstacles.get(j)) {
+                (Some(o), Some(l)) if (o.0, o.1) == (l.a, l.b) => {
+                    if drawn[i] != l.segment {
+                        dirty.extend([drawn[i], l.segment]);
+                    }
+                    i += 1;
+                    j += 1;
                 }
-                None => dirty.push(l.segment),
+                (Some(o), Some(l)) if (o.0, o.1) < (l.a, l.b) => {
+                    dirty.push(drawn[i]);
+                    i += 1;
+                }
+                (Some(_), None) => {
+                    dirty.push(drawn[i]);
+                    i += 1;
+                }
+                (_, Some(l)) => {
+                    dirty.push(l.segment);
+                    j += 1;
+                }
+                (None, None) => break,
             }
-        }
-        if kept < old.len() {
-            let current: BTreeSet<(FeatureId, FeatureId)> =
-                obstacles.iter().map(|l| (l.a, l.b)).collect();
-            dirty.extend(
-                old.iter()
-                    .filter(|(k, _)| !current.contains(k))
-                    .map(|(_, s)| *s),
-            );
         }
         let mut near: BTreeMap<(FeatureId, FeatureId), ConstructionLine> = BTreeMap::new();
         for s in &dirty {
@@ -180,7 +213,7 @@ impl ViewMemory {
     /// those views a change of the cells in `opening` can alter.
     pub(super) fn mark_seen(
         &self,
-        redo: &mut [bool],
+        redo: &mut Redo,
         views: &[&Pose],
         opening: &Blocks,
         robot: &RobotConfig,
@@ -197,26 +230,31 @@ impl ViewMemory {
                 &self.occlusion,
                 |a| shadow.contains(a),
             ) {
-                redo[i] = true;
+                redo.flag(i);
             }
         }
     }
 
     /// Clears the area cells marked in `redo` and records them again from every view of
     /// `recorded` in order (marching only the rays that can meet a marked cell).
-    pub(super) fn reassess_area(&mut self, redo: &[bool], recorded: &[Pose], robot: &RobotConfig) {
-        if !redo.iter().any(|r| *r) {
+    pub(super) fn reassess_area(
+        &mut self,
+        redo: &mut Redo,
+        recorded: &[Pose],
+        robot: &RobotConfig,
+    ) {
+        if redo.cells.is_empty() {
             return;
         }
-        self.area.clear(redo);
-        let (lo, hi) = self.area.bounds_of(redo);
+        redo.cells.sort_unstable();
+        self.area.clear_cells(&redo.cells);
+        let (lo, hi) = self.area.bounds_of_cells(&redo.cells);
         let blocks = Blocks::new(
-            (0..redo.len())
-                .filter(|&i| redo[i])
-                .map(|i| self.area.centre(i)),
+            redo.cells.iter().map(|&i| self.area.centre(i)),
             self.area.cell_m(),
             SHADOW_BLOCK_M,
         );
+        let redo = &redo.flags;
         let reach_m = robot.range_m + self.area.cell_m();
         for i in self.derived.views.near_box(lo, hi, reach_m) {
             let view = &recorded[i];

@@ -19,6 +19,47 @@ use vantage_geometry::{Pose, distance_point_segment, wrap_angle};
 
 type LineKey = (FeatureId, FeatureId);
 
+/// The obstacles that left between two signatures, and those that are new or moved (both
+/// lists sorted by line key, as the map lists its lines, so one merge finds them).
+fn signature_changes(
+    old: &[LineSignature],
+    new: &[LineSignature],
+) -> (Vec<LineKey>, BTreeSet<LineKey>) {
+    let sorted = |s: &[LineSignature]| s.windows(2).all(|w| (w[0].0, w[0].1) < (w[1].0, w[1].1));
+    debug_assert!(
+        sorted(old) && sorted(new),
+        "signatures are sorted by line key"
+    );
+    let (mut removed, mut changed) = (Vec::new(), BTreeSet::new());
+    let (mut i, mut j) = (0, 0);
+    while i < old.len() || j < new.len() {
+        let key = |s: &LineSignature| (s.0, s.1);
+        match (old.get(i), new.get(j)) {
+            (Some(o), Some(n)) if key(o) == key(n) => {
+                if o != n {
+                    changed.insert(key(n));
+                }
+                i += 1;
+                j += 1;
+            }
+            (Some(o), Some(n)) if key(o) < key(n) => {
+                removed.push(key(o));
+                i += 1;
+            }
+            (Some(o), None) => {
+                removed.push(key(o));
+                i += 1;
+            }
+            (_, Some(n)) => {
+                changed.insert(key(n));
+                j += 1;
+            }
+            (None, None) => break,
+        }
+    }
+    (removed, changed)
+}
+
 impl ViewMemory {
     /// Drops the histograms of removed obstacles and brings the others up to date with the
     /// raster after a change of the cells in `changed`, for the past views of `views` the
@@ -34,19 +75,14 @@ impl ViewMemory {
         views: &[Pose],
         robot: &RobotConfig,
     ) {
-        let old: BTreeSet<LineSignature> = self.signature.iter().copied().collect();
-        let current: BTreeSet<LineKey> = obstacles.iter().map(|l| (l.a, l.b)).collect();
-        self.obstacles
-            .retain(|&(a, b, _), _| current.contains(&(a, b)));
-        self.pure.retain(|k, _| current.contains(k));
-        self.derived
-            .bin_views
-            .retain(|&(a, b, _), _| current.contains(&(a, b)));
-        let mut full: BTreeSet<LineKey> = signature
-            .iter()
-            .filter(|sig| !old.contains(sig))
-            .map(|sig| (sig.0, sig.1))
-            .collect();
+        let (removed, mut full) = signature_changes(&self.signature, signature);
+        for (a, b) in removed {
+            for side in [Side::Left, Side::Right] {
+                self.obstacles.remove(&(a, b, side));
+                self.derived.bin_views.remove(&(a, b, side));
+            }
+            self.pure.remove(&(a, b));
+        }
         // Per line to patch, per bin, the affected views (in order) whose sight line to the
         // bin may cross a changed cell.
         let mut bins: BTreeMap<LineKey, BTreeMap<usize, Vec<u32>>> = BTreeMap::new();

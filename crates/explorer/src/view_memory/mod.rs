@@ -44,6 +44,47 @@ const PURITY_MARGIN_M: f64 = 0.01;
 /// An obstacle as the memory knows it: its ids and its end points to the millimetre.
 type LineSignature = (FeatureId, FeatureId, [i64; 4]);
 
+/// One line of two line lists walked together by [`merge_lines`].
+enum LineStep {
+    /// The old list's line `i` is not in the new one.
+    Left(usize),
+    /// The new list's line `j` is not in the old one.
+    New(usize),
+    /// The old list's line `i` is the new one's line `j` (same key; it may have moved).
+    Stayed(usize, usize),
+}
+
+/// Walks the old and the new line lists together, calling `step` for every line of either.
+/// Both lists are sorted by line key, as the map lists its lines, so one merge pairs them.
+fn merge_lines(old: &[LineSignature], new: &[LineSignature], mut step: impl FnMut(LineStep)) {
+    let key = |s: &LineSignature| (s.0, s.1);
+    let sorted = |s: &[LineSignature]| s.windows(2).all(|w| key(&w[0]) < key(&w[1]));
+    debug_assert!(sorted(old) && sorted(new), "line lists are sorted by key");
+    let (mut i, mut j) = (0, 0);
+    loop {
+        match (old.get(i), new.get(j)) {
+            (Some(o), Some(n)) if key(o) == key(n) => {
+                step(LineStep::Stayed(i, j));
+                i += 1;
+                j += 1;
+            }
+            (Some(o), Some(n)) if key(o) < key(n) => {
+                step(LineStep::Left(i));
+                i += 1;
+            }
+            (Some(_), None) => {
+                step(LineStep::Left(i));
+                i += 1;
+            }
+            (_, Some(_)) => {
+                step(LineStep::New(j));
+                j += 1;
+            }
+            (None, None) => break,
+        }
+    }
+}
+
 fn signature_of(l: &ConstructionLine) -> LineSignature {
     let q = |v: f64| (v * 1000.0).round() as i64;
     (
@@ -166,7 +207,7 @@ impl ViewMemory {
         }
         let faces = map.wall_faces();
         if signature != self.signature || faces.len() != self.faces_drawn {
-            let redraw = self.redraw(region, map, &obstacles);
+            let redraw = self.redraw(region, map, &obstacles, &signature);
             let reach_m = robot.range_m + self.config.occlusion_cell_m;
             let (affected, change) = match &redraw {
                 Redraw::Cells(changes) => (

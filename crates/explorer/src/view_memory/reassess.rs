@@ -6,9 +6,9 @@
 //! an R*-tree of view positions finds near them, the obstacles the world map's index finds
 //! near those views.
 
-use super::ViewMemory;
 use super::occlusion::{CellTag, FREE, OcclusionGrid, SHARED_CELL_REACH};
 use super::shadow::Blocks;
+use super::{LineSignature, LineStep, ViewMemory, merge_lines};
 use crate::region::Region;
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
@@ -74,13 +74,15 @@ impl Redo {
 }
 
 impl ViewMemory {
-    /// The raster's change for the map's current obstacles and wall faces: the cells of the
-    /// drawings of removed, added and moved lines and of new faces, redrawn.
+    /// The raster's change for the map's current obstacles (`signature`: theirs, in the same
+    /// order) and wall faces: the cells of the drawings of removed, added and moved lines and
+    /// of new faces, redrawn.
     pub(super) fn redraw(
         &mut self,
         region: &Region,
         map: &WorldMap,
         obstacles: &[ConstructionLine],
+        signature: &[LineSignature],
     ) -> Redraw {
         let wall_faces = map.wall_faces();
         let segments = |faces: &[crate::world_map::WallFace]| -> Vec<Segment> {
@@ -109,36 +111,19 @@ impl ViewMemory {
         let added_faces = segments(&wall_faces[self.faces_drawn..]);
         self.occlusion
             .mark_faces(&mut self.derived.face, &added_faces);
-        // The drawings of removed, added and moved lines: one merge of the old and the current
-        // obstacles, both in line-key order (the cells they cover are what counts, not the
-        // order of the drawings).
+        // The drawings of removed, added and moved lines (the cells they cover are what counts,
+        // not the order of the drawings).
         let mut dirty = added_faces;
-        let (old, drawn) = (&self.signature, &self.drawn);
-        let (mut i, mut j) = (0, 0);
-        loop {
-            match (old.get(i), obstacles.get(j)) {
-                (Some(o), Some(l)) if (o.0, o.1) == (l.a, l.b) => {
-                    if drawn[i] != l.segment {
-                        dirty.extend([drawn[i], l.segment]);
-                    }
-                    i += 1;
-                    j += 1;
+        let drawn = &self.drawn;
+        merge_lines(&self.signature, signature, |step| match step {
+            LineStep::Left(i) => dirty.push(drawn[i]),
+            LineStep::New(j) => dirty.push(obstacles[j].segment),
+            LineStep::Stayed(i, j) => {
+                if drawn[i] != obstacles[j].segment {
+                    dirty.extend([drawn[i], obstacles[j].segment]);
                 }
-                (Some(o), Some(l)) if (o.0, o.1) < (l.a, l.b) => {
-                    dirty.push(drawn[i]);
-                    i += 1;
-                }
-                (Some(_), None) => {
-                    dirty.push(drawn[i]);
-                    i += 1;
-                }
-                (_, Some(l)) => {
-                    dirty.push(l.segment);
-                    j += 1;
-                }
-                (None, None) => break,
             }
-        }
+        });
         let mut near: BTreeMap<(FeatureId, FeatureId), ConstructionLine> = BTreeMap::new();
         for s in &dirty {
             for l in map.obstacles_near_path(s.a, s.b, SHARED_CELL_REACH * cell_m) {

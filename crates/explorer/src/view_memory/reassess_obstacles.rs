@@ -11,7 +11,7 @@
 
 use super::obstacle_histogram::{self, bin_centres, bin_view};
 use super::shadow::Blocks;
-use super::{LineSignature, ObstacleHistogram, Side, ViewMemory};
+use super::{LineSignature, LineStep, ObstacleHistogram, Side, ViewMemory, merge_lines};
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
 use std::collections::{BTreeMap, BTreeSet};
@@ -19,44 +19,24 @@ use vantage_geometry::{Pose, distance_point_segment, wrap_angle};
 
 type LineKey = (FeatureId, FeatureId);
 
-/// The obstacles that left between two signatures, and those that are new or moved (both
-/// lists sorted by line key, as the map lists its lines, so one merge finds them).
+/// The obstacles that left between two signatures, and those that are new or moved.
 fn signature_changes(
     old: &[LineSignature],
     new: &[LineSignature],
 ) -> (Vec<LineKey>, BTreeSet<LineKey>) {
-    let sorted = |s: &[LineSignature]| s.windows(2).all(|w| (w[0].0, w[0].1) < (w[1].0, w[1].1));
-    debug_assert!(
-        sorted(old) && sorted(new),
-        "signatures are sorted by line key"
-    );
+    let key = |s: &LineSignature| (s.0, s.1);
     let (mut removed, mut changed) = (Vec::new(), BTreeSet::new());
-    let (mut i, mut j) = (0, 0);
-    while i < old.len() || j < new.len() {
-        let key = |s: &LineSignature| (s.0, s.1);
-        match (old.get(i), new.get(j)) {
-            (Some(o), Some(n)) if key(o) == key(n) => {
-                if o != n {
-                    changed.insert(key(n));
-                }
-                i += 1;
-                j += 1;
-            }
-            (Some(o), Some(n)) if key(o) < key(n) => {
-                removed.push(key(o));
-                i += 1;
-            }
-            (Some(o), None) => {
-                removed.push(key(o));
-                i += 1;
-            }
-            (_, Some(n)) => {
-                changed.insert(key(n));
-                j += 1;
-            }
-            (None, None) => break,
+    merge_lines(old, new, |step| match step {
+        LineStep::Left(i) => removed.push(key(&old[i])),
+        LineStep::New(j) => {
+            changed.insert(key(&new[j]));
         }
-    }
+        LineStep::Stayed(i, j) => {
+            if old[i] != new[j] {
+                changed.insert(key(&new[j]));
+            }
+        }
+    });
     (removed, changed)
 }
 

@@ -138,6 +138,7 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         }),
         corner_r_m: args.r,
         compound_importance: args.compound_importance,
+        walk_moves: args.max_moves,
     };
     if let Some(r) = args.r
         && !(r.is_finite() && r > 0.0)

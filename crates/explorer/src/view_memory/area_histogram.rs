@@ -118,31 +118,36 @@ impl AreaHistogram {
         range_m: f64,
         occlusion: &OcclusionGrid,
     ) -> Vec<usize> {
-        self.visible_cells_along(camera, fov_rad, range_m, occlusion, |_| true)
+        self.visible_cells_along(camera, fov_rad, range_m, occlusion, |_| {
+            Some((0.0, f64::INFINITY))
+        })
     }
 
     /// The cells [`Self::visible_cells`] finds along the rays whose direction (radians, world
-    /// frame) `ray` accepts: the cells a camera sees in some directions only.
+    /// frame) `ray` accepts, at the distances it gives for each (metres, `near..far`; cells
+    /// a ray passes nearer or farther may be included): the cells a camera sees in some
+    /// directions and at some distances only.
     pub fn visible_cells_along(
         &self,
         camera: &Pose,
         fov_rad: f64,
         range_m: f64,
         occlusion: &OcclusionGrid,
-        ray: impl Fn(f64) -> bool,
+        ray: impl Fn(f64) -> Option<(f64, f64)>,
     ) -> Vec<usize> {
         // Rays close enough that neighbouring rays are at most half a cell apart at full range.
         let rays = ((fov_rad * range_m / (self.grid.cell_m * 0.5)).ceil() as usize).clamp(4, 2048);
         let mut cells = Vec::new();
         for r in 0..=rays {
             let a = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
-            if !ray(a) {
+            let Some((near_m, far_m)) = ray(a) else {
                 continue;
-            }
+            };
             // A ray samples each cell several times in a row: keep one of each run, so the
             // final sort sees a few entries per cell rather than one per sample.
             let mut last = usize::MAX;
-            occlusion.march(camera.position, Vec2::from_angle(a), range_m, |p| {
+            let dir = Vec2::from_angle(a);
+            occlusion.march_between(camera.position, dir, range_m, near_m, far_m, |p| {
                 if let Some(i) = self.cell_of(p)
                     && i != last
                 {

@@ -30,6 +30,7 @@ use reassess::{Change, Redo, Redraw};
 use crate::region::Region;
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vantage_geometry::{Pose, Segment, distance_point_segment};
@@ -241,34 +242,49 @@ impl ViewMemory {
             self.rebuilds += 1;
         }
         for (index, view) in views.iter().enumerate().skip(recorded) {
-            let cells =
-                self.area
-                    .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion);
-            self.area.record(view.position, &cells);
             // A line is recorded from this view with its current segment: its histogram is pure
             // only if that is the segment its other views were recorded with. Lines just out
             // of range count too: at another segment they might have been in range.
-            for l in map.obstacles_near(view.position, robot.range_m + PURITY_MARGIN_M) {
+            let lines: Vec<ConstructionLine> = map
+                .obstacles_near(view.position, robot.range_m + PURITY_MARGIN_M)
+                .collect();
+            // What the view sees is found in parallel and recorded in order.
+            let (cells, seen) = rayon::join(
+                || {
+                    self.area
+                        .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion)
+                },
+                || {
+                    lines
+                        .par_iter()
+                        .map(|l| self.line_view(l, view, robot))
+                        .collect::<Vec<_>>()
+                },
+            );
+            self.area.record(view.position, &cells);
+            for (l, seen) in lines.iter().zip(seen) {
                 if self.pure.get(&(l.a, l.b)) != Some(&l.segment) {
                     self.pure.remove(&(l.a, l.b));
                 }
-                self.record_line_view(&l, view, index, robot);
+                if let Some((side, seen)) = seen {
+                    self.record_bins(l, side, &seen, index);
+                }
             }
             self.derived.views.push(view.position);
         }
         self.views_recorded = views.len();
     }
 
-    /// Records what `view` saw of the obstacle `l`: the bins of the side it stands on.
-    fn record_line_view(
-        &mut self,
+    /// What `view` sees of the obstacle `l`: the side it stands on and the bins of that side
+    /// in view, with their angles ξ (`None` when the line is out of range).
+    fn line_view(
+        &self,
         l: &ConstructionLine,
         view: &Pose,
-        index: usize,
         robot: &RobotConfig,
-    ) {
+    ) -> Option<(Side, Vec<(usize, f64)>)> {
         if distance_point_segment(view.position, &l.segment) > robot.range_m {
-            return;
+            return None;
         }
         let side = Side::of(l, view.position);
         let centres = obstacle_histogram::bin_centres(l, self.config.obstacle_bin_m);
@@ -281,9 +297,20 @@ impl ViewMemory {
             robot.range_m,
             &self.occlusion,
         );
+        Some((side, seen))
+    }
+
+    /// Records that view number `index` saw the bins `seen` of `side` of the obstacle `l`.
+    fn record_bins(
+        &mut self,
+        l: &ConstructionLine,
+        side: Side,
+        seen: &[(usize, f64)],
+        index: usize,
+    ) {
         let mut ids = self.derived.bin_views.get_mut(&(l.a, l.b, side));
         if let Some(h) = self.obstacles.get_mut(&(l.a, l.b, side)) {
-            for (i, xi) in seen {
+            for &(i, xi) in seen {
                 h.bins[i].push(xi);
                 if let Some(ids) = ids.as_mut() {
                     ids[i].push(index as u32);

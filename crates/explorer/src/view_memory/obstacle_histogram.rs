@@ -62,17 +62,6 @@ pub fn bin_count(line: &ConstructionLine, bin_m: f64) -> usize {
     ((line.segment.length() / bin_m.max(1e-3)).ceil() as usize).clamp(1, 10_000)
 }
 
-/// The signed angle ξ between the normal of `side` and the viewline from `bin` to `camera`,
-/// when the camera is on that side; `None` otherwise.
-pub fn view_angle(line: &ConstructionLine, side: Side, bin: Vec2, camera: Vec2) -> Option<f64> {
-    if Side::of(line, camera) != side || line.segment.side_of(camera).abs() < 1e-9 {
-        return None;
-    }
-    let n = side.normal(line);
-    let w = camera - bin;
-    Some(angle_between(n.y.atan2(n.x), w.y.atan2(w.x)))
-}
-
 /// Length of a viewline's end, before the bin centre, that occlusion does not test, metres.
 ///
 /// A bin centre lies on its own line, and the raster draws every line with a plus-shaped
@@ -94,12 +83,13 @@ pub fn visible_bins(
     range_m: f64,
     occlusion: &OcclusionGrid,
 ) -> Vec<(usize, f64)> {
+    let Some(sight) = SideSight::new(line, side, camera, fov_rad, range_m) else {
+        return Vec::new();
+    };
     centres
         .iter()
         .enumerate()
-        .filter_map(|(i, &c)| {
-            bin_view(line, side, c, camera, fov_rad, range_m, occlusion).map(|xi| (i, xi))
-        })
+        .filter_map(|(i, &c)| sight.bin(c, occlusion).map(|xi| (i, xi)))
         .collect()
 }
 
@@ -114,17 +104,86 @@ pub fn bin_view(
     range_m: f64,
     occlusion: &OcclusionGrid,
 ) -> Option<f64> {
-    let d = (centre - camera.position).length();
-    if d > range_m || camera.bearing_to(centre).abs() > fov_rad / 2.0 {
-        return None;
+    SideSight::new(line, side, camera, fov_rad, range_m)?.bin(centre, occlusion)
+}
+
+/// Slack of the cosine test of the field of view: far above the rounding of a dot product of
+/// unit vectors, far below any angle that matters. Within it the bearing is computed exactly.
+const FOV_COS_SLACK: f64 = 1e-9;
+
+/// What seeing the bins of one side of one line from one camera shares from bin to bin: the
+/// camera is on that side, the direction of the side's normal, and the field of view as a
+/// cosine (so that most bins are placed in or out of view without a bearing).
+struct SideSight<'a> {
+    line: &'a ConstructionLine,
+    camera: &'a Pose,
+    fov_rad: f64,
+    range_m: f64,
+    normal_rad: f64,
+    forward: Vec2,
+    cos_half_fov: f64,
+}
+
+impl<'a> SideSight<'a> {
+    /// `None` when the camera is not on `side` of the line (or on the line): it sees no bin.
+    fn new(
+        line: &'a ConstructionLine,
+        side: Side,
+        camera: &'a Pose,
+        fov_rad: f64,
+        range_m: f64,
+    ) -> Option<Self> {
+        if Side::of(line, camera.position) != side
+            || line.segment.side_of(camera.position).abs() < 1e-9
+        {
+            return None;
+        }
+        let n = side.normal(line);
+        Some(Self {
+            line,
+            camera,
+            fov_rad,
+            range_m,
+            normal_rad: n.y.atan2(n.x),
+            forward: Vec2::from_angle(camera.heading_rad),
+            cos_half_fov: (fov_rad / 2.0).cos(),
+        })
     }
-    let xi = view_angle(line, side, centre, camera.position)?;
-    occlusion
-        .visible(
-            camera.position,
-            centre,
-            Some((line.a, line.b)),
-            BIN_END_SLACK_M,
-        )
-        .then_some(xi)
+
+    /// True when `centre`, `d` from the camera at distance `len`, lies within the field of
+    /// view: `|bearing| ≤ fov/2`, decided by the cosine of the bearing away from the boundary
+    /// (the cosine falls monotonically with |bearing| on [0, π]) and by the bearing near it.
+    fn in_view(&self, centre: Vec2, d: Vec2, len: f64) -> bool {
+        let half = self.fov_rad / 2.0;
+        if half < std::f64::consts::PI && len > 0.0 {
+            let cos = self.forward.dot(d) / len;
+            if cos > self.cos_half_fov + FOV_COS_SLACK {
+                return true;
+            }
+            if cos < self.cos_half_fov - FOV_COS_SLACK {
+                return false;
+            }
+        }
+        self.camera.bearing_to(centre).abs() <= half
+    }
+
+    /// The signed angle ξ between the side's normal and the viewline from the bin centred at
+    /// `centre` to the camera, when the camera sees that bin.
+    fn bin(&self, centre: Vec2, occlusion: &OcclusionGrid) -> Option<f64> {
+        let d = centre - self.camera.position;
+        let len = d.length();
+        if len > self.range_m || !self.in_view(centre, d, len) {
+            return None;
+        }
+        let w = self.camera.position - centre;
+        let xi = angle_between(self.normal_rad, w.y.atan2(w.x));
+        occlusion
+            .visible(
+                self.camera.position,
+                centre,
+                Some((self.line.a, self.line.b)),
+                BIN_END_SLACK_M,
+            )
+            .then_some(xi)
+    }
 }

@@ -177,19 +177,34 @@ impl OcclusionGrid {
         true
     }
 
-    /// Walks a ray from `from` in unit direction `dir` for up to `range_m`, calling `visit` with
-    /// every point sampled (every half cell) until the ray meets an obstacle cell.
-    pub fn march(&self, from: Vec2, dir: Vec2, range_m: f64, mut visit: impl FnMut(Vec2)) {
+    /// Walks a ray from `from` in unit direction `dir` for up to `range_m`, sampling a point
+    /// every half cell, until the ray meets an obstacle cell; calls `visit` with the points
+    /// sampled between `near_m` and `far_m` from `from` (and a sample or two beyond, so that
+    /// rounding drops none between) and stops past `far_m`. Every point visited is the one a
+    /// walk over the whole range would visit there.
+    pub fn march_between(
+        &self,
+        from: Vec2,
+        dir: Vec2,
+        range_m: f64,
+        near_m: f64,
+        far_m: f64,
+        mut visit: impl FnMut(Vec2),
+    ) {
         let step = self.grid.cell_m * 0.5;
-        let n = (range_m / step) as usize;
+        let n = ((range_m / step) as usize).min(((far_m / step) as usize).saturating_add(2));
+        let first = near_m - step;
         for s in 1..=n {
-            let p = from + dir * (s as f64 * step);
+            let t = s as f64 * step;
+            let p = from + dir * t;
             if let Some(i) = self.grid.index(p)
                 && self.cells[i] != FREE
             {
                 return;
             }
-            visit(p);
+            if t >= first {
+                visit(p);
+            }
         }
     }
 }

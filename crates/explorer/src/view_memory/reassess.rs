@@ -12,6 +12,7 @@ use super::{LineSignature, LineStep, ViewMemory, merge_lines};
 use crate::region::Region;
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
+use rayon::prelude::*;
 use std::collections::{BTreeMap, BTreeSet};
 use vantage_geometry::{Grid, Pose, Segment, Vec2};
 
@@ -203,20 +204,26 @@ impl ViewMemory {
         opening: &Blocks,
         robot: &RobotConfig,
     ) {
-        for v in views {
-            let shadow = opening.seen_by(v, robot.fov_rad, robot.range_m);
-            if shadow.is_empty() {
-                continue;
-            }
-            for i in self.area.visible_cells_along(
-                v,
-                robot.fov_rad,
-                robot.range_m,
-                &self.occlusion,
-                |a| shadow.contains(a),
-            ) {
-                redo.flag(i);
-            }
+        // Each view's rays are marched on its own (in parallel), the cells flagged in view order.
+        let seen: Vec<Vec<usize>> = views
+            .par_iter()
+            .map(|v| {
+                let shadow = opening.seen_by(v, robot.fov_rad, robot.range_m);
+                if shadow.is_empty() {
+                    return Vec::new();
+                }
+                self.area.visible_cells_along(
+                    v,
+                    robot.fov_rad,
+                    robot.range_m,
+                    &self.occlusion,
+                    // Nearer than a change, a ray marches as it did: what it sees there stays.
+                    |a| shadow.span(a).map(|(near, _)| (near, f64::INFINITY)),
+                )
+            })
+            .collect();
+        for i in seen.into_iter().flatten() {
+            redo.flag(i);
         }
     }
 
@@ -241,21 +248,30 @@ impl ViewMemory {
         );
         let redo = &redo.flags;
         let reach_m = robot.range_m + self.area.cell_m();
-        for i in self.derived.views.near_box(lo, hi, reach_m) {
-            let view = &recorded[i];
-            let shadow = blocks.seen_by(view, robot.fov_rad, robot.range_m);
-            if shadow.is_empty() {
-                continue;
-            }
-            let cells: Vec<usize> = self
-                .area
-                .visible_cells_along(view, robot.fov_rad, robot.range_m, &self.occlusion, |a| {
-                    shadow.contains(a)
-                })
-                .into_iter()
-                .filter(|&i| redo[i])
-                .collect();
-            self.area.record(view.position, &cells);
+        let near = self.derived.views.near_box(lo, hi, reach_m);
+        // What each view sees of the marked cells is found on its own (in parallel) and
+        // recorded in view order, as a rebuild records it.
+        let seen: Vec<(usize, Vec<usize>)> = near
+            .par_iter()
+            .filter_map(|&i| {
+                let view = &recorded[i];
+                let shadow = blocks.seen_by(view, robot.fov_rad, robot.range_m);
+                if shadow.is_empty() {
+                    return None;
+                }
+                let mut cells = self.area.visible_cells_along(
+                    view,
+                    robot.fov_rad,
+                    robot.range_m,
+                    &self.occlusion,
+                    |a| shadow.span(a),
+                );
+                cells.retain(|&i| redo[i]);
+                Some((i, cells))
+            })
+            .collect();
+        for (i, cells) in seen {
+            self.area.record(recorded[i].position, &cells);
         }
     }
 }

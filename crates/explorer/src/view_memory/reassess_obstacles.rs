@@ -14,10 +14,19 @@ use super::shadow::Blocks;
 use super::{LineSignature, LineStep, ObstacleHistogram, Side, ViewMemory, merge_lines};
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
+use rayon::prelude::*;
 use std::collections::{BTreeMap, BTreeSet};
 use vantage_geometry::{Pose, distance_point_segment, wrap_angle};
 
 type LineKey = (FeatureId, FeatureId);
+
+/// What an affected view asks of one obstacle's histograms.
+enum Patch {
+    /// Record them again from every view.
+    Full,
+    /// Record these bins again from this view.
+    Bins(Vec<usize>),
+}
 
 /// The obstacles that left between two signatures, and those that are new or moved.
 fn signature_changes(
@@ -64,46 +73,25 @@ impl ViewMemory {
             self.pure.remove(&(a, b));
         }
         // Per line to patch, per bin, the affected views (in order) whose sight line to the
-        // bin may cross a changed cell.
+        // bin may cross a changed cell. Each view is looked at on its own (in parallel), the
+        // results gathered in view order. Whether a line is recorded again in full depends on
+        // the line only, so every view that meets it finds the same.
+        let per_view: Vec<Vec<(LineKey, Patch)>> = affected
+            .par_iter()
+            .map(|&v| self.patches_from(map, &full, &views[v], changed, robot))
+            .collect();
         let mut bins: BTreeMap<LineKey, BTreeMap<usize, Vec<u32>>> = BTreeMap::new();
-        let bin_m = self.config.obstacle_bin_m;
-        for &v in affected {
-            let view = &views[v];
-            let shadow = changed.seen_by(view, robot.fov_rad, robot.range_m);
-            if shadow.is_empty() {
-                continue;
-            }
-            for l in map.obstacles_near(view.position, robot.range_m) {
-                let key = (l.a, l.b);
-                if full.contains(&key) {
-                    continue;
-                }
-                if self.pure.get(&key) != Some(&l.segment)
-                    || !self.derived.bin_views.contains_key(&(l.a, l.b, Side::Left))
-                {
-                    full.insert(key);
-                    continue;
-                }
-                if !shadow.meets(view.position, &l.segment)
-                    || l.segment.side_of(view.position).abs() < 1e-9
-                {
-                    continue;
-                }
-                let flags = bins.entry(key).or_default();
-                // A bin out of the field of view or range, or on the other side, is not seen
-                // whatever the raster holds (the segment is the one it was recorded with).
-                let half_fov = robot.fov_rad / 2.0;
-                for (b, c) in bin_centres(&l, bin_m).iter().enumerate() {
-                    let w = *c - view.position;
-                    let d = w.length();
-                    if d > robot.range_m {
-                        continue;
+        for (&v, patches) in affected.iter().zip(per_view) {
+            for (key, patch) in patches {
+                match patch {
+                    Patch::Full => {
+                        full.insert(key);
                     }
-                    let a = w.y.atan2(w.x);
-                    if shadow.contains_before(a, d)
-                        && wrap_angle(a - view.heading_rad).abs() <= half_fov + 1e-9
-                    {
-                        flags.entry(b).or_default().push(v as u32);
+                    Patch::Bins(seen) => {
+                        let flags = bins.entry(key).or_default();
+                        for b in seen {
+                            flags.entry(b).or_default().push(v as u32);
+                        }
                     }
                 }
             }
@@ -119,11 +107,85 @@ impl ViewMemory {
                 self.record_line_again(&l, views, robot);
             }
         }
-        for (key, flags) in &bins {
-            if let Some(l) = line(key) {
-                self.record_bins_again(&l, flags, views, robot);
+        let again: Vec<_> = bins
+            .par_iter()
+            .filter_map(|(key, flags)| {
+                line(key).map(|l| (l, self.bins_again(&l, flags, views, robot)))
+            })
+            .collect();
+        for (l, sides) in again {
+            for (side, redone) in sides {
+                let key = (l.a, l.b, side);
+                let (Some(h), Some(ids)) = (
+                    self.obstacles.get_mut(&key),
+                    self.derived.bin_views.get_mut(&key),
+                ) else {
+                    continue;
+                };
+                for (b, (v, xi)) in redone {
+                    ids[b] = v;
+                    h.bins[b] = xi;
+                }
             }
         }
+    }
+
+    /// What the affected view `view` asks of the obstacles in its range after a change of the
+    /// cells in `changed`: lines to record again in full (not pure), and of the others the
+    /// bins whose sight line from the view may cross a changed cell. Lines already in `full`
+    /// are left out.
+    fn patches_from(
+        &self,
+        map: &WorldMap,
+        full: &BTreeSet<LineKey>,
+        view: &Pose,
+        changed: &Blocks,
+        robot: &RobotConfig,
+    ) -> Vec<(LineKey, Patch)> {
+        let shadow = changed.seen_by(view, robot.fov_rad, robot.range_m);
+        if shadow.is_empty() {
+            return Vec::new();
+        }
+        let mut patches = Vec::new();
+        for l in map.obstacles_near(view.position, robot.range_m) {
+            let key = (l.a, l.b);
+            if full.contains(&key) {
+                continue;
+            }
+            if self.pure.get(&key) != Some(&l.segment)
+                || !self.derived.bin_views.contains_key(&(l.a, l.b, Side::Left))
+            {
+                patches.push((key, Patch::Full));
+                continue;
+            }
+            if !shadow.meets(view.position, &l.segment)
+                || l.segment.side_of(view.position).abs() < 1e-9
+            {
+                continue;
+            }
+            // A bin out of the field of view or range, or on the other side, is not seen
+            // whatever the raster holds (the segment is the one it was recorded with).
+            let half_fov = robot.fov_rad / 2.0;
+            let mut seen = Vec::new();
+            for (b, c) in bin_centres(&l, self.config.obstacle_bin_m)
+                .iter()
+                .enumerate()
+            {
+                let w = *c - view.position;
+                let d = w.length();
+                if d > robot.range_m {
+                    continue;
+                }
+                let a = w.y.atan2(w.x);
+                if shadow.contains_before(a, d)
+                    && wrap_angle(a - view.heading_rad).abs() <= half_fov + 1e-9
+                {
+                    seen.push(b);
+                }
+            }
+            patches.push((key, Patch::Bins(seen)));
+        }
+        patches
     }
 
     /// Records the histograms of `l` again from every recorded view of `views`, in order.
@@ -142,30 +204,39 @@ impl ViewMemory {
                 .bin_views
                 .insert((l.a, l.b, side), vec![Vec::new(); n]);
         }
-        for i in self.derived.views.near_segment(&l.segment, robot.range_m) {
-            self.record_line_view(l, &views[i], i, robot);
+        let near = self.derived.views.near_segment(&l.segment, robot.range_m);
+        let seen: Vec<_> = near
+            .par_iter()
+            .map(|&i| self.line_view(l, &views[i], robot))
+            .collect();
+        for (&i, seen) in near.iter().zip(seen) {
+            if let Some((side, seen)) = seen {
+                self.record_bins(l, side, &seen, i);
+            }
         }
         self.pure.insert((l.a, l.b), l.segment);
     }
 
-    /// Records again, on both sides of `l`, what the views of `flags` (per bin, view indices
-    /// in order) see of each bin; every other view keeps its angle.
-    fn record_bins_again(
-        &mut self,
+    /// The bins of both sides of `l` recorded again: for each bin of `flags` (per bin, view
+    /// indices in order), what those views see of it now beside the angles every other view
+    /// keeps, as (view indices, angles) in view order.
+    #[allow(clippy::type_complexity)]
+    fn bins_again(
+        &self,
         l: &ConstructionLine,
         flags: &BTreeMap<usize, Vec<u32>>,
         views: &[Pose],
         robot: &RobotConfig,
-    ) {
+    ) -> Vec<(Side, Vec<(usize, (Vec<u32>, Vec<f64>))>)> {
         let centres = bin_centres(l, self.config.obstacle_bin_m);
+        let mut sides = Vec::new();
         for side in [Side::Left, Side::Right] {
             let key = (l.a, l.b, side);
-            let (Some(h), Some(ids)) = (
-                self.obstacles.get_mut(&key),
-                self.derived.bin_views.get_mut(&key),
-            ) else {
+            let (Some(h), Some(ids)) = (self.obstacles.get(&key), self.derived.bin_views.get(&key))
+            else {
                 continue;
             };
+            let mut redone = Vec::new();
             for (&b, again) in flags {
                 let mut entries: Vec<(u32, f64)> = ids[b]
                     .iter()
@@ -193,9 +264,10 @@ impl ViewMemory {
                     }
                 }
                 entries.sort_by_key(|e| e.0);
-                ids[b] = entries.iter().map(|e| e.0).collect();
-                h.bins[b] = entries.iter().map(|e| e.1).collect();
+                redone.push((b, entries.into_iter().unzip()));
             }
+            sides.push((side, redone));
         }
+        sides
     }
 }

@@ -89,28 +89,28 @@ impl Blocks {
             if fov_rad < 2.0 * PI && camera.bearing_to(c).abs() > fov_rad / 2.0 + half + EPS_RAD {
                 continue;
             }
-            push_arc(&mut arcs, w.y.atan2(w.x), half, d - r);
+            push_arc(&mut arcs, w.y.atan2(w.x), half, d - r, d + r);
         }
         Shadow::of_arcs(arcs)
     }
 }
 
 /// Pushes the arc of directions `centre ± half` (centre in [−π, π], half below π), whose
-/// blocks begin `near` metres away, as one or two intervals within [−π, π].
-fn push_arc(arcs: &mut Vec<Interval>, centre: f64, half: f64, near: f64) {
+/// blocks lie between `near` and `far` metres away, as one or two intervals within [−π, π].
+fn push_arc(arcs: &mut Vec<Interval>, centre: f64, half: f64, near: f64, far: f64) {
     let (lo, hi) = (centre - half, centre + half);
     if lo < -PI {
-        arcs.extend([(-PI, hi, near), (lo + 2.0 * PI, PI, near)]);
+        arcs.extend([(-PI, hi, near, far), (lo + 2.0 * PI, PI, near, far)]);
     } else if hi > PI {
-        arcs.extend([(lo, PI, near), (-PI, hi - 2.0 * PI, near)]);
+        arcs.extend([(lo, PI, near, far), (-PI, hi - 2.0 * PI, near, far)]);
     } else {
-        arcs.push((lo, hi, near));
+        arcs.push((lo, hi, near, far));
     }
 }
 
-/// Directions `lo..=hi` (radians, within [−π, π]) and the distance from the camera nearer than
-/// which no block lies in them.
-type Interval = (f64, f64, f64);
+/// Directions `lo..=hi` (radians, within [−π, π]) and the distances from the camera nearer
+/// and farther than which no block lies in them.
+type Interval = (f64, f64, f64, f64);
 
 /// Directions from one camera position: disjoint intervals of [−π, π] in increasing order.
 #[derive(Debug, Clone)]
@@ -121,20 +121,21 @@ pub struct Shadow {
 impl Shadow {
     fn all() -> Self {
         Self {
-            intervals: vec![(-PI, PI, 0.0)],
+            intervals: vec![(-PI, PI, 0.0, f64::INFINITY)],
         }
     }
 
     fn of_arcs(mut arcs: Vec<Interval>) -> Self {
         arcs.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut intervals: Vec<Interval> = Vec::with_capacity(arcs.len());
-        for (lo, hi, near) in arcs {
+        for (lo, hi, near, far) in arcs {
             match intervals.last_mut() {
                 Some(last) if lo <= last.1 => {
                     last.1 = last.1.max(hi);
                     last.2 = last.2.min(near);
+                    last.3 = last.3.max(far);
                 }
-                _ => intervals.push((lo, hi, near)),
+                _ => intervals.push((lo, hi, near, far)),
             }
         }
         Self { intervals }
@@ -148,6 +149,17 @@ impl Shadow {
     /// True when direction `angle` (radians, world frame) may meet a block.
     pub fn contains(&self, angle: f64) -> bool {
         self.overlaps(wrap_angle(angle), wrap_angle(angle))
+    }
+
+    /// When direction `angle` (radians, world frame) may meet a block: the distances between
+    /// which the blocks it may meet lie.
+    pub fn span(&self, angle: f64) -> Option<(f64, f64)> {
+        let a = wrap_angle(angle);
+        let k = self.intervals.partition_point(|iv| iv.1 < a);
+        self.intervals
+            .get(k)
+            .filter(|iv| iv.0 <= a)
+            .map(|iv| (iv.2, iv.3))
     }
 
     /// True when direction `angle` (radians, within [−π, π]) may meet a block nearer than
@@ -179,8 +191,9 @@ impl Shadow {
             wrap_angle(a + span / 2.0),
             span.abs() / 2.0 + EPS_RAD,
             0.0,
+            f64::INFINITY,
         );
-        pieces.iter().any(|&(lo, hi, _)| self.overlaps(lo, hi))
+        pieces.iter().any(|&(lo, hi, _, _)| self.overlaps(lo, hi))
     }
 }
 
@@ -190,7 +203,8 @@ mod tests {
     use proptest::prelude::*;
 
     proptest! {
-        /// Any point of a cell of the set lies in the shadow, seen from anywhere in range.
+        /// Any point of a cell of the set lies in the shadow, between the distances it gives for
+        /// that direction, seen from anywhere in range.
         #[test]
         fn every_point_of_a_cell_is_in_the_shadow(
             cell in (0i32..40, 0i32..40),
@@ -206,6 +220,8 @@ mod tests {
             let w = p - from;
             prop_assert!(shadow.contains(w.y.atan2(w.x)));
             prop_assert!(shadow.contains_before(w.y.atan2(w.x), w.length() + 1e-9));
+            let (near, far) = shadow.span(w.y.atan2(w.x)).expect("in the shadow");
+            prop_assert!(near <= w.length() + 1e-9 && w.length() <= far + 1e-9);
             let segment = Segment::new(p - Vec2::new(1.0, 2.0), p + Vec2::new(2.0, 4.0));
             prop_assert!(shadow.meets(from, &segment) || (p - from).length() < 1e-6);
         }

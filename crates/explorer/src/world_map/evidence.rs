@@ -238,13 +238,20 @@ impl WorldMap {
                 let co = self.co_of(key.0, key.1);
                 self.lines.insert(key, co);
                 let segment = self.pair_segment(key);
+                let obstacle = co >= self.config.obstacle_co;
                 let index = self.index_mut();
                 index.lines.set(key, &segment, 0.0);
+                if obstacle {
+                    index.obstacles.set(key, &segment, 0.0);
+                } else {
+                    index.obstacles.remove(key);
+                }
                 index.lines_at.entry(key.0).or_default().insert(key.1);
                 index.lines_at.entry(key.1).or_default().insert(key.0);
             } else if self.lines.remove(&key).is_some() {
                 let index = self.index_mut();
                 index.lines.remove(key);
+                index.obstacles.remove(key);
                 for (v, u) in [key, (key.1, key.0)] {
                     if let Some(set) = index.lines_at.get_mut(&v) {
                         set.remove(&u);

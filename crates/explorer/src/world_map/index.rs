@@ -135,6 +135,9 @@ pub(super) struct MapIndex {
     pub(super) anchors: BoxIndex<FeatureId>,
     /// Current construction lines (mesh edges) by their anchors.
     pub(super) lines: BoxIndex<(FeatureId, FeatureId)>,
+    /// The construction lines that are obstacles (Co at least the obstacle threshold), by their
+    /// anchors: the lines most queries ask for, without looking up every line's Co.
+    pub(super) obstacles: BoxIndex<(FeatureId, FeatureId)>,
     /// Sight lines, from the camera to the seen feature's anchor.
     pub(super) sights: BoxIndex<u32>,
     /// Per feature, its sight lines.
@@ -182,6 +185,12 @@ impl MapIndex {
                     .map(|(i, &p)| (i as FeatureId, point(p), 0.0)),
             ),
             lines: BoxIndex::bulk(map.lines.keys().map(|&k| (k, line(k), 0.0))),
+            obstacles: BoxIndex::bulk(
+                map.lines
+                    .iter()
+                    .filter(|&(_, &co)| co >= map.config.obstacle_co)
+                    .map(|(&k, _)| (k, line(k), 0.0)),
+            ),
             sights: BoxIndex::bulk(
                 (0..map.sight_lines.len() as u32).map(|i| (i, map.sight_segment(i), 0.0)),
             ),

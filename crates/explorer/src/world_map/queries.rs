@@ -133,12 +133,10 @@ impl WorldMap {
         segment: Segment,
         by: f64,
     ) -> impl Iterator<Item = ConstructionLine> + '_ {
-        let t = self.config.obstacle_co;
         self.index()
-            .lines
+            .obstacles
             .near(&segment, by)
             .into_iter()
             .map(|k| self.line(k))
-            .filter(move |l| l.co >= t)
     }
 }

@@ -118,6 +118,9 @@ pub struct StrategyOptions {
     /// The view-improvement strategies compound obstacle importance (§5.3.2, see
     /// [`crate::measures::importance`]); off is the rule as printed.
     pub compound_importance: bool,
+    /// Move budget of the random walk; `None` keeps [`random_walk::DEFAULT_BUDGET`]. A run
+    /// given a move budget passes it here, so the walk lasts as long as the run allows.
+    pub walk_moves: Option<usize>,
 }
 
 impl StrategyOptions {
@@ -161,7 +164,7 @@ pub fn build(name: &str, options: &StrategyOptions) -> Result<Box<dyn Strategy>,
         "random-walk" => {
             return Ok(Box::new(random_walk::RandomWalk::new(
                 options.seed,
-                random_walk::DEFAULT_BUDGET,
+                options.walk_moves.unwrap_or(random_walk::DEFAULT_BUDGET),
             )));
         }
         _ => {

@@ -72,3 +72,50 @@ fn the_replay_carries_wall_faces_and_floor_profiles() {
         );
     }
 }
+
+/// A hall longer than the floor boundary's range, with two rooms off it: the camera sees the
+/// hall's floor to 8 m but proves it free to 6 m at most, so the first frontier lies beyond
+/// every cell the robot may plan over. Frontier must still leave its start, and must not
+/// spend its run visiting the hall's walls, which the floor boundary sees as walls.
+const HALL: &str = r#"
+region = [[0, 0], [24, 0], [24, 8], [0, 8]]
+[start]
+position = [1.5, 4.0]
+heading_deg = 0
+[[wall]]
+points = [[0, 0], [24, 0], [24, 8], [0, 8]]
+closed = true
+[[wall]]
+points = [[12, 0], [12, 3]]
+[[wall]]
+points = [[12, 8], [12, 5]]
+"#;
+
+#[test]
+fn the_frontier_peers_with_the_floor_explore_a_hall_longer_than_its_range() {
+    let scene = vantage_scene::format::parse_str(HALL, "hall", "hall", 0.25).expect("scene");
+    for strategy in ["frontier", "nearest-frontier"] {
+        let mut spec = RunSpec::new(scene.clone());
+        spec.settings.set_sensor("corners+floor").expect("sensor");
+        spec.settings.tell_explorer_the_robot();
+        spec.settings.max_moves = Some(400);
+        let mut s = strategies::build(strategy, &StrategyOptions::seeded(1)).expect(strategy);
+        let result = run(&spec, s.as_mut(), |_| {}).expect("run");
+        let sum = &result.summary;
+        println!(
+            "hall / {strategy}: {} moves, {:.1} m, area {:.1} %, {:?}",
+            sum.moves, sum.distance_m, sum.area_seen_pct, sum.terminated
+        );
+        assert_eq!(sum.collisions, 0, "{strategy}");
+        assert!(
+            sum.area_seen_pct >= 95.0,
+            "{strategy}: {:.1} %",
+            sum.area_seen_pct
+        );
+        assert!(
+            sum.moves < 400,
+            "{strategy} ran out of moves: {:?}",
+            sum.terminated
+        );
+    }
+}

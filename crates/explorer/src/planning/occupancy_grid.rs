@@ -1,8 +1,13 @@
 //! The occupancy grid the frontier peers search (Yamauchi 1997, as explore_lite builds it from a
 //! costmap): the cells of the view memory's area histogram, each unknown (neither seen nor
-//! proven free), free, on an obstacle line or a wall face of the world map, or outside the
-//! region; and the
-//! frontiers, known cells with an unknown 4-neighbour, grouped 8-connected.
+//! proven free), free, on an obstacle line, on a wall face of the world map, or outside the
+//! region; and the frontiers, known cells with an unknown 4-neighbour, grouped 8-connected.
+//!
+//! A cell on an obstacle line counts as a frontier cell when unknown space borders it: to the
+//! corner camera an opening looks like a wall between its ends, so the robot must go and look.
+//! A cell on a wall face does not: the floor boundary saw the wall itself, so what lies behind
+//! it is another room, to be reached round the wall, not through it (a face is a wall whether
+//! or not its cell was seen, so unseen cells under a face are not unknown either).
 
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
@@ -22,6 +27,8 @@ pub enum CellState {
     Free,
     /// On an obstacle line.
     Occupied,
+    /// On a wall face the floor boundary saw: known, never a frontier.
+    Wall,
 }
 
 /// The occupancy grid over the area histogram's cells.
@@ -59,19 +66,18 @@ impl OccupancyGrid {
     /// certificate.
     pub fn build(ctx: &StrategyContext<'_>, area: &AreaHistogram) -> Self {
         let grid = *area.grid();
-        let obstacles: Vec<Segment> = ctx
-            .map
-            .obstacles()
-            .map(|l| l.segment)
-            .chain(ctx.map.wall_faces().iter().map(|f| f.segment))
-            .collect();
+        let obstacles: Vec<Segment> = ctx.map.obstacles().map(|l| l.segment).collect();
+        let faces: Vec<Segment> = ctx.map.wall_faces().iter().map(|f| f.segment).collect();
         let band = OCCUPIED_BAND_CELLS * area.cell_m();
         let near = cells_near(&grid, &obstacles, band);
+        let on_face = cells_near(&grid, &faces, band);
         let cells = (0..grid.len())
             .map(|i| {
                 let c = area.centre(i);
                 if area.cell_of(c) != Some(i) {
                     CellState::Outside
+                } else if on_face[i] {
+                    CellState::Wall
                 } else if !(area.is_seen(i) || ctx.free.is_free(c)) {
                     CellState::Unknown
                 } else if near[i] {
@@ -141,6 +147,7 @@ mod tests {
                     '.' => CellState::Free,
                     '?' => CellState::Unknown,
                     '#' => CellState::Occupied,
+                    'W' => CellState::Wall,
                     _ => CellState::Outside,
                 });
             }
@@ -164,6 +171,17 @@ mod tests {
             f.iter()
                 .all(|c| c.iter().all(|&i| g.cells[i] != CellState::Unknown))
         );
+    }
+
+    #[test]
+    fn wall_face_cells_are_known_and_no_frontier() {
+        // The same layout with a wall face instead of an obstacle line: the face cell (2,2) is
+        // no frontier cell, and the free cells beside it touch no unknown cell through it.
+        let g = grid(&["..??", "..W?", "....", "?..."]);
+        let f = g.frontiers();
+        assert!(f.iter().all(|c| !c.contains(&(2 * 4 + 2))), "{f:?}");
+        let line = grid(&["..??", "..#?", "....", "?..."]);
+        assert!(line.frontiers().iter().any(|c| c.contains(&(2 * 4 + 2))));
     }
 
     #[test]

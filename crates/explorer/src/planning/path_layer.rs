@@ -72,8 +72,12 @@ fn traversable_within(
     }
     // Known, not necessarily free: clearance from obstacle lines is the map's test below.
     let known = |q: Vec2| {
-        area.cell_of(q)
-            .is_some_and(|i| matches!(grid.cells[i], CellState::Free | CellState::Occupied))
+        area.cell_of(q).is_some_and(|i| {
+            matches!(
+                grid.cells[i],
+                CellState::Free | CellState::Occupied | CellState::Wall
+            )
+        })
     };
     let r = ctx.config.robot.radius_m;
     if ![

@@ -15,13 +15,18 @@
 //!   0.25 m) that some view has seen, or that the free-space certificate holds, are **free**,
 //!   unless they lie on an obstacle line of the world map (Co ≥ 0.7), which makes them
 //!   **occupied**;
+//! - cells on a wall face of the floor boundary (with a camera that reports it) are **wall**,
+//!   seen or not;
 //! - unseen cells are **unknown**; cells outside the explorable region are outside.
 //!
 //! Deviation forced by the sensor: a range sensor sees walls as occupied cells, but this
 //! camera only sees corners, and an unexplored opening is an obstacle line (Co ≥ 0.7) until a
 //! view through it violates it. The unknown space behind any line, wall or opening, therefore
 //! borders the known cells on the line, and those cells count as frontier cells too: the robot
-//! goes to look, and a line that stays an obstacle is blacklisted after the look round.
+//! goes to look, and a line that stays an obstacle is blacklisted after the look round. A wall
+//! face that the floor boundary saw is not such a line: it is a wall, known, and never a
+//! frontier ([`OccupancyGrid`]); as a range sensor's walls, it keeps the robot from visiting
+//! every wall of a building piece by piece.
 //!
 //! A frontier cell is a known cell with an unknown 4-neighbour; frontier cells connected
 //! through their 8-neighbours form a frontier. Frontiers shorter than
@@ -33,7 +38,9 @@
 //! cells (free, a disc of the robot's radius plus the safety margin clears the map and the
 //! region boundary, and covers only known cells) and Dijkstra from the robot's cell over them.
 //! Each frontier's *goal* is a reachable cell within [`GOAL_REACH_M`] of the frontier;
-//! frontiers with none are unreachable.
+//! frontiers with none are unreachable. With a camera that also reports the floor boundary,
+//! which proves floor free to a shorter range than the camera sees, such a frontier's goal is
+//! the reachable cell nearest it, if the frontier is within the floor's range from there.
 //!
 //! - `frontier` ([`FrontierCost::ExploreLite`]): explore_lite's cost
 //!   `potential_scale · d − gain_scale · size` with its defaults `potential_scale = 3.0`,
@@ -188,6 +195,30 @@ impl Strategy for FrontierStrategy {
     }
 }
 
+/// With a camera that reports the floor boundary, the goal of a frontier no reachable cell
+/// lies within [`GOAL_REACH_M`] of: the reachable cell nearest the frontier, when the frontier
+/// lies within the floor boundary's range `floor_m` of it (ties to the lower cell).
+///
+/// The camera sees to its range, but proves the floor free only to the floor boundary's range
+/// less a few σ, so the edge of the seen area (the frontier) can lie beyond every cell the
+/// robot may plan over. A depth sensor's costmap has no such gap: what it marks free is what
+/// it has ray-traced. From the nearest proven cell the robot looks at the frontier with the
+/// floor in range, proving the floor up to it.
+fn nearest_goal_in_floor_range(
+    reachable: &[usize],
+    centre: impl Fn(usize) -> Vec2,
+    near: impl Fn(Vec2) -> f64,
+    floor_m: f64,
+    blacklisted: impl Fn(Vec2) -> bool,
+) -> Option<usize> {
+    reachable
+        .iter()
+        .map(|&g| (near(centre(g)), g))
+        .filter(|&(d, g)| d <= floor_m && !blacklisted(centre(g)))
+        .min_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)))
+        .map(|(_, g)| g)
+}
+
 impl FrontierStrategy {
     fn decide_with(
         &mut self,
@@ -236,6 +267,16 @@ impl FrontierStrategy {
                 }),
                 FrontierCost::Nearest => goals.min_by_key(|&g| (cost_to(g).unwrap_or(u64::MAX), g)),
             };
+            let goal = goal.or_else(|| {
+                let floor_m = ctx.config.sensing.floor.as_ref()?.max_range_m;
+                nearest_goal_in_floor_range(
+                    reachable,
+                    |g| area.centre(g),
+                    near,
+                    floor_m,
+                    |p| self.blacklisted(p),
+                )
+            });
             let Some(goal) = goal else { continue };
             let cost = match self.cost {
                 FrontierCost::ExploreLite {

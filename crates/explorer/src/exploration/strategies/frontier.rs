@@ -132,6 +132,9 @@ pub struct RankedFrontier {
     pub goal: usize,
     /// Cost (lower is better).
     pub cost: f64,
+    /// How far the goal lies from the frontier's nearest cell, at least [`GOAL_REACH_M`],
+    /// metres: while a frontier lies this near the goal, the goal still borders it.
+    pub reach_m: f64,
 }
 
 /// The frontier strategies `frontier` and `nearest-frontier`.
@@ -141,6 +144,13 @@ pub struct FrontierStrategy {
     blacklist: Vec<Vec2>,
     look_remaining: usize,
     goal: Option<(Vec2, f64, usize)>,
+    /// The current goal's [`RankedFrontier::reach_m`].
+    #[serde(default = "goal_reach_default")]
+    goal_reach_m: f64,
+}
+
+fn goal_reach_default() -> f64 {
+    GOAL_REACH_M
 }
 
 impl FrontierStrategy {
@@ -151,6 +161,7 @@ impl FrontierStrategy {
             blacklist: Vec::new(),
             look_remaining: 0,
             goal: None,
+            goal_reach_m: GOAL_REACH_M,
         }
     }
 
@@ -285,18 +296,22 @@ impl FrontierStrategy {
                 } => potential_scale * near(robot) - gain_scale * size_m,
                 FrontierCost::Nearest => cost_to(goal).unwrap_or(u64::MAX) as f64 / COST_PER_M,
             };
+            let reach_m = near(area.centre(goal)).max(GOAL_REACH_M);
             ranked.push(RankedFrontier {
                 cells,
                 centroid,
                 goal,
                 cost,
+                reach_m,
             });
         }
         ranked.sort_by(|a, b| a.cost.total_cmp(&b.cost).then(a.goal.cmp(&b.goal)));
         let frontier_count = ranked.len();
         // Commitment: keep driving to the current goal while it still borders a frontier
         // (replanning every move otherwise lets two frontiers of similar cost take turns, and
-        // the robot oscillates between them).
+        // the robot oscillates between them). A goal borders a frontier as near as the one it
+        // was chosen for (with the floor camera, up to the floor's range).
+        let reach_m = self.goal_reach_m;
         if let Some((g, _, _)) = self.goal
             && let Some(gi) = area.cell_of(g)
             && cost_to(gi).is_some()
@@ -304,11 +319,12 @@ impl FrontierStrategy {
             && let Some(f) = ranked.iter().find(|f| {
                 f.cells
                     .iter()
-                    .any(|&c| (area.centre(c) - g).length() <= GOAL_REACH_M)
+                    .any(|&c| (area.centre(c) - g).length() <= reach_m)
             })
         {
             let committed = RankedFrontier {
                 goal: gi,
+                reach_m,
                 ..f.clone()
             };
             ranked.insert(0, committed);
@@ -358,6 +374,7 @@ impl FrontierStrategy {
                 self.goal = Some((g, best.min(remaining_m), stuck));
             } else {
                 self.goal = Some((goal_p, remaining_m, 0));
+                self.goal_reach_m = f.reach_m;
             }
             let waypoint = path.iter().enumerate().rev().find_map(|(k, &c)| {
                 let w = area.centre(c);

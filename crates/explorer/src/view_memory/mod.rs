@@ -30,7 +30,6 @@ use reassess::{Change, Redo, Redraw};
 use crate::region::Region;
 use crate::robot::RobotConfig;
 use crate::world_map::{ConstructionLine, FeatureId, WorldMap};
-use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use vantage_geometry::{Pose, Segment, distance_point_segment};
@@ -242,32 +241,19 @@ impl ViewMemory {
             self.rebuilds += 1;
         }
         for (index, view) in views.iter().enumerate().skip(recorded) {
+            let cells =
+                self.area
+                    .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion);
+            self.area.record(view.position, &cells);
             // A line is recorded from this view with its current segment: its histogram is pure
             // only if that is the segment its other views were recorded with. Lines just out
             // of range count too: at another segment they might have been in range.
-            let lines: Vec<ConstructionLine> = map
-                .obstacles_near(view.position, robot.range_m + PURITY_MARGIN_M)
-                .collect();
-            // What the view sees is found in parallel and recorded in order.
-            let (cells, seen) = rayon::join(
-                || {
-                    self.area
-                        .visible_cells(view, robot.fov_rad, robot.range_m, &self.occlusion)
-                },
-                || {
-                    lines
-                        .par_iter()
-                        .map(|l| self.line_view(l, view, robot))
-                        .collect::<Vec<_>>()
-                },
-            );
-            self.area.record(view.position, &cells);
-            for (l, seen) in lines.iter().zip(seen) {
+            for l in map.obstacles_near(view.position, robot.range_m + PURITY_MARGIN_M) {
                 if self.pure.get(&(l.a, l.b)) != Some(&l.segment) {
                     self.pure.remove(&(l.a, l.b));
                 }
-                if let Some((side, seen)) = seen {
-                    self.record_bins(l, side, &seen, index);
+                if let Some((side, seen)) = self.line_view(&l, view, robot) {
+                    self.record_bins(&l, side, &seen, index);
                 }
             }
             self.derived.views.push(view.position);

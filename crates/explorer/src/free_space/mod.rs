@@ -371,9 +371,10 @@ impl FreeSpace {
     }
 
     /// True when a disc of `radius_m` driven from `from` to `to` stays in certified free space
-    /// (checked on samples no further apart than a cell). Samples within [`START_SLACK`] × the
-    /// radius of `from` are not checked: the robot stands there, and its bumper ring reaches a
-    /// little beyond the disc the certificate records.
+    /// (checked on samples no further apart than a cell): the band the disc sweeps and the
+    /// half disc ahead of it where it stops. Samples within [`START_SLACK`] × the radius of
+    /// `from` are not checked: the robot stands there, and its bumper ring reaches a little
+    /// beyond the disc the certificate records.
     pub fn path_is_free(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
         // A convex wall corner can poke into a cell whose four lattice points are certified:
         // the certificate is exact only up to a cell's diagonal, so the disc is widened by it.
@@ -395,12 +396,35 @@ impl FreeSpace {
                     return false;
                 }
             }
-            // The front cap.
-            if i == n_along && !self.is_free(c + dir * radius_m) {
-                return false;
-            }
         }
-        true
+        // The front cap: a wall corner beside the path's end, ahead of the band, meets the
+        // disc there although every sample of the band clears it.
+        self.half_disc_is_free(to, dir, radius_m, |q| {
+            (q - from).length() > body_m * START_SLACK
+        })
+    }
+
+    /// True when the samples of the half disc of `radius_m` at `centre` on the side `dir`
+    /// points to that `check` selects lie in certified free space: rings no further apart
+    /// than the band's samples, each sampled no further apart along its arc.
+    fn half_disc_is_free(
+        &self,
+        centre: Vec2,
+        dir: Vec2,
+        radius_m: f64,
+        check: impl Fn(Vec2) -> bool,
+    ) -> bool {
+        let step = self.grid.cell_m * 0.7;
+        let rings = (radius_m / step).ceil().max(1.0) as usize;
+        (1..=rings).all(|k| {
+            let rho = radius_m * k as f64 / rings as f64;
+            let n = (std::f64::consts::PI * rho / step).ceil().max(2.0) as usize;
+            (0..=n).all(|j| {
+                let a = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * j as f64 / n as f64;
+                let q = centre + dir.rotate(Vec2::from_angle(a)) * rho;
+                !check(q) || self.is_free(q)
+            })
+        })
     }
 
     /// True when a disc of `radius_m` at `p` lies in certified free space (widened by a
@@ -698,6 +722,21 @@ mod tests {
         // reach that far into a cell: a disc of 0.33 m is not trusted.
         assert!(f.is_free(Vec2::new(0.0, 0.33)));
         assert!(!f.path_is_free(Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0), 0.33));
+    }
+
+    #[test]
+    fn a_path_ends_clear_of_uncertified_floor_beside_its_end() {
+        let mut f = FreeSpace::new(&region(), 0.05, 0.0);
+        // Certified: a corridor ending at x = -0.3 (0.45 m round its axis), and a thin strip
+        // along the axis beyond it, so the point straight ahead of a path's end is free.
+        f.add_disc_path(Vec2::new(-3.0, 0.0), Vec2::new(-0.3, 0.0), 0.45);
+        f.add_disc_path(Vec2::new(-0.3, 0.0), Vec2::new(1.0, 0.0), 0.1);
+        let from = Vec2::new(-1.0, 0.0);
+        assert!(f.path_is_free(from, Vec2::new(-0.5, 0.0), 0.25));
+        // Stopping at x = -0.1, the disc's front reaches uncertified floor 45° off the axis.
+        assert!(f.is_free(Vec2::new(-0.1 + 0.32, 0.0)));
+        assert!(!f.is_free(Vec2::new(0.13, 0.23)));
+        assert!(!f.path_is_free(from, Vec2::new(-0.1, 0.0), 0.25));
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! [`ExplorerConfig::for_data_sheet`]: the explorer, not the harness that runs it, decides how a
 //! noisy or a vision robot must behave.
 
-use super::FREE_CELL_M;
+use super::free_cell_m;
 use super::safety::{PathRule, SafetyConfig};
 use crate::localisation::OdometryModel;
 use crate::observation::GroundPlane;
@@ -187,7 +187,7 @@ impl ExplorerConfig {
     ///
     /// An explicit choice made after this call (a `--path-rule`, say) overrides it.
     pub fn apply_data_sheet(&mut self, sheet: &DataSheet) {
-        let cell_diagonal_m = FREE_CELL_M * std::f64::consts::SQRT_2;
+        let cell_diagonal_m = free_cell_m(&self.sensing) * std::f64::consts::SQRT_2;
         if sheet.sensor == SensorKind::Vision {
             self.sensing.scan_views = VISION_SCAN_VIEWS;
             self.sensing.scan_step_rad = std::f64::consts::TAU / VISION_SCAN_VIEWS as f64;

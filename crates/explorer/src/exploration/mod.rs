@@ -41,6 +41,24 @@ pub const BODY_FRACTION: f64 = 0.5;
 /// Cell of the free-space certificate, metres.
 pub const FREE_CELL_M: f64 = 0.05;
 
+/// Cell of the free-space certificate with the floor boundary, metres. The certificate keeps
+/// a cell's diagonal from a wall's face, and a certified path a cell's diagonal more, so
+/// with 0.05 m cells a robot of 0.25 m radius needs a door of about 0.85 m; with 0.025 m
+/// about 0.7 m. The floor lemma certifies cells right up to the faces, where the corner
+/// lemmas' margins from sight lines dwarf the cell; their finer grid would cost without
+/// gain.
+pub const FLOOR_FREE_CELL_M: f64 = 0.025;
+
+/// The free-space cell for `sensing`: [`FLOOR_FREE_CELL_M`] with the floor boundary, else
+/// [`FREE_CELL_M`].
+pub fn free_cell_m(sensing: &SensingConfig) -> f64 {
+    if sensing.floor.is_some() {
+        FLOOR_FREE_CELL_M
+    } else {
+        FREE_CELL_M
+    }
+}
+
 /// Why an exploration ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
@@ -98,7 +116,8 @@ pub struct Explorer {
 impl Explorer {
     /// An explorer that believes it starts at `start` (the origin of its map frame) in `region`.
     pub fn new(config: ExplorerConfig, region: Region, start: Pose) -> Self {
-        let mut free = FreeSpace::new(&region, FREE_CELL_M, 0.0)
+        let cell_m = free_cell_m(&config.sensing);
+        let mut free = FreeSpace::new(&region, cell_m, 0.0)
             .with_corner_side_margin(config.safety.free_corner_side_margin_m)
             .with_corner_side_margin_per_m(config.safety.free_corner_side_margin_per_m)
             .with_depth_shrink(config.safety.free_depth_shrink_fraction);
@@ -107,7 +126,7 @@ impl Explorer {
             // and certifies the floor up to a cell's diagonal from walls: the fans keep that
             // margin from their corner-to-corner sides too, so that no cell a wall crosses
             // is certified from both of its sides.
-            let diagonal_m = FREE_CELL_M * std::f64::consts::SQRT_2;
+            let diagonal_m = cell_m * std::f64::consts::SQRT_2;
             free = free
                 .without_sight_band()
                 .with_corner_side_margin(config.safety.free_corner_side_margin_m.max(diagonal_m));

@@ -113,6 +113,8 @@ fn traversable_within(
 const SETTLE_STEPS: usize = 3;
 /// How much clearer than needed a push leaves the disc, metres.
 const SETTLE_SLACK_M: f64 = 0.005;
+/// Share of a cell a settled point keeps from the cell's edges.
+const SETTLE_INSET: f64 = 0.02;
 
 /// A point of the cell centred at `centre` where a disc of `radius_m` is [`traversable`],
 /// found by pushing the disc from the centre away from every obstacle line, feature pair,
@@ -129,7 +131,9 @@ fn settle(
     radius_m: f64,
     over: PlanOver,
 ) -> Option<Vec2> {
-    let half = 0.5 * area.cell_m();
+    // Strictly inside the cell: a point on its edge belongs to the neighbour, and a robot
+    // standing there would plan from the neighbour's cell.
+    let half = (0.5 - SETTLE_INSET) * area.cell_m();
     let (lo, hi) = (centre - Vec2::splat(half), centre + Vec2::splat(half));
     let mut q = centre;
     for _ in 0..SETTLE_STEPS {
@@ -232,17 +236,22 @@ impl PathLayer {
             let d = point[a] - point[b];
             (d.length() * COST_PER_M).round() as u64
         };
-        // Drives between cell centres are covered by the discs at them (see
-        // `traversable_within`); a drive to or from a settled point is checked itself.
+        // A drive between two cell centres d apart is judged by the discs at its ends, which
+        // cover its capsule of radius √(R² − d²/4); a drive to or from a settled point is
+        // checked for that clearance itself (and on proven floor, when it must be).
         let certified =
             over == PlanOver::ProvenFloor && ctx.config.safety.path_rule == PathRule::Certified;
         let drive_is_safe = |a: usize, b: usize| {
-            !(settled[a] || settled[b])
-                || (ctx.map.path_is_safe(point[a], point[b], radius)
-                    && (!certified
-                        || ctx
-                            .free
-                            .path_is_free(point[a], point[b], ctx.config.robot.radius_m)))
+            if !(settled[a] || settled[b]) {
+                return true;
+            }
+            let d = area.centre(a) - area.centre(b);
+            let covered = (radius * radius - d.length_squared() / 4.0).max(0.0).sqrt();
+            ctx.map.path_is_safe(point[a], point[b], covered)
+                && (!certified
+                    || ctx
+                        .free
+                        .path_is_free(point[a], point[b], ctx.config.robot.radius_m))
         };
         let nx = occupancy.grid.nx;
         let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {

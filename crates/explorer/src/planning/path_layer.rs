@@ -106,7 +106,7 @@ fn traversable_within(
     {
         return false;
     }
-    ctx.map.path_is_safe(p, p + Vec2::X * 1e-6, radius_m)
+    ctx.map.disc_is_clear(p, radius_m)
 }
 
 /// Pushes of a disc away from what it is too near before [`settle`] gives up.

@@ -39,6 +39,14 @@ impl WorldMap {
             && self.floor.path_is_clear(from, to, radius_m)
     }
 
+    /// True when a disc of `radius_m` standing at `p` is clear of every obstacle line, never
+    /// crossed feature pair and wall face (2σ more from a face): [`Self::path_is_safe`] of a
+    /// drive that does not move. A drive of nearly zero length is no test: a disc already too
+    /// near something passes whenever the drive points away from it.
+    pub fn disc_is_clear(&self, p: Vec2, radius_m: f64) -> bool {
+        self.clearance_violations(p, radius_m).is_empty()
+    }
+
     /// What keeps a disc of `radius_m` at `p` from being safe ([`Self::path_is_safe`] of a
     /// standing disc): per obstacle line, never-crossed feature pair and wall face nearer than
     /// the clearance it needs, its point nearest `p` and that clearance (the radius; for a

@@ -23,8 +23,8 @@ pub use grid::Grid;
 pub use polygon::{bounding_box, polygon_contains, polygon_is_simple, signed_area};
 pub use pose::Pose;
 pub use segment::{
-    Segment, SegmentHit, closest_point_on_segment, distance_point_segment, ray_segment_hit,
-    segments_intersect_properly, segments_intersection,
+    Segment, SegmentHit, distance_point_segment, ray_segment_hit, segments_intersect_properly,
+    segments_intersection,
 };
 pub use sweep::{disc_sweep_time_of_impact, segment_capsule_clearance};
 

@@ -128,18 +128,13 @@ pub fn ray_segment_hit(origin: Vec2, direction: Vec2, seg: &Segment) -> Option<f
 
 /// Shortest distance from a point to a segment, metres.
 pub fn distance_point_segment(p: Vec2, seg: &Segment) -> f64 {
-    (p - closest_point_on_segment(p, seg)).length()
-}
-
-/// The point of `seg` nearest `p`.
-pub fn closest_point_on_segment(p: Vec2, seg: &Segment) -> Vec2 {
     let d = seg.delta();
     let len2 = d.length_squared();
     if len2 == 0.0 {
-        return seg.a;
+        return (p - seg.a).length();
     }
     let t = ((p - seg.a).dot(d) / len2).clamp(0.0, 1.0);
-    seg.point_at(t)
+    (p - seg.point_at(t)).length()
 }
 
 #[cfg(test)]

@@ -150,6 +150,13 @@ pub const VISION_SCAN_VIEWS: usize = 32;
 /// [`FreeSpace::with_depth_shrink`]: crate::free_space::FreeSpace::with_depth_shrink
 pub const VISION_DEPTH_SHRINK: f64 = 0.1;
 
+/// Bearings of the vision sensor's corners closer than this are one bearing to the free-space
+/// certificate, radians (1°, about five pixels of the 320-pixel image): a far corner seen just
+/// past the end of a near wall can swap order with that end under a pixel of error, and the
+/// fan triangle to it then spans the wall's face (`basic:2`, move 220: the end at 111.0°
+/// reported at 111.4°, past a far corner at 111.2°).
+pub const VISION_BEARING_TIE_RAD: f64 = 1.0 * std::f64::consts::PI / 180.0;
+
 impl ExplorerConfig {
     /// The default settings made to fit `sheet` (see [`Self::apply_data_sheet`]).
     pub fn for_data_sheet(sheet: &DataSheet) -> Self {
@@ -194,6 +201,7 @@ impl ExplorerConfig {
             self.safety.path_rule = PathRule::Certified;
             self.safety.free_corner_side_margin_m = cell_diagonal_m;
             self.safety.free_depth_shrink_fraction = VISION_DEPTH_SHRINK;
+            self.safety.free_bearing_tie_rad = VISION_BEARING_TIE_RAD;
         }
         if self.sensing.floor.is_some() {
             // With the floor boundary every path can be checked against floor the camera has

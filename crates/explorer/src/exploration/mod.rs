@@ -120,7 +120,8 @@ impl Explorer {
         let mut free = FreeSpace::new(&region, cell_m, 0.0)
             .with_corner_side_margin(config.safety.free_corner_side_margin_m)
             .with_corner_side_margin_per_m(config.safety.free_corner_side_margin_per_m)
-            .with_depth_shrink(config.safety.free_depth_shrink_fraction);
+            .with_depth_shrink(config.safety.free_depth_shrink_fraction)
+            .with_bearing_ties(config.safety.free_bearing_tie_rad);
         if config.sensing.floor.is_some() {
             // The floor lemma closes the slivers the sight band closes for the corner sensor,
             // and certifies the floor up to a cell's diagonal from walls: the fans keep that

@@ -45,6 +45,12 @@ pub struct SafetyConfig {
     ///
     /// [`FreeSpace::with_depth_shrink`]: crate::free_space::FreeSpace::with_depth_shrink
     pub free_depth_shrink_fraction: f64,
+    /// Corners whose bearings from one camera differ by less than this, radians, are one
+    /// bearing to the free-space certificate, which keeps only the nearest of them
+    /// ([`FreeSpace::with_bearing_ties`]). Default 0 (the corner sensor's bearings).
+    ///
+    /// [`FreeSpace::with_bearing_ties`]: crate::free_space::FreeSpace::with_bearing_ties
+    pub free_bearing_tie_rad: f64,
 }
 
 impl Default for SafetyConfig {
@@ -56,6 +62,7 @@ impl Default for SafetyConfig {
             free_corner_side_margin_m: 0.0,
             free_corner_side_margin_per_m: 0.0,
             free_depth_shrink_fraction: 0.0,
+            free_bearing_tie_rad: 0.0,
         }
     }
 }

@@ -104,6 +104,10 @@ pub struct FreeSpace {
     /// certifies anything (see [`FreeSpace::with_depth_shrink`]). Default 0.
     #[serde(default)]
     depth_shrink_fraction: f64,
+    /// Bearings closer than this are one bearing to the fans (see
+    /// [`FreeSpace::with_bearing_ties`]). Default 0.
+    #[serde(default)]
+    bearing_tie_rad: f64,
     /// The views of the current in-place turn (see the panorama lemma).
     #[serde(default)]
     station: Station,
@@ -129,6 +133,7 @@ impl FreeSpace {
             corner_side_margin_m: 0.0,
             corner_side_margin_per_m: 0.0,
             depth_shrink_fraction: 0.0,
+            bearing_tie_rad: 0.0,
             station: Station::default(),
             sight_band: true,
         }
@@ -189,6 +194,20 @@ impl FreeSpace {
         self
     }
 
+    /// Treats corners of one view whose bearings differ by less than `tie_rad` as one
+    /// bearing: only the nearest of them enters the view's fan.
+    ///
+    /// Why: the fan lemma takes corners adjacent in bearing as adjacent in the view. A far
+    /// corner seen just past the end of a near wall can swap order with that end under a
+    /// bearing error, and the fan triangle from the wall's other end to the far corner then
+    /// spans the wall's face. Leaving out a corner that another lies nearer than, at nearly
+    /// its bearing, keeps the lemma sound: the corner left out lies outside the triangles of
+    /// the rest, so no reported corner falls inside any of them.
+    pub fn with_bearing_ties(mut self, tie_rad: f64) -> Self {
+        self.bearing_tie_rad = non_negative(tie_rad);
+        self
+    }
+
     /// The per-metre margin: the sensor's bearing and the views' heading doubt.
     pub(super) fn per_m(&self, doubt: Doubt) -> f64 {
         self.corner_side_margin_per_m + doubt.per_m
@@ -243,6 +262,17 @@ impl FreeSpace {
             .map(|c| ((*c - camera).y.atan2((*c - camera).x), *c))
             .collect();
         by_bearing.sort_by(|a, b| a.0.total_cmp(&b.0));
+        if self.bearing_tie_rad > 0.0 {
+            let tie = self.bearing_tie_rad;
+            let all = by_bearing.clone();
+            by_bearing.retain(|&(b, c)| {
+                let range = (c - camera).length();
+                !all.iter().any(|&(b2, c2)| {
+                    vantage_geometry::wrap_angle(b2 - b).abs() < tie
+                        && (c2 - camera).length() < range
+                })
+            });
+        }
         // Bearings are within one field of view (< 2π); adjacent pairs in sorted order are
         // adjacent in the view unless the view straddles ±π, where the wrap pair is adjacent.
         let n = by_bearing.len();
@@ -737,6 +767,26 @@ mod tests {
         assert!(f.is_free(Vec2::new(-0.1 + 0.32, 0.0)));
         assert!(!f.is_free(Vec2::new(0.13, 0.23)));
         assert!(!f.path_is_free(from, Vec2::new(-0.1, 0.0), 0.25));
+    }
+
+    #[test]
+    fn bearing_ties_keep_a_fan_off_a_wall_whose_end_swapped_order_with_a_far_corner() {
+        // A wall x = 2 from A to B; a far corner F seen 0.3° past B's bearing; B reported
+        // 0.5° off, past F. By bearing the fan runs A, F, B': the triangle (camera, A, F)
+        // spans the wall's face.
+        let at = |range: f64, deg: f64| Vec2::from_angle(deg.to_radians()) * range;
+        let (a, b) = (Vec2::new(2.0, -1.0), Vec2::new(2.0, 1.0));
+        let b_deg = b.y.atan2(b.x).to_degrees();
+        let f = at(6.0, b_deg + 0.3);
+        let b_seen = at(b.length(), b_deg + 0.5);
+        let behind = Vec2::new(2.3, 0.0);
+        let mut plain = FreeSpace::new(&region(), 0.05, 0.0);
+        plain.add_view(Vec2::ZERO, &[a, f, b_seen]);
+        assert!(plain.is_free(behind), "the flaw this guards against");
+        let mut tied = FreeSpace::new(&region(), 0.05, 0.0).with_bearing_ties(1f64.to_radians());
+        tied.add_view(Vec2::ZERO, &[a, f, b_seen]);
+        assert!(!tied.is_free(behind));
+        assert!(tied.is_free(Vec2::new(1.5, 0.0)));
     }
 
     #[test]

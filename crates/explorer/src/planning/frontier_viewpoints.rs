@@ -76,9 +76,9 @@ impl Scoring<'_> {
         visited: &Visited,
     ) -> Option<Viewpoint> {
         goals.sort_by(|&a, &b| {
-            (self.layer.point(a) - centroid)
+            (self.layer.centre(a) - centroid)
                 .length()
-                .total_cmp(&(self.layer.point(b) - centroid).length())
+                .total_cmp(&(self.layer.centre(b) - centroid).length())
                 .then(a.cmp(&b))
         });
         goals.dedup();
@@ -93,7 +93,7 @@ impl Scoring<'_> {
             .iter()
             .flat_map(|&goal| {
                 (0..8)
-                    .filter(move |&k| !visited.excludes(self.layer.point(goal), heading_of(k)))
+                    .filter(move |&k| !visited.excludes(self.layer.centre(goal), heading_of(k)))
                     .map(move |k| self.in_view(goal, heading_of(k)))
             })
             .fold(None, |best: Option<InView>, v| match best {

@@ -4,12 +4,7 @@
 //!
 //! A cell is *traversable* when it is free and a disc of the robot's radius plus the safety
 //! margin at its centre clears the region boundary and the map (obstacle lines, feature pairs,
-//! wall faces), and covers only known cells (seen or proven free). Where the disc does not
-//! clear at the centre, it is pushed away from what it is too near, inside the cell, and the
-//! cell is traversable at the point where it clears: the robot stands there, paths run
-//! through it, and a drive to or from it is checked on its own. A door a few centimetres
-//! wider than the robot's clearance has its free band between the centres of the 0.25 m
-//! grid.
+//! wall faces), and covers only known cells (seen or proven free).
 //!
 //! Under [`PathRule::Certified`] a strategy chooses what the layer plans over ([`PlanOver`]):
 //! - [`PlanOver::ProvenFloor`]: the disc must also lie on floor proven free, so every path
@@ -106,61 +101,7 @@ fn traversable_within(
     {
         return false;
     }
-    ctx.map.disc_is_clear(p, radius_m)
-}
-
-/// Pushes of a disc away from what it is too near before [`settle`] gives up.
-const SETTLE_STEPS: usize = 3;
-/// How much clearer than needed a push leaves the disc, metres.
-const SETTLE_SLACK_M: f64 = 0.005;
-/// Share of a cell a settled point keeps from the cell's edges.
-const SETTLE_INSET: f64 = 0.02;
-
-/// A point of the cell centred at `centre` where a disc of `radius_m` is [`traversable`],
-/// found by pushing the disc from the centre away from every obstacle line, feature pair,
-/// wall face and boundary edge it is too near, by what it lacks, staying in the cell; `None`
-/// when the pushes find none (or nothing near is what fails). A door only a little wider
-/// than the robot has its free band between cell centres of the 0.25 m grid: without this
-/// no cell of it is traversable.
-fn settle(
-    ctx: &StrategyContext<'_>,
-    area: &AreaHistogram,
-    grid: &OccupancyGrid,
-    edges: &[Segment],
-    centre: Vec2,
-    radius_m: f64,
-    over: PlanOver,
-) -> Option<Vec2> {
-    // Strictly inside the cell: a point on its edge belongs to the neighbour, and a robot
-    // standing there would plan from the neighbour's cell.
-    let half = (0.5 - SETTLE_INSET) * area.cell_m();
-    let (lo, hi) = (centre - Vec2::splat(half), centre + Vec2::splat(half));
-    let mut q = centre;
-    for _ in 0..SETTLE_STEPS {
-        let mut near = ctx.map.clearance_violations(q, radius_m);
-        near.extend(
-            edges
-                .iter()
-                .map(|e| vantage_geometry::closest_point_on_segment(q, e))
-                .filter(|n| (*n - q).length() < radius_m)
-                .map(|n| (n, radius_m)),
-        );
-        if near.is_empty() {
-            break;
-        }
-        let push: Vec2 = near
-            .iter()
-            .filter_map(|&(n, need)| {
-                let d = (q - n).length();
-                (d > 1e-9).then(|| (q - n) / d * (need - d + SETTLE_SLACK_M))
-            })
-            .sum();
-        if push.length() < 1e-9 {
-            return None;
-        }
-        q = (q + push).clamp(lo, hi);
-    }
-    (q != centre && traversable(ctx, area, grid, q, radius_m, over)).then_some(q)
+    ctx.map.path_is_safe(p, p + Vec2::X * 1e-6, radius_m)
 }
 
 /// The edges of the region's polygon, as [`crate::region::Region::boundary_distance`] measures
@@ -177,8 +118,6 @@ fn region_edges(ctx: &StrategyContext<'_>) -> Vec<Segment> {
 #[derive(Debug, Clone)]
 pub struct PathLayer {
     grid: Grid,
-    /// Per cell, where the robot stands in it ([`PathLayer::point`]).
-    point: Vec<Vec2>,
     traversable: Vec<bool>,
     start: usize,
     /// Per reached cell (the start excluded): its parent on the shortest path and the cost.
@@ -206,52 +145,18 @@ impl PathLayer {
         // The cells whose disc reaches the region's boundary, from each boundary edge's
         // neighbourhood: the test of every cell against every edge would cost the map's
         // cells times its boundary's edges.
-        let edges = region_edges(ctx);
-        let near_boundary = cells_near(&occupancy.grid, &edges, radius);
-        // Per cell, where the robot stands in it: its centre, or a point of the cell a disc
-        // clears when its centre does not (a door a little wider than the robot).
-        let mut point: Vec<Vec2> = (0..occupancy.cells.len()).map(|i| area.centre(i)).collect();
-        let mut settled = vec![false; point.len()];
+        let near_boundary = cells_near(&occupancy.grid, &region_edges(ctx), radius);
         let trav: Vec<bool> = (0..occupancy.cells.len())
             .map(|i| {
-                if occupancy.cells[i] != CellState::Free {
-                    return false;
-                }
-                let c = area.centre(i);
-                if !near_boundary[i] && traversable_within(ctx, area, occupancy, c, radius, over) {
-                    return true;
-                }
-                match settle(ctx, area, occupancy, &edges, c, radius, over) {
-                    Some(q) => {
-                        point[i] = q;
-                        settled[i] = true;
-                        true
-                    }
-                    None => false,
-                }
+                occupancy.cells[i] == CellState::Free
+                    && !near_boundary[i]
+                    && traversable_within(ctx, area, occupancy, area.centre(i), radius, over)
             })
             .collect();
         let start = area.cell_of(robot)?;
         let step = |a: usize, b: usize| {
-            let d = point[a] - point[b];
-            (d.length() * COST_PER_M).round() as u64
-        };
-        // A drive between two cell centres d apart is judged by the discs at its ends, which
-        // cover its capsule of radius √(R² − d²/4); a drive to or from a settled point is
-        // checked for that clearance itself (and on proven floor, when it must be).
-        let certified =
-            over == PlanOver::ProvenFloor && ctx.config.safety.path_rule == PathRule::Certified;
-        let drive_is_safe = |a: usize, b: usize| {
-            if !(settled[a] || settled[b]) {
-                return true;
-            }
             let d = area.centre(a) - area.centre(b);
-            let covered = (radius * radius - d.length_squared() / 4.0).max(0.0).sqrt();
-            ctx.map.path_is_safe(point[a], point[b], covered)
-                && (!certified
-                    || ctx
-                        .free
-                        .path_is_free(point[a], point[b], ctx.config.robot.radius_m))
+            (d.length() * COST_PER_M).round() as u64
         };
         let nx = occupancy.grid.nx;
         let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
@@ -262,7 +167,6 @@ impl PathLayer {
                         && (j % nx == i % nx
                             || j / nx == i / nx
                             || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
-                        && drive_is_safe(i, j)
                 })
                 .map(|j| (j, step(i, j)))
                 .collect::<Vec<_>>()
@@ -278,7 +182,6 @@ impl PathLayer {
         cost[start] = 0;
         Some(Self {
             grid: occupancy.grid,
-            point,
             traversable: trav,
             start,
             reached,
@@ -292,13 +195,9 @@ impl PathLayer {
         self.start
     }
 
-    /// Where the robot stands in cell `i`: its centre, or, in a cell whose centre a disc of
-    /// the robot does not clear, the point of the cell it does (see [`settle`]).
-    pub fn point(&self, i: usize) -> Vec2 {
-        self.point
-            .get(i)
-            .copied()
-            .unwrap_or_else(|| self.grid.centre(i))
+    /// The centre of cell `i`, metres.
+    pub fn centre(&self, i: usize) -> Vec2 {
+        self.grid.centre(i)
     }
 
     /// True when cell `i` is traversable (reachable or not).
@@ -335,7 +234,7 @@ impl PathLayer {
                 if self.cost_units(i).is_none() {
                     continue;
                 }
-                let d = (self.point(i) - p).length();
+                let d = (self.centre(i) - p).length();
                 // Cells come in ascending index order: on a tie the first, lower index stays.
                 if d <= within_m && best.is_none_or(|(bd, _)| d < bd) {
                     best = Some((d, i));
@@ -383,7 +282,7 @@ impl PathLayer {
         let mut next = 0;
         while next < cells.len() {
             let safe = (next..cells.len()).rev().find(|&k| {
-                let w = self.point(cells[k]);
+                let w = self.centre(cells[k]);
                 let d = (w - at).length();
                 d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, at, w)
             });
@@ -392,7 +291,7 @@ impl PathLayer {
                 None if legs.is_empty() => return None,
                 None => next,
             };
-            at = self.point(cells[k]);
+            at = self.centre(cells[k]);
             legs.push(at);
             next = k + 1;
         }

@@ -240,7 +240,7 @@ impl Scoring<'_> {
         let robot_cfg = &self.ctx.config.robot;
         let area = self.memory.area();
         let pose = Pose {
-            position: self.layer.point(cell),
+            position: self.layer.centre(cell),
             heading_rad,
         };
         let camera = robot_cfg.camera_pose(&pose);
@@ -298,7 +298,7 @@ impl Scoring<'_> {
             new_m2,
             proves_m2,
         } = view;
-        let position = self.layer.point(cell);
+        let position = self.layer.centre(cell);
         let cell_m2 = area.cell_m().powi(2);
         let (io, oi_rel, untested) = match (target, line) {
             (Target::Side(key), Some(line)) => {
@@ -408,12 +408,12 @@ impl Scoring<'_> {
                     let d = (standoff * share).max(s.standoff_min_m);
                     let dir = Vec2::from_angle(turn_deg.to_radians()).rotate(normal);
                     let cell = self.layer.nearest_reachable(foot + dir * d, s.snap_m)?;
-                    (Side::of(line, self.layer.point(cell)) == side).then_some(cell)
+                    (Side::of(line, self.layer.centre(cell)) == side).then_some(cell)
                 });
                 let Some(cell) = cell else {
                     continue;
                 };
-                let w = foot - self.layer.point(cell);
+                let w = foot - self.layer.centre(cell);
                 if let Some(v) = self.score(Target::Side(key), cell, w.y.atan2(w.x), Some(line)) {
                     out.push(v);
                 }

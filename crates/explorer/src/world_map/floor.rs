@@ -148,27 +148,6 @@ impl FloorLayer {
         true
     }
 
-    /// The faces nearer `p` than a disc of `radius_m` keeps from them (2σ more than its
-    /// radius): each face's point nearest `p` and that clearance.
-    pub(super) fn faces_near(
-        &self,
-        p: Vec2,
-        radius_m: f64,
-    ) -> impl Iterator<Item = (Vec2, f64)> + '_ {
-        let at = Segment::new(p, p);
-        self.index()
-            .faces
-            .near(&at, radius_m + 2.0 * self.max_sigma_m)
-            .into_iter()
-            .map(move |i| {
-                let f = &self.faces[i as usize];
-                (
-                    vantage_geometry::closest_point_on_segment(p, &f.segment),
-                    radius_m + 2.0 * f.sigma_m,
-                )
-            })
-    }
-
     /// True when a disc of `radius_m` moving from `from` to `to` keeps `radius_m` plus 2σ from
     /// every face, or moves away from a face it is already that close to (the rule of
     /// [`super::pairs::PairWalls::path_is_clear`], so a face seen within the band around the

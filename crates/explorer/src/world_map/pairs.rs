@@ -200,17 +200,6 @@ impl PairWalls {
             })
     }
 
-    /// The uncrossed pairs whose segment comes within `radius_m` of `p`.
-    pub fn near(&self, p: Vec2, radius_m: f64) -> impl Iterator<Item = Segment> + '_ {
-        let at = Segment::new(p, p);
-        self.index()
-            .boxes
-            .near(&at, radius_m)
-            .into_iter()
-            .map(|k| self.open[&k])
-            .filter(move |s| distance_point_segment(p, s) < radius_m)
-    }
-
     /// Number of pairs still uncrossed.
     pub fn len(&self) -> usize {
         self.open.len()

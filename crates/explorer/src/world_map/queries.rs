@@ -4,8 +4,7 @@
 
 use super::{ConstructionLine, FeatureId, WorldMap, edge_key};
 use vantage_geometry::{
-    Segment, Vec2, closest_point_on_segment, distance_point_segment, segment_capsule_clearance,
-    segments_intersect_properly,
+    Segment, Vec2, distance_point_segment, segment_capsule_clearance, segments_intersect_properly,
 };
 
 impl WorldMap {
@@ -37,34 +36,6 @@ impl WorldMap {
         self.path_is_feasible(from, to, radius_m)
             && self.pairs.path_is_clear(from, to, radius_m)
             && self.floor.path_is_clear(from, to, radius_m)
-    }
-
-    /// True when a disc of `radius_m` standing at `p` is clear of every obstacle line, never
-    /// crossed feature pair and wall face (2σ more from a face): [`Self::path_is_safe`] of a
-    /// drive that does not move. A drive of nearly zero length is no test: a disc already too
-    /// near something passes whenever the drive points away from it.
-    pub fn disc_is_clear(&self, p: Vec2, radius_m: f64) -> bool {
-        self.clearance_violations(p, radius_m).is_empty()
-    }
-
-    /// What keeps a disc of `radius_m` at `p` from being safe ([`Self::path_is_safe`] of a
-    /// standing disc): per obstacle line, never-crossed feature pair and wall face nearer than
-    /// the clearance it needs, its point nearest `p` and that clearance (the radius; for a
-    /// face 2σ more). Empty when the disc is safe there.
-    pub fn clearance_violations(&self, p: Vec2, radius_m: f64) -> Vec<(Vec2, f64)> {
-        let at = Segment::new(p, p);
-        let mut out: Vec<(Vec2, f64)> = self
-            .obstacles_around(at, radius_m)
-            .map(|l| (closest_point_on_segment(p, &l.segment), radius_m))
-            .chain(
-                self.pairs
-                    .near(p, radius_m)
-                    .map(|s| (closest_point_on_segment(p, &s), radius_m)),
-            )
-            .chain(self.floor.faces_near(p, radius_m))
-            .collect();
-        out.retain(|&(q, r)| (q - p).length() < r);
-        out
     }
 
     /// The wall faces seen on the floor boundary (see [`super::floor`]).

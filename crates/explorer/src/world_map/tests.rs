@@ -294,12 +294,6 @@ fn floor_seen_through_an_opening_disproves_it_and_a_wall_face_blocks_paths() {
     );
     assert!(!walled.path_is_safe(Vec2::new(0.0, -1.5), Vec2::new(0.0, 0.0), 0.25));
     assert!(walled.path_is_safe(Vec2::new(0.0, -1.5), Vec2::new(0.0, -1.0), 0.25));
-    // A disc standing 0.15 m from the face is not clear, though a drive along the face,
-    // neither nearer nor farther, is safe by the moving-away rule.
-    let near = Vec2::new(0.0, -0.65);
-    assert!(walled.path_is_safe(near, near + Vec2::X * 1e-6, 0.25));
-    assert!(!walled.disc_is_clear(near, 0.25));
-    assert!(walled.disc_is_clear(Vec2::new(0.0, -1.0), 0.25));
 }
 
 /// Re-deciding only where a view changed the map gives the map a full pass over every

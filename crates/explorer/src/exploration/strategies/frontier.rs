@@ -266,14 +266,14 @@ impl FrontierStrategy {
                     .fold(f64::INFINITY, f64::min)
             };
             let goals = reachable.iter().copied().filter(|&g| {
-                let p = layer.point(g);
+                let p = area.centre(g);
                 near(p) <= GOAL_REACH_M && !self.blacklisted(p)
             });
             let goal = match self.cost {
                 FrontierCost::ExploreLite { .. } => goals.min_by(|&a, &b| {
-                    (layer.point(a) - centroid)
+                    (area.centre(a) - centroid)
                         .length()
-                        .total_cmp(&(layer.point(b) - centroid).length())
+                        .total_cmp(&(area.centre(b) - centroid).length())
                         .then(a.cmp(&b))
                 }),
                 FrontierCost::Nearest => goals.min_by_key(|&g| (cost_to(g).unwrap_or(u64::MAX), g)),
@@ -282,7 +282,7 @@ impl FrontierStrategy {
                 let floor_m = ctx.config.sensing.floor.as_ref()?.max_range_m;
                 nearest_goal_in_floor_range(
                     reachable,
-                    |g| layer.point(g),
+                    |g| area.centre(g),
                     near,
                     floor_m,
                     |p| self.blacklisted(p),
@@ -296,7 +296,7 @@ impl FrontierStrategy {
                 } => potential_scale * near(robot) - gain_scale * size_m,
                 FrontierCost::Nearest => cost_to(goal).unwrap_or(u64::MAX) as f64 / COST_PER_M,
             };
-            let reach_m = near(layer.point(goal)).max(GOAL_REACH_M);
+            let reach_m = near(area.centre(goal)).max(GOAL_REACH_M);
             ranked.push(RankedFrontier {
                 cells,
                 centroid,
@@ -335,7 +335,7 @@ impl FrontierStrategy {
             ranked
                 .iter()
                 .map(|f| {
-                    let g = layer.point(f.goal);
+                    let g = area.centre(f.goal);
                     let d = g - robot;
                     crate::exploration::strategy::Considered {
                         target: g,
@@ -347,7 +347,7 @@ impl FrontierStrategy {
                 .collect(),
         );
         for f in &ranked {
-            let goal_p = layer.point(f.goal);
+            let goal_p = area.centre(f.goal);
             let path = layer.cells_to(f.goal);
             let remaining_m = cost_to(f.goal).unwrap_or(0) as f64 / COST_PER_M;
             if f.goal == start || (goal_p - robot).length() < 0.5 * cell_m {
@@ -377,7 +377,7 @@ impl FrontierStrategy {
                 self.goal_reach_m = f.reach_m;
             }
             let waypoint = path.iter().enumerate().rev().find_map(|(k, &c)| {
-                let w = layer.point(c);
+                let w = area.centre(c);
                 let d = (w - robot).length();
                 (d > 1e-3 && d <= MAX_SEGMENT_M && path_is_safe(ctx, robot, w)).then_some((k, w))
             });

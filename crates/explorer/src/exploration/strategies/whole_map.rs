@@ -175,7 +175,7 @@ impl WholeMap {
             // No safe first leg: the floor ahead on the path is not proven yet. Face the path
             // and look (the view proves the floor it sees); if the robot already faces it,
             // the target is out of reach from here.
-            let first = layer.point(*layer.cells_to(v.cell).first()?);
+            let first = layer.centre(*layer.cells_to(v.cell).first()?);
             let d = first - robot.position;
             let turn = angle_between(robot.heading_rad, d.y.atan2(d.x));
             if turn.abs() > LOOK_ALONG_RAD {

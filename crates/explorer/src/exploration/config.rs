@@ -202,6 +202,7 @@ impl ExplorerConfig {
             self.safety.free_corner_side_margin_m = cell_diagonal_m;
             self.safety.free_depth_shrink_fraction = VISION_DEPTH_SHRINK;
             self.safety.free_bearing_tie_rad = VISION_BEARING_TIE_RAD;
+            self.safety.free_cut_at_mapped_corners = true;
         }
         if self.sensing.floor.is_some() {
             // With the floor boundary every path can be checked against floor the camera has

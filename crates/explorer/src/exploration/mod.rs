@@ -277,7 +277,16 @@ impl Explorer {
         let doubt = self.localiser.doubt(&self.config.motion.odometry);
         let pose_doubt = doubt.unwrap_or_default();
         let view_margin = doubt_margin(&pose_doubt, VIEW_DOUBT_SIGMAS);
-        self.free.add_station_view(
+        let mapped: Vec<Vec2> = if self.config.safety.free_cut_at_mapped_corners {
+            let range = self.config.robot.range_m;
+            self.map
+                .features_near_path(camera.position, camera.position, range)
+                .map(|id| self.map.anchor(id))
+                .collect()
+        } else {
+            Vec::new()
+        };
+        self.free.add_station_view_cut(
             crate::free_space::StationView {
                 robot: self.robot_estimate.position,
                 camera: camera.position,
@@ -289,6 +298,7 @@ impl Explorer {
                 doubt_rad: view_margin.heading_rad,
             },
             &in_world,
+            &mapped,
         );
         if let Some(floor) = floor {
             self.free.add_floor_view(

@@ -51,6 +51,12 @@ pub struct SafetyConfig {
     ///
     /// [`FreeSpace::with_bearing_ties`]: crate::free_space::FreeSpace::with_bearing_ties
     pub free_bearing_tie_rad: f64,
+    /// Whether a view's fan leaves out the triangles that hold a corner the map knows but the
+    /// view did not report ([`FreeSpace::add_station_view_cut`]). Default false (the corner
+    /// sensor reports every corner in view).
+    ///
+    /// [`FreeSpace::add_station_view_cut`]: crate::free_space::FreeSpace::add_station_view_cut
+    pub free_cut_at_mapped_corners: bool,
 }
 
 impl Default for SafetyConfig {
@@ -63,6 +69,7 @@ impl Default for SafetyConfig {
             free_corner_side_margin_per_m: 0.0,
             free_depth_shrink_fraction: 0.0,
             free_bearing_tie_rad: 0.0,
+            free_cut_at_mapped_corners: false,
         }
     }
 }

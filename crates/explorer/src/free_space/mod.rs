@@ -53,6 +53,24 @@ fn sight_wedge_m(per_m: f64, origin: Vec2, p: Vec2) -> f64 {
     non_negative(per_m * (p - origin).length())
 }
 
+/// How near a reported corner a mapped corner counts as that corner, metres, plus
+/// [`SAME_CORNER_PER_M`] of its range: the vision sensor's corners are placed with a depth
+/// error that grows with the range.
+const SAME_CORNER_NEAR_M: f64 = 0.15;
+/// See [`SAME_CORNER_NEAR_M`].
+const SAME_CORNER_PER_M: f64 = 0.15;
+
+/// True when one of `mapped` lies inside the triangle (camera, a, b) and is not a or b.
+fn holds_mapped_corner(camera: Vec2, a: Vec2, b: Vec2, mapped: &[Vec2]) -> bool {
+    let triangle = [camera, a, b];
+    mapped.iter().any(|&m| {
+        let tol = |c: Vec2| SAME_CORNER_NEAR_M + SAME_CORNER_PER_M * (c - camera).length();
+        (m - a).length() > tol(a)
+            && (m - b).length() > tol(b)
+            && vantage_geometry::polygon_contains(&triangle, m)
+    })
+}
+
 /// `v` if it is a finite non-negative number, else 0: settings and doubts from outside.
 fn non_negative(v: f64) -> f64 {
     if v.is_finite() { v.max(0.0) } else { 0.0 }
@@ -251,11 +269,18 @@ impl FreeSpace {
     /// Adds the fan triangles of one view: the camera position and every corner it reported,
     /// in world coordinates (all of them, also those outside the region).
     pub fn add_view(&mut self, camera: Vec2, corners: &[Vec2]) {
-        self.add_view_doubted(camera, corners, Doubt::default());
+        self.add_view_doubted(camera, corners, &[], Doubt::default());
     }
 
-    /// [`FreeSpace::add_view`] from a pose doubted by `doubt`.
-    pub(super) fn add_view_doubted(&mut self, camera: Vec2, corners: &[Vec2], doubt: Doubt) {
+    /// [`FreeSpace::add_view`] from a pose doubted by `doubt`, without the fan triangles that
+    /// hold one of the `mapped` corners (see [`FreeSpace::add_station_view_cut`]).
+    pub(super) fn add_view_doubted(
+        &mut self,
+        camera: Vec2,
+        corners: &[Vec2],
+        mapped: &[Vec2],
+        doubt: Doubt,
+    ) {
         let mut by_bearing: Vec<(f64, Vec2)> = corners
             .iter()
             .filter(|c| c.is_finite() && (**c - camera).length() > 1e-6)
@@ -290,7 +315,20 @@ impl FreeSpace {
             .map(|(i, _)| i)
             .unwrap_or(n - 1);
         let fan: Vec<Vec2> = (0..n).map(|k| by_bearing[(widest + 1 + k) % n].1).collect();
-        self.add_fan(camera, &fan, doubt);
+        // Runs of consecutive triangles that hold no mapped corner.
+        let mut run: Vec<Vec2> = vec![fan[0]];
+        for w in fan.windows(2) {
+            if holds_mapped_corner(camera, w[0], w[1], mapped) {
+                if run.len() >= 2 {
+                    self.add_fan(camera, &run, doubt);
+                }
+                run.clear();
+            }
+            run.push(w[1]);
+        }
+        if run.len() >= 2 {
+            self.add_fan(camera, &run, doubt);
+        }
     }
 
     /// Marks the cells wholly inside the fan polygon (camera, f_1, …, f_k): the union of the
@@ -787,6 +825,44 @@ mod tests {
         tied.add_view(Vec2::ZERO, &[a, f, b_seen]);
         assert!(!tied.is_free(behind));
         assert!(tied.is_free(Vec2::new(1.5, 0.0)));
+    }
+
+    #[test]
+    fn a_mapped_corner_the_view_missed_cuts_its_triangle_from_the_fan() {
+        // A wall from (2, -1) to (2, 1) whose end (2, 1) the view missed: the fan from its
+        // other end to a far corner spans the wall's face.
+        let (a, missed, far) = (
+            Vec2::new(2.0, -1.0),
+            Vec2::new(2.0, 1.0),
+            Vec2::new(5.0, 3.0),
+        );
+        let behind = Vec2::new(2.5, 0.3);
+        let view = |f: &mut FreeSpace, mapped: &[Vec2]| {
+            f.add_station_view_cut(
+                StationView {
+                    robot: Vec2::new(-0.15, 0.0),
+                    camera: Vec2::ZERO,
+                    heading_rad: 0.5,
+                    fov_rad: 1.2,
+                    range_m: 8.0,
+                    body_radius_m: 0.25,
+                    doubt_m: 0.0,
+                    doubt_rad: 0.0,
+                },
+                &[a, far],
+                mapped,
+            )
+        };
+        let mut plain = FreeSpace::new(&region(), 0.05, 0.0);
+        view(&mut plain, &[]);
+        assert!(plain.is_free(behind), "the flaw this guards against");
+        let mut cut = FreeSpace::new(&region(), 0.05, 0.0);
+        view(&mut cut, &[missed]);
+        assert!(!cut.is_free(behind));
+        // A mapped corner that is a reported one, placed a little off, cuts nothing.
+        let mut same = FreeSpace::new(&region(), 0.05, 0.0);
+        view(&mut same, &[far + Vec2::new(0.1, 0.0)]);
+        assert!(same.is_free(behind));
     }
 
     #[test]

@@ -79,13 +79,27 @@ impl FreeSpace {
     /// current station (the views since the robot's centre last moved): see the panorama
     /// lemma in the module docs.
     pub fn add_station_view(&mut self, view: StationView, corners: &[Vec2]) {
+        self.add_station_view_cut(view, corners, &[]);
+    }
+
+    /// [`FreeSpace::add_station_view`], leaving out of the view's fan every triangle that holds
+    /// one of the `mapped` corners (corners the map knows within the view that the view did
+    /// not report).
+    ///
+    /// Why: the fan lemma needs every wall end inside a triangle reported. A detector that
+    /// misses corners (the vision sensor confirms few, and a view may miss one the map holds)
+    /// makes a triangle to a far corner span the face of a wall whose end it missed
+    /// (`basic:2` with vision, move 220). A corner the map holds inside the triangle is such
+    /// an end, or something in front of the far corner: either way the triangle is not
+    /// proven empty.
+    pub fn add_station_view_cut(&mut self, view: StationView, corners: &[Vec2], mapped: &[Vec2]) {
         let keep = 1.0 - self.depth_shrink_fraction;
         let shrunk: Vec<Vec2> = corners
             .iter()
             .map(|c| view.camera + (*c - view.camera) * keep)
             .collect();
         let corners = &shrunk[..];
-        self.add_view_doubted(view.camera, corners, Doubt::of(&[&view]));
+        self.add_view_doubted(view.camera, corners, mapped, Doubt::of(&[&view]));
         if !view.robot.is_finite() || !view.camera.is_finite() || !view.heading_rad.is_finite() {
             return;
         }

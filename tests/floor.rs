@@ -119,3 +119,48 @@ fn the_frontier_peers_with_the_floor_explore_a_hall_longer_than_its_range() {
         );
     }
 }
+
+/// Two rooms joined by a door 0.85 m wide: a certified path through it keeps a cell's
+/// diagonal of the free-space certificate from each jamb twice over (the certificate's
+/// margin from the faces, and the path's from uncertified floor), which 5 cm cells leave no
+/// room for beside a robot of 0.25 m radius.
+const DOOR: &str = r#"
+region = [[0, 0], [10, 0], [10, 5], [0, 5]]
+[start]
+position = [1.5, 2.5]
+heading_deg = 0
+[[wall]]
+points = [[0, 0], [10, 0], [10, 5], [0, 5]]
+closed = true
+[[wall]]
+points = [[5, 0], [5, 2.075]]
+[[wall]]
+points = [[5, 2.925], [5, 5]]
+"#;
+
+#[test]
+fn whole_map_with_the_floor_drives_through_a_door_a_little_wider_than_its_clearance() {
+    let scene = vantage_scene::format::parse_str(DOOR, "door", "door", 0.25).expect("scene");
+    let mut spec = RunSpec::new(scene);
+    spec.settings.set_sensor("corners+floor").expect("sensor");
+    spec.settings.tell_explorer_the_robot();
+    spec.settings.max_moves = Some(400);
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("whole-map");
+    let result = run(&spec, s.as_mut(), |_| {}).expect("run");
+    let sum = &result.summary;
+    let farthest = result
+        .true_path
+        .iter()
+        .map(|p| p.position.x)
+        .fold(f64::NEG_INFINITY, f64::max);
+    println!(
+        "door / whole-map: {} moves, area {:.1} %, farthest x {farthest:.2} m, {:?}",
+        sum.moves, sum.area_seen_pct, sum.terminated
+    );
+    assert_eq!(sum.collisions, 0);
+    assert!(
+        farthest > 5.3,
+        "never went through the door: x ≤ {farthest:.2} m"
+    );
+    assert!(sum.area_seen_pct >= 99.0, "{:.1} %", sum.area_seen_pct);
+}

@@ -226,6 +226,22 @@ impl FreeSpace {
         self
     }
 
+    /// The margin lattice points keep from a polygon's sides that are lines of sight: none
+    /// while lines of sight certify a band round themselves, else a cell's diagonal.
+    ///
+    /// Why: a line of sight to a wall's end may run along the wall (a thin wall seen edge on
+    /// hides nothing), and two polygons on either side of it, each holding lattice points
+    /// arbitrarily near it, leave the cells the wall crosses certified (`generated:32` and,
+    /// with 2.5 cm cells, `generated:20` with the floor boundary: frontier drove past the end
+    /// of an L-shaped wall at move 283).
+    fn sight_side_m(&self) -> f64 {
+        if self.sight_band {
+            0.0
+        } else {
+            self.grid.cell_m * std::f64::consts::SQRT_2
+        }
+    }
+
     /// The per-metre margin: the sensor's bearing and the views' heading doubt.
     pub(super) fn per_m(&self, doubt: Doubt) -> f64 {
         self.corner_side_margin_per_m + doubt.per_m
@@ -253,13 +269,14 @@ impl FreeSpace {
             .collect();
         let per_m = self.per_m(doubt);
         let origin = poly[0];
+        let sight_side_m = self.sight_side_m();
         self.for_cells_in_box(lo, hi, |c| {
             vantage_geometry::polygon_contains(poly, c)
                 && sides.iter().enumerate().all(|(i, s)| {
                     let m = if i == 2 {
                         corner_margin
                     } else {
-                        margin + sight_wedge_m(per_m, origin, c)
+                        margin + sight_side_m + sight_wedge_m(per_m, origin, c)
                     };
                     vantage_geometry::distance_point_segment(c, s) >= m
                 })
@@ -365,13 +382,14 @@ impl FreeSpace {
             })
             .collect();
         let exact_bearings = per_m == 0.0;
+        let sight_side_m = self.sight_side_m();
         let sight_band = self.sight_band;
         self.for_cells_in_box(lo - Vec2::splat(band), hi + Vec2::splat(band), |c| {
             let in_fan = region.contains(c)
                 && (0..k).all(|i| {
                     let s = vantage_geometry::Segment::new(poly[i], poly[(i + 1) % k]);
                     let m = corner_margins[i]
-                        .unwrap_or_else(|| margin + sight_wedge_m(per_m, camera, c));
+                        .unwrap_or_else(|| margin + sight_side_m + sight_wedge_m(per_m, camera, c));
                     vantage_geometry::distance_point_segment(c, &s) >= m
                 });
             // A line of sight is free itself; the band of one cell around it closes the

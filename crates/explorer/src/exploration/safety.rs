@@ -188,6 +188,18 @@ pub fn path_check(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> PathCheck 
     }
 }
 
+/// Where the floor of a straight path from `from` to `to` that [`path_check`] finds
+/// [`PathCheck::Unproven`] is not certified (the first such point in driving order): what a
+/// view must see to prove the path. `None` when the path is blocked or already certified.
+pub fn unproven_point(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> Option<Vec2> {
+    if path_check(ctx, from, to) != PathCheck::Unproven {
+        return None;
+    }
+    let uncertainty_m = clearance_margin_m(ctx, from, to);
+    ctx.free
+        .first_unproven(from, to, ctx.config.robot.radius_m + uncertainty_m)
+}
+
 /// True when the robot may drive straight from `from` to `to`: [`path_check`], and under
 /// [`PathRule::CertifiedOrSeen`] floor that is not certified but the camera has seen.
 pub fn path_is_safe(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> bool {

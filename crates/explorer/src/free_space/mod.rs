@@ -320,6 +320,21 @@ impl FreeSpace {
     /// `from` are not checked: the robot stands there, and its bumper ring reaches a little
     /// beyond the disc the certificate records.
     pub fn path_is_free(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+        self.path_samples(from, to, radius_m)
+            .all(|q| self.is_free(q))
+    }
+
+    /// The first point, in driving order, where [`Self::path_is_free`] finds the floor not
+    /// certified: where a view must look to prove the path.
+    pub fn first_unproven(&self, from: Vec2, to: Vec2, radius_m: f64) -> Option<Vec2> {
+        self.path_samples(from, to, radius_m)
+            .find(|&q| !self.is_free(q))
+    }
+
+    /// The samples [`Self::path_is_free`] checks, in driving order: the band the disc sweeps,
+    /// then the half disc ahead of where it stops (a wall corner beside the path's end, ahead
+    /// of the band, meets the disc there although every sample of the band clears it).
+    fn path_samples(&self, from: Vec2, to: Vec2, radius_m: f64) -> impl Iterator<Item = Vec2> {
         // A convex wall corner can poke into a cell whose four lattice points are certified:
         // the certificate is exact only up to a cell's diagonal, so the disc is widened by it.
         let body_m = radius_m;
@@ -331,44 +346,15 @@ impl FreeSpace {
         let step = self.grid.cell_m * 0.7;
         let n_along = (len / step).ceil() as usize;
         let n_across = ((2.0 * radius_m) / step).ceil() as usize;
-        for i in 0..=n_along {
+        let band = (0..=n_along).flat_map(move |i| {
             let c = from + dir * (len * i as f64 / n_along.max(1) as f64);
-            for j in 0..=n_across {
+            (0..=n_across).map(move |j| {
                 let off = -radius_m + 2.0 * radius_m * j as f64 / n_across.max(1) as f64;
-                let q = c + side * off;
-                if (q - from).length() > body_m * START_SLACK && !self.is_free(q) {
-                    return false;
-                }
-            }
-        }
-        // The front cap: a wall corner beside the path's end, ahead of the band, meets the
-        // disc there although every sample of the band clears it.
-        self.half_disc_is_free(to, dir, radius_m, |q| {
-            (q - from).length() > body_m * START_SLACK
-        })
-    }
-
-    /// True when the samples of the half disc of `radius_m` at `centre` on the side `dir`
-    /// points to that `check` selects lie in certified free space: rings no further apart
-    /// than the band's samples, each sampled no further apart along its arc.
-    fn half_disc_is_free(
-        &self,
-        centre: Vec2,
-        dir: Vec2,
-        radius_m: f64,
-        check: impl Fn(Vec2) -> bool,
-    ) -> bool {
-        let step = self.grid.cell_m * 0.7;
-        let rings = (radius_m / step).ceil().max(1.0) as usize;
-        (1..=rings).all(|k| {
-            let rho = radius_m * k as f64 / rings as f64;
-            let n = (std::f64::consts::PI * rho / step).ceil().max(2.0) as usize;
-            (0..=n).all(|j| {
-                let a = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * j as f64 / n as f64;
-                let q = centre + dir.rotate(Vec2::from_angle(a)) * rho;
-                !check(q) || self.is_free(q)
+                c + side * off
             })
-        })
+        });
+        band.chain(half_disc_samples(to, dir, radius_m, step))
+            .filter(move |&q| (q - from).length() > body_m * START_SLACK)
     }
 
     /// True when a disc of `radius_m` at `p` lies in certified free space (widened by a
@@ -407,6 +393,25 @@ impl FreeSpace {
     pub fn cell_m(&self) -> f64 {
         self.grid.cell_m
     }
+}
+
+/// Samples of the half disc of `radius_m` at `centre` on the side `dir` points to: rings no
+/// further apart than `step`, each sampled no further apart along its arc.
+fn half_disc_samples(
+    centre: Vec2,
+    dir: Vec2,
+    radius_m: f64,
+    step: f64,
+) -> impl Iterator<Item = Vec2> {
+    let rings = (radius_m / step).ceil().max(1.0) as usize;
+    (1..=rings).flat_map(move |k| {
+        let rho = radius_m * k as f64 / rings as f64;
+        let n = (std::f64::consts::PI * rho / step).ceil().max(2.0) as usize;
+        (0..=n).map(move |j| {
+            let a = -std::f64::consts::FRAC_PI_2 + std::f64::consts::PI * j as f64 / n as f64;
+            centre + dir.rotate(Vec2::from_angle(a)) * rho
+        })
+    })
 }
 
 #[cfg(test)]
@@ -681,6 +686,25 @@ mod tests {
         assert!(f.is_free(Vec2::new(-0.1 + 0.32, 0.0)));
         assert!(!f.is_free(Vec2::new(0.13, 0.23)));
         assert!(!f.path_is_free(from, Vec2::new(-0.1, 0.0), 0.25));
+    }
+
+    #[test]
+    fn the_first_unproven_point_of_a_path_is_where_its_certificate_fails() {
+        let mut f = FreeSpace::new(&region(), 0.05, 0.0);
+        // The same corridor: certified up to x = -0.3, a thin strip beyond.
+        f.add_disc_path(Vec2::new(-3.0, 0.0), Vec2::new(-0.3, 0.0), 0.45);
+        f.add_disc_path(Vec2::new(-0.3, 0.0), Vec2::new(1.0, 0.0), 0.1);
+        let from = Vec2::new(-1.0, 0.0);
+        assert_eq!(f.first_unproven(from, Vec2::new(-0.5, 0.0), 0.25), None);
+        let to = Vec2::new(-0.1, 0.0);
+        let spot = f
+            .first_unproven(from, to, 0.25)
+            .expect("the front cap is not certified");
+        assert!(!f.is_free(spot));
+        // It lies in the disc's reach at the path's end, off the path's axis: beyond the
+        // corridor's end, to one side of the strip.
+        assert!(spot.x > -0.3 && spot.y.abs() > 0.05, "{spot:?}");
+        assert!((spot - to).length() <= 0.25 + 0.05 * std::f64::consts::SQRT_2 + 1e-9);
     }
 
     #[test]

@@ -24,6 +24,7 @@
 //! and with [`Termination::Unreachable`] when some have but the path rule reaches none.
 
 use crate::exploration::Termination;
+use crate::exploration::safety::unproven_point;
 use crate::exploration::strategies::{Measure, ViewImprovement};
 use crate::exploration::strategy::{
     Considered, Decision, Strategy, StrategyContext, top_considered,
@@ -172,11 +173,14 @@ impl WholeMap {
         }
         let Some(legs) = layer.smoothed(ctx, robot.position, v.cell, self.settings.max_leg_m)
         else {
-            // No safe first leg: the floor ahead on the path is not proven yet. Face the path
-            // and look (the view proves the floor it sees); if the robot already faces it,
-            // the target is out of reach from here.
+            // No safe first leg: the floor ahead on the path is not proven yet. Face the
+            // first floor the drive to the path's first cell needs and no view has proven
+            // (or the cell itself when the map blocks the drive) and look: the view proves the
+            // floor it sees. A spot beside the path, ahead of its end, lies off the path's
+            // direction, and a view along the path leaves it out of the field of view.
             let first = layer.centre(*layer.cells_to(v.cell).first()?);
-            let d = first - robot.position;
+            let spot = unproven_point(ctx, robot.position, first).unwrap_or(first);
+            let d = spot - robot.position;
             let turn = angle_between(robot.heading_rad, d.y.atan2(d.x));
             if turn.abs() > LOOK_ALONG_RAD {
                 return Some((Move::rotate(turn), Vec::new(), false));

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Ten short runs that touch every strategy, the noisy robot and the vision sensor; with
-# scripts/compare-runs.sh they show that a refactor left every output byte for byte the same.
+# Twelve short runs that touch every strategy, the noisy robot, the vision sensor and the
+# floor boundary; with scripts/compare-runs.sh they show that a refactor left every output
+# byte for byte the same.
 # Usage: scripts/reference-runs.sh VANTAGE_BINARY OUT_DIR   (about half a minute on 2 cores)
 # The Explore-Bench run needs ../shared/data; it is skipped, with a message, when that is absent.
 set -euo pipefail
@@ -27,4 +28,7 @@ run gen3-nf --scene generated:3 --strategy nearest-frontier --max-moves 120 &
 wait
 run maze-corners --scene maze --strategy corners --r 2 --max-moves 30 &
 run hidden-area --scene hidden-room --strategy area-view --max-moves 100 &
+wait
+run basic-whole-floor --scene basic --strategy whole-map --sensor corners+floor --max-moves 60 &
+run gen3-whole --scene generated:3 --strategy whole-map --max-moves 60 &
 wait

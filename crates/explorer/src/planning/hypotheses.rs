@@ -1,22 +1,25 @@
-//! Hypotheses: obstacle lines nothing has tested. A construction line with Co ≥ 0.7 that no
-//! line of sight has crossed may be a wall or an opening with nothing seen behind it; the
-//! planner predicts views as if it could see through it, so the views that would test it
-//! score the unseen area behind it.
+//! Hypotheses: obstacle lines no view has confirmed. A construction line with Co ≥ 0.7 whose
+//! sides no view chosen for them has seen well may be a wall or an opening with nothing seen
+//! behind it; the planner predicts views as if it could see through it, so the views that
+//! would test it score the unseen area behind it.
 
 use crate::exploration::strategy::StrategyContext;
 use crate::measures::importance::INITIAL_IMPORTANCE;
 use crate::view_memory::{OcclusionGrid, Side, SideKey, ViewMemory};
 use crate::world_map::ConstructionLine;
 
-/// True when `line` is a hypothesis: no line of sight has crossed it (Co = 1) and neither
-/// side has been viewed well from a target (`importance` of both sides, relative to the
-/// initial 100, not divided yet; §5.2.1 divides a side's importance by 10 when a view
-/// chosen for it sees more than 70 % of it).
+/// True when `line` is a hypothesis: neither side has been viewed well from a target
+/// (`importance` of both sides, relative to the initial 100, not divided yet; §5.2.1 divides
+/// a side's importance by 10 when a view chosen for it sees more than 70 % of it).
+///
+/// Whatever its Co: a line some line of sight has crossed (Co < 1: a corner's sight line of
+/// low Cf, or one free floor ray of weight [`crate::world_map::FLOOR_RAY_WEIGHT`]) is more likely an opening than one nothing has crossed, not
+/// less. A view predicted as blocked by it is never taken, and the opening never tested: a
+/// corridor's 2 m mouth that one floor ray crossed (Co 0.75) closes off the corridor.
 pub fn is_hypothesis(line: &ConstructionLine, importance: &dyn Fn(&SideKey) -> f64) -> bool {
-    line.co >= 1.0 - 1e-9
-        && [Side::Left, Side::Right]
-            .iter()
-            .all(|&s| importance(&(line.a, line.b, s)) >= 1.0)
+    [Side::Left, Side::Right]
+        .iter()
+        .all(|&s| importance(&(line.a, line.b, s)) >= 1.0)
 }
 
 /// The occlusion raster of the map's obstacle lines and wall faces without the hypotheses: a
@@ -43,4 +46,34 @@ pub fn optimistic_occlusion(
 /// Relative importance for [`super::viewpoints::Scoring::importance`]: Oi / 100.
 pub fn relative_importance(oi: f64) -> f64 {
     oi / INITIAL_IMPORTANCE
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use vantage_geometry::{Segment, Vec2};
+
+    fn line(co: f64) -> ConstructionLine {
+        ConstructionLine {
+            a: 0,
+            b: 1,
+            segment: Segment::new(Vec2::ZERO, Vec2::new(2.0, 0.0)),
+            co,
+        }
+    }
+
+    #[test]
+    fn a_line_a_sight_line_crossed_stays_a_hypothesis_until_a_side_is_viewed_well() {
+        let untouched = |_: &SideKey| 1.0;
+        assert!(is_hypothesis(&line(1.0), &untouched));
+        // One free floor ray across it: evidence of an opening, not of a wall.
+        assert!(is_hypothesis(
+            &line(1.0 - crate::world_map::FLOOR_RAY_WEIGHT),
+            &untouched
+        ));
+        // A view chosen for its left side saw it well (§5.2.1 divides Oi by 10).
+        let left_seen = |k: &SideKey| if k.2 == Side::Left { 0.1 } else { 1.0 };
+        assert!(!is_hypothesis(&line(1.0), &left_seen));
+        assert!(!is_hypothesis(&line(0.75), &left_seen));
+    }
 }

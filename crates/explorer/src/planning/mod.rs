@@ -8,7 +8,7 @@
 //! | [`path_layer`] | traversable cells, shortest paths (Dijkstra) and paths smoothed to safe straight legs |
 //! | [`viewpoints`] | viewpoints anywhere reachable, their gain (IJ, eq 5.1) and utility against the time to reach them |
 //! | [`frontier_viewpoints`] | the viewpoints on the boundary of the seen area |
-//! | [`hypotheses`] | obstacle lines nothing has tested, and the occlusion views are predicted with |
+//! | [`hypotheses`] | obstacle lines no view has confirmed, and the occlusion views are predicted with |
 //! | [`settings`] | the planner's settings and their defaults |
 //! | [`visited`] | where the robot has looked from, so that no viewpoint is chosen twice |
 //! | [`tour`] | an order through several targets: nearest neighbour and 2-opt |

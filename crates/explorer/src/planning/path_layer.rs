@@ -132,6 +132,9 @@ pub struct PathLayer {
 /// [`PathLayer::cost`] of a cell with no path.
 const UNREACHED: u64 = u64::MAX;
 
+/// A step of the layer from one cell to an adjacent one, by cell index.
+pub type Step = (usize, usize);
+
 impl PathLayer {
     /// The layer for the robot at `robot`, or `None` when the robot stands outside the grid.
     pub fn build(
@@ -140,6 +143,20 @@ impl PathLayer {
         occupancy: &OccupancyGrid,
         robot: Vec2,
         over: PlanOver,
+    ) -> Option<Self> {
+        Self::build_without(ctx, area, occupancy, robot, over, &[])
+    }
+
+    /// [`Self::build`] with the `closed` steps left out of the graph: steps between
+    /// traversable cells that the planner has found it cannot drive (a drive whose floor a
+    /// view facing it could not prove).
+    pub fn build_without(
+        ctx: &StrategyContext<'_>,
+        area: &AreaHistogram,
+        occupancy: &OccupancyGrid,
+        robot: Vec2,
+        over: PlanOver,
+        closed: &[Step],
     ) -> Option<Self> {
         let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
         // The cells whose disc reaches the region's boundary, from each boundary edge's
@@ -164,6 +181,7 @@ impl PathLayer {
                 .neighbours(i, true)
                 .filter(|&j| {
                     trav[j]
+                        && !closed.contains(&(i, j))
                         && (j % nx == i % nx
                             || j / nx == i / nx
                             || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))

@@ -31,7 +31,7 @@ use crate::exploration::strategy::{
 };
 use crate::measures::similarity::ViewPositions;
 use crate::planning::occupancy_grid::OccupancyGrid;
-use crate::planning::path_layer::{PathLayer, PlanOver};
+use crate::planning::path_layer::{PathLayer, PlanOver, Step};
 use crate::planning::tour::open_tour;
 use crate::planning::viewpoints::{
     PlannerSettings, Scoring, TOUR_SIZE, Target, VISITED_RADIUS_M, Viewpoint, Visited,
@@ -73,6 +73,17 @@ struct Commitment {
     arriving: bool,
 }
 
+/// A first leg the robot could not prove: it faced the floor the leg needs, looked, and the
+/// view left it unproven. The layer leaves the step out while that floor stays unproven;
+/// otherwise a path through it from a neighbouring cell draws the robot back to where it
+/// cannot go on, and two targets whose paths cross there keep it shuttling between them.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct ClosedStep {
+    step: Step,
+    from: Vec2,
+    to: Vec2,
+}
+
 /// The whole-map planner.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct WholeMap {
@@ -85,6 +96,9 @@ pub struct WholeMap {
     /// Quarter turns made in a row because no target had a safe first leg.
     #[serde(default)]
     looks: usize,
+    /// Steps the robot looked along and could not prove.
+    #[serde(default)]
+    closed: Vec<ClosedStep>,
 }
 
 impl Default for WholeMap {
@@ -102,6 +116,7 @@ impl WholeMap {
             visited: Visited::default(),
             committed: None,
             looks: 0,
+            closed: Vec::new(),
         }
     }
 
@@ -185,6 +200,17 @@ impl WholeMap {
             if turn.abs() > LOOK_ALONG_RAD {
                 return Some((Move::rotate(turn), Vec::new(), false));
             }
+            // The last view faced that floor and left it unproven: close the step.
+            let step = (layer.start(), *layer.cells_to(v.cell).first()?);
+            if unproven_point(ctx, robot.position, first).is_some()
+                && !self.closed.iter().any(|c| c.step == step)
+            {
+                self.closed.push(ClosedStep {
+                    step,
+                    from: robot.position,
+                    to: first,
+                });
+            }
             // Facing it already: go as far towards the target as proven floor allows, to the
             // proven cell nearest it, and look from there.
             let proven = proven.cell.get_or_init(proven.build).as_ref()?;
@@ -202,7 +228,17 @@ impl WholeMap {
         let d = w - robot.position;
         let dir = d.y.atan2(d.x);
         let arriving = legs.len() == 1;
-        let view = if arriving { v.heading_rad } else { dir };
+        // On the way, the view at the leg's end looks along the next leg: it proves the floor
+        // that leg needs (the certified rule drives only proven floor), and the turn it costs
+        // is the one the next move would make before driving.
+        let view = match legs.get(1) {
+            _ if arriving => v.heading_rad,
+            Some(&next) => {
+                let e = next - w;
+                e.y.atan2(e.x)
+            }
+            None => dir,
+        };
         Some((Move::towards(&robot, dir, d.length(), view), legs, arriving))
     }
 }
@@ -230,12 +266,17 @@ impl Strategy for WholeMap {
         }
         let area = memory.area();
         let occupancy = OccupancyGrid::build(ctx, area);
-        let Some(layer) = PathLayer::build(
+        // A closed step opens again once views have proven its floor.
+        self.closed
+            .retain(|c| unproven_point(ctx, c.from, c.to).is_some());
+        let closed: Vec<Step> = self.closed.iter().map(|c| c.step).collect();
+        let Some(layer) = PathLayer::build_without(
             ctx,
             area,
             &occupancy,
             ctx.robot.position,
             PlanOver::KnownFloor,
+            &closed,
         ) else {
             return Err(Termination::NoCandidate);
         };

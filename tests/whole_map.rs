@@ -87,3 +87,42 @@ fn the_same_run_twice_gives_the_same_moves() {
         b.summary.distance_m.to_bits()
     );
 }
+
+/// A generated office plan with a corridor whose 2 m mouth a construction line closes that
+/// one floor ray crosses (Co 0.75): predicted as opaque, it would leave every view through
+/// the mouth unchosen. And a step the layer finds traversable but no leg can drive would draw
+/// the robot back to it from both ends of the left corridor.
+#[test]
+fn whole_map_with_the_floor_enters_a_corridor_behind_a_line_a_floor_ray_crossed() {
+    let result = explore("generated:30", "corners+floor", 2000);
+    let sum = &result.summary;
+    println!(
+        "generated:30 / whole-map floor: {} moves, {:.1} m, {:.1} %, {:?}",
+        sum.moves, sum.distance_m, sum.area_seen_pct, sum.terminated
+    );
+    assert_eq!(sum.collisions, 0);
+    assert!(sum.area_seen_pct >= 95.0, "{:.1} %", sum.area_seen_pct);
+}
+
+/// Two targets whose paths cross one step no leg can drive would keep the robot shuttling
+/// between them until the move cap; with the step closed it ends by its own rule.
+#[test]
+fn whole_map_with_the_floor_ends_by_its_own_rule_where_two_paths_cross_an_undrivable_step() {
+    let result = explore("generated:33", "corners+floor", 2000);
+    let sum = &result.summary;
+    println!(
+        "generated:33 / whole-map floor: {} moves, {:.1} m, {:.1} %, {:?}",
+        sum.moves, sum.distance_m, sum.area_seen_pct, sum.terminated
+    );
+    assert_eq!(sum.collisions, 0);
+    assert!(
+        matches!(
+            sum.terminated,
+            Termination::Complete | Termination::Unreachable
+        ),
+        "{:?}",
+        sum.terminated
+    );
+    assert!(sum.moves < 1000, "{} moves", sum.moves);
+    assert!(sum.area_seen_pct >= 95.0, "{:.1} %", sum.area_seen_pct);
+}

@@ -24,7 +24,7 @@
 //! and with [`Termination::Unreachable`] when some have but the path rule reaches none.
 
 use crate::exploration::Termination;
-use crate::exploration::safety::unproven_point;
+use crate::exploration::safety::{path_is_safe, unproven_point};
 use crate::exploration::strategies::{Measure, ViewImprovement};
 use crate::exploration::strategy::{
     Considered, Decision, Strategy, StrategyContext, top_considered,
@@ -73,8 +73,10 @@ struct Commitment {
     arriving: bool,
 }
 
-/// A first leg the robot could not prove: it faced the floor the leg needs, looked, and the
-/// view left it unproven. The layer leaves the step out while that floor stays unproven;
+/// A first leg the robot could not drive: it faced the floor the leg needs, looked, and the
+/// leg was still unsafe (its floor unproven, or too near what the map holds: the layer's
+/// test of a cell is a disc at its centre, the leg's the path rule's band). The layer
+/// leaves the step out while the leg stays unsafe;
 /// otherwise a path through it from a neighbouring cell draws the robot back to where it
 /// cannot go on, and two targets whose paths cross there keep it shuttling between them.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -200,9 +202,9 @@ impl WholeMap {
             if turn.abs() > LOOK_ALONG_RAD {
                 return Some((Move::rotate(turn), Vec::new(), false));
             }
-            // The last view faced that floor and left it unproven: close the step.
+            // The last view faced that floor and left the drive unsafe: close the step.
             let step = (layer.start(), *layer.cells_to(v.cell).first()?);
-            if unproven_point(ctx, robot.position, first).is_some()
+            if !path_is_safe(ctx, robot.position, first)
                 && !self.closed.iter().any(|c| c.step == step)
             {
                 self.closed.push(ClosedStep {
@@ -266,9 +268,8 @@ impl Strategy for WholeMap {
         }
         let area = memory.area();
         let occupancy = OccupancyGrid::build(ctx, area);
-        // A closed step opens again once views have proven its floor.
-        self.closed
-            .retain(|c| unproven_point(ctx, c.from, c.to).is_some());
+        // A closed step opens again once the map and the proven floor let it be driven.
+        self.closed.retain(|c| !path_is_safe(ctx, c.from, c.to));
         let closed: Vec<Step> = self.closed.iter().map(|c| c.step).collect();
         let Some(layer) = PathLayer::build_without(
             ctx,

@@ -17,6 +17,18 @@ fn explore(scene: &str, sensor: &str, max_moves: usize) -> RunResult {
     run(&spec, s.as_mut(), |_| {}).expect("run")
 }
 
+/// [`explore`] as `vantage explore` runs it: the explorer told the robot's data sheet (with
+/// the floor boundary, its paths are certified).
+fn explore_as_the_cli(scene: &str, sensor: &str, max_moves: usize) -> RunResult {
+    let scene = load(scene, RobotConfig::default().radius_m).expect("built-in scene");
+    let mut spec = RunSpec::new(scene);
+    spec.settings.max_moves = Some(max_moves);
+    spec.settings.set_sensor(sensor).expect("sensor");
+    spec.settings.tell_explorer_the_robot();
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
+    run(&spec, s.as_mut(), |_| {}).expect("run")
+}
+
 #[test]
 fn whole_map_explores_basic_to_its_own_end_with_each_sensor() {
     for sensor in ["corners", "corners+floor"] {
@@ -94,7 +106,7 @@ fn the_same_run_twice_gives_the_same_moves() {
 /// the robot back to it from both ends of the left corridor.
 #[test]
 fn whole_map_with_the_floor_enters_a_corridor_behind_a_line_a_floor_ray_crossed() {
-    let result = explore("generated:30", "corners+floor", 2000);
+    let result = explore_as_the_cli("generated:30", "corners+floor", 2000);
     let sum = &result.summary;
     println!(
         "generated:30 / whole-map floor: {} moves, {:.1} m, {:.1} %, {:?}",
@@ -108,7 +120,7 @@ fn whole_map_with_the_floor_enters_a_corridor_behind_a_line_a_floor_ray_crossed(
 /// between them until the move cap; with the step closed it ends by its own rule.
 #[test]
 fn whole_map_with_the_floor_ends_by_its_own_rule_where_two_paths_cross_an_undrivable_step() {
-    let result = explore("generated:33", "corners+floor", 2000);
+    let result = explore_as_the_cli("generated:33", "corners+floor", 2000);
     let sum = &result.summary;
     println!(
         "generated:33 / whole-map floor: {} moves, {:.1} m, {:.1} %, {:?}",

@@ -24,7 +24,7 @@
 //! and with [`Termination::Unreachable`] when some have but the path rule reaches none.
 
 use crate::exploration::Termination;
-use crate::exploration::safety::{path_is_safe, unproven_point};
+use crate::exploration::safety::{PathRule, path_is_safe, unproven_point};
 use crate::exploration::strategies::{Measure, ViewImprovement};
 use crate::exploration::strategy::{
     Considered, Decision, Strategy, StrategyContext, top_considered,
@@ -230,16 +230,18 @@ impl WholeMap {
         let d = w - robot.position;
         let dir = d.y.atan2(d.x);
         let arriving = legs.len() == 1;
-        // On the way, the view at the leg's end looks along the next leg: it proves the floor
-        // that leg needs (the certified rule drives only proven floor), and the turn it costs
-        // is the one the next move would make before driving.
+        // On the way, under the certified rule, the view at the leg's end looks along the
+        // next leg: it proves the floor that leg needs (the rule drives only proven floor),
+        // and the turn it costs is the one the next move would make before driving. The other
+        // rule needs no proof, and the view looks along the leg just driven.
+        let certified = ctx.config.safety.path_rule == PathRule::Certified;
         let view = match legs.get(1) {
             _ if arriving => v.heading_rad,
-            Some(&next) => {
+            Some(&next) if certified => {
                 let e = next - w;
                 e.y.atan2(e.x)
             }
-            None => dir,
+            _ => dir,
         };
         Some((Move::towards(&robot, dir, d.length(), view), legs, arriving))
     }

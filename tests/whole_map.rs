@@ -9,22 +9,34 @@ use vantage_explorer::robot::RobotConfig;
 use vantage_scene::load;
 
 fn explore(scene: &str, sensor: &str, max_moves: usize) -> RunResult {
-    let scene = load(scene, RobotConfig::default().radius_m).expect("built-in scene");
-    let mut spec = RunSpec::new(scene);
-    spec.settings.max_moves = Some(max_moves);
-    spec.settings.set_sensor(sensor).expect("sensor");
-    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
-    run(&spec, s.as_mut(), |_| {}).expect("run")
+    explore_told(scene, sensor, max_moves, false)
 }
 
 /// [`explore`] as `vantage explore` runs it: the explorer told the robot's data sheet (with
 /// the floor boundary, its paths are certified).
 fn explore_as_the_cli(scene: &str, sensor: &str, max_moves: usize) -> RunResult {
+    let result = explore_told(scene, sensor, max_moves, true);
+    let sum = &result.summary;
+    println!(
+        "{scene} / whole-map {sensor}: {} moves, {:.1} m, {:.1} %, {:?}",
+        sum.moves, sum.distance_m, sum.area_seen_pct, sum.terminated
+    );
+    result
+}
+
+/// True when the planner ended the run itself (`complete` or `unreachable`), not a budget.
+fn by_its_own_rule(t: &Termination) -> bool {
+    matches!(t, Termination::Complete | Termination::Unreachable)
+}
+
+fn explore_told(scene: &str, sensor: &str, max_moves: usize, told: bool) -> RunResult {
     let scene = load(scene, RobotConfig::default().radius_m).expect("built-in scene");
     let mut spec = RunSpec::new(scene);
     spec.settings.max_moves = Some(max_moves);
     spec.settings.set_sensor(sensor).expect("sensor");
-    spec.settings.tell_explorer_the_robot();
+    if told {
+        spec.settings.tell_explorer_the_robot();
+    }
     let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
     run(&spec, s.as_mut(), |_| {}).expect("run")
 }
@@ -42,10 +54,7 @@ fn whole_map_explores_basic_to_its_own_end_with_each_sensor() {
         assert!(sum.area_seen_pct >= 99.0, "{sensor}: {}", sum.area_seen_pct);
         // It stops by its own rule, long before the cap.
         assert!(
-            matches!(
-                sum.terminated,
-                Termination::Complete | Termination::Unreachable
-            ),
+            by_its_own_rule(&sum.terminated),
             "{sensor}: {:?}",
             sum.terminated
         );
@@ -108,10 +117,6 @@ fn the_same_run_twice_gives_the_same_moves() {
 fn whole_map_with_the_floor_enters_a_corridor_behind_a_line_a_floor_ray_crossed() {
     let result = explore_as_the_cli("generated:30", "corners+floor", 2000);
     let sum = &result.summary;
-    println!(
-        "generated:30 / whole-map floor: {} moves, {:.1} m, {:.1} %, {:?}",
-        sum.moves, sum.distance_m, sum.area_seen_pct, sum.terminated
-    );
     assert_eq!(sum.collisions, 0);
     assert!(sum.area_seen_pct >= 95.0, "{:.1} %", sum.area_seen_pct);
 }
@@ -122,19 +127,8 @@ fn whole_map_with_the_floor_enters_a_corridor_behind_a_line_a_floor_ray_crossed(
 fn whole_map_with_the_floor_ends_by_its_own_rule_where_two_paths_cross_an_undrivable_step() {
     let result = explore_as_the_cli("generated:33", "corners+floor", 2000);
     let sum = &result.summary;
-    println!(
-        "generated:33 / whole-map floor: {} moves, {:.1} m, {:.1} %, {:?}",
-        sum.moves, sum.distance_m, sum.area_seen_pct, sum.terminated
-    );
     assert_eq!(sum.collisions, 0);
-    assert!(
-        matches!(
-            sum.terminated,
-            Termination::Complete | Termination::Unreachable
-        ),
-        "{:?}",
-        sum.terminated
-    );
+    assert!(by_its_own_rule(&sum.terminated), "{:?}", sum.terminated);
     assert!(sum.moves < 1000, "{} moves", sum.moves);
     assert!(sum.area_seen_pct >= 95.0, "{:.1} %", sum.area_seen_pct);
 }

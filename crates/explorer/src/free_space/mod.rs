@@ -673,13 +673,18 @@ mod tests {
         assert!(!f.path_is_free(Vec2::new(-1.0, 0.0), Vec2::new(1.0, 0.0), 0.33));
     }
 
-    #[test]
-    fn a_path_ends_clear_of_uncertified_floor_beside_its_end() {
+    /// Certified: a corridor ending at x = -0.3 (0.45 m round its axis), and a thin strip
+    /// along the axis beyond it, so the point straight ahead of a path's end is free.
+    fn corridor_with_a_strip_beyond() -> FreeSpace {
         let mut f = FreeSpace::new(&region(), 0.05, 0.0);
-        // Certified: a corridor ending at x = -0.3 (0.45 m round its axis), and a thin strip
-        // along the axis beyond it, so the point straight ahead of a path's end is free.
         f.add_disc_path(Vec2::new(-3.0, 0.0), Vec2::new(-0.3, 0.0), 0.45);
         f.add_disc_path(Vec2::new(-0.3, 0.0), Vec2::new(1.0, 0.0), 0.1);
+        f
+    }
+
+    #[test]
+    fn a_path_ends_clear_of_uncertified_floor_beside_its_end() {
+        let f = corridor_with_a_strip_beyond();
         let from = Vec2::new(-1.0, 0.0);
         assert!(f.path_is_free(from, Vec2::new(-0.5, 0.0), 0.25));
         // Stopping at x = -0.1, the disc's front reaches uncertified floor 45° off the axis.
@@ -690,10 +695,7 @@ mod tests {
 
     #[test]
     fn the_first_unproven_point_of_a_path_is_where_its_certificate_fails() {
-        let mut f = FreeSpace::new(&region(), 0.05, 0.0);
-        // The same corridor: certified up to x = -0.3, a thin strip beyond.
-        f.add_disc_path(Vec2::new(-3.0, 0.0), Vec2::new(-0.3, 0.0), 0.45);
-        f.add_disc_path(Vec2::new(-0.3, 0.0), Vec2::new(1.0, 0.0), 0.1);
+        let f = corridor_with_a_strip_beyond();
         let from = Vec2::new(-1.0, 0.0);
         assert_eq!(f.first_unproven(from, Vec2::new(-0.5, 0.0), 0.25), None);
         let to = Vec2::new(-0.1, 0.0);

@@ -12,10 +12,11 @@ use crate::world_map::ConstructionLine;
 /// (`importance` of both sides, relative to the initial 100, not divided yet; §5.2.1 divides
 /// a side's importance by 10 when a view chosen for it sees more than 70 % of it).
 ///
-/// Whatever its Co: a line some line of sight has crossed (Co < 1: a corner's sight line of
-/// low Cf, or one free floor ray of weight [`crate::world_map::FLOOR_RAY_WEIGHT`]) is more likely an opening than one nothing has crossed, not
-/// less. A view predicted as blocked by it is never taken, and the opening never tested: a
-/// corridor's 2 m mouth that one floor ray crossed (Co 0.75) closes off the corridor.
+/// Whatever its Co: a line some line of sight has crossed (Co < 1 by eq 4.1: a corner's sight
+/// line of low Cf, or one free floor ray of weight [`crate::world_map::FLOOR_RAY_WEIGHT`]) is
+/// more likely an opening than one nothing has crossed, not less. A view predicted as blocked
+/// by it is never taken, and the opening never tested: a corridor's 2 m mouth that one floor
+/// ray crossed (Co 0.75) closes off the corridor.
 pub fn is_hypothesis(line: &ConstructionLine, importance: &dyn Fn(&SideKey) -> f64) -> bool {
     [Side::Left, Side::Right]
         .iter()

@@ -148,8 +148,8 @@ impl PathLayer {
     }
 
     /// [`Self::build`] with the `closed` steps left out of the graph: steps between
-    /// traversable cells that the planner has found it cannot drive (a drive whose floor a
-    /// view facing it could not prove).
+    /// traversable cells that the planner has found it cannot drive (a leg still unsafe after
+    /// a view facing it).
     pub fn build_without(
         ctx: &StrategyContext<'_>,
         area: &AreaHistogram,
@@ -176,12 +176,15 @@ impl PathLayer {
             (d.length() * COST_PER_M).round() as u64
         };
         let nx = occupancy.grid.nx;
+        // Every edge of the search asks: sorted, so that the question costs a binary search.
+        let mut closed = closed.to_vec();
+        closed.sort_unstable();
         let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
             occupancy
                 .neighbours(i, true)
                 .filter(|&j| {
                     trav[j]
-                        && !closed.contains(&(i, j))
+                        && closed.binary_search(&(i, j)).is_err()
                         && (j % nx == i % nx
                             || j / nx == i / nx
                             || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))

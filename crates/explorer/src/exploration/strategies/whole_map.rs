@@ -75,10 +75,10 @@ struct Commitment {
 
 /// A first leg the robot could not drive: it faced the floor the leg needs, looked, and the
 /// leg was still unsafe (its floor unproven, or too near what the map holds: the layer's
-/// test of a cell is a disc at its centre, the leg's the path rule's band). The layer
-/// leaves the step out while the leg stays unsafe;
-/// otherwise a path through it from a neighbouring cell draws the robot back to where it
-/// cannot go on, and two targets whose paths cross there keep it shuttling between them.
+/// test of a cell is a disc at its centre, the leg's the path rule's band). The layer leaves
+/// the step out while the leg stays unsafe; otherwise a path through it from a neighbouring
+/// cell draws the robot back to where it cannot go on, and two targets whose paths cross
+/// there keep it shuttling between them.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 struct ClosedStep {
     step: Step,
@@ -195,18 +195,18 @@ impl WholeMap {
             // (or the cell itself when the map blocks the drive) and look: the view proves the
             // floor it sees. A spot beside the path, ahead of its end, lies off the path's
             // direction, and a view along the path leaves it out of the field of view.
-            let first = layer.centre(*layer.cells_to(v.cell).first()?);
+            let first_cell = *layer.cells_to(v.cell).first()?;
+            let first = layer.centre(first_cell);
             let spot = unproven_point(ctx, robot.position, first).unwrap_or(first);
             let d = spot - robot.position;
             let turn = angle_between(robot.heading_rad, d.y.atan2(d.x));
             if turn.abs() > LOOK_ALONG_RAD {
                 return Some((Move::rotate(turn), Vec::new(), false));
             }
-            // The last view faced that floor and left the drive unsafe: close the step.
-            let step = (layer.start(), *layer.cells_to(v.cell).first()?);
-            if !path_is_safe(ctx, robot.position, first)
-                && !self.closed.iter().any(|c| c.step == step)
-            {
+            // The last view faced that floor and left the drive unsafe (`smoothed` found no
+            // safe leg, to the first cell either): close the step.
+            let step = (layer.start(), first_cell);
+            if !self.closed.iter().any(|c| c.step == step) {
                 self.closed.push(ClosedStep {
                     step,
                     from: robot.position,

@@ -132,3 +132,36 @@ fn whole_map_with_the_floor_ends_by_its_own_rule_where_two_paths_cross_an_undriv
     assert!(sum.moves < 1000, "{} moves", sum.moves);
     assert!(sum.area_seen_pct >= 95.0, "{:.1} %", sum.area_seen_pct);
 }
+
+/// A room whose door lies in a corner beside a box: the wall's end and the box leave both
+/// cells beside the diagonal step into the door too near one of them, while the straight
+/// drive between the step's cells clears both. Without that diagonal the robot, once inside,
+/// finds no way back out and ends the run at half the plan.
+#[test]
+fn whole_map_with_the_floor_leaves_a_room_by_a_diagonal_step_between_a_jamb_and_a_box() {
+    let result = explore_as_the_cli("generated:26", "corners+floor", 2000);
+    let sum = &result.summary;
+    assert_eq!(sum.collisions, 0);
+    assert!(sum.area_seen_pct >= 95.0, "{:.1} %", sum.area_seen_pct);
+}
+
+/// A real office plan (`ipa_bormann2016/office_i`, from `../shared/data`) whose first room is
+/// left through a 0.9 m gap under the end of a wall. The floor the way out needs lies within
+/// a metre of the robot at the gap, nearer than the image shows the floor: only a view from a
+/// step back, facing it, proves it (a standoff view). The first room is 5.8 % of the building.
+#[test]
+fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
+    let path = "../shared/data/maps/ipa_bormann2016/office_i.yaml";
+    if !std::path::Path::new(path).exists() {
+        eprintln!("skipping: {path} is absent (../shared/data is not part of the project)");
+        return;
+    }
+    let result = explore_as_the_cli(path, "corners+floor", 400);
+    let sum = &result.summary;
+    assert_eq!(sum.collisions, 0);
+    assert!(
+        sum.area_seen_pct >= 15.0,
+        "stayed in the first room: {:.1} %",
+        sum.area_seen_pct
+    );
+}

@@ -9,6 +9,7 @@
 //! | [`viewpoints`] | viewpoints anywhere reachable, their gain (IJ, eq 5.1) and utility against the time to reach them |
 //! | [`frontier_viewpoints`] | the viewpoints on the boundary of the seen area |
 //! | [`hypotheses`] | obstacle lines no view has confirmed, and the occlusion views are predicted with |
+//! | [`standoff`] | where to look from to prove floor too near the camera for it to see |
 //! | [`settings`] | the planner's settings and their defaults |
 //! | [`visited`] | where the robot has looked from, so that no viewpoint is chosen twice |
 //! | [`tour`] | an order through several targets: nearest neighbour and 2-opt |
@@ -21,6 +22,7 @@ pub mod motion;
 pub mod occupancy_grid;
 pub mod path_layer;
 pub mod settings;
+pub mod standoff;
 pub mod tour;
 pub mod viewpoints;
 pub mod visited;

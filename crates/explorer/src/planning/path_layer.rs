@@ -17,9 +17,10 @@
 //!   views proved, and a narrow passage seen but not yet proven left it a few square metres
 //!   to plan in.
 //!
-//! Under the other rules both are the same. Dijkstra (the `pathfinding` crate) runs from the robot's cell over
-//! 8-connected traversable cells; a diagonal step needs both cells beside it traversable, so a
-//! path never cuts a corner of an untraversable cell.
+//! Under the other rules both are the same. Dijkstra (the `pathfinding` crate) runs from the
+//! robot's cell over 8-connected traversable cells; a diagonal step needs both cells beside it
+//! traversable, or else the disc traversable at its midpoint and clear of the map along it, so
+//! a path never cuts a corner of what the robot may not cross.
 //!
 //! The layer is built afresh for each decision from the view memory's area histogram and the
 //! map as they are then: the grid is the area histogram's (0.25 m), and a decision on the
@@ -179,6 +180,17 @@ impl PathLayer {
         // Every edge of the search asks: sorted, so that the question costs a binary search.
         let mut closed = closed.to_vec();
         closed.sort_unstable();
+        // A diagonal step beside an untraversable cell is driven only when the disc clears
+        // the map all along it and is traversable at its midpoint: a door's jamb and a box
+        // beside it can leave both side cells too near one of them while the straight drive
+        // between them clears both.
+        let diagonal_clear = |i: usize, j: usize| {
+            let (a, b) = (area.centre(i), area.centre(j));
+            let mid = (a + b) * 0.5;
+            ctx.region.boundary_distance(mid) >= radius
+                && traversable_within(ctx, area, occupancy, mid, radius, over)
+                && ctx.map.path_is_safe(a, b, radius)
+        };
         let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
             occupancy
                 .neighbours(i, true)
@@ -187,7 +199,8 @@ impl PathLayer {
                         && closed.binary_search(&(i, j)).is_err()
                         && (j % nx == i % nx
                             || j / nx == i / nx
-                            || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx]))
+                            || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx])
+                            || diagonal_clear(i, j))
                 })
                 .map(|j| (j, step(i, j)))
                 .collect::<Vec<_>>()
@@ -263,6 +276,19 @@ impl PathLayer {
             }
         }
         best.map(|(_, i)| i)
+    }
+
+    /// The cells whose centres lie within `within_m` of `p`, ascending.
+    pub fn cells_within(&self, p: Vec2, within_m: f64) -> impl Iterator<Item = usize> + '_ {
+        let cell = self.grid.cell_m;
+        let k = (within_m / cell).ceil() as i64 + 1;
+        let c = ((p - self.grid.origin) / cell).floor();
+        let (cx, cy) = (c.x as i64, c.y as i64);
+        let (nx, ny) = (self.grid.nx as i64, self.grid.ny as i64);
+        ((cy - k).max(0)..=(cy + k).min(ny - 1))
+            .flat_map(move |y| ((cx - k).max(0)..=(cx + k).min(nx - 1)).map(move |x| (x, y)))
+            .map(move |(x, y)| (y * nx + x) as usize)
+            .filter(move |&i| (self.centre(i) - p).length() <= within_m)
     }
 
     /// The cells of the shortest path to `goal`, the start excluded, in driving order; empty

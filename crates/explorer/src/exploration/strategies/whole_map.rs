@@ -32,6 +32,7 @@ use crate::exploration::strategy::{
 use crate::measures::similarity::ViewPositions;
 use crate::planning::occupancy_grid::OccupancyGrid;
 use crate::planning::path_layer::{PathLayer, PlanOver, Step};
+use crate::planning::standoff;
 use crate::planning::tour::open_tour;
 use crate::planning::viewpoints::{
     PlannerSettings, Scoring, TOUR_SIZE, Target, VISITED_RADIUS_M, Viewpoint, Visited,
@@ -39,7 +40,7 @@ use crate::planning::viewpoints::{
 };
 use crate::robot::Move;
 use serde::{Deserialize, Serialize};
-use vantage_geometry::{Vec2, angle_between};
+use vantage_geometry::{Pose, Vec2, angle_between};
 
 /// Moves without shortening the path to the target before it is given up.
 pub const PATIENCE: usize = 3;
@@ -86,6 +87,48 @@ struct ClosedStep {
     to: Vec2,
 }
 
+/// Standoffs for spots nearer than this to one already taken are not taken again, metres.
+const STANDOFF_SPACING_M: f64 = 0.5;
+
+/// The move [`WholeMap::move_towards`] hands out, and what it means for the commitment.
+struct Towards {
+    mv: Move,
+    /// The plan's waypoints, for the replay.
+    plan: Vec<Vec2>,
+    /// The move ends at the target: the next view is the target's.
+    arriving: bool,
+    /// A detour away from the target (a standoff view): the path to it grows on purpose and
+    /// the move does not count against [`PATIENCE`].
+    detour: bool,
+}
+
+impl Towards {
+    fn turn(turn_rad: f64, arriving: bool) -> Self {
+        Self {
+            mv: Move::rotate(turn_rad),
+            plan: Vec::new(),
+            arriving,
+            detour: false,
+        }
+    }
+
+    fn drive(
+        robot: &Pose,
+        dir: f64,
+        distance_m: f64,
+        view: f64,
+        plan: Vec<Vec2>,
+        arriving: bool,
+    ) -> Self {
+        Self {
+            mv: Move::towards(robot, dir, distance_m, view),
+            plan,
+            arriving,
+            detour: false,
+        }
+    }
+}
+
 /// The whole-map planner.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct WholeMap {
@@ -101,6 +144,9 @@ pub struct WholeMap {
     /// Steps the robot looked along and could not prove.
     #[serde(default)]
     closed: Vec<ClosedStep>,
+    /// Spots of unproven floor a standoff view has been taken for.
+    #[serde(default)]
+    standoffs: Vec<Vec2>,
 }
 
 impl Default for WholeMap {
@@ -119,6 +165,7 @@ impl WholeMap {
             committed: None,
             looks: 0,
             closed: Vec::new(),
+            standoffs: Vec::new(),
         }
     }
 
@@ -178,7 +225,7 @@ impl WholeMap {
         layer: &PathLayer,
         proven: &ProvenLayer<'_>,
         v: &Viewpoint,
-    ) -> Option<(Move, Vec<Vec2>, bool)> {
+    ) -> Option<Towards> {
         let robot = ctx.robot;
         let cell_m = ctx.memory.area().cell_m();
         if v.cell == layer.start() || (v.position - robot.position).length() < 0.5 * cell_m {
@@ -186,7 +233,7 @@ impl WholeMap {
             if turn.abs() < FACING_RAD {
                 return None;
             }
-            return Some((Move::rotate(turn), Vec::new(), true));
+            return Some(Towards::turn(turn, true));
         }
         let Some(legs) = layer.smoothed(ctx, robot.position, v.cell, self.settings.max_leg_m)
         else {
@@ -197,11 +244,17 @@ impl WholeMap {
             // direction, and a view along the path leaves it out of the field of view.
             let first_cell = *layer.cells_to(v.cell).first()?;
             let first = layer.centre(first_cell);
-            let spot = unproven_point(ctx, robot.position, first).unwrap_or(first);
+            let unproven = unproven_point(ctx, robot.position, first);
+            let spot = unproven.unwrap_or(first);
+            if unproven.is_some()
+                && let Some(towards) = self.standoff(ctx, layer, spot)
+            {
+                return Some(towards);
+            }
             let d = spot - robot.position;
             let turn = angle_between(robot.heading_rad, d.y.atan2(d.x));
             if turn.abs() > LOOK_ALONG_RAD {
-                return Some((Move::rotate(turn), Vec::new(), false));
+                return Some(Towards::turn(turn, false));
             }
             // The last view faced that floor and left the drive unsafe (`smoothed` found no
             // safe leg, to the first cell either): close the step.
@@ -224,7 +277,7 @@ impl WholeMap {
             let w = *legs.first()?;
             let d = w - robot.position;
             let dir = d.y.atan2(d.x);
-            return Some((Move::towards(&robot, dir, d.length(), dir), legs, false));
+            return Some(Towards::drive(&robot, dir, d.length(), dir, legs, false));
         };
         let w = *legs.first()?;
         let d = w - robot.position;
@@ -243,7 +296,53 @@ impl WholeMap {
             }
             _ => dir,
         };
-        Some((Move::towards(&robot, dir, d.length(), view), legs, arriving))
+        Some(Towards::drive(
+            &robot,
+            dir,
+            d.length(),
+            view,
+            legs,
+            arriving,
+        ))
+    }
+
+    /// The move to a standoff view of `spot`, floor the next leg needs and no view has been
+    /// able to prove: it lies too near the camera to be seen from here
+    /// ([`crate::planning::standoff`]). `None` without a floor camera, when a view from here
+    /// can prove it (facing it is the look), when some view could already, when a standoff
+    /// for it has been taken, or when no cell one safe leg away sees it.
+    fn standoff(
+        &mut self,
+        ctx: &StrategyContext<'_>,
+        layer: &PathLayer,
+        spot: Vec2,
+    ) -> Option<Towards> {
+        let ground = ctx.config.sensing.floor.as_ref()?;
+        let robot = ctx.robot;
+        let d = spot - robot.position;
+        let facing = Pose {
+            position: robot.position,
+            heading_rad: d.y.atan2(d.x),
+        };
+        let camera = ctx.config.robot.camera_pose(&facing);
+        if standoff::can_prove(ctx, ground, &camera, spot)
+            || self
+                .standoffs
+                .iter()
+                .any(|s| (*s - spot).length() < STANDOFF_SPACING_M)
+            || standoff::seen_from_afar(ctx, ground, spot)
+        {
+            return None;
+        }
+        let w = standoff::standoff_cell(ctx, ground, layer, spot, self.settings.max_leg_m)?;
+        self.standoffs.push(spot);
+        let d = w - robot.position;
+        let dir = d.y.atan2(d.x);
+        let e = spot - w;
+        let view = e.y.atan2(e.x);
+        let mut towards = Towards::drive(&robot, dir, d.length(), view, vec![w], false);
+        towards.detour = true;
+        Some(towards)
     }
 }
 
@@ -363,9 +462,21 @@ impl Strategy for WholeMap {
                 self.committed = None;
                 continue;
             }
-            let Some((mv, plan, arriving)) = self.move_towards(ctx, &layer, &proven, v) else {
+            let Some(Towards {
+                mv,
+                plan,
+                arriving,
+                detour,
+            }) = self.move_towards(ctx, &layer, &proven, v)
+            else {
                 self.visited.push(v.position, v.heading_rad);
                 continue;
+            };
+            // After a detour the path is measured afresh from where it leaves the robot.
+            let (best_path_m, stuck) = if detour {
+                (f64::MAX, 0)
+            } else {
+                (best_path_m, stuck)
             };
             self.committed = Some(Commitment {
                 target: v.target,

@@ -164,3 +164,48 @@ fn whole_map_with_the_floor_drives_through_a_door_a_little_wider_than_its_cleara
     );
     assert!(sum.area_seen_pct >= 99.0, "{:.1} %", sum.area_seen_pct);
 }
+
+/// Two rooms joined by a door 0.8 m wide whose middle (y = 2.45 m) lies 7.5 cm off the
+/// nearest row of cell centres: the band where a robot of 0.25 m radius plus its margins
+/// clears both jambs is a few centimetres wide and holds no centre, so the path layer's
+/// cells in the door stand at points shifted off their centres.
+const DOOR_OFF_THE_CENTRES: &str = r#"
+region = [[0, 0], [10, 0], [10, 5], [0, 5]]
+[start]
+position = [1.5, 2.5]
+heading_deg = 0
+[[wall]]
+points = [[0, 0], [10, 0], [10, 5], [0, 5]]
+closed = true
+[[wall]]
+points = [[5, 0], [5, 2.05]]
+[[wall]]
+points = [[5, 2.85], [5, 5]]
+"#;
+
+#[test]
+fn whole_map_with_the_floor_drives_through_a_door_whose_band_misses_the_cell_centres() {
+    let scene =
+        vantage_scene::format::parse_str(DOOR_OFF_THE_CENTRES, "door-off", "door-off", 0.25)
+            .expect("scene");
+    let mut spec = RunSpec::new(scene);
+    spec.settings.set_sensor("corners+floor").expect("sensor");
+    spec.settings.tell_explorer_the_robot();
+    spec.settings.max_moves = Some(400);
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("whole-map");
+    let result = run(&spec, s.as_mut(), |_| {}).expect("run");
+    let farthest = result
+        .true_path
+        .iter()
+        .map(|p| p.position.x)
+        .fold(f64::NEG_INFINITY, f64::max);
+    println!(
+        "door off the centres / whole-map: {} moves, area {:.1} %, farthest x {farthest:.2} m",
+        result.summary.moves, result.summary.area_seen_pct
+    );
+    assert_eq!(result.summary.collisions, 0);
+    assert!(
+        farthest > 5.3,
+        "never went through the door: x ≤ {farthest:.2} m"
+    );
+}

@@ -3,8 +3,10 @@
 //! smoothed to a few straight legs the shared safety rule accepts.
 //!
 //! A cell is *traversable* when it is free and a disc of the robot's radius plus the safety
-//! margin at its centre clears the region boundary and the map (obstacle lines, feature pairs,
-//! wall faces), and covers only known cells (seen or proven free).
+//! margin at its centre — or, failing that, at one of a few points shifted off the centre
+//! inside the cell ([`ANCHOR_SHIFTS`]), the cell's *anchor* — clears the region boundary and
+//! the map (obstacle lines, feature pairs, wall faces), and covers only known cells (seen or
+//! proven free). Paths run between anchors.
 //!
 //! Under [`PathRule::Certified`] a strategy chooses what the layer plans over ([`PlanOver`]):
 //! - [`PlanOver::ProvenFloor`]: the disc must also lie on floor proven free, so every path
@@ -119,6 +121,9 @@ fn region_edges(ctx: &StrategyContext<'_>) -> Vec<Segment> {
 #[derive(Debug, Clone)]
 pub struct PathLayer {
     grid: Grid,
+    /// Per cell, the point the robot stands at in it: its centre, or the first of
+    /// [`ANCHOR_SHIFTS`] where the disc is traversable when it is not at the centre.
+    anchors: Vec<Vec2>,
     traversable: Vec<bool>,
     start: usize,
     /// Per reached cell (the start excluded): its parent on the shortest path and the cost.
@@ -129,6 +134,25 @@ pub struct PathLayer {
     /// viewpoint searches look up every cell around a point.
     cost: Vec<u64>,
 }
+
+/// Shifts off a cell's centre, in cells, tried in order when the disc at the centre is not
+/// traversable: a door of 0.8 m leaves a robot of 0.25 m radius plus its margins a band of a
+/// few centimetres to stand in, which the centres of 0.25 m cells miss more often than not.
+/// Each shift keeps the point inside its cell (|shift| < ½ on each axis).
+pub const ANCHOR_SHIFTS: [(f64, f64); 12] = [
+    (0.25, 0.0),
+    (-0.25, 0.0),
+    (0.0, 0.25),
+    (0.0, -0.25),
+    (0.25, 0.25),
+    (-0.25, 0.25),
+    (0.25, -0.25),
+    (-0.25, -0.25),
+    (0.4, 0.0),
+    (-0.4, 0.0),
+    (0.0, 0.4),
+    (0.0, -0.4),
+];
 
 /// [`PathLayer::cost`] of a cell with no path.
 const UNREACHED: u64 = u64::MAX;
@@ -164,16 +188,33 @@ impl PathLayer {
         // neighbourhood: the test of every cell against every edge would cost the map's
         // cells times its boundary's edges.
         let near_boundary = cells_near(&occupancy.grid, &region_edges(ctx), radius);
-        let trav: Vec<bool> = (0..occupancy.cells.len())
-            .map(|i| {
-                occupancy.cells[i] == CellState::Free
-                    && !near_boundary[i]
-                    && traversable_within(ctx, area, occupancy, area.centre(i), radius, over)
-            })
-            .collect();
+        let n = occupancy.cells.len();
+        let mut anchors: Vec<Vec2> = (0..n).map(|i| area.centre(i)).collect();
+        let mut shifted = vec![false; n];
+        let mut trav = vec![false; n];
+        let cell_m = area.cell_m();
+        for i in 0..n {
+            if occupancy.cells[i] != CellState::Free {
+                continue;
+            }
+            let c = anchors[i];
+            if !near_boundary[i] && traversable_within(ctx, area, occupancy, c, radius, over) {
+                trav[i] = true;
+                continue;
+            }
+            if let Some(p) = ANCHOR_SHIFTS
+                .iter()
+                .map(|&(x, y)| c + Vec2::new(x, y) * cell_m)
+                .find(|&p| traversable(ctx, area, occupancy, p, radius, over))
+            {
+                anchors[i] = p;
+                shifted[i] = true;
+                trav[i] = true;
+            }
+        }
         let start = area.cell_of(robot)?;
         let step = |a: usize, b: usize| {
-            let d = area.centre(a) - area.centre(b);
+            let d = anchors[a] - anchors[b];
             (d.length() * COST_PER_M).round() as u64
         };
         let nx = occupancy.grid.nx;
@@ -184,8 +225,10 @@ impl PathLayer {
         // the map all along it and is traversable at its midpoint: a door's jamb and a box
         // beside it can leave both side cells too near one of them while the straight drive
         // between them clears both.
-        let diagonal_clear = |i: usize, j: usize| {
-            let (a, b) = (area.centre(i), area.centre(j));
+        // The same test joins a shifted anchor to its neighbours: discs at two anchors clear
+        // of the map do not make the drive between them clear.
+        let drive_clear = |i: usize, j: usize| {
+            let (a, b) = (anchors[i], anchors[j]);
             let mid = (a + b) * 0.5;
             ctx.region.boundary_distance(mid) >= radius
                 && traversable_within(ctx, area, occupancy, mid, radius, over)
@@ -197,10 +240,14 @@ impl PathLayer {
                 .filter(|&j| {
                     trav[j]
                         && closed.binary_search(&(i, j)).is_err()
-                        && (j % nx == i % nx
-                            || j / nx == i / nx
-                            || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx])
-                            || diagonal_clear(i, j))
+                        && if shifted[i] || shifted[j] {
+                            drive_clear(i, j)
+                        } else {
+                            j % nx == i % nx
+                                || j / nx == i / nx
+                                || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx])
+                                || drive_clear(i, j)
+                        }
                 })
                 .map(|j| (j, step(i, j)))
                 .collect::<Vec<_>>()
@@ -216,6 +263,7 @@ impl PathLayer {
         cost[start] = 0;
         Some(Self {
             grid: occupancy.grid,
+            anchors,
             traversable: trav,
             start,
             reached,
@@ -229,9 +277,13 @@ impl PathLayer {
         self.start
     }
 
-    /// The centre of cell `i`, metres.
+    /// Where the robot stands in cell `i`, metres: its centre, or a point shifted off the
+    /// centre by at most 0.4 of a cell where only that point is traversable.
     pub fn centre(&self, i: usize) -> Vec2 {
-        self.grid.centre(i)
+        self.anchors
+            .get(i)
+            .copied()
+            .unwrap_or_else(|| self.grid.centre(i))
     }
 
     /// True when cell `i` is traversable (reachable or not).

@@ -377,7 +377,7 @@ impl FrontierStrategy {
                 self.goal_reach_m = f.reach_m;
             }
             let waypoint = path.iter().enumerate().rev().find_map(|(k, &c)| {
-                let w = area.centre(c);
+                let w = layer.centre(c);
                 let d = (w - robot).length();
                 (d > 1e-3 && d <= MAX_SEGMENT_M && path_is_safe(ctx, robot, w)).then_some((k, w))
             });

@@ -154,6 +154,11 @@ pub const ANCHOR_SHIFTS: [(f64, f64); 12] = [
     (0.0, -0.4),
 ];
 
+/// How far from a cell's centre, in cells, a point of a step from it can lie: a shifted
+/// anchor (at most 0.4 of a cell off on an axis) or the midpoint of a diagonal step between
+/// two anchors (half a cell's diagonal plus the anchors' shifts).
+const STEP_REACH_CELLS: f64 = 1.2;
+
 /// [`PathLayer::cost`] of a cell with no path.
 const UNREACHED: u64 = u64::MAX;
 
@@ -187,7 +192,18 @@ impl PathLayer {
         // The cells whose disc reaches the region's boundary, from each boundary edge's
         // neighbourhood: the test of every cell against every edge would cost the map's
         // cells times its boundary's edges.
-        let near_boundary = cells_near(&occupancy.grid, &region_edges(ctx), radius);
+        let edges = region_edges(ctx);
+        let near_boundary = cells_near(&occupancy.grid, &edges, radius);
+        // The cells a disc at a point of a step from them (a shifted anchor, or the midpoint
+        // of a step between anchors, within [`STEP_REACH_CELLS`] cells of the centre) may
+        // bring within the radius of the boundary: only they ask the boundary again.
+        let near_boundary_wide = cells_near(
+            &occupancy.grid,
+            &edges,
+            radius + STEP_REACH_CELLS * area.cell_m(),
+        );
+        let clears_boundary =
+            |i: usize, p: Vec2| !near_boundary_wide[i] || ctx.region.boundary_distance(p) >= radius;
         let n = occupancy.cells.len();
         let mut anchors: Vec<Vec2> = (0..n).map(|i| area.centre(i)).collect();
         let mut shifted = vec![false; n];
@@ -205,7 +221,10 @@ impl PathLayer {
             if let Some(p) = ANCHOR_SHIFTS
                 .iter()
                 .map(|&(x, y)| c + Vec2::new(x, y) * cell_m)
-                .find(|&p| traversable(ctx, area, occupancy, p, radius, over))
+                .find(|&p| {
+                    clears_boundary(i, p)
+                        && traversable_within(ctx, area, occupancy, p, radius, over)
+                })
             {
                 anchors[i] = p;
                 shifted[i] = true;
@@ -230,7 +249,7 @@ impl PathLayer {
         let drive_clear = |i: usize, j: usize| {
             let (a, b) = (anchors[i], anchors[j]);
             let mid = (a + b) * 0.5;
-            ctx.region.boundary_distance(mid) >= radius
+            clears_boundary(i, mid)
                 && traversable_within(ctx, area, occupancy, mid, radius, over)
                 && ctx.map.path_is_safe(a, b, radius)
         };

@@ -120,11 +120,11 @@ fn the_frontier_peers_with_the_floor_explore_a_hall_longer_than_its_range() {
     }
 }
 
-/// Two rooms joined by a door 0.85 m wide: a certified path through it keeps a cell's
-/// diagonal of the free-space certificate from each jamb twice over (the certificate's
-/// margin from the faces, and the path's from uncertified floor), which 5 cm cells leave no
-/// room for beside a robot of 0.25 m radius.
-const DOOR: &str = r#"
+/// Two rooms of 5 m × 5 m side by side, joined by a door in the wall x = 5 m from y = `lo`
+/// to y = `hi`, the robot starting in the left one.
+fn two_rooms_with_a_door(lo: f64, hi: f64) -> String {
+    format!(
+        r#"
 region = [[0, 0], [10, 0], [10, 5], [0, 5]]
 [start]
 position = [1.5, 2.5]
@@ -133,14 +133,18 @@ heading_deg = 0
 points = [[0, 0], [10, 0], [10, 5], [0, 5]]
 closed = true
 [[wall]]
-points = [[5, 0], [5, 2.075]]
+points = [[5, 0], [5, {lo}]]
 [[wall]]
-points = [[5, 2.925], [5, 5]]
-"#;
+points = [[5, {hi}], [5, 5]]
+"#
+    )
+}
 
-#[test]
-fn whole_map_with_the_floor_drives_through_a_door_a_little_wider_than_its_clearance() {
-    let scene = vantage_scene::format::parse_str(DOOR, "door", "door", 0.25).expect("scene");
+/// Whole-map with the floor, as the CLI runs it, in [`two_rooms_with_a_door`]: the area seen
+/// (%) and the farthest x the robot reached (m). Asserts no collision.
+fn whole_map_through_a_door(lo: f64, hi: f64) -> (f64, f64) {
+    let text = two_rooms_with_a_door(lo, hi);
+    let scene = vantage_scene::format::parse_str(&text, "door", "door", 0.25).expect("scene");
     let mut spec = RunSpec::new(scene);
     spec.settings.set_sensor("corners+floor").expect("sensor");
     spec.settings.tell_explorer_the_robot();
@@ -154,56 +158,34 @@ fn whole_map_with_the_floor_drives_through_a_door_a_little_wider_than_its_cleara
         .map(|p| p.position.x)
         .fold(f64::NEG_INFINITY, f64::max);
     println!(
-        "door / whole-map: {} moves, area {:.1} %, farthest x {farthest:.2} m, {:?}",
+        "door {lo}–{hi} m / whole-map: {} moves, area {:.1} %, farthest x {farthest:.2} m, {:?}",
         sum.moves, sum.area_seen_pct, sum.terminated
     );
     assert_eq!(sum.collisions, 0);
+    (sum.area_seen_pct, farthest)
+}
+
+/// A door 0.85 m wide: a certified path through it keeps a cell's diagonal of the free-space
+/// certificate from each jamb twice over (the certificate's margin from the faces, and the
+/// path's from uncertified floor), which 5 cm cells leave no room for beside a robot of
+/// 0.25 m radius.
+#[test]
+fn whole_map_with_the_floor_drives_through_a_door_a_little_wider_than_its_clearance() {
+    let (area, farthest) = whole_map_through_a_door(2.075, 2.925);
     assert!(
         farthest > 5.3,
         "never went through the door: x ≤ {farthest:.2} m"
     );
-    assert!(sum.area_seen_pct >= 99.0, "{:.1} %", sum.area_seen_pct);
+    assert!(area >= 99.0, "{area:.1} %");
 }
 
-/// Two rooms joined by a door 0.8 m wide whose middle (y = 2.45 m) lies 7.5 cm off the
-/// nearest row of cell centres: the band where a robot of 0.25 m radius plus its margins
-/// clears both jambs is a few centimetres wide and holds no centre, so the path layer's
-/// cells in the door stand at points shifted off their centres.
-const DOOR_OFF_THE_CENTRES: &str = r#"
-region = [[0, 0], [10, 0], [10, 5], [0, 5]]
-[start]
-position = [1.5, 2.5]
-heading_deg = 0
-[[wall]]
-points = [[0, 0], [10, 0], [10, 5], [0, 5]]
-closed = true
-[[wall]]
-points = [[5, 0], [5, 2.05]]
-[[wall]]
-points = [[5, 2.85], [5, 5]]
-"#;
-
+/// A door 0.8 m wide whose middle (y = 2.45 m) lies 7.5 cm off the nearest row of cell
+/// centres: the band where a robot of 0.25 m radius plus its margins clears both jambs is a
+/// few centimetres wide and holds no centre, so the path layer's cells in the door stand at
+/// points shifted off their centres.
 #[test]
 fn whole_map_with_the_floor_drives_through_a_door_whose_band_misses_the_cell_centres() {
-    let scene =
-        vantage_scene::format::parse_str(DOOR_OFF_THE_CENTRES, "door-off", "door-off", 0.25)
-            .expect("scene");
-    let mut spec = RunSpec::new(scene);
-    spec.settings.set_sensor("corners+floor").expect("sensor");
-    spec.settings.tell_explorer_the_robot();
-    spec.settings.max_moves = Some(400);
-    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("whole-map");
-    let result = run(&spec, s.as_mut(), |_| {}).expect("run");
-    let farthest = result
-        .true_path
-        .iter()
-        .map(|p| p.position.x)
-        .fold(f64::NEG_INFINITY, f64::max);
-    println!(
-        "door off the centres / whole-map: {} moves, area {:.1} %, farthest x {farthest:.2} m",
-        result.summary.moves, result.summary.area_seen_pct
-    );
-    assert_eq!(result.summary.collisions, 0);
+    let (_, farthest) = whole_map_through_a_door(2.05, 2.85);
     assert!(
         farthest > 5.3,
         "never went through the door: x ≤ {farthest:.2} m"

@@ -328,22 +328,12 @@ impl PathLayer {
 
     /// The reachable cell nearest `p` within `within_m` of it; ties go to the lower index.
     pub fn nearest_reachable(&self, p: Vec2, within_m: f64) -> Option<usize> {
-        let cell = self.grid.cell_m;
-        let k = (within_m / cell).ceil() as i64 + 1;
-        let c = ((p - self.grid.origin) / cell).floor();
-        let (cx, cy) = (c.x as i64, c.y as i64);
         let mut best: Option<(f64, usize)> = None;
-        for y in (cy - k).max(0)..=(cy + k).min(self.grid.ny as i64 - 1) {
-            for x in (cx - k).max(0)..=(cx + k).min(self.grid.nx as i64 - 1) {
-                let i = y as usize * self.grid.nx + x as usize;
-                if self.cost_units(i).is_none() {
-                    continue;
-                }
-                let d = (self.centre(i) - p).length();
-                // Cells come in ascending index order: on a tie the first, lower index stays.
-                if d <= within_m && best.is_none_or(|(bd, _)| d < bd) {
-                    best = Some((d, i));
-                }
+        // Cells come in ascending index order: on a tie the first, lower index stays.
+        for i in self.cells_within(p, within_m) {
+            let d = (self.centre(i) - p).length();
+            if self.cost_units(i).is_some() && best.is_none_or(|(bd, _)| d < bd) {
+                best = Some((d, i));
             }
         }
         best.map(|(_, i)| i)

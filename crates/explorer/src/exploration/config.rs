@@ -206,9 +206,8 @@ impl ExplorerConfig {
         }
         if self.sensing.floor.is_some() {
             // With the floor boundary every path can be checked against floor the camera has
-            // proven free; the floor merely seen is what lets the other rule meet walls whose
-            // faces are out of range (generated:50, frontier: 22 collisions in 50 runs under
-            // `certified-or-seen`, none under `certified`).
+            // proven free, with margins from the ranges' σ and the pose's doubt. The other rule
+            // then trusts floor a ray has seen, without those margins (docs/floor.md).
             self.safety.path_rule = PathRule::Certified;
         }
         self.motion.odometry = sheet.odometry;

@@ -15,6 +15,7 @@
 //! since the last correction ([`clearance_margin_m`]) and its corner sensor.
 
 use super::strategy::StrategyContext;
+use crate::free_space::FreeSpace;
 use serde::{Deserialize, Serialize};
 use vantage_geometry::Vec2;
 
@@ -128,6 +129,58 @@ impl std::fmt::Display for PathRule {
     }
 }
 
+/// What the floor of a path must be, besides clear of what the map holds: the path rule read
+/// for the camera the robot has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FloorTrust {
+    /// [`PathRule::Certified`]: floor the certificate proves free.
+    Certified,
+    /// [`PathRule::CertifiedOrSeen`] with a camera that reports the floor boundary: floor
+    /// certified, or seen by a floor ray ([`crate::free_space::FreeSpace::path_is_seen`]).
+    RaySeen,
+    /// [`PathRule::CertifiedOrSeen`] with the corner camera: floor certified, or inside a
+    /// field of view with the map's known obstacles occluding (the seen-area histogram).
+    InView,
+}
+
+impl FloorTrust {
+    /// The trust of the context's rule and camera.
+    pub fn of(ctx: &StrategyContext<'_>) -> Self {
+        match ctx.config.safety.path_rule {
+            PathRule::Certified => FloorTrust::Certified,
+            PathRule::CertifiedOrSeen if ctx.config.sensing.floor.is_some() => FloorTrust::RaySeen,
+            PathRule::CertifiedOrSeen => FloorTrust::InView,
+        }
+    }
+
+    /// True when only a view aimed at the floor makes it trusted, so a planner looks along
+    /// a path before it drives it: the floor a path may cross is what views proved or saw
+    /// on the ground, not merely what lay inside a field of view.
+    pub fn needs_looking(self) -> bool {
+        self != FloorTrust::InView
+    }
+
+    /// True when the cell of `p` is trusted floor by the views alone (always for
+    /// [`FloorTrust::InView`], whose floor is the area histogram's).
+    pub fn is_trusted(self, free: &FreeSpace, p: Vec2) -> bool {
+        match self {
+            FloorTrust::Certified => free.is_free(p),
+            FloorTrust::RaySeen => free.is_seen(p),
+            FloorTrust::InView => true,
+        }
+    }
+
+    /// True when a disc of `radius_m` at `p` lies on trusted floor by the views alone (see
+    /// [`Self::is_trusted`]).
+    pub fn disc_is_trusted(self, free: &FreeSpace, p: Vec2, radius_m: f64) -> bool {
+        match self {
+            FloorTrust::Certified => free.disc_is_free(p, radius_m),
+            FloorTrust::RaySeen => free.disc_is_seen(p, radius_m),
+            FloorTrust::InView => true,
+        }
+    }
+}
+
 /// What the map alone says of a straight path (see [`path_check`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PathCheck {
@@ -189,52 +242,68 @@ pub fn path_check(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> PathCheck 
 }
 
 /// Where the floor of a straight path from `from` to `to` that [`path_check`] finds
-/// [`PathCheck::Unproven`] is not certified (the first such point in driving order): what a
-/// view must see to prove the path. `None` when the path is blocked or already certified.
+/// [`PathCheck::Unproven`] is not trusted (the first such point in driving order): what a
+/// view must see to prove the path. Under [`FloorTrust::RaySeen`] that is floor no floor ray
+/// has seen, otherwise floor the certificate does not hold. `None` when the path is blocked,
+/// certified, or (under [`FloorTrust::RaySeen`]) seen.
 pub fn unproven_point(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> Option<Vec2> {
     if path_check(ctx, from, to) != PathCheck::Unproven {
         return None;
     }
-    let uncertainty_m = clearance_margin_m(ctx, from, to);
-    ctx.free
-        .first_unproven(from, to, ctx.config.robot.radius_m + uncertainty_m)
+    let radius_m = ctx.config.robot.radius_m + clearance_margin_m(ctx, from, to);
+    match FloorTrust::of(ctx) {
+        FloorTrust::RaySeen => ctx.free.first_unseen(from, to, radius_m),
+        FloorTrust::Certified | FloorTrust::InView => ctx.free.first_unproven(from, to, radius_m),
+    }
 }
 
 /// True when the robot may drive straight from `from` to `to`: [`path_check`], and under
-/// [`PathRule::CertifiedOrSeen`] floor that is not certified but the camera has seen.
+/// [`PathRule::CertifiedOrSeen`] floor that is not certified but the camera has seen: the
+/// seen-area histogram for the corner camera, the floor its rays reached for a camera that
+/// reports the floor boundary ([`crate::free_space::FreeSpace::path_is_seen`]).
 pub fn path_is_safe(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> bool {
     match path_check(ctx, from, to) {
         PathCheck::Blocked => return false,
         PathCheck::Certified => return true,
         PathCheck::Unproven => {}
     }
-    if ctx.config.safety.path_rule == PathRule::CertifiedOrSeen {
-        let area = ctx.memory.area();
-        let d = to - from;
-        let len = d.length();
-        let dir = d / len;
-        let lateral = dir.perp() * ctx.config.robot.radius_m;
-        let n = (len / 0.1).ceil() as usize;
-        for k in 0..=n {
-            let p = from + dir * (len * k as f64 / n as f64);
-            for q in [
-                p,
-                p + lateral,
-                p - lateral,
-                p + dir * ctx.config.robot.radius_m,
-            ] {
-                if (q - from).length() < ctx.config.robot.radius_m + area.cell_m() {
-                    continue; // the camera never sees the robot's own footprint
-                }
-                match area.cell_of(q) {
-                    Some(i) if area.is_seen(i) => {}
-                    _ => return false,
-                }
+    match FloorTrust::of(ctx) {
+        FloorTrust::Certified => return false,
+        FloorTrust::RaySeen => {
+            // A camera that reports the floor has seen the floor its rays reached, and no
+            // more: not the floor behind a wall whose face is out of the map, nor along a ray
+            // whose wall stood nearer than the image shows.
+            let uncertainty_m = clearance_margin_m(ctx, from, to);
+            return ctx
+                .free
+                .path_is_seen(from, to, ctx.config.robot.radius_m + uncertainty_m);
+        }
+        FloorTrust::InView => {}
+    }
+    let area = ctx.memory.area();
+    let d = to - from;
+    let len = d.length();
+    let dir = d / len;
+    let lateral = dir.perp() * ctx.config.robot.radius_m;
+    let n = (len / 0.1).ceil() as usize;
+    for k in 0..=n {
+        let p = from + dir * (len * k as f64 / n as f64);
+        for q in [
+            p,
+            p + lateral,
+            p - lateral,
+            p + dir * ctx.config.robot.radius_m,
+        ] {
+            if (q - from).length() < ctx.config.robot.radius_m + area.cell_m() {
+                continue; // the camera never sees the robot's own footprint
+            }
+            match area.cell_of(q) {
+                Some(i) if area.is_seen(i) => {}
+                _ => return false,
             }
         }
-        return true;
     }
-    false
+    true
 }
 
 /// Clearance for what the robot doubts on a straight path from `from` to `to`, metres, added

@@ -25,6 +25,10 @@
 //! step, and the chord margin (at least a cell's diagonal, as for corner-to-corner sides,
 //! plus the position doubt) keeps the cells a wall's face crosses uncertified from both of
 //! its sides.
+//!
+//! Seen floor. The same wedges with neither margin, out to [`SEEN_SIGMAS`] σ short of the
+//! walls and cut at the same corners, are the floor the rays have *seen*: what
+//! `certified-or-seen` trusts with this camera ([`FreeSpace::path_is_seen`]).
 
 use super::{Doubt, FreeSpace, non_negative};
 use crate::observation::FloorProfile;
@@ -55,14 +59,21 @@ impl FreeSpace {
             .iter()
             .map(|r| r.free_range_m(FLOOR_SIGMAS, 0.0))
             .collect();
-        let mut wedges: Vec<f64> = lengths.windows(2).map(|w| w[0].min(w[1])).collect();
+        // Each wedge ends at the nearest corner the view reported in it.
+        let mut cuts = vec![f64::INFINITY; rays.len() - 1];
         for &q in corners {
             let d = q - camera.position;
             let b = wrap_angle(d.y.atan2(d.x) - camera.heading_rad);
             if let Some(k) = wedge_of(&bearings, b) {
-                wedges[k] = wedges[k].min(d.length());
+                cuts[k] = cuts[k].min(d.length());
             }
         }
+        let wedges: Vec<f64> = lengths
+            .windows(2)
+            .zip(&cuts)
+            .map(|(w, &cut)| w[0].min(w[1]).min(cut))
+            .collect();
+        self.mark_floor_seen(camera, &bearings, rays, &cuts, doubt_m);
         let doubt = Doubt {
             margin_m: non_negative(doubt_m),
             per_m: non_negative(doubt_rad),
@@ -115,6 +126,58 @@ impl FreeSpace {
         });
     }
 }
+
+impl FreeSpace {
+    /// Marks the floor the rays saw (see [`FreeSpace::path_is_seen`]): each wedge's triangle
+    /// out to the shorter of its two rays' ranges less [`SEEN_SIGMAS`] σ and the pose doubt
+    /// `doubt_m`, and no farther than the nearest corner reported in it (`corner_cut`, per
+    /// wedge; the lemma's argument, so a wall ending inside the wedge is not seen through).
+    /// No margin is kept from the far side or the radial sides: what is seen is floor the
+    /// camera saw, not floor it proved.
+    fn mark_floor_seen(
+        &mut self,
+        camera: &Pose,
+        bearings: &[f64],
+        rays: &[crate::observation::FloorRay],
+        corner_cut: &[f64],
+        doubt_m: f64,
+    ) {
+        let seen: Vec<f64> = rays
+            .iter()
+            .map(|r| r.free_range_m(SEEN_SIGMAS, non_negative(doubt_m)))
+            .collect();
+        let wedges: Vec<f64> = seen
+            .windows(2)
+            .zip(corner_cut)
+            .map(|(w, &cut)| w[0].min(w[1]).min(cut))
+            .collect();
+        let reach = wedges.iter().copied().fold(0.0, f64::max);
+        if reach <= 0.0 {
+            return;
+        }
+        let (o, heading) = (camera.position, camera.heading_rad);
+        self.mark_seen_in_box(o - Vec2::splat(reach), o + Vec2::splat(reach), |c| {
+            let d = c - o;
+            let rho = d.length();
+            if rho > reach {
+                return false;
+            }
+            let phi = wrap_angle(d.y.atan2(d.x) - heading);
+            let Some(k) = wedge_of(bearings, phi) else {
+                return false;
+            };
+            // Inside the triangle (camera, both rays at the wedge's length): the projection
+            // on the wedge's bisector is at most the length times the half angle's cosine.
+            let half = 0.5 * (bearings[k + 1] - bearings[k]);
+            let mid = bearings[k] + half;
+            rho * (phi - mid).cos() <= wedges[k] * half.cos()
+        });
+    }
+}
+
+/// The σ of a ray's range the seen floor keeps short of the wall (see
+/// [`FreeSpace::path_is_seen`]): one, against the certificate's [`FLOOR_SIGMAS`].
+pub const SEEN_SIGMAS: f64 = 1.0;
 
 /// The wedge (between rays k and k+1) holding bearing `b`, if inside the profile's span.
 fn wedge_of(bearings: &[f64], b: f64) -> Option<usize> {
@@ -206,5 +269,31 @@ mod tests {
             0.0,
         );
         assert_eq!(free.cells().count(), 0);
+        assert!(!free.is_seen(Vec2::new(0.5, 0.0)));
+        assert!(!free.path_is_seen(Vec2::ZERO, Vec2::new(0.6, 0.0), 0.25));
+    }
+
+    #[test]
+    fn floor_is_seen_up_to_the_wall_and_not_behind_it() {
+        let mut free = space();
+        assert!(!free.is_seen(Vec2::new(2.0, 0.0)));
+        free.add_floor_view(&Pose::new(0.0, 0.0, 0.0), &wall_at_4(), &[], 0.0, 0.0);
+        // Past the certificate's 3σ and chord margins but short of the wall less 1σ.
+        assert!(!free.is_free(Vec2::new(3.93, 0.0)));
+        assert!(free.is_seen(Vec2::new(3.93, 0.0)));
+        assert!(!free.is_seen(Vec2::new(4.01, 0.0)));
+        assert!(!free.is_seen(Vec2::new(5.0, 0.0)));
+        assert!(
+            !free.is_seen(Vec2::new(1.0, 1.5)),
+            "outside the field of view"
+        );
+        assert!(free.path_is_seen(Vec2::new(1.0, 0.0), Vec2::new(3.6, 0.0), 0.25));
+        assert!(!free.path_is_seen(Vec2::new(1.0, 0.0), Vec2::new(3.8, 0.0), 0.25));
+        // A corner reported in a wedge ends what that wedge saw.
+        let mut cut = space();
+        let corner = Vec2::new(2.0, 0.0);
+        cut.add_floor_view(&Pose::new(0.0, 0.0, 0.0), &wall_at_4(), &[corner], 0.0, 0.0);
+        assert!(!cut.is_seen(Vec2::new(2.5, 0.0)));
+        assert!(cut.is_seen(Vec2::new(2.5, 1.0)));
     }
 }

@@ -116,6 +116,10 @@ pub struct FreeSpace {
     /// [`FreeSpace::without_sight_band`]). Default true.
     #[serde(default = "yes")]
     sight_band: bool,
+    /// Lattice points some floor ray has seen, without the certificate's margins (see
+    /// [`FreeSpace::path_is_seen`]); empty until a view reports the floor.
+    #[serde(default)]
+    seen: Vec<bool>,
 }
 
 fn yes() -> bool {
@@ -137,6 +141,7 @@ impl FreeSpace {
             bearing_tie_rad: 0.0,
             station: Station::default(),
             sight_band: true,
+            seen: Vec::new(),
         }
     }
 
@@ -278,25 +283,15 @@ impl FreeSpace {
 
     /// Marks the lattice points (cell corners) in the box for which `inside` holds.
     fn for_cells_in_box(&mut self, lo: Vec2, hi: Vec2, inside: impl Fn(Vec2) -> bool) {
-        let g = self.grid;
-        let q0 = ((lo - g.origin) / g.cell_m).floor().max(Vec2::ZERO);
-        let q1 = ((hi - g.origin) / g.cell_m).ceil();
-        let (x0, y0) = (q0.x as usize, q0.y as usize);
-        let (x1, y1) = (
-            (q1.x.max(0.0) as usize).min(g.nx - 1),
-            (q1.y.max(0.0) as usize).min(g.ny - 1),
-        );
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                let i = y * g.nx + x;
-                if !self.free[i] {
-                    let c = g.corner(x, y);
-                    if inside(c) {
-                        self.free[i] = true;
-                    }
-                }
-            }
+        mark_in_box(&self.grid, &mut self.free, lo, hi, inside);
+    }
+
+    /// Marks as seen the lattice points in the box for which `inside` holds.
+    pub(super) fn mark_seen_in_box(&mut self, lo: Vec2, hi: Vec2, inside: impl Fn(Vec2) -> bool) {
+        if self.seen.len() != self.free.len() {
+            self.seen = vec![false; self.free.len()];
         }
+        mark_in_box(&self.grid, &mut self.seen, lo, hi, inside);
     }
 
     /// True when `p` lies in a certified free cell: all four corners of its lattice cell lie
@@ -322,6 +317,42 @@ impl FreeSpace {
     pub fn path_is_free(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
         self.path_samples(from, to, radius_m)
             .all(|q| self.is_free(q))
+    }
+
+    /// True when a disc of `radius_m` driven from `from` to `to` stays on floor that is
+    /// certified free or that a floor ray has seen, on the samples of [`Self::path_is_free`].
+    ///
+    /// This is [`crate::exploration::PathRule::CertifiedOrSeen`] for a camera that reports
+    /// the floor boundary: a floor ray sees the floor up to the wall it meets, so floor
+    /// behind a wall whose face is not in the map, or along a ray whose wall stood nearer
+    /// than the image shows ([`crate::observation::FloorReach::Near`]), is not seen, however
+    /// deep it lies in a field of view. False everywhere before a floor view.
+    pub fn path_is_seen(&self, from: Vec2, to: Vec2, radius_m: f64) -> bool {
+        self.path_samples(from, to, radius_m)
+            .all(|q| self.is_seen(q))
+    }
+
+    /// The first point, in driving order, where [`Self::path_is_seen`] finds the floor
+    /// neither certified nor seen by a floor ray.
+    pub fn first_unseen(&self, from: Vec2, to: Vec2, radius_m: f64) -> Option<Vec2> {
+        self.path_samples(from, to, radius_m)
+            .find(|&q| !self.is_seen(q))
+    }
+
+    /// True when all four lattice points of `p`'s cell are certified free or seen by a floor
+    /// ray (see [`Self::path_is_seen`]).
+    pub fn is_seen(&self, p: Vec2) -> bool {
+        let Some((x, y)) = self.grid.coords(p) else {
+            return false;
+        };
+        let nx = self.grid.nx;
+        if x + 1 >= nx || y + 1 >= self.grid.ny || self.seen.len() != self.free.len() {
+            return false;
+        }
+        let i = y * nx + x;
+        [i, i + 1, i + nx, i + nx + 1]
+            .iter()
+            .all(|&k| self.free[k] || self.seen[k])
     }
 
     /// The first point, in driving order, where [`Self::path_is_free`] finds the floor not
@@ -360,13 +391,25 @@ impl FreeSpace {
     /// True when a disc of `radius_m` at `p` lies in certified free space (widened by a
     /// cell's diagonal, as [`Self::path_is_free`] is, and with no slack: nobody stands there).
     pub fn disc_is_free(&self, p: Vec2, radius_m: f64) -> bool {
+        self.disc_holds(p, radius_m, |q| self.is_free(q))
+    }
+
+    /// True when a disc of `radius_m` at `p` lies on floor certified or seen by a floor ray
+    /// (as [`Self::disc_is_free`] tests the certificate; see [`Self::path_is_seen`]).
+    pub fn disc_is_seen(&self, p: Vec2, radius_m: f64) -> bool {
+        self.disc_holds(p, radius_m, |q| self.is_seen(q))
+    }
+
+    /// True when `holds` is true on the samples of a disc of `radius_m` at `p`, widened by a
+    /// cell's diagonal, and on its rim.
+    fn disc_holds(&self, p: Vec2, radius_m: f64, holds: impl Fn(Vec2) -> bool) -> bool {
         let radius_m = radius_m + self.grid.cell_m * std::f64::consts::SQRT_2;
         let step = self.grid.cell_m * 0.7;
         let n = (radius_m / step).ceil() as i64;
         for j in -n..=n {
             for i in -n..=n {
                 let off = Vec2::new(i as f64, j as f64) * step;
-                if off.length() <= radius_m && !self.is_free(p + off) {
+                if off.length() <= radius_m && !holds(p + off) {
                     return false;
                 }
             }
@@ -375,7 +418,7 @@ impl FreeSpace {
         let rim = (std::f64::consts::TAU * radius_m / step).ceil().max(8.0) as usize;
         (0..rim).all(|k| {
             let a = std::f64::consts::TAU * k as f64 / rim as f64;
-            self.is_free(p + Vec2::from_angle(a) * radius_m)
+            holds(p + Vec2::from_angle(a) * radius_m)
         })
     }
 
@@ -392,6 +435,27 @@ impl FreeSpace {
     /// Cell size, metres.
     pub fn cell_m(&self) -> f64 {
         self.grid.cell_m
+    }
+}
+
+/// Sets `cells[i]` for the lattice points (cell corners) of `grid` in the box for which
+/// `inside` holds.
+fn mark_in_box(grid: &Grid, cells: &mut [bool], lo: Vec2, hi: Vec2, inside: impl Fn(Vec2) -> bool) {
+    let g = grid;
+    let q0 = ((lo - g.origin) / g.cell_m).floor().max(Vec2::ZERO);
+    let q1 = ((hi - g.origin) / g.cell_m).ceil();
+    let (x0, y0) = (q0.x as usize, q0.y as usize);
+    let (x1, y1) = (
+        (q1.x.max(0.0) as usize).min(g.nx - 1),
+        (q1.y.max(0.0) as usize).min(g.ny - 1),
+    );
+    for y in y0..=y1 {
+        for x in x0..=x1 {
+            let i = y * g.nx + x;
+            if !cells[i] && inside(g.corner(x, y)) {
+                cells[i] = true;
+            }
+        }
     }
 }
 

@@ -8,8 +8,11 @@
 //! the map (obstacle lines, feature pairs, wall faces), and covers only known cells (seen or
 //! proven free). Paths run between anchors.
 //!
-//! Under [`PathRule::Certified`] a strategy chooses what the layer plans over ([`PlanOver`]):
-//! - [`PlanOver::ProvenFloor`]: the disc must also lie on floor proven free, so every path
+//! Under a rule whose floor views must prove ([`FloorTrust::needs_looking`]: `certified`, and
+//! `certified-or-seen` with a camera that reports the floor, whose rays must have seen it), a
+//! strategy chooses what the layer plans over ([`PlanOver`]):
+//! - [`PlanOver::ProvenFloor`]: the disc must also lie on floor proven free (or seen by a
+//!   floor ray, [`FloorTrust::disc_is_trusted`]), so every path
 //!   the layer finds can be driven now. The frontier peers plan so: they choose a goal by
 //!   its path, and a goal behind unproven floor would be blacklisted as unreachable.
 //! - [`PlanOver::KnownFloor`]: a path may lead over floor seen but not yet proven free; the
@@ -19,7 +22,7 @@
 //!   views proved, and a narrow passage seen but not yet proven left it a few square metres
 //!   to plan in.
 //!
-//! Under the other rules both are the same. Dijkstra (the `pathfinding` crate) runs from the
+//! With the corner camera under `certified-or-seen` both are the same. Dijkstra (the `pathfinding` crate) runs from the
 //! robot's cell over 8-connected traversable cells; a diagonal step needs both cells beside it
 //! traversable, or else the disc traversable at its midpoint and clear of the map along it, so
 //! a path never cuts a corner of what the robot may not cross.
@@ -29,7 +32,7 @@
 //! largest shared map costs a few milliseconds (see `benches/`).
 
 use super::occupancy_grid::{CellState, OccupancyGrid, cells_near};
-use crate::exploration::safety::{PathRule, path_is_safe};
+use crate::exploration::safety::{FloorTrust, path_is_safe};
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
 use std::collections::HashMap;
@@ -38,7 +41,7 @@ use vantage_geometry::{Grid, Segment, Vec2};
 /// Cost units per metre (Dijkstra needs integer costs).
 pub const COST_PER_M: f64 = 1000.0;
 
-/// What the path layer plans over under [`PathRule::Certified`] (see the module doc).
+/// What the path layer plans over when views must prove the floor (see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PlanOver {
     /// Floor proven free only: every path found can be driven now.
@@ -99,8 +102,7 @@ fn traversable_within(
     // between them, so the drive between adjacent proven cells is proven too.
     let d = std::f64::consts::SQRT_2 * area.cell_m();
     if over == PlanOver::ProvenFloor
-        && ctx.config.safety.path_rule == PathRule::Certified
-        && !ctx.free.disc_is_free(p, r + d * d / (8.0 * r.max(1e-3)))
+        && !FloorTrust::of(ctx).disc_is_trusted(ctx.free, p, r + d * d / (8.0 * r.max(1e-3)))
     {
         return false;
     }

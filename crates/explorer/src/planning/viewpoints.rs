@@ -57,10 +57,11 @@
 //!   A frontier goal the robot has not stood at stays informative, at the smallest gain,
 //!   whatever the prediction (the map it uses is incomplete).
 //!
-//! Under [`PathRule::Certified`] with the floor boundary, the floor a view would prove free
-//! (seen, within the boundary's reach, not yet proven) counts beside the unseen area, in the
-//! gate and in the gain (normalised like Ia): that rule crosses proven floor only, so such a
-//! view opens the way on as a view of unseen floor does.
+//! When views must prove the floor ([`FloorTrust::needs_looking`]) and the camera reports the
+//! floor boundary, the floor a view would prove (in view, within the boundary's reach, not
+//! yet trusted) counts beside the unseen area, in the gate and in the gain (normalised like
+//! Ia): the rule crosses proven floor only, so such a view opens the way on as a view of
+//! unseen floor does.
 //!
 //! # Utility
 //!
@@ -77,7 +78,7 @@ use super::occupancy_grid::OccupancyGrid;
 use super::path_layer::PathLayer;
 pub use super::settings::{PlannerSettings, TOUR_SIZE};
 pub use super::visited::{VISITED_HEADING_RAD, VISITED_RADIUS_M, Visited};
-use crate::exploration::safety::PathRule;
+use crate::exploration::safety::FloorTrust;
 use crate::exploration::strategy::StrategyContext;
 use crate::measures::area_view::area_view_improvement;
 use crate::measures::joint::Normalisation;
@@ -252,11 +253,12 @@ impl Scoring<'_> {
         );
         let cell_m2 = area.cell_m().powi(2);
         let new_m2 = cells.iter().filter(|&&i| !area.is_seen(i)).count() as f64 * cell_m2;
-        // Under the certified rule the floor boundary also proves floor free, and floor seen
+        // When views must prove the floor, the floor boundary proves it, and floor in view
         // but not proven is floor the robot may not cross: a view that proves it opens the
         // way as a view of unseen floor does.
+        let trust = FloorTrust::of(self.ctx);
         let proves_m2 = match self.ctx.config.sensing.floor {
-            Some(plane) if self.ctx.config.safety.path_rule == PathRule::Certified => {
+            Some(plane) if trust.needs_looking() => {
                 let reach = plane.max_range_m;
                 cells
                     .iter()
@@ -264,7 +266,7 @@ impl Scoring<'_> {
                         let c = area.centre(i);
                         area.is_seen(i)
                             && (c - camera.position).length() <= reach
-                            && !self.ctx.free.is_free(c)
+                            && !trust.is_trusted(self.ctx.free, c)
                     })
                     .count() as f64
                     * cell_m2

@@ -3,7 +3,7 @@
 //! floor too near the camera to be seen, or a closed step and a drive over proven floor.
 
 use super::WholeMap;
-use crate::exploration::safety::{PathRule, unproven_point};
+use crate::exploration::safety::{FloorTrust, unproven_point};
 use crate::exploration::strategy::StrategyContext;
 use crate::planning::path_layer::{PathLayer, Step};
 use crate::planning::standoff;
@@ -145,11 +145,12 @@ impl WholeMap {
         let d = w - robot.position;
         let dir = d.y.atan2(d.x);
         let arriving = legs.len() == 1;
-        // On the way, under the certified rule, the view at the leg's end looks along the
-        // next leg: it proves the floor that leg needs (the rule drives only proven floor),
-        // and the turn it costs is the one the next move would make before driving. The other
-        // rule needs no proof, and the view looks along the leg just driven.
-        let certified = ctx.config.safety.path_rule == PathRule::Certified;
+        // On the way, when views must prove the floor, the view at the leg's end looks along
+        // the next leg: it proves the floor that leg needs (the rule drives only proven
+        // floor), and the turn it costs is the one the next move would make before driving.
+        // The corner camera's seen-area rule needs no proof, and the view looks along the leg
+        // just driven.
+        let certified = FloorTrust::of(ctx).needs_looking();
         let view = match legs.get(1) {
             _ if arriving => v.heading_rad,
             Some(&next) if certified => {

@@ -191,3 +191,45 @@ fn whole_map_with_the_floor_drives_through_a_door_whose_band_misses_the_cell_cen
         "never went through the door: x ≤ {farthest:.2} m"
     );
 }
+
+/// `certified-or-seen` with the floor trusts only floor a floor ray reached. On
+/// `generated:30` whole-map came within 0.25 m of a box, facing its east face: too near for
+/// the image to show the face's foot, and both of the box's corners outside the view. The
+/// seen-area histogram held the floor behind that face as seen, and the next leg drove into it
+/// (move 208).
+#[test]
+fn certified_or_seen_with_the_floor_keeps_off_a_face_too_near_to_image() {
+    let mut spec = spec("generated:30", "corners+floor", 230);
+    spec.settings.explorer.safety.path_rule =
+        vantage_explorer::exploration::PathRule::CertifiedOrSeen;
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("whole-map");
+    let sum = run(&spec, s.as_mut(), |_| {}).expect("run").summary;
+    println!(
+        "generated:30 / whole-map, certified-or-seen: {} moves, area {:.1} %, {:?}",
+        sum.moves, sum.area_seen_pct, sum.terminated
+    );
+    assert_eq!(sum.collisions, 0);
+    assert!(sum.area_seen_pct >= 90.0, "{:.1} %", sum.area_seen_pct);
+}
+
+/// Whole-map with rendered images and the floor detector: the thesis' `complex` and the
+/// `basic` layout with the most floor behind boxes, as `vantage explore --sensor
+/// vision+floor --strategy whole-map` runs them.
+#[test]
+fn whole_map_with_vision_and_the_floor_explores_complex_and_basic() {
+    for (scene_name, at_least) in [("complex", 95.0), ("basic:6", 99.0)] {
+        let spec = spec(scene_name, "vision+floor", 2000);
+        let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("whole-map");
+        let sum = run(&spec, s.as_mut(), |_| {}).expect("run").summary;
+        println!(
+            "{scene_name} / whole-map, vision+floor: {} moves, area {:.2} %, {:?}",
+            sum.moves, sum.area_seen_pct, sum.terminated
+        );
+        assert_eq!(sum.collisions, 0, "{scene_name}");
+        assert!(
+            sum.area_seen_pct >= at_least,
+            "{scene_name}: {:.2} % seen",
+            sum.area_seen_pct
+        );
+    }
+}

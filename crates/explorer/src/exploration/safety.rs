@@ -268,42 +268,43 @@ pub fn path_is_safe(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> bool {
         PathCheck::Unproven => {}
     }
     match FloorTrust::of(ctx) {
-        FloorTrust::Certified => return false,
-        FloorTrust::RaySeen => {
-            // A camera that reports the floor has seen the floor its rays reached, and no
-            // more: not the floor behind a wall whose face is out of the map, nor along a ray
-            // whose wall stood nearer than the image shows.
-            let uncertainty_m = clearance_margin_m(ctx, from, to);
-            return ctx
-                .free
-                .path_is_seen(from, to, ctx.config.robot.radius_m + uncertainty_m);
-        }
-        FloorTrust::InView => {}
+        FloorTrust::Certified => false,
+        // A camera that reports the floor has seen the floor its rays reached, and no more:
+        // not the floor behind a wall whose face is out of the map, nor along a ray whose
+        // wall stood nearer than the image shows.
+        FloorTrust::RaySeen => ctx.free.path_is_seen(
+            from,
+            to,
+            ctx.config.robot.radius_m + clearance_margin_m(ctx, from, to),
+        ),
+        FloorTrust::InView => path_is_in_view(ctx, from, to),
     }
+}
+
+/// True when the disc's samples along a straight path lie in cells of the seen-area histogram
+/// (the corner camera's floor under [`PathRule::CertifiedOrSeen`]), except the robot's own
+/// footprint, which the camera never sees.
+fn path_is_in_view(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2) -> bool {
     let area = ctx.memory.area();
     let d = to - from;
     let len = d.length();
     let dir = d / len;
     let lateral = dir.perp() * ctx.config.robot.radius_m;
     let n = (len / 0.1).ceil() as usize;
-    for k in 0..=n {
+    (0..=n).all(|k| {
         let p = from + dir * (len * k as f64 / n as f64);
-        for q in [
+        [
             p,
             p + lateral,
             p - lateral,
             p + dir * ctx.config.robot.radius_m,
-        ] {
-            if (q - from).length() < ctx.config.robot.radius_m + area.cell_m() {
-                continue; // the camera never sees the robot's own footprint
-            }
-            match area.cell_of(q) {
-                Some(i) if area.is_seen(i) => {}
-                _ => return false,
-            }
-        }
-    }
-    true
+        ]
+        .into_iter()
+        .all(|q| {
+            (q - from).length() < ctx.config.robot.radius_m + area.cell_m()
+                || area.cell_of(q).is_some_and(|i| area.is_seen(i))
+        })
+    })
 }
 
 /// Clearance for what the robot doubts on a straight path from `from` to `to`, metres, added

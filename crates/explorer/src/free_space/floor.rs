@@ -31,12 +31,16 @@
 //! `certified-or-seen` trusts with this camera ([`FreeSpace::path_is_seen`]).
 
 use super::{Doubt, FreeSpace, non_negative};
-use crate::observation::FloorProfile;
+use crate::observation::{FloorProfile, FloorRay};
 use vantage_geometry::{Pose, Vec2, wrap_angle};
 
 /// The σ of a ray's range the certificate keeps short of the wall (one ray in 740 reaches
 /// past it with Gaussian errors, and a wedge needs both its rays to reach).
 pub const FLOOR_SIGMAS: f64 = 3.0;
+
+/// The σ of a ray's range the seen floor keeps short of the wall (see
+/// [`FreeSpace::path_is_seen`]): one, against the certificate's [`FLOOR_SIGMAS`].
+pub const SEEN_SIGMAS: f64 = 1.0;
 
 impl FreeSpace {
     /// Certifies the floor `profile` proves free, seen from `camera` (as estimated), cut at
@@ -125,9 +129,7 @@ impl FreeSpace {
             })
         });
     }
-}
 
-impl FreeSpace {
     /// Marks the floor the rays saw (see [`FreeSpace::path_is_seen`]): each wedge's triangle
     /// out to the shorter of its two rays' ranges less [`SEEN_SIGMAS`] σ and the pose doubt
     /// `doubt_m`, and no farther than the nearest corner reported in it (`corner_cut`, per
@@ -138,7 +140,7 @@ impl FreeSpace {
         &mut self,
         camera: &Pose,
         bearings: &[f64],
-        rays: &[crate::observation::FloorRay],
+        rays: &[FloorRay],
         corner_cut: &[f64],
         doubt_m: f64,
     ) {
@@ -174,10 +176,6 @@ impl FreeSpace {
         });
     }
 }
-
-/// The σ of a ray's range the seen floor keeps short of the wall (see
-/// [`FreeSpace::path_is_seen`]): one, against the certificate's [`FLOOR_SIGMAS`].
-pub const SEEN_SIGMAS: f64 = 1.0;
 
 /// The wedge (between rays k and k+1) holding bearing `b`, if inside the profile's span.
 fn wedge_of(bearings: &[f64], b: f64) -> Option<usize> {

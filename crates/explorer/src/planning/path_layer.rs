@@ -22,10 +22,11 @@
 //!   views proved, and a narrow passage seen but not yet proven left it a few square metres
 //!   to plan in.
 //!
-//! With the corner camera under `certified-or-seen` both are the same. Dijkstra (the `pathfinding` crate) runs from the
-//! robot's cell over 8-connected traversable cells; a diagonal step needs both cells beside it
-//! traversable, or else the disc traversable at its midpoint and clear of the map along it, so
-//! a path never cuts a corner of what the robot may not cross.
+//! With the corner camera under `certified-or-seen` both are the same. Dijkstra (the
+//! `pathfinding` crate) runs from the robot's cell over 8-connected traversable cells; a
+//! diagonal step needs both cells beside it traversable, or else the disc traversable at its
+//! midpoint and clear of the map along it, so a path never cuts a corner of what the robot
+//! may not cross.
 //!
 //! The layer is built afresh for each decision from the view memory's area histogram and the
 //! map as they are then: the grid is the area histogram's (0.25 m), and a decision on the

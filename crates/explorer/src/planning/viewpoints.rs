@@ -60,8 +60,8 @@
 //! When views must prove the floor ([`FloorTrust::needs_looking`]) and the camera reports the
 //! floor boundary, the floor a view would prove (in view, within the boundary's reach, not
 //! yet trusted) counts beside the unseen area, in the gate and in the gain (normalised like
-//! Ia): the rule crosses proven floor only, so such a view opens the way on as a view of
-//! unseen floor does.
+//! Ia): the rule crosses only floor that views proved or rays saw, so such a view opens the
+//! way on as a view of unseen floor does.
 //!
 //! # Utility
 //!
@@ -254,7 +254,7 @@ impl Scoring<'_> {
         let cell_m2 = area.cell_m().powi(2);
         let new_m2 = cells.iter().filter(|&&i| !area.is_seen(i)).count() as f64 * cell_m2;
         // When views must prove the floor, the floor boundary proves it, and floor in view
-        // but not proven is floor the robot may not cross: a view that proves it opens the
+        // but not trusted is floor the robot may not cross: a view that proves it opens the
         // way as a view of unseen floor does.
         let trust = FloorTrust::of(self.ctx);
         let proves_m2 = match self.ctx.config.sensing.floor {

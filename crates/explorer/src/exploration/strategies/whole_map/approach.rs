@@ -150,10 +150,10 @@ impl WholeMap {
         // floor), and the turn it costs is the one the next move would make before driving.
         // The corner camera's seen-area rule needs no proof, and the view looks along the leg
         // just driven.
-        let certified = FloorTrust::of(ctx).needs_looking();
+        let looking = FloorTrust::of(ctx).needs_looking();
         let view = match legs.get(1) {
             _ if arriving => v.heading_rad,
-            Some(&next) if certified => {
+            Some(&next) if looking => {
                 let e = next - w;
                 e.y.atan2(e.x)
             }

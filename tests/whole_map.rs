@@ -165,3 +165,42 @@ fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
         sum.area_seen_pct
     );
 }
+
+/// `complete` means nothing is left to see. With 3 cm corner range noise and 5 % odometry
+/// noise (seed 3) the robot's estimate drifts 0.2 m and the path layer closes the gap beside
+/// a long wall; the strip behind it stays unseen, and the frontier's only goal is the cell
+/// the robot has already looked from. That run ends because the rest is unreachable.
+#[test]
+fn whole_map_does_not_call_a_run_complete_while_a_frontier_it_looked_from_remains() {
+    use vantage::explorer::localisation::OdometryModel;
+    use vantage_sim::sensor::CornerNoise;
+    let scene = load("basic", RobotConfig::default().radius_m).expect("built-in scene");
+    let mut spec = RunSpec::new(scene);
+    spec.settings.seed = 3;
+    spec.settings.max_moves = Some(400);
+    spec.settings.set_sensor("corners+floor").expect("sensor");
+    spec.settings.corner_noise = CornerNoise {
+        bearing_sigma_rad: 0.5_f64.to_radians(),
+        range_sigma_m: 0.03,
+    };
+    spec.settings.odometry_noise = OdometryModel {
+        distance_sigma_fraction: 0.05,
+        rotation_sigma_rad_per_rad: 0.05,
+        ..OdometryModel::default()
+    };
+    spec.settings.tell_explorer_the_robot();
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(3)).expect("registered");
+    let sum = run(&spec, s.as_mut(), |_| {}).expect("run").summary;
+    println!(
+        "basic, 3 cm / 5 %, seed 3: {} moves, {:.1} %, {:?}",
+        sum.moves, sum.area_seen_pct, sum.terminated
+    );
+    assert_eq!(sum.collisions, 0);
+    assert!(by_its_own_rule(&sum.terminated), "{:?}", sum.terminated);
+    assert!(
+        sum.terminated == Termination::Unreachable || sum.area_seen_pct >= 99.0,
+        "{:?} at {:.1} %",
+        sum.terminated,
+        sum.area_seen_pct
+    );
+}

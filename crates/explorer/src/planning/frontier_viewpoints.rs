@@ -15,8 +15,10 @@ pub const FRONTIER_GOALS: usize = 3;
 pub const FRONTIER_SAMPLES: usize = 6;
 
 impl Scoring<'_> {
-    /// The frontier viewpoints (see the module doc); the second value counts frontiers with
-    /// no reachable goal.
+    /// The frontier viewpoints (see the module doc); the second value counts the frontiers
+    /// left for good: those with no reachable goal, and those whose goals the robot has all
+    /// looked from without seeing the unseen floor there (it shows from nowhere the path
+    /// rule reaches, so a run that ends with one ends `unreachable`, not `complete`).
     pub(super) fn frontier_viewpoints(
         &self,
         occupancy: &OccupancyGrid,
@@ -61,7 +63,10 @@ impl Scoring<'_> {
                 }
             })
             .collect();
-        let unreachable = scored.iter().filter(|v| v.is_none()).count();
+        let unreachable = scored
+            .iter()
+            .filter(|v| v.as_ref().is_none_or(|v| !v.informative))
+            .count();
         (scored.into_iter().flatten().collect(), unreachable)
     }
 

@@ -214,7 +214,7 @@ pub struct Viewpoints {
     /// Reachable viewpoints, scored, in generation order (sides by line, then frontiers).
     pub reachable: Vec<Viewpoint>,
     /// Obstacle sides never viewed well (importance not decayed) with no reachable viewpoint,
-    /// and frontiers with no reachable goal.
+    /// and frontiers with no reachable goal or only goals already looked from.
     pub unreachable: usize,
 }
 

@@ -24,7 +24,8 @@
 //! the leg is unsafe — are [`approach`]'s.
 //!
 //! It ends with [`Termination::Complete`] when no viewpoint anywhere has a gain worth a trip,
-//! and with [`Termination::Unreachable`] when some have but the path rule reaches none.
+//! and with [`Termination::Unreachable`] when some have but the path rule reaches none, or
+//! when a frontier remains whose every reachable goal the robot has already looked from.
 
 mod approach;
 

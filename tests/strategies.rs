@@ -95,3 +95,38 @@ fn compounding_importance_changes_the_run_and_raises_ij() {
         "largest IJ {printed} as printed, {compounded} compounded"
     );
 }
+
+/// The whole-map planner runs with the settings it is given, and they change its choices:
+/// without obstacle importance (`max_importance_ratio = 1`) its moves on hidden-room differ.
+#[test]
+fn whole_map_takes_its_settings_from_the_options() {
+    use vantage_explorer::exploration::StrategyState;
+    use vantage_explorer::planning::settings::PlannerSettings;
+    let settings = PlannerSettings::default()
+        .with_overrides("max_importance_ratio=1")
+        .expect("valid");
+    let build = |planner: Option<PlannerSettings>| {
+        let options = StrategyOptions {
+            planner,
+            ..StrategyOptions::default()
+        };
+        strategies::build("whole-map", &options).expect("whole-map")
+    };
+    let Some(StrategyState::WholeMap(w)) = build(Some(settings)).save_state() else {
+        panic!("whole-map saves its state");
+    };
+    assert_eq!(*w.settings(), settings);
+    let targets = |planner| {
+        let mut strategy = build(planner);
+        let mut spec = spec("hidden-room", "whole-map");
+        spec.settings.max_moves = Some(40);
+        let result = run(&spec, strategy.as_mut(), |_| {}).expect("run completes");
+        assert_eq!(result.summary.collisions, 0);
+        result
+            .moves
+            .iter()
+            .map(|m| m.decision.target)
+            .collect::<Vec<_>>()
+    };
+    assert_ne!(targets(None), targets(Some(settings)));
+}

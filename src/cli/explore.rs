@@ -8,6 +8,7 @@ use vantage::run::checkpoint::{Checkpoint, Setup, scene_argument};
 use vantage::run::{Run, RunSettings, RunSpec};
 
 use vantage_explorer::exploration::{ExplorerConfig, PathRule, Strategy, strategies};
+use vantage_explorer::planning::settings::PlannerSettings;
 use vantage_scene::load;
 
 #[derive(Debug, Args)]
@@ -51,6 +52,10 @@ pub struct ExploreArgs {
     /// from the initial 100, the rule as printed
     #[arg(long)]
     compound_importance: bool,
+    /// Whole-map planner settings, `NAME=VALUE` comma separated, e.g.
+    /// `half_life_s=15,max_importance_ratio=1` (names and defaults: docs/planning.md).
+    #[arg(long, value_name = "NAME=VALUE,...")]
+    planner: Option<String>,
     /// Move length of the `corners` strategy, metres (§3.5.4 uses 2).
     #[arg(long)]
     r: Option<f64>,
@@ -93,7 +98,7 @@ pub struct ExploreArgs {
     /// settings are in the checkpoint).
     #[arg(long, value_name = "DIR", conflicts_with_all = [
         "scene", "strategy", "sensor", "seed", "max_moves", "max_distance", "max_time", "motion", "moves",
-        "stale_moves", "patience", "compound_importance", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "path_rule", "out", "no_replay",
+        "stale_moves", "patience", "compound_importance", "planner", "r", "corner_noise", "odometry_noise", "clearance_sigmas", "path_rule", "out", "no_replay",
         "checkpoint_every", "rerun",
     ])]
     resume: Option<PathBuf>,
@@ -139,7 +144,18 @@ pub fn explore(args: ExploreArgs) -> Result<()> {
         corner_r_m: args.r,
         compound_importance: args.compound_importance,
         walk_moves: args.max_moves,
+        planner: match &args.planner {
+            Some(text) => Some(
+                PlannerSettings::default()
+                    .with_overrides(text)
+                    .map_err(|e| anyhow::anyhow!("--planner: {e}"))?,
+            ),
+            None => None,
+        },
     };
+    if args.planner.is_some() && args.strategy != "whole-map" {
+        bail!("--planner applies to --strategy whole-map only");
+    }
     if let Some(r) = args.r
         && !(r.is_finite() && r > 0.0)
     {

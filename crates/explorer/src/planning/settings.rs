@@ -54,3 +54,120 @@ impl Default for PlannerSettings {
         }
     }
 }
+
+/// The names [`PlannerSettings::with_overrides`] takes, in field order.
+pub const SETTING_NAMES: [&str; 10] = [
+    "half_life_s",
+    "min_new_m2",
+    "min_io_n",
+    "min_gain",
+    "max_importance_ratio",
+    "standoff_min_m",
+    "standoff_max_m",
+    "snap_m",
+    "max_leg_m",
+    "competitive_ratio",
+];
+
+impl PlannerSettings {
+    /// These settings with `NAME=VALUE` pairs, comma separated, put in place (the motion
+    /// model has its own option). The error names the pair at fault.
+    pub fn with_overrides(mut self, text: &str) -> Result<Self, String> {
+        for pair in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
+            let (name, value) = pair
+                .split_once('=')
+                .ok_or_else(|| format!("`{pair}` is not NAME=VALUE"))?;
+            let (name, value) = (name.trim(), value.trim());
+            let v: f64 = value
+                .parse()
+                .map_err(|_| format!("{name}: `{value}` is not a number"))?;
+            let field = match name {
+                "half_life_s" => &mut self.half_life_s,
+                "min_new_m2" => &mut self.min_new_m2,
+                "min_io_n" => &mut self.min_io_n,
+                "min_gain" => &mut self.min_gain,
+                "max_importance_ratio" => &mut self.max_importance_ratio,
+                "standoff_min_m" => &mut self.standoff_min_m,
+                "standoff_max_m" => &mut self.standoff_max_m,
+                "snap_m" => &mut self.snap_m,
+                "max_leg_m" => &mut self.max_leg_m,
+                "competitive_ratio" => &mut self.competitive_ratio,
+                _ => {
+                    return Err(format!(
+                        "unknown setting `{name}`; known: {}",
+                        SETTING_NAMES.join(", ")
+                    ));
+                }
+            };
+            *field = v;
+        }
+        self.check()?;
+        Ok(self)
+    }
+
+    /// Every setting finite and in its range; the error names the first that is not.
+    pub fn check(&self) -> Result<(), String> {
+        let positive = [
+            ("half_life_s", self.half_life_s),
+            ("max_leg_m", self.max_leg_m),
+            ("standoff_max_m", self.standoff_max_m),
+            ("max_importance_ratio", self.max_importance_ratio),
+        ];
+        let non_negative = [
+            ("min_new_m2", self.min_new_m2),
+            ("min_io_n", self.min_io_n),
+            ("min_gain", self.min_gain),
+            ("standoff_min_m", self.standoff_min_m),
+            ("snap_m", self.snap_m),
+        ];
+        for (name, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("{name} must be a positive number, got {v}"));
+            }
+        }
+        for (name, v) in non_negative {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!("{name} must be a non-negative number, got {v}"));
+            }
+        }
+        if self.standoff_min_m > self.standoff_max_m {
+            return Err(format!(
+                "standoff_min_m ({}) must not exceed standoff_max_m ({})",
+                self.standoff_min_m, self.standoff_max_m
+            ));
+        }
+        if !(self.competitive_ratio > 0.0 && self.competitive_ratio <= 1.0) {
+            return Err(format!(
+                "competitive_ratio must lie in (0, 1], got {}",
+                self.competitive_ratio
+            ));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn overrides_set_named_fields_and_name_the_pair_at_fault() {
+        let s = PlannerSettings::default()
+            .with_overrides("max_importance_ratio=1, half_life_s=15")
+            .expect("valid");
+        let expected = PlannerSettings {
+            max_importance_ratio: 1.0,
+            half_life_s: 15.0,
+            ..PlannerSettings::default()
+        };
+        assert_eq!(s, expected);
+        let err = |t: &str| PlannerSettings::default().with_overrides(t).unwrap_err();
+        assert!(err("speed=2").contains("unknown setting `speed`"));
+        assert!(err("half_life_s").contains("NAME=VALUE"));
+        assert!(err("snap_m=far").contains("snap_m"));
+        assert!(err("half_life_s=0").contains("half_life_s must be a positive"));
+        assert!(err("min_gain=NaN").contains("min_gain"));
+        assert!(err("standoff_min_m=4").contains("standoff_min_m"));
+        assert!(err("competitive_ratio=1.5").contains("competitive_ratio"));
+    }
+}

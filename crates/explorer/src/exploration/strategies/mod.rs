@@ -121,6 +121,10 @@ pub struct StrategyOptions {
     /// Move budget of the random walk; `None` keeps [`random_walk::DEFAULT_BUDGET`]. A run
     /// given a move budget passes it here, so the walk lasts as long as the run allows.
     pub walk_moves: Option<usize>,
+    /// Settings of the whole-map planner; `None` keeps [`PlannerSettings::default`].
+    ///
+    /// [`PlannerSettings::default`]: crate::planning::settings::PlannerSettings::default
+    pub planner: Option<crate::planning::settings::PlannerSettings>,
 }
 
 impl StrategyOptions {
@@ -149,7 +153,11 @@ pub fn build(name: &str, options: &StrategyOptions) -> Result<Box<dyn Strategy>,
         "area-view" => Measure::AreaView,
         "similarity" => Measure::Similarity,
         "scan-only" => return Ok(Box::new(ScanOnly)),
-        "whole-map" => return Ok(Box::new(whole_map::WholeMap::default())),
+        "whole-map" => {
+            return Ok(Box::new(whole_map::WholeMap::new(
+                options.planner.unwrap_or_default(),
+            )));
+        }
         "corners" => {
             return Ok(Box::new(corners::CornersStrategy::new(
                 options.corner_r_m.unwrap_or(DEFAULT_CORNER_R_M),

@@ -22,6 +22,9 @@ pub struct PlannerSettings {
     pub min_gain: f64,
     /// Cap on relative obstacle importance Oi / 100 (default 10).
     pub max_importance_ratio: f64,
+    /// Weight of Ĩo in the gain (default 1, eq 5.1's sum; 0 scores a view by the area it
+    /// would show only, an ablation for comparing with the area-only frontier peers).
+    pub io_weight: f64,
     /// Nearest stand-off of an obstacle viewpoint, metres (default 0.6).
     pub standoff_min_m: f64,
     /// Farthest stand-off of an obstacle viewpoint, metres (default 3.0).
@@ -46,6 +49,7 @@ impl Default for PlannerSettings {
             min_io_n: 0.05,
             min_gain: 0.01,
             max_importance_ratio: 10.0,
+            io_weight: 1.0,
             standoff_min_m: 0.6,
             standoff_max_m: 3.0,
             snap_m: 0.75,
@@ -56,12 +60,13 @@ impl Default for PlannerSettings {
 }
 
 /// The names [`PlannerSettings::with_overrides`] takes, in field order.
-pub const SETTING_NAMES: [&str; 10] = [
+pub const SETTING_NAMES: [&str; 11] = [
     "half_life_s",
     "min_new_m2",
     "min_io_n",
     "min_gain",
     "max_importance_ratio",
+    "io_weight",
     "standoff_min_m",
     "standoff_max_m",
     "snap_m",
@@ -87,6 +92,7 @@ impl PlannerSettings {
                 "min_io_n" => &mut self.min_io_n,
                 "min_gain" => &mut self.min_gain,
                 "max_importance_ratio" => &mut self.max_importance_ratio,
+                "io_weight" => &mut self.io_weight,
                 "standoff_min_m" => &mut self.standoff_min_m,
                 "standoff_max_m" => &mut self.standoff_max_m,
                 "snap_m" => &mut self.snap_m,
@@ -117,6 +123,7 @@ impl PlannerSettings {
             ("min_new_m2", self.min_new_m2),
             ("min_io_n", self.min_io_n),
             ("min_gain", self.min_gain),
+            ("io_weight", self.io_weight),
             ("standoff_min_m", self.standoff_min_m),
             ("snap_m", self.snap_m),
         ];

@@ -30,7 +30,8 @@
 //!
 //! # Gain
 //!
-//! The gain is `Oi · (Ĩo + Ĩa)`, eq 5.1's information terms, evaluated at the viewpoint with
+//! The gain is `Oi · (Ĩo + Ĩa)`, eq 5.1's information terms (Ĩo times
+//! [`PlannerSettings::io_weight`], 1 by default), evaluated at the viewpoint with
 //! the view memory as it is, the views predicted through **hypotheses** — obstacle lines no
 //! line of sight has crossed and no target view has seen well ([`is_hypothesis`]) — so that
 //! a view which would test one scores the unseen area behind it. Deviations, each for a
@@ -341,11 +342,12 @@ impl Scoring<'_> {
         let norm = self.norm();
         let (io_n, ia_n, ip_n) = norm.apply(io, ia, ip);
         let proves_n = (proves_m2 / (norm.ia_max * cell_m2)).clamp(0.0, 1.0);
-        let gain = oi_rel * (io_n + (ia_n + proves_n).min(1.0));
         let s = self.settings;
+        let io_w = s.io_weight * io_n;
+        let gain = oi_rel * (io_w + (ia_n + proves_n).min(1.0));
         let informative = gain.is_finite()
             && gain >= s.min_gain
-            && (new_m2 + proves_m2 >= s.min_new_m2 || io_n >= s.min_io_n);
+            && (new_m2 + proves_m2 >= s.min_new_m2 || io_w >= s.min_io_n);
         let path_m = self.layer.cost_m(cell)?;
         let robot = self.ctx.robot;
         let d = position - robot.position;

@@ -25,6 +25,8 @@ pub struct PlannerSettings {
     /// Weight of Ĩo in the gain (default 1, eq 5.1's sum; 0 scores a view by the area it
     /// would show only, an ablation for comparing with the area-only frontier peers).
     pub io_weight: f64,
+    /// Relative Oi of a frontier viewpoint (default 1, a side never seen).
+    pub frontier_importance_ratio: f64,
     /// Nearest stand-off of an obstacle viewpoint, metres (default 0.6).
     pub standoff_min_m: f64,
     /// Farthest stand-off of an obstacle viewpoint, metres (default 3.0).
@@ -50,6 +52,7 @@ impl Default for PlannerSettings {
             min_gain: 0.01,
             max_importance_ratio: 10.0,
             io_weight: 1.0,
+            frontier_importance_ratio: 1.0,
             standoff_min_m: 0.6,
             standoff_max_m: 3.0,
             snap_m: 0.75,
@@ -60,13 +63,14 @@ impl Default for PlannerSettings {
 }
 
 /// The names [`PlannerSettings::with_overrides`] takes, in field order.
-pub const SETTING_NAMES: [&str; 11] = [
+pub const SETTING_NAMES: [&str; 12] = [
     "half_life_s",
     "min_new_m2",
     "min_io_n",
     "min_gain",
     "max_importance_ratio",
     "io_weight",
+    "frontier_importance_ratio",
     "standoff_min_m",
     "standoff_max_m",
     "snap_m",
@@ -93,6 +97,7 @@ impl PlannerSettings {
                 "min_gain" => &mut self.min_gain,
                 "max_importance_ratio" => &mut self.max_importance_ratio,
                 "io_weight" => &mut self.io_weight,
+                "frontier_importance_ratio" => &mut self.frontier_importance_ratio,
                 "standoff_min_m" => &mut self.standoff_min_m,
                 "standoff_max_m" => &mut self.standoff_max_m,
                 "snap_m" => &mut self.snap_m,
@@ -118,6 +123,7 @@ impl PlannerSettings {
             ("max_leg_m", self.max_leg_m),
             ("standoff_max_m", self.standoff_max_m),
             ("max_importance_ratio", self.max_importance_ratio),
+            ("frontier_importance_ratio", self.frontier_importance_ratio),
         ];
         let non_negative = [
             ("min_new_m2", self.min_new_m2),

@@ -335,6 +335,7 @@ impl Scoring<'_> {
                     line.co >= 1.0 - 1e-9,
                 )
             }
+            (Target::Frontier(_), _) => (0.0, self.settings.frontier_importance_ratio, false),
             _ => (0.0, 1.0, false),
         };
         let ia = area_view_improvement(area, camera.position, &cells);

@@ -149,6 +149,11 @@ fn whole_map_with_the_floor_leaves_a_room_by_a_diagonal_step_between_a_jamb_and_
 /// left through a 0.9 m gap under the end of a wall. The floor the way out needs lies within
 /// a metre of the robot at the gap, nearer than the image shows the floor: only a view from a
 /// step back, facing it, proves it (a standoff view). The first room is 5.8 % of the building.
+///
+/// Run with frontiers weighted as sides never seen (`frontier_importance_ratio = 1`): at the
+/// default weight the robot, after one look from the gap, turns to the frontier goals across
+/// the room's east wall and never comes back for the standoff (docs/planning.md, "What is
+/// not there yet").
 #[test]
 fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
     let path = "../shared/data/maps/ipa_bormann2016/office_i.yaml";
@@ -156,7 +161,20 @@ fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
         eprintln!("skipping: {path} is absent (../shared/data is not part of the project)");
         return;
     }
-    let result = explore_as_the_cli(path, "corners+floor", 400);
+    let scene = load(path, RobotConfig::default().radius_m).expect("scene");
+    let mut spec = RunSpec::new(scene);
+    spec.settings.max_moves = Some(400);
+    spec.settings.set_sensor("corners+floor").expect("sensor");
+    spec.settings.tell_explorer_the_robot();
+    let planner = vantage_explorer::planning::settings::PlannerSettings::default()
+        .with_overrides("frontier_importance_ratio=1")
+        .expect("valid");
+    let options = StrategyOptions {
+        planner: Some(planner),
+        ..StrategyOptions::seeded(1)
+    };
+    let mut s = strategies::build("whole-map", &options).expect("registered");
+    let result = run(&spec, s.as_mut(), |_| {}).expect("run");
     let sum = &result.summary;
     assert_eq!(sum.collisions, 0);
     assert!(

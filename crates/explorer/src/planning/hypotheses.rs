@@ -2,11 +2,16 @@
 //! sides no view chosen for them has seen well may be a wall or an opening with nothing seen
 //! behind it; the planner predicts views as if it could see through it, so the views that
 //! would test it score the unseen area behind it.
+//!
+//! With the floor boundary the test is the floor's own ([`is_untested_by_the_floor`]): a
+//! line is confirmed once wall faces lie along most of it, and opened once free floor rays
+//! cross it (eq 4.1); until one of those happens it stays a hypothesis, however well its
+//! sides have been viewed.
 
 use crate::exploration::strategy::StrategyContext;
 use crate::measures::importance::INITIAL_IMPORTANCE;
 use crate::view_memory::{OcclusionGrid, Side, SideKey, ViewMemory};
-use crate::world_map::ConstructionLine;
+use crate::world_map::{ConstructionLine, WorldMap};
 
 /// True when `line` is a hypothesis: neither side has been viewed well from a target
 /// (`importance` of both sides, relative to the initial 100, not divided yet; §5.2.1 divides
@@ -23,13 +28,32 @@ pub fn is_hypothesis(line: &ConstructionLine, importance: &dyn Fn(&SideKey) -> f
         .all(|&s| importance(&(line.a, line.b, s)) >= 1.0)
 }
 
+/// Share of a line's length along which wall faces must lie for the floor boundary to have
+/// confirmed it a wall.
+pub const CONFIRMING_COVER: f64 = 0.5;
+
+/// With the floor boundary, true when `line` is a hypothesis: the floor boundary has seen
+/// wall faces along less than [`CONFIRMING_COVER`] of it. The corner camera's test, a side
+/// viewed well from a target ([`is_hypothesis`]), proves nothing about the floor: a view
+/// from beyond the floor's range sees the line's bins while no floor ray reaches the line,
+/// neither opening it nor fitting a face along it. The room corners the construction lines
+/// from a cross's arms to the corners closed off stayed unseen that way (Explore-Bench
+/// `corner`, with frontiers weighted first; docs/planning.md).
+pub fn is_untested_by_the_floor(line: &ConstructionLine, map: &WorldMap) -> bool {
+    map.wall_face_cover(&line.segment) < CONFIRMING_COVER
+}
+
 /// The occlusion raster of the map's obstacle lines and wall faces without the hypotheses: a
 /// view is predicted to see through a line nothing has tested, since it may be an opening.
+/// With the floor boundary a hypothesis is a line it has not confirmed
+/// ([`is_untested_by_the_floor`]), without it one whose sides no target view saw well
+/// ([`is_hypothesis`]).
 pub fn optimistic_occlusion(
     ctx: &StrategyContext<'_>,
     memory: &ViewMemory,
     importance: &dyn Fn(&SideKey) -> f64,
 ) -> OcclusionGrid {
+    let floor = ctx.config.sensing.floor.is_some();
     let (lo, hi) = ctx.region.bounds();
     let faces: Vec<vantage_geometry::Segment> =
         ctx.map.wall_faces().iter().map(|f| f.segment).collect();
@@ -37,9 +61,13 @@ pub fn optimistic_occlusion(
         lo,
         hi,
         memory.config().occlusion_cell_m,
-        ctx.map
-            .obstacles()
-            .filter(|l| !is_hypothesis(l, importance)),
+        ctx.map.obstacles().filter(|l| {
+            !if floor {
+                is_untested_by_the_floor(l, ctx.map)
+            } else {
+                is_hypothesis(l, importance)
+            }
+        }),
         &faces,
     )
 }

@@ -25,7 +25,8 @@ pub struct PlannerSettings {
     /// Weight of Ĩo in the gain (default 1, eq 5.1's sum; 0 scores a view by the area it
     /// would show only, an ablation for comparing with the area-only frontier peers).
     pub io_weight: f64,
-    /// Relative Oi of a frontier viewpoint (default 1, a side never seen).
+    /// Relative Oi of a frontier viewpoint (default 10, the cap of a side's: the unseen floor
+    /// is what the pioneering instinct seeks; 1 counts a frontier as a side never seen).
     pub frontier_importance_ratio: f64,
     /// Nearest stand-off of an obstacle viewpoint, metres (default 0.6).
     pub standoff_min_m: f64,
@@ -52,7 +53,7 @@ impl Default for PlannerSettings {
             min_gain: 0.01,
             max_importance_ratio: 10.0,
             io_weight: 1.0,
-            frontier_importance_ratio: 1.0,
+            frontier_importance_ratio: 10.0,
             standoff_min_m: 0.6,
             standoff_max_m: 3.0,
             snap_m: 0.75,

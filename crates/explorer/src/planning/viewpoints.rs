@@ -44,7 +44,13 @@
 //! - `Oi` enters relative to the initial importance (100) and capped at
 //!   [`PlannerSettings::max_importance_ratio`]: importance grows by the surprise in m² with
 //!   no bound (§5.2.1), and uncapped, one surprise would be worth crossing the building for.
-//!   A frontier viewpoint has no obstacle; it counts as a side never seen (relative Oi 1).
+//!   A frontier viewpoint has no obstacle; it counts as the most important side may
+//!   ([`PlannerSettings::frontier_importance_ratio`], 10): Oi is the pioneering instinct,
+//!   grown by the surprise of views, and the unseen floor beyond a frontier is what every
+//!   surprise came from. Counted as a side never seen (1), the sides a surprising view had
+//!   found outbid the frontiers tenfold, and the robot toured every obstacle's sides before
+//!   the building's unseen rooms (Explore-Bench `corner`: 229 of 238 m to 95 % driven to
+//!   side targets; docs/planning.md).
 //! - Within [`LOCAL_REACH_M`] of the robot (the thesis' longest move) Io is eq 4.2; farther
 //!   away it counts only the bins of the side no view has seen. Seeing a seen wall from a
 //!   better angle is worth a step, as in Chapter 5, but not a trip across the building: with

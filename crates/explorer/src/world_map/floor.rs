@@ -48,6 +48,10 @@ pub const FREE_RAY_SIGMAS: f64 = 3.0;
 /// the new piece, when larger), metres.
 pub const FACE_MERGE_M: f64 = 0.05;
 
+/// A face lies along a line when both its ends are within this (plus the face's 2σ) of it,
+/// metres: the line's ends are corners mapped to a few centimetres.
+pub const FACE_ALONG_M: f64 = 0.1;
+
 /// The floor evidence of every view so far.
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 pub(super) struct FloorLayer {
@@ -146,6 +150,44 @@ impl FloorLayer {
         self.max_sigma_m = self.max_sigma_m.max(face.sigma_m);
         self.index_mut().faces.set(i, &face.segment, 0.0);
         true
+    }
+
+    /// The share of `line`'s length along which wall faces lie: faces with both ends within
+    /// [`FACE_ALONG_M`] plus their 2σ of the line's carrier, projected onto the line, their
+    /// union measured.
+    pub(super) fn face_cover(&self, line: &Segment) -> f64 {
+        let length = line.length();
+        if length.is_nan() || length <= 1e-9 {
+            return 0.0;
+        }
+        let reach = FACE_ALONG_M + 2.0 * self.max_sigma_m;
+        let dir = line.delta() / length;
+        let mut spans: Vec<(f64, f64)> = self
+            .index()
+            .faces
+            .near(line, reach)
+            .into_iter()
+            .filter_map(|i| {
+                let f = &self.faces[i as usize];
+                let tol = FACE_ALONG_M + 2.0 * f.sigma_m;
+                let along = |p: Vec2| ((p - line.a).dot(dir) / length).clamp(0.0, 1.0);
+                let off = |p: Vec2| dir.perp_dot(p - line.a).abs();
+                (off(f.segment.a) <= tol && off(f.segment.b) <= tol).then(|| {
+                    let (a, b) = (along(f.segment.a), along(f.segment.b));
+                    (a.min(b), a.max(b))
+                })
+            })
+            .collect();
+        spans.sort_by(|x, y| x.0.total_cmp(&y.0));
+        let (mut covered, mut end) = (0.0, 0.0_f64);
+        for (a, b) in spans {
+            let a = a.max(end);
+            if b > a {
+                covered += b - a;
+                end = b;
+            }
+        }
+        covered
     }
 
     /// True when a disc of `radius_m` moving from `from` to `to` keeps `radius_m` plus 2σ from
@@ -275,6 +317,34 @@ mod tests {
         let near = Vec2::new(0.5, 0.85);
         assert!(layer.path_is_clear(near, Vec2::new(0.5, 0.2), 0.2));
         assert!(!layer.path_is_clear(near, Vec2::new(0.5, 0.9), 0.2));
+    }
+
+    #[test]
+    fn face_cover_measures_the_union_of_faces_along_a_line() {
+        let mut layer = FloorLayer::default();
+        let face = |ax: f64, ay: f64, bx: f64, by: f64| WallFace {
+            segment: Segment::new(Vec2::new(ax, ay), Vec2::new(bx, by)),
+            sigma_m: 0.01,
+        };
+        let line = Segment::new(Vec2::new(0.0, 0.0), Vec2::new(4.0, 0.0));
+        assert!(layer.face_cover(&line).abs() < 1e-12);
+        // Two overlapping pieces along the first half, 3 cm off the line.
+        layer.add_face(face(0.0, 0.03, 1.5, 0.03));
+        layer.add_face(face(1.0, -0.02, 2.0, -0.02));
+        assert!((layer.face_cover(&line) - 0.5).abs() < 1e-9);
+        // A face across the line, or parallel but 0.5 m off it, is not along it.
+        layer.add_face(face(3.0, -1.0, 3.0, 1.0));
+        layer.add_face(face(2.0, 0.5, 4.0, 0.5));
+        assert!((layer.face_cover(&line) - 0.5).abs() < 1e-9);
+        // One running past the line's end counts up to the end only.
+        layer.add_face(face(3.5, 0.0, 5.0, 0.0));
+        assert!((layer.face_cover(&line) - 0.625).abs() < 1e-9);
+        assert!(
+            layer
+                .face_cover(&Segment::new(Vec2::ZERO, Vec2::ZERO))
+                .abs()
+                < 1e-12
+        );
     }
 
     #[test]

@@ -38,6 +38,12 @@ impl WorldMap {
             && self.floor.path_is_clear(from, to, radius_m)
     }
 
+    /// The share of `line`'s length along which the floor boundary has seen wall faces (see
+    /// [`super::floor`]): 0 where it has seen none, near 1 along a wall it has seen whole.
+    pub fn wall_face_cover(&self, line: &Segment) -> f64 {
+        self.floor.face_cover(line)
+    }
+
     /// The wall faces seen on the floor boundary (see [`super::floor`]).
     pub fn wall_faces(&self) -> &[super::WallFace] {
         &self.floor.faces

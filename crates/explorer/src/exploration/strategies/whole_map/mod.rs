@@ -303,12 +303,18 @@ impl Strategy for WholeMap {
                 self.importance
                     .expect(side, v.predicted_cells, ctx.map.features().len());
             }
-            let tour = order
-                .iter()
-                .skip(rank + 1)
-                .take(TOUR_SIZE - 1)
-                .map(|&k| informative[k].position)
-                .collect();
+            // The stops after the target, each place once: targets seen from one cell at
+            // other headings are one stop.
+            let mut tour: Vec<Vec2> = Vec::with_capacity(TOUR_SIZE - 1);
+            for &k in order.iter().skip(rank + 1) {
+                let p = informative[k].position;
+                if tour.len() < TOUR_SIZE - 1
+                    && (p - v.position).length() > 1e-9
+                    && tour.iter().all(|q| (*q - p).length() > 1e-9)
+                {
+                    tour.push(p);
+                }
+            }
             self.looks = 0;
             return Ok(Decision {
                 mv,

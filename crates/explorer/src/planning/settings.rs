@@ -25,8 +25,9 @@ pub struct PlannerSettings {
     /// Weight of Ĩo in the gain (default 1, eq 5.1's sum; 0 scores a view by the area it
     /// would show only, an ablation for comparing with the area-only frontier peers).
     pub io_weight: f64,
-    /// Relative Oi of a frontier viewpoint (default 10, the cap of a side's: the unseen floor
-    /// is what the pioneering instinct seeks; 1 counts a frontier as a side never seen).
+    /// Relative Oi of a frontier viewpoint with the floor boundary (default 10, the cap of a
+    /// side's: the unseen floor is what the pioneering instinct seeks; 1 counts a frontier as
+    /// a side never seen, as it always counts with the corner camera alone).
     pub frontier_importance_ratio: f64,
     /// Nearest stand-off of an obstacle viewpoint, metres (default 0.6).
     pub standoff_min_m: f64,

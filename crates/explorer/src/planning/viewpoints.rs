@@ -44,13 +44,17 @@
 //! - `Oi` enters relative to the initial importance (100) and capped at
 //!   [`PlannerSettings::max_importance_ratio`]: importance grows by the surprise in m² with
 //!   no bound (§5.2.1), and uncapped, one surprise would be worth crossing the building for.
-//!   A frontier viewpoint has no obstacle; it counts as the most important side may
-//!   ([`PlannerSettings::frontier_importance_ratio`], 10): Oi is the pioneering instinct,
-//!   grown by the surprise of views, and the unseen floor beyond a frontier is what every
-//!   surprise came from. Counted as a side never seen (1), the sides a surprising view had
-//!   found outbid the frontiers tenfold, and the robot toured every obstacle's sides before
-//!   the building's unseen rooms (Explore-Bench `corner`: 229 of 238 m to 95 % driven to
-//!   side targets; docs/planning.md).
+//!   A frontier viewpoint has no obstacle. With the floor boundary it counts as the most
+//!   important side may ([`PlannerSettings::frontier_importance_ratio`], 10): Oi is the
+//!   pioneering instinct, grown by the surprise of views, and the unseen floor beyond a
+//!   frontier the floor boundary drew is what every surprise came from. Counted as a side
+//!   never seen (1), the sides a surprising view had found outbid the frontiers tenfold, and
+//!   the robot toured every obstacle's sides before the building's unseen rooms
+//!   (Explore-Bench `corner`: 229 of 238 m to 95 % driven to side targets; docs/planning.md).
+//!   With the corner camera alone it counts as a side never seen: its seen-area histogram
+//!   reaches through walls it has not mapped, so its frontiers are weak evidence of unseen
+//!   floor, and the corner camera maps by viewing sides (weighted first, `basic` took 75 m
+//!   to 99 % instead of 41, and `complex` stopped at 87.6 %).
 //! - Within [`LOCAL_REACH_M`] of the robot (the thesis' longest move) Io is eq 4.2; farther
 //!   away it counts only the bins of the side no view has seen. Seeing a seen wall from a
 //!   better angle is worth a step, as in Chapter 5, but not a trip across the building: with
@@ -341,7 +345,9 @@ impl Scoring<'_> {
                     line.co >= 1.0 - 1e-9,
                 )
             }
-            (Target::Frontier(_), _) => (0.0, self.settings.frontier_importance_ratio, false),
+            (Target::Frontier(_), _) if self.ctx.config.sensing.floor.is_some() => {
+                (0.0, self.settings.frontier_importance_ratio, false)
+            }
             _ => (0.0, 1.0, false),
         };
         let ia = area_view_improvement(area, camera.position, &cells);

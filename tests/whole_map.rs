@@ -184,10 +184,10 @@ fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
     );
 }
 
-/// `complete` means nothing is left to see. With 3 cm corner range noise and 5 % odometry
-/// noise (seed 3) the robot's estimate drifts 0.2 m and the path layer closes the gap beside
-/// a long wall; the strip behind it stays unseen, and the frontier's only goal is the cell
-/// the robot has already looked from. That run ends because the rest is unreachable.
+/// `complete` means nothing is left to see: a run that ends by its own rule below 99 % says
+/// `unreachable`. With 3 cm corner range noise and 5 % odometry noise (seed 3) the robot's
+/// estimate drifts 0.2 m, and the path layer can close a gap beside a long wall, leaving a
+/// frontier whose only goal is a cell the robot has already looked from.
 #[test]
 fn whole_map_does_not_call_a_run_complete_while_a_frontier_it_looked_from_remains() {
     use vantage::explorer::localisation::OdometryModel;

@@ -64,26 +64,33 @@ impl Default for PlannerSettings {
     }
 }
 
-/// The names [`PlannerSettings::with_overrides`] takes, in field order.
-pub const SETTING_NAMES: [&str; 12] = [
-    "half_life_s",
-    "min_new_m2",
-    "min_io_n",
-    "min_gain",
-    "max_importance_ratio",
-    "io_weight",
-    "frontier_importance_ratio",
-    "standoff_min_m",
-    "standoff_max_m",
-    "snap_m",
-    "max_leg_m",
-    "competitive_ratio",
+/// A setting [`PlannerSettings::with_overrides`] takes: its name and its field.
+type Field = (&'static str, fn(&mut PlannerSettings) -> &mut f64);
+
+/// The settings [`PlannerSettings::with_overrides`] takes, in field order (the motion model
+/// has its own option).
+const FIELDS: [Field; 12] = [
+    ("half_life_s", |s| &mut s.half_life_s),
+    ("min_new_m2", |s| &mut s.min_new_m2),
+    ("min_io_n", |s| &mut s.min_io_n),
+    ("min_gain", |s| &mut s.min_gain),
+    ("max_importance_ratio", |s| &mut s.max_importance_ratio),
+    ("io_weight", |s| &mut s.io_weight),
+    ("frontier_importance_ratio", |s| {
+        &mut s.frontier_importance_ratio
+    }),
+    ("standoff_min_m", |s| &mut s.standoff_min_m),
+    ("standoff_max_m", |s| &mut s.standoff_max_m),
+    ("snap_m", |s| &mut s.snap_m),
+    ("max_leg_m", |s| &mut s.max_leg_m),
+    ("competitive_ratio", |s| &mut s.competitive_ratio),
 ];
 
 impl PlannerSettings {
     /// These settings with `NAME=VALUE` pairs, comma separated, put in place (the motion
     /// model has its own option). The error names the pair at fault.
     pub fn with_overrides(mut self, text: &str) -> Result<Self, String> {
+        let mut given: Vec<&str> = Vec::new();
         for pair in text.split(',').map(str::trim).filter(|p| !p.is_empty()) {
             let (name, value) = pair
                 .split_once('=')
@@ -92,27 +99,18 @@ impl PlannerSettings {
             let v: f64 = value
                 .parse()
                 .map_err(|_| format!("{name}: `{value}` is not a number"))?;
-            let field = match name {
-                "half_life_s" => &mut self.half_life_s,
-                "min_new_m2" => &mut self.min_new_m2,
-                "min_io_n" => &mut self.min_io_n,
-                "min_gain" => &mut self.min_gain,
-                "max_importance_ratio" => &mut self.max_importance_ratio,
-                "io_weight" => &mut self.io_weight,
-                "frontier_importance_ratio" => &mut self.frontier_importance_ratio,
-                "standoff_min_m" => &mut self.standoff_min_m,
-                "standoff_max_m" => &mut self.standoff_max_m,
-                "snap_m" => &mut self.snap_m,
-                "max_leg_m" => &mut self.max_leg_m,
-                "competitive_ratio" => &mut self.competitive_ratio,
-                _ => {
-                    return Err(format!(
-                        "unknown setting `{name}`; known: {}",
-                        SETTING_NAMES.join(", ")
-                    ));
-                }
+            let Some((_, field)) = FIELDS.iter().find(|(n, _)| *n == name) else {
+                let known: Vec<&str> = FIELDS.iter().map(|(n, _)| *n).collect();
+                return Err(format!(
+                    "unknown setting `{name}`; known: {}",
+                    known.join(", ")
+                ));
             };
-            *field = v;
+            if given.contains(&name) {
+                return Err(format!("{name} is given twice"));
+            }
+            given.push(name);
+            *field(&mut self) = v;
         }
         self.check()?;
         Ok(self)
@@ -184,5 +182,6 @@ mod tests {
         assert!(err("min_gain=NaN").contains("min_gain"));
         assert!(err("standoff_min_m=4").contains("standoff_min_m"));
         assert!(err("competitive_ratio=1.5").contains("competitive_ratio"));
+        assert!(err("snap_m=1,snap_m=2").contains("snap_m is given twice"));
     }
 }

@@ -107,7 +107,7 @@ fn traversable_within(
     {
         return false;
     }
-    ctx.map.path_is_safe(p, p + Vec2::X * 1e-6, radius_m)
+    ctx.map.disc_is_safe(p, radius_m)
 }
 
 /// The edges of the region's polygon, as [`crate::region::Region::boundary_distance`] measures

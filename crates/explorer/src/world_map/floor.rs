@@ -190,6 +190,17 @@ impl FloorLayer {
         covered
     }
 
+    /// True when a disc of `radius_m` standing at `p` keeps `radius_m` plus 2σ from every
+    /// face; no face is exempt (see [`super::pairs::PairWalls::disc_is_clear`]).
+    pub(super) fn disc_is_clear(&self, p: Vec2, radius_m: f64) -> bool {
+        let at = Segment::new(p, p);
+        let reach = radius_m + 2.0 * self.max_sigma_m;
+        self.index().faces.near(&at, reach).into_iter().all(|i| {
+            let f = &self.faces[i as usize];
+            distance_point_segment(p, &f.segment) >= radius_m + 2.0 * f.sigma_m
+        })
+    }
+
     /// True when a disc of `radius_m` moving from `from` to `to` keeps `radius_m` plus 2σ from
     /// every face, or moves away from a face it is already that close to (the rule of
     /// [`super::pairs::PairWalls::path_is_clear`], so a face seen within the band around the
@@ -317,6 +328,13 @@ mod tests {
         let near = Vec2::new(0.5, 0.85);
         assert!(layer.path_is_clear(near, Vec2::new(0.5, 0.2), 0.2));
         assert!(!layer.path_is_clear(near, Vec2::new(0.5, 0.9), 0.2));
+        // Standing there, the disc is too near whichever way it would move next.
+        assert!(layer.path_is_clear(near, near - Vec2::Y * 1e-6, 0.2));
+        assert!(!layer.disc_is_clear(near, 0.2));
+        assert!(
+            layer.disc_is_clear(Vec2::new(0.5, 0.75), 0.2),
+            "0.25 m ≥ 0.2 + 2σ"
+        );
     }
 
     #[test]

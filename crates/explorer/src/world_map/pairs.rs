@@ -200,6 +200,18 @@ impl PairWalls {
             })
     }
 
+    /// True when a disc of `radius_m` standing at `p` keeps `radius_m` from every
+    /// never-crossed pair. No pair is exempt: a disc standing still moves away from nothing
+    /// (the exemption of [`Self::path_is_clear`] is for a move leaving a pair behind).
+    pub fn disc_is_clear(&self, p: Vec2, radius_m: f64) -> bool {
+        let at = Segment::new(p, p);
+        self.index()
+            .boxes
+            .near(&at, radius_m)
+            .into_iter()
+            .all(|k| distance_point_segment(p, &self.open[&k]) >= radius_m)
+    }
+
     /// Number of pairs still uncrossed.
     pub fn len(&self) -> usize {
         self.open.len()
@@ -267,5 +279,26 @@ mod tests {
             !p.path_is_clear(Vec2::new(0.0, -1.0), Vec2::new(0.0, 0.0), 0.3),
             "arriving"
         );
+    }
+
+    #[test]
+    fn a_disc_standing_near_a_pair_is_not_clear_whichever_side_the_pair_lies() {
+        // The pair runs north–south 0.27 m west of the disc: a move east leaves it behind,
+        // but the disc where it stands is within its radius.
+        let mut p = PairWalls::new(10.0);
+        p.add_feature(0, Vec2::new(-0.27, -2.0), &[], |_, _| false);
+        p.add_feature(
+            1,
+            Vec2::new(-0.27, 2.0),
+            &[(0, Vec2::new(-0.27, -2.0))],
+            |_, _| false,
+        );
+        let at = Vec2::ZERO;
+        assert!(
+            p.path_is_clear(at, at + Vec2::X * 1e-6, 0.3),
+            "a move east leaves it"
+        );
+        assert!(!p.disc_is_clear(at, 0.3), "the disc overlaps it");
+        assert!(p.disc_is_clear(Vec2::new(0.05, 0.0), 0.3), "0.32 m off");
     }
 }

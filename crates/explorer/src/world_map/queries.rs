@@ -38,6 +38,15 @@ impl WorldMap {
             && self.floor.path_is_clear(from, to, radius_m)
     }
 
+    /// [`Self::path_is_safe`] for a disc standing at `p`: every obstacle line, never-crossed
+    /// pair and wall face keeps its clearance, including those a move from `p` would leave
+    /// behind.
+    pub fn disc_is_safe(&self, p: Vec2, radius_m: f64) -> bool {
+        self.path_is_feasible(p, p, radius_m)
+            && self.pairs.disc_is_clear(p, radius_m)
+            && self.floor.disc_is_clear(p, radius_m)
+    }
+
     /// The share of `line`'s length along which the floor boundary has seen wall faces (see
     /// [`super::floor`]): 0 where it has seen none, near 1 along a wall it has seen whole.
     pub fn wall_face_cover(&self, line: &Segment) -> f64 {

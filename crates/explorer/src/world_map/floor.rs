@@ -17,8 +17,9 @@
 //!   are fitted with a line: a *face*, kept with its σ ([`super::wall_faces`]). Faces are
 //!   obstacles for path safety ([`WorldMap::path_is_safe`]) and for the seen-area
 //!   histogram's occlusion, so a long wall whose ends are out of view still enters the map
-//!   from its face (§5.5.1 meets the lack of it). A face that existing faces already cover
-//!   is not added again.
+//!   from its face (§5.5.1 meets the lack of it). A face that existing faces at least as
+//!   precise already cover is not added again; a more precise one is, and the coarser faces
+//!   it covers take its σ (`FloorLayer::add_face`).
 //!
 //! The eq 4.1 product over a line's crossings becomes `Co = Π (1 − Cf_i) · (1 − w)^n` over its
 //! N feature sight lines and n free rays.
@@ -47,6 +48,10 @@ pub const FREE_RAY_SIGMAS: f64 = 3.0;
 /// A face piece is new unless an existing face lies within this of both its ends (or 2σ of
 /// the new piece, when larger), metres.
 pub const FACE_MERGE_M: f64 = 0.05;
+
+/// A face covered by an existing one is new all the same when its σ is below the existing
+/// face's by more than this factor: a nearer view of the same wall.
+pub const FACE_PRECISION_RATIO: f64 = 1.5;
 
 /// A face lies along a line when both its ends are within this (plus the face's 2σ) of it,
 /// metres: the line's ends are corners mapped to a few centimetres.
@@ -129,21 +134,36 @@ impl FloorLayer {
         i
     }
 
-    /// Adds a face unless existing faces already cover it; true when added.
+    /// Adds a face unless existing faces at least as precise already cover it; true when
+    /// added. A face seen nearer than before is added over the coarser faces it covers, and
+    /// they take its σ: the coarse fit lies within its own 2σ of the wall, and the precise
+    /// face now marks where the wall is. Without that, a jamb first seen from across a room
+    /// keeps its wide band for good, and a door that the robot fits through with a few
+    /// centimetres to spare stays shut however near it looks.
     pub(super) fn add_face(&mut self, face: WallFace) -> bool {
         let tol = FACE_MERGE_M.max(2.0 * face.sigma_m);
-        let covered = self
+        let near = self
             .index()
             .faces
-            .near(&face.segment, tol)
-            .into_iter()
-            .any(|i| {
-                let s = &self.faces[i as usize].segment;
-                distance_point_segment(face.segment.a, s) <= tol
-                    && distance_point_segment(face.segment.b, s) <= tol
-            });
+            .near(&face.segment, tol.max(2.0 * self.max_sigma_m));
+        let covered = near.iter().any(|&i| {
+            let old = &self.faces[i as usize];
+            old.sigma_m <= face.sigma_m * FACE_PRECISION_RATIO
+                && distance_point_segment(face.segment.a, &old.segment) <= tol
+                && distance_point_segment(face.segment.b, &old.segment) <= tol
+        });
         if covered {
             return false;
+        }
+        for &i in &near {
+            let old = &mut self.faces[i as usize];
+            let old_tol = FACE_MERGE_M.max(2.0 * old.sigma_m);
+            if old.sigma_m > face.sigma_m
+                && distance_point_segment(old.segment.a, &face.segment) <= old_tol
+                && distance_point_segment(old.segment.b, &face.segment) <= old_tol
+            {
+                old.sigma_m = face.sigma_m;
+            }
         }
         let i = self.faces.len() as u32;
         self.faces.push(face);
@@ -335,6 +355,44 @@ mod tests {
             layer.disc_is_clear(Vec2::new(0.5, 0.75), 0.2),
             "0.25 m ≥ 0.2 + 2σ"
         );
+    }
+
+    #[test]
+    fn a_nearer_view_of_a_face_narrows_its_band() {
+        let mut layer = FloorLayer::default();
+        let coarse = WallFace {
+            segment: Segment::new(Vec2::new(0.0, 1.03), Vec2::new(1.0, 1.03)),
+            sigma_m: 0.05,
+        };
+        assert!(layer.add_face(coarse));
+        // 0.3 + 2σ = 0.4 from the coarse face: a path 0.36 m from it is shut.
+        let (a, b) = (Vec2::new(-1.0, 0.67), Vec2::new(2.0, 0.67));
+        assert!(!layer.path_is_clear(a, b, 0.3));
+        // As coarse again: covered, not added.
+        assert!(!layer.add_face(WallFace {
+            sigma_m: 0.04,
+            ..coarse
+        }));
+        // Seen near: the wall is at 1.0 to 1 cm; it is added and the coarse face takes its σ.
+        let fine = WallFace {
+            segment: Segment::new(Vec2::new(-0.1, 1.0), Vec2::new(1.1, 1.0)),
+            sigma_m: 0.01,
+        };
+        assert!(layer.add_face(fine));
+        assert_eq!(layer.faces.len(), 2);
+        assert!(layer.faces.iter().all(|f| (f.sigma_m - 0.01).abs() < 1e-12));
+        assert!(
+            layer.path_is_clear(a, b, 0.3),
+            "0.33 ≥ 0.3 + 2σ of both faces"
+        );
+        // A fine face covering only part of the coarse one leaves the rest as it was.
+        let mut partial = FloorLayer::default();
+        assert!(partial.add_face(coarse));
+        assert!(partial.add_face(WallFace {
+            segment: Segment::new(Vec2::new(0.0, 1.0), Vec2::new(0.5, 1.0)),
+            sigma_m: 0.01,
+        }));
+        assert!((partial.faces[0].sigma_m - 0.05).abs() < 1e-12);
     }
 
     #[test]

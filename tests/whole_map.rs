@@ -146,14 +146,13 @@ fn whole_map_with_the_floor_leaves_a_room_by_a_diagonal_step_between_a_jamb_and_
 }
 
 /// A real office plan (`ipa_bormann2016/office_i`, from `../shared/data`) whose first room is
-/// left through a 0.9 m gap under the end of a wall. The floor the way out needs lies within
-/// a metre of the robot at the gap, nearer than the image shows the floor: only a view from a
-/// step back, facing it, proves it (a standoff view). The first room is 5.8 % of the building.
-///
-/// Run with frontiers weighted as sides never seen (`frontier_importance_ratio = 1`): at the
-/// default weight the robot, after one look from the gap, turns to the frontier goals across
-/// the room's east wall and never comes back for the standoff (docs/planning.md, "What is
-/// not there yet").
+/// left through a 0.9 m gap under the end of a wall, and whose rooms open on the corridors by
+/// doors of 0.85 m: 0.25 m more than the robot. The floor the way out of the first room needs
+/// lies within a metre of the robot at the gap, nearer than the image shows the floor: only a
+/// view from a step back, facing it, proves it (a standoff view). The first room is 5.8 % of
+/// the building; a path layer that tests a cell's disc against the pairs and wall faces on
+/// one side only, or keeps the wide band of a jamb first seen from afar, stays behind a door
+/// at under 40 % (docs/planning.md, "Doors the layer shut").
 #[test]
 fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
     let path = "../shared/data/maps/ipa_bormann2016/office_i.yaml";
@@ -166,20 +165,13 @@ fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
     spec.settings.max_moves = Some(400);
     spec.settings.set_sensor("corners+floor").expect("sensor");
     spec.settings.tell_explorer_the_robot();
-    let planner = vantage_explorer::planning::settings::PlannerSettings::default()
-        .with_overrides("frontier_importance_ratio=1")
-        .expect("valid");
-    let options = StrategyOptions {
-        planner: Some(planner),
-        ..StrategyOptions::seeded(1)
-    };
-    let mut s = strategies::build("whole-map", &options).expect("registered");
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
     let result = run(&spec, s.as_mut(), |_| {}).expect("run");
     let sum = &result.summary;
     assert_eq!(sum.collisions, 0);
     assert!(
-        sum.area_seen_pct >= 15.0,
-        "stayed in the first room: {:.1} %",
+        sum.area_seen_pct >= 40.0,
+        "stayed behind a door: {:.1} %",
         sum.area_seen_pct
     );
 }

@@ -176,6 +176,37 @@ fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
     );
 }
 
+/// A university floor (`amrl_vector/amrl_NYU19`, from `../shared/data`) whose first rooms open
+/// on the corridor by doors of 0.8 m, 0.2 m wider than the robot's disc with its margin. A
+/// drive through such a door is proven only along its middle: the cells' anchors, at their
+/// centres where those are traversable, lie up to half a cell off that line. A planner whose
+/// first leg ends only at anchors enters a room through the door and then finds no proven
+/// leg out of it: it ends `unreachable` at 8 % after 87 moves (docs/planning.md, "Doors the
+/// layer shut").
+#[test]
+fn whole_map_with_the_floor_leaves_a_room_by_the_middle_of_a_narrow_door() {
+    let path = "../shared/data/maps/amrl_vector/amrl_NYU19.yaml";
+    if !std::path::Path::new(path).exists() {
+        eprintln!("skipping: {path} is absent (../shared/data is not part of the project)");
+        return;
+    }
+    let scene = load(path, RobotConfig::default().radius_m).expect("scene");
+    let mut spec = RunSpec::new(scene);
+    spec.settings.max_moves = Some(200);
+    spec.settings.set_sensor("corners+floor").expect("sensor");
+    spec.settings.tell_explorer_the_robot();
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
+    let result = run(&spec, s.as_mut(), |_| {}).expect("run");
+    let sum = &result.summary;
+    assert_eq!(sum.collisions, 0);
+    assert_eq!(sum.terminated, Termination::MaxMoves, "ended early");
+    assert!(
+        sum.area_seen_pct >= 20.0,
+        "stayed behind a door: {:.1} %",
+        sum.area_seen_pct
+    );
+}
+
 /// `complete` means nothing is left to see: a run that ends by its own rule below 99 % says
 /// `unreachable`. With 3 cm corner range noise and 5 % odometry noise (seed 3) the robot's
 /// estimate drifts 0.2 m, and the path layer can close a gap beside a long wall, leaving a

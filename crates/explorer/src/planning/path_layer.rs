@@ -378,7 +378,8 @@ impl PathLayer {
     /// The path to `goal` smoothed to straight legs: from `from`, each leg ends at the farthest
     /// cell of the path that a drive of at most `max_leg_m` reaches safely
     /// ([`path_is_safe`]). The points exclude `from`. The first leg is the one the robot
-    /// drives now, and `None` means it has no safe drive; a later leg with none (the map's
+    /// drives now, and `None` means it has no safe drive, to an anchor or to another point of
+    /// a cell of the path ([`Self::shifted_first_leg`]); a later leg with none (the map's
     /// checks there are judged again when the robot gets there) keeps the path's next cell.
     pub fn smoothed(
         &self,
@@ -397,15 +398,44 @@ impl PathLayer {
                 let d = (w - at).length();
                 d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, at, w)
             });
-            let k = match safe {
-                Some(k) => k,
-                None if legs.is_empty() => return None,
-                None => next,
+            let (k, w) = match safe {
+                Some(k) => (k, self.centre(cells[k])),
+                None if legs.is_empty() => self.shifted_first_leg(ctx, at, &cells, max_leg_m)?,
+                None => (next, self.centre(cells[next])),
             };
-            at = self.centre(cells[k]);
+            at = w;
             legs.push(at);
             next = k + 1;
         }
         Some(legs)
+    }
+
+    /// The first leg of [`Self::smoothed`] when no drive to a cell's anchor is safe: a drive
+    /// to another point of a cell of the path ([`ANCHOR_SHIFTS`]), the farthest cell first.
+    /// A door a few centimetres wider than the robot's swept band passes only along its
+    /// middle, and the anchors of the cells in it, at their centres when those are
+    /// traversable, may lie off that line by up to half a cell.
+    fn shifted_first_leg(
+        &self,
+        ctx: &StrategyContext<'_>,
+        from: Vec2,
+        cells: &[usize],
+        max_leg_m: f64,
+    ) -> Option<(usize, Vec2)> {
+        let cell_m = self.grid.cell_m;
+        (0..cells.len()).rev().find_map(|k| {
+            let c = self.grid.centre(cells[k]);
+            std::iter::once(c)
+                .chain(
+                    ANCHOR_SHIFTS
+                        .iter()
+                        .map(|&(x, y)| c + Vec2::new(x, y) * cell_m),
+                )
+                .find(|&w| {
+                    let d = (w - from).length();
+                    d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, from, w)
+                })
+                .map(|w| (k, w))
+        })
     }
 }

@@ -55,11 +55,15 @@
 //!   reaches through walls it has not mapped, so its frontiers are weak evidence of unseen
 //!   floor, and the corner camera maps by viewing sides (weighted first, `basic` took 75 m
 //!   to 99 % instead of 41, and `complex` stopped at 87.6 %).
-//! - Within [`LOCAL_REACH_M`] of the robot (the thesis' longest move) Io is eq 4.2; farther
-//!   away it counts only the bins of the side no view has seen. Seeing a seen wall from a
-//!   better angle is worth a step, as in Chapter 5, but not a trip across the building: with
-//!   the full Io, re-views of the walls near the robot outbid a far frontier worth twice as
-//!   much once the discount was applied.
+//! - Within [`LOCAL_REACH_M`] of the robot (the thesis' longest move) Io is eq 4.2 and Ia
+//!   eq 4.3; farther away Io counts only the bins of the side no view has seen, and Ia only
+//!   the cells no view has seen (each worth 1, the empty product). Seeing a seen wall or seen
+//!   floor from a better angle is worth a step, as in Chapter 5, but not a trip across the
+//!   building: with the full Io, re-views of the walls near the robot outbid a far frontier
+//!   worth twice as much once the discount was applied; with the full Ia, in an open hall
+//!   whose walls lie beyond the camera's range, the robot drove to views of floor it had
+//!   seen from other directions, and saw less new floor per metre than frontier
+//!   (docs/planning.md).
 //! - A viewpoint is **informative** only when it would see at least
 //!   [`PlannerSettings::min_new_m2`] of unseen area, improve its side's histogram by
 //!   Ĩo ≥ [`PlannerSettings::min_io_n`]; and its gain must reach
@@ -350,7 +354,13 @@ impl Scoring<'_> {
             }
             _ => (0.0, 1.0, false),
         };
-        let ia = area_view_improvement(area, camera.position, &cells);
+        // As for Io: a trip beyond the thesis' reach is worth the floor no view has seen, not
+        // seen floor from a better angle (see the module doc).
+        let ia = if self.layer.cost_m(cell)? <= LOCAL_REACH_M {
+            area_view_improvement(area, camera.position, &cells)
+        } else {
+            new_m2 / cell_m2
+        };
         let ip = grouped_similarity(&camera, self.views, self.similarity_radius_m);
         let norm = self.norm();
         let (io_n, ia_n, ip_n) = norm.apply(io, ia, ip);

@@ -145,6 +145,23 @@ fn whole_map_with_the_floor_leaves_a_room_by_a_diagonal_step_between_a_jamb_and_
     assert!(sum.area_seen_pct >= 95.0, "{:.1} %", sum.area_seen_pct);
 }
 
+/// Whole-map with the floor on `../shared/data/maps/MAP` for `max_moves`, or `None` (and a
+/// message) when `../shared/data` is absent: it is not part of the project.
+fn whole_map_on_a_shared_map(map: &str, max_moves: usize) -> Option<RunResult> {
+    let path = format!("../shared/data/maps/{map}");
+    if !std::path::Path::new(&path).exists() {
+        eprintln!("skipping: {path} is absent (../shared/data is not part of the project)");
+        return None;
+    }
+    let scene = load(&path, RobotConfig::default().radius_m).expect("scene");
+    let mut spec = RunSpec::new(scene);
+    spec.settings.max_moves = Some(max_moves);
+    spec.settings.set_sensor("corners+floor").expect("sensor");
+    spec.settings.tell_explorer_the_robot();
+    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
+    Some(run(&spec, s.as_mut(), |_| {}).expect("run"))
+}
+
 /// A real office plan (`ipa_bormann2016/office_i`, from `../shared/data`) whose first room is
 /// left through a 0.9 m gap under the end of a wall, and whose rooms open on the corridors by
 /// doors of 0.85 m: 0.25 m more than the robot. The floor the way out of the first room needs
@@ -155,18 +172,9 @@ fn whole_map_with_the_floor_leaves_a_room_by_a_diagonal_step_between_a_jamb_and_
 /// at under 40 % (docs/planning.md, "Doors the layer shut").
 #[test]
 fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
-    let path = "../shared/data/maps/ipa_bormann2016/office_i.yaml";
-    if !std::path::Path::new(path).exists() {
-        eprintln!("skipping: {path} is absent (../shared/data is not part of the project)");
+    let Some(result) = whole_map_on_a_shared_map("ipa_bormann2016/office_i.yaml", 400) else {
         return;
-    }
-    let scene = load(path, RobotConfig::default().radius_m).expect("scene");
-    let mut spec = RunSpec::new(scene);
-    spec.settings.max_moves = Some(400);
-    spec.settings.set_sensor("corners+floor").expect("sensor");
-    spec.settings.tell_explorer_the_robot();
-    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
-    let result = run(&spec, s.as_mut(), |_| {}).expect("run");
+    };
     let sum = &result.summary;
     assert_eq!(sum.collisions, 0);
     assert!(
@@ -185,18 +193,9 @@ fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
 /// layer shut").
 #[test]
 fn whole_map_with_the_floor_leaves_a_room_by_the_middle_of_a_narrow_door() {
-    let path = "../shared/data/maps/amrl_vector/amrl_NYU19.yaml";
-    if !std::path::Path::new(path).exists() {
-        eprintln!("skipping: {path} is absent (../shared/data is not part of the project)");
+    let Some(result) = whole_map_on_a_shared_map("amrl_vector/amrl_NYU19.yaml", 200) else {
         return;
-    }
-    let scene = load(path, RobotConfig::default().radius_m).expect("scene");
-    let mut spec = RunSpec::new(scene);
-    spec.settings.max_moves = Some(200);
-    spec.settings.set_sensor("corners+floor").expect("sensor");
-    spec.settings.tell_explorer_the_robot();
-    let mut s = strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
-    let result = run(&spec, s.as_mut(), |_| {}).expect("run");
+    };
     let sum = &result.summary;
     assert_eq!(sum.collisions, 0);
     assert_eq!(sum.terminated, Termination::MaxMoves, "ended early");

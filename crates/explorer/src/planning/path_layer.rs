@@ -157,6 +157,20 @@ pub const ANCHOR_SHIFTS: [(f64, f64); 12] = [
     (0.0, -0.4),
 ];
 
+/// The points of [`ANCHOR_SHIFTS`] off the centre `c` of a cell of `cell_m` metres.
+fn shifted_points(c: Vec2, cell_m: f64) -> impl Iterator<Item = Vec2> {
+    ANCHOR_SHIFTS
+        .iter()
+        .map(move |&(x, y)| c + Vec2::new(x, y) * cell_m)
+}
+
+/// True when a leg from `from` to `to` is one [`PathLayer::smoothed`] may drive: longer than a
+/// millimetre, at most `max_leg_m`, and safe ([`path_is_safe`]).
+fn is_leg(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2, max_leg_m: f64) -> bool {
+    let d = (to - from).length();
+    d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, from, to)
+}
+
 /// How far from a cell's centre, in cells, a point of a step from it can lie: a shifted
 /// anchor (at most 0.4 of a cell off on an axis) or the midpoint of a diagonal step between
 /// two anchors (half a cell's diagonal plus the anchors' shifts).
@@ -221,14 +235,9 @@ impl PathLayer {
                 trav[i] = true;
                 continue;
             }
-            if let Some(p) = ANCHOR_SHIFTS
-                .iter()
-                .map(|&(x, y)| c + Vec2::new(x, y) * cell_m)
-                .find(|&p| {
-                    clears_boundary(i, p)
-                        && traversable_within(ctx, area, occupancy, p, radius, over)
-                })
-            {
+            if let Some(p) = shifted_points(c, cell_m).find(|&p| {
+                clears_boundary(i, p) && traversable_within(ctx, area, occupancy, p, radius, over)
+            }) {
                 anchors[i] = p;
                 shifted[i] = true;
                 trav[i] = true;
@@ -393,11 +402,9 @@ impl PathLayer {
         let mut at = from;
         let mut next = 0;
         while next < cells.len() {
-            let safe = (next..cells.len()).rev().find(|&k| {
-                let w = self.centre(cells[k]);
-                let d = (w - at).length();
-                d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, at, w)
-            });
+            let safe = (next..cells.len())
+                .rev()
+                .find(|&k| is_leg(ctx, at, self.centre(cells[k]), max_leg_m));
             let (k, w) = match safe {
                 Some(k) => (k, self.centre(cells[k])),
                 None if legs.is_empty() => self.shifted_first_leg(ctx, at, &cells, max_leg_m)?,
@@ -411,7 +418,8 @@ impl PathLayer {
     }
 
     /// The first leg of [`Self::smoothed`] when no drive to a cell's anchor is safe: a drive
-    /// to another point of a cell of the path ([`ANCHOR_SHIFTS`]), the farthest cell first.
+    /// to another point of a cell of the path (its centre or [`ANCHOR_SHIFTS`], the anchor
+    /// itself, already tried, left out), the farthest cell first.
     /// A door a few centimetres wider than the robot's swept band passes only along its
     /// middle, and the anchors of the cells in it, at their centres when those are
     /// traversable, may lie off that line by up to half a cell.
@@ -425,16 +433,11 @@ impl PathLayer {
         let cell_m = self.grid.cell_m;
         (0..cells.len()).rev().find_map(|k| {
             let c = self.grid.centre(cells[k]);
+            let anchor = self.centre(cells[k]);
             std::iter::once(c)
-                .chain(
-                    ANCHOR_SHIFTS
-                        .iter()
-                        .map(|&(x, y)| c + Vec2::new(x, y) * cell_m),
-                )
-                .find(|&w| {
-                    let d = (w - from).length();
-                    d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, from, w)
-                })
+                .chain(shifted_points(c, cell_m))
+                .filter(|&w| w != anchor)
+                .find(|&w| is_leg(ctx, from, w, max_leg_m))
                 .map(|w| (k, w))
         })
     }

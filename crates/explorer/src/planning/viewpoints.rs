@@ -317,6 +317,10 @@ impl Scoring<'_> {
         } = view;
         let position = self.layer.centre(cell);
         let cell_m2 = area.cell_m().powi(2);
+        let path_m = self.layer.cost_m(cell)?;
+        // Within the thesis' reach Io and Ia are eqs 4.2 and 4.3; beyond it, a trip is worth
+        // what no view has seen (see the module doc).
+        let local = path_m <= LOCAL_REACH_M;
         let (io, oi_rel, untested) = match (target, line) {
             (Target::Side(key), Some(line)) => {
                 let centres = bin_centres(line, self.memory.config().obstacle_bin_m);
@@ -334,9 +338,7 @@ impl Scoring<'_> {
                 }
                 let empty = ObstacleHistogram::default();
                 let hist = self.memory.obstacle(&key).unwrap_or(&empty);
-                // Beyond the thesis' own reach, a side is worth the trip for the bins no view
-                // has seen, not for seeing seen ones from a better angle (see the module doc).
-                let io = if self.layer.cost_m(cell)? <= LOCAL_REACH_M {
+                let io = if local {
                     obstacle_view_improvement(hist, &bins)
                 } else {
                     bins.iter()
@@ -354,9 +356,7 @@ impl Scoring<'_> {
             }
             _ => (0.0, 1.0, false),
         };
-        // As for Io: a trip beyond the thesis' reach is worth the floor no view has seen, not
-        // seen floor from a better angle (see the module doc).
-        let ia = if self.layer.cost_m(cell)? <= LOCAL_REACH_M {
+        let ia = if local {
             area_view_improvement(area, camera.position, &cells)
         } else {
             new_m2 / cell_m2
@@ -371,7 +371,6 @@ impl Scoring<'_> {
         let informative = gain.is_finite()
             && gain >= s.min_gain
             && (new_m2 + proves_m2 >= s.min_new_m2 || io_w >= s.min_io_n);
-        let path_m = self.layer.cost_m(cell)?;
         let robot = self.ctx.robot;
         let d = position - robot.position;
         let turns = if d.length() > 1e-6 {

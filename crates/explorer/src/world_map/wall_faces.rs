@@ -15,7 +15,8 @@
 //! wall is that of a line fitted to n points of σ_max at its ends, `2σ_max/√n` (the variance
 //! of a least-squares line at the end of n evenly spread points is `σ²(1/n + 3/n)`), plus the
 //! pose doubt at its far end. Faces come only from walls within [`FACE_MAX_RANGE_M`], and need
-//! [`MIN_FACE_POINTS`] points.
+//! [`MIN_FACE_POINTS`] points of their own: the split point both pieces of a split keep
+//! counts for neither, since at a jump in range it lies on one side only.
 
 use crate::observation::{FloorProfile, FloorReach};
 use crate::robot::PoseUncertainty;
@@ -83,7 +84,7 @@ pub fn wall_faces(profile: &FloorProfile, camera: &Pose, doubt: &PoseUncertainty
             _ => false,
         };
         if !continues {
-            fit_run(&run, doubt, &mut faces);
+            fit_run(&run, Ends::default(), doubt, &mut faces);
             run.clear();
         }
         if let Some(p) = p {
@@ -93,9 +94,23 @@ pub fn wall_faces(profile: &FloorProfile, camera: &Pose, doubt: &PoseUncertainty
     faces
 }
 
+/// Which ends of a piece of a run are split points it shares with the piece beside it.
+#[derive(Debug, Clone, Copy, Default)]
+struct Ends {
+    first_shared: bool,
+    last_shared: bool,
+}
+
 /// Fits `run` with faces, splitting it at its worst point while that lies off the chord.
-fn fit_run(run: &[WallPoint], doubt: &PoseUncertainty, faces: &mut Vec<WallFace>) {
-    if run.len() < MIN_FACE_POINTS {
+///
+/// Both pieces of a split keep the split point as an end: at an inner corner it lies on both
+/// walls. At a jump in range that the run's slope allowance let through (a door's jamb in
+/// front of the wall behind it), it lies on one of them only, and a piece of two points and
+/// the split point draws a face across the jump. So a piece is a face only with
+/// [`MIN_FACE_POINTS`] points besides the split points it shares.
+fn fit_run(run: &[WallPoint], ends: Ends, doubt: &PoseUncertainty, faces: &mut Vec<WallFace>) {
+    let shared = usize::from(ends.first_shared) + usize::from(ends.last_shared);
+    if run.len() < MIN_FACE_POINTS + shared {
         return;
     }
     // Split at the point farthest off the chord from the first to the last point (the
@@ -112,8 +127,16 @@ fn fit_run(run: &[WallPoint], doubt: &PoseUncertainty, faces: &mut Vec<WallFace>
     if let Some((k, off)) = worst
         && off > SPLIT_SIGMAS
     {
-        fit_run(&run[..=k], doubt, faces);
-        fit_run(&run[k..], doubt, faces);
+        let before = Ends {
+            last_shared: true,
+            ..ends
+        };
+        let after = Ends {
+            first_shared: true,
+            ..ends
+        };
+        fit_run(&run[..=k], before, doubt, faces);
+        fit_run(&run[k..], after, doubt, faces);
         return;
     }
     let n = run.len() as f64;
@@ -173,6 +196,35 @@ mod tests {
         assert!((f.segment.a.x - 3.0).abs() < 0.05 && (f.segment.b.x - 3.0).abs() < 0.05);
         assert!(f.sigma_m < 0.02, "{}", f.sigma_m);
         assert!((f.segment.a.y - f.segment.b.y).abs() > 3.0);
+    }
+
+    #[test]
+    fn a_jump_the_slope_allowance_lets_through_draws_no_face_across_it() {
+        // Two columns see a wall 3.6 m ahead, the next ten a jamb's face 0.3 m nearer, each
+        // point with the σ of 5 cm it has at that range: a jump within the allowance for a
+        // wall seen at a grazing angle, so one run, and three points across the jump fit one
+        // line within their σ.
+        let bearings = crate::observation::column_bearings(60f64.to_radians(), 64);
+        let first = bearings.iter().position(|&b| b >= -0.15).unwrap();
+        let rays = bearings[first - 2..first + 10]
+            .iter()
+            .map(|&b| FloorRay {
+                bearing_in_camera_rad: b,
+                reach: FloorReach::Wall {
+                    range_m: if b < -0.15 { 3.6 } else { 3.3 } / b.cos(),
+                    sigma_m: 0.05,
+                },
+            })
+            .collect();
+        let p = FloorProfile::new(rays).unwrap();
+        let faces = wall_faces(&p, &Pose::default(), &PoseUncertainty::default());
+        assert!(!faces.is_empty());
+        for f in &faces {
+            assert!(
+                (f.segment.a.x - 3.3).abs() < 0.02 && (f.segment.b.x - 3.3).abs() < 0.02,
+                "a face across the jump: {f:?}"
+            );
+        }
     }
 
     #[test]

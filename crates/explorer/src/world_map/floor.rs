@@ -19,7 +19,10 @@
 //!   histogram's occlusion, so a long wall whose ends are out of view still enters the map
 //!   from its face (§5.5.1 meets the lack of it). A face that existing faces at least as
 //!   precise already cover is not added again; a more precise one is, and the coarser faces
-//!   it covers take its σ (`FloorLayer::add_face`).
+//!   it covers take its σ (`FloorLayer::add_face`). A new face keeps only the pieces no free
+//!   ray so far has seen the floor through ([`super::seen_through`]): a few far points can
+//!   fit a face that runs on past a jamb into the doorway the robot has already seen (and
+//!   driven) through.
 //!
 //! The eq 4.1 product over a line's crossings becomes `Co = Π (1 − Cf_i) · (1 − w)^n` over its
 //! N feature sight lines and n free rays.
@@ -29,6 +32,7 @@ use super::confidence::sight_margin_m;
 use super::feature::FeatureId;
 use super::index::BoxIndex;
 use super::pairs::moves_away;
+use super::seen_through::pieces_not_seen_through;
 use super::wall_faces::{WallFace, wall_faces};
 use crate::observation::FloorProfile;
 use crate::robot::PoseUncertainty;
@@ -124,6 +128,13 @@ impl FloorLayer {
             let (ray, m) = &self.rays[i as usize];
             vantage_geometry::segments_intersect_properly(ray, line, m.max(margin_m))
         })
+    }
+
+    /// The pieces of `face` no free ray so far has seen the floor through
+    /// ([`pieces_not_seen_through`]).
+    pub(super) fn unseen_pieces(&self, face: &WallFace) -> Vec<WallFace> {
+        let rays = self.index().rays.near(&face.segment, 2.0 * face.sigma_m);
+        pieces_not_seen_through(face, rays.into_iter().map(|i| self.rays[i as usize]))
     }
 
     /// Adds a free ray; returns its index.
@@ -238,8 +249,9 @@ impl FloorLayer {
 
 impl WorldMap {
     /// Adds a view's floor profile seen from `camera` (as estimated) with pose doubt `doubt`:
-    /// its free rays violate the construction lines and feature pairs they cross, its wall
-    /// faces join the map's. Returns how many faces were new.
+    /// its free rays violate the construction lines and feature pairs they cross, and the
+    /// pieces of its wall faces no free ray has seen through join the map's. Returns how many
+    /// faces were new.
     pub fn integrate_floor(
         &mut self,
         camera: &Pose,
@@ -264,10 +276,12 @@ impl WorldMap {
             }
             self.pairs.add_sight(ray.a, ray.b, FeatureId::MAX, margin_m);
         }
-        let added = wall_faces(profile, camera, doubt)
-            .into_iter()
-            .filter(|f| self.floor.add_face(*f))
-            .count();
+        let mut added = 0;
+        for face in wall_faces(profile, camera, doubt) {
+            for piece in self.floor.unseen_pieces(&face) {
+                added += usize::from(self.floor.add_face(piece));
+            }
+        }
         self.redecide();
         added
     }
@@ -326,6 +340,21 @@ mod tests {
         let rays = free_rays(&p, &Pose::new(1.0, 0.0, 0.0), &PoseUncertainty::default());
         assert_eq!(rays.len(), 1);
         assert!((rays[0].0.length() - (2.0 - 3.0 * 0.01)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_face_keeps_only_the_pieces_no_earlier_ray_saw_through() {
+        let mut layer = FloorLayer::default();
+        // The floor seen through a door at x = 1.5.
+        layer.add_ray(Segment::new(Vec2::new(1.5, 0.0), Vec2::new(1.5, 3.0)), 0.02);
+        let face = WallFace {
+            segment: Segment::new(Vec2::new(0.0, 1.0), Vec2::new(2.0, 1.0)),
+            sigma_m: 0.05,
+        };
+        let pieces = layer.unseen_pieces(&face);
+        assert_eq!(pieces.len(), 2, "{pieces:?}");
+        assert!(pieces.iter().all(|p| (p.segment.a.x - 1.5).abs() >= 0.02
+            && (p.segment.b.x - 1.5).abs() >= 0.02));
     }
 
     #[test]

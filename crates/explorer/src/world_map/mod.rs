@@ -36,6 +36,7 @@ mod integrate;
 pub mod mesh;
 pub mod pairs;
 mod queries;
+pub mod seen_through;
 pub mod wall_faces;
 
 pub use association::{DUPLICATE_TOLERANCE_M, GATE_SIGMAS, MIN_GATE_M};

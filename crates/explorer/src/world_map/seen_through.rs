@@ -12,8 +12,8 @@
 //! being the angle between them. It then removes from the face the stretch within
 //! `(m + 2σ·|cos θ|) / sin θ` of the crossing, `m` being the ray's own sideways margin (the
 //! pose doubt, [`super::sight_margin_m`]): where within its band the wall would meet the ray
-//! moves along the face by `2σ·cot θ`. Rays within [`MIN_SIN`] of the face's direction are
-//! not used: along a wall, a ray's end decides, not its crossing.
+//! moves along the face by `2σ·cot θ`. Rays with sin θ below [`MIN_SIN`] are not used:
+//! along a wall, a ray's end decides, not its crossing.
 
 use super::wall_faces::WallFace;
 use vantage_geometry::Segment;

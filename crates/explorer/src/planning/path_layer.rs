@@ -36,6 +36,7 @@ use super::occupancy_grid::{CellState, OccupancyGrid, cells_near};
 use crate::exploration::safety::{FloorTrust, path_is_safe};
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
+use rayon::prelude::*;
 use std::collections::HashMap;
 use vantage_geometry::{Grid, Segment, Vec2};
 
@@ -74,7 +75,11 @@ fn traversable_within(
     radius_m: f64,
     over: PlanOver,
 ) -> bool {
-    if !ctx.region.contains(p) {
+    // A cell's centre was tested against the region when the histogram was built, by the
+    // same polygon test on the same point: its answer stands (the test costs the polygon's
+    // edges, and every cell of the map asks it).
+    let centre_inside = area.cell_of(p).is_some_and(|i| area.centre(i) == p);
+    if !centre_inside && !ctx.region.contains(p) {
         return false;
     }
     // Known, not necessarily free: clearance from obstacle lines is the map's test below.
@@ -222,27 +227,30 @@ impl PathLayer {
         let clears_boundary =
             |i: usize, p: Vec2| !near_boundary_wide[i] || ctx.region.boundary_distance(p) >= radius;
         let n = occupancy.cells.len();
-        let mut anchors: Vec<Vec2> = (0..n).map(|i| area.centre(i)).collect();
-        let mut shifted = vec![false; n];
-        let mut trav = vec![false; n];
         let cell_m = area.cell_m();
-        for i in 0..n {
-            if occupancy.cells[i] != CellState::Free {
-                continue;
-            }
-            let c = anchors[i];
-            if !near_boundary[i] && traversable_within(ctx, area, occupancy, c, radius, over) {
-                trav[i] = true;
-                continue;
-            }
-            if let Some(p) = shifted_points(c, cell_m).find(|&p| {
-                clears_boundary(i, p) && traversable_within(ctx, area, occupancy, p, radius, over)
-            }) {
-                anchors[i] = p;
-                shifted[i] = true;
-                trav[i] = true;
-            }
-        }
+        // Each cell's anchor depends on that cell alone: the cells are tested in parallel.
+        let tested: Vec<(Vec2, bool, bool)> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                let c = area.centre(i);
+                if occupancy.cells[i] != CellState::Free {
+                    return (c, false, false);
+                }
+                if !near_boundary[i] && traversable_within(ctx, area, occupancy, c, radius, over) {
+                    return (c, false, true);
+                }
+                match shifted_points(c, cell_m).find(|&p| {
+                    clears_boundary(i, p)
+                        && traversable_within(ctx, area, occupancy, p, radius, over)
+                }) {
+                    Some(p) => (p, true, true),
+                    None => (c, false, false),
+                }
+            })
+            .collect();
+        let anchors: Vec<Vec2> = tested.iter().map(|t| t.0).collect();
+        let shifted: Vec<bool> = tested.iter().map(|t| t.1).collect();
+        let trav: Vec<bool> = tested.iter().map(|t| t.2).collect();
         let start = area.cell_of(robot)?;
         let step = |a: usize, b: usize| {
             let d = anchors[a] - anchors[b];
@@ -265,24 +273,33 @@ impl PathLayer {
                 && traversable_within(ctx, area, occupancy, mid, radius, over)
                 && ctx.map.path_is_safe(a, b, radius)
         };
-        let reached = pathfinding::prelude::dijkstra_all(&start, |&i| {
-            occupancy
-                .neighbours(i, true)
-                .filter(|&j| {
-                    trav[j]
-                        && closed.binary_search(&(i, j)).is_err()
-                        && if shifted[i] || shifted[j] {
-                            drive_clear(i, j)
-                        } else {
-                            j % nx == i % nx
-                                || j / nx == i / nx
-                                || (trav[(i / nx) * nx + j % nx] && trav[(j / nx) * nx + i % nx])
-                                || drive_clear(i, j)
-                        }
-                })
-                .map(|j| (j, step(i, j)))
-                .collect::<Vec<_>>()
-        });
+        // A cell's steps depend on the cells alone: found in parallel, then searched.
+        let steps: Vec<Vec<(usize, u64)>> = (0..n)
+            .into_par_iter()
+            .map(|i| {
+                if !trav[i] && i != start {
+                    return Vec::new();
+                }
+                occupancy
+                    .neighbours(i, true)
+                    .filter(|&j| {
+                        trav[j]
+                            && closed.binary_search(&(i, j)).is_err()
+                            && if shifted[i] || shifted[j] {
+                                drive_clear(i, j)
+                            } else {
+                                j % nx == i % nx
+                                    || j / nx == i / nx
+                                    || (trav[(i / nx) * nx + j % nx]
+                                        && trav[(j / nx) * nx + i % nx])
+                                    || drive_clear(i, j)
+                            }
+                    })
+                    .map(|j| (j, step(i, j)))
+                    .collect()
+            })
+            .collect();
+        let reached = pathfinding::prelude::dijkstra_all(&start, |&i| steps[i].iter().copied());
         let mut reachable: Vec<usize> = reached.keys().copied().collect();
         reachable.push(start);
         reachable.sort_unstable();

@@ -7,6 +7,7 @@
 
 use super::occlusion::OcclusionGrid;
 use crate::region::Region;
+use fixedbitset::FixedBitSet;
 use serde::{Deserialize, Serialize};
 use vantage_geometry::{Grid, Pose, Vec2};
 
@@ -137,28 +138,22 @@ impl AreaHistogram {
     ) -> Vec<usize> {
         // Rays close enough that neighbouring rays are at most half a cell apart at full range.
         let rays = ((fov_rad * range_m / (self.grid.cell_m * 0.5)).ceil() as usize).clamp(4, 2048);
-        let mut cells = Vec::new();
+        // One bit per cell: the cells a ray samples again (every ray does near the camera)
+        // cost a bit set, and the bits read out in order are the answer, sorted and unique.
+        let mut hit = FixedBitSet::with_capacity(self.len());
         for r in 0..=rays {
             let a = camera.heading_rad - fov_rad / 2.0 + fov_rad * r as f64 / rays as f64;
             let Some((near_m, far_m)) = ray(a) else {
                 continue;
             };
-            // A ray samples each cell several times in a row: keep one of each run, so the
-            // final sort sees a few entries per cell rather than one per sample.
-            let mut last = usize::MAX;
             let dir = Vec2::from_angle(a);
             occlusion.march_between(camera.position, dir, range_m, near_m, far_m, |p| {
-                if let Some(i) = self.cell_of(p)
-                    && i != last
-                {
-                    cells.push(i);
-                    last = i;
+                if let Some(i) = self.cell_of(p) {
+                    hit.insert(i);
                 }
             });
         }
-        cells.sort_unstable();
-        cells.dedup();
-        cells
+        hit.ones().collect()
     }
 
     /// Records that `camera` saw `cells`.

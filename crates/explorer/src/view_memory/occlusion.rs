@@ -17,10 +17,28 @@ use vantage_geometry::{Grid, Segment, Vec2};
 
 /// Obstacle cells on a fine grid covering the explorable region.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(from = "Raster")]
 pub struct OcclusionGrid {
     grid: Grid,
     /// For each cell, the id pair of one obstacle line through it (u32::MAX pair when free).
     cells: Vec<(FeatureId, FeatureId)>,
+    /// For each cell, true when it is not [`FREE`]: what a marching ray asks, a byte per cell
+    /// rather than the eight of a tag, so that a large map's raster stays in the cache.
+    #[serde(skip_serializing)]
+    blocked: Vec<bool>,
+}
+
+/// The stored form of an [`OcclusionGrid`]: its tags (the flags follow from them).
+#[derive(serde::Deserialize)]
+struct Raster {
+    grid: Grid,
+    cells: Vec<(FeatureId, FeatureId)>,
+}
+
+impl From<Raster> for OcclusionGrid {
+    fn from(r: Raster) -> Self {
+        Self::from_tags(r.grid, r.cells)
+    }
 }
 
 /// The tag of cells no obstacle passes through.
@@ -60,7 +78,16 @@ impl OcclusionGrid {
                 cells[i] = (line.a, line.b);
             }
         }
-        Self { grid, cells }
+        Self::from_tags(grid, cells)
+    }
+
+    fn from_tags(grid: Grid, cells: Vec<CellTag>) -> Self {
+        let blocked = cells.iter().map(|&c| c != FREE).collect();
+        Self {
+            grid,
+            cells,
+            blocked,
+        }
     }
 
     /// The grid's layout.
@@ -131,6 +158,7 @@ impl OcclusionGrid {
     pub fn set_cells(&mut self, changes: &[(usize, CellTag)]) {
         for &(i, t) in changes {
             self.cells[i] = t;
+            self.blocked[i] = t != FREE;
         }
     }
 
@@ -198,7 +226,7 @@ impl OcclusionGrid {
             let t = s as f64 * step;
             let p = from + dir * t;
             if let Some(i) = self.grid.index(p)
-                && self.cells[i] != FREE
+                && self.blocked[i]
             {
                 return;
             }
@@ -267,6 +295,34 @@ mod tests {
                 prop_assert!(grid == full);
             }
         }
+    }
+
+    #[test]
+    fn a_stored_raster_reads_back_blocking_the_same_rays() {
+        let a = line((0, 1), segment([0.5, 0.5, 3.5, 0.5]));
+        let grid = OcclusionGrid::new(Vec2::ZERO, Vec2::splat(4.0), 0.1, [a].into_iter(), &[]);
+        let text = serde_json::to_string(&grid).expect("serialises");
+        assert!(!text.contains("blocked"), "the flags are not stored");
+        let back: OcclusionGrid = serde_json::from_str(&text).expect("reads back");
+        assert!(back == grid);
+        let reach = |g: &OcclusionGrid| {
+            let mut last = Vec2::ZERO;
+            g.march_between(
+                Vec2::new(2.0, 2.0),
+                Vec2::new(0.0, -1.0),
+                4.0,
+                0.0,
+                4.0,
+                |p| last = p,
+            );
+            last.y
+        };
+        // The ray from above stops just short of the line's cells.
+        assert!(
+            reach(&back) > 0.5 && reach(&back) < 0.75,
+            "{}",
+            reach(&back)
+        );
     }
 
     #[test]

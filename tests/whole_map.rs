@@ -244,3 +244,32 @@ fn whole_map_does_not_call_a_run_complete_while_a_frontier_it_looked_from_remain
         sum.area_seen_pct
     );
 }
+
+/// The planner keeps the path layer's anchors from one decision to the next and tests again
+/// only the cells whose inputs changed; a planner restored from a saved state keeps none and
+/// tests every cell. Both must decide alike at any point of a run, whatever the views changed.
+#[test]
+fn anchors_kept_from_the_last_decision_decide_as_anchors_found_afresh() {
+    for (scene, sensor) in [("complex", "corners+floor"), ("hidden-room", "corners")] {
+        for moves in [12, 25, 40] {
+            let scene_spec = load(scene, RobotConfig::default().radius_m).expect("built-in scene");
+            let mut spec = RunSpec::new(scene_spec);
+            spec.settings.max_moves = Some(moves);
+            spec.settings.set_sensor(sensor).expect("sensor");
+            spec.settings.tell_explorer_the_robot();
+            spec.settings.record_replay = false;
+            let mut kept =
+                strategies::build("whole-map", &StrategyOptions::seeded(1)).expect("registered");
+            let result = run(&spec, kept.as_mut(), |_| {}).expect("run");
+            let saved = serde_json::to_string(&kept.save_state().expect("whole-map saves"))
+                .expect("serialises");
+            let mut afresh =
+                serde_json::from_str::<vantage_explorer::exploration::StrategyState>(&saved)
+                    .expect("reads back")
+                    .into_strategy();
+            let a = result.explorer.clone().next_move(kept.as_mut());
+            let b = result.explorer.clone().next_move(afresh.as_mut());
+            assert_eq!(a, b, "{scene} with {sensor} after {moves} moves");
+        }
+    }
+}

@@ -16,6 +16,7 @@
 //!
 //! The strategy that uses them is [`crate::exploration::strategies::whole_map`].
 
+pub mod anchor_cache;
 pub mod frontier_viewpoints;
 pub mod hypotheses;
 pub mod motion;

@@ -28,10 +28,14 @@
 //! midpoint and clear of the map along it, so a path never cuts a corner of what the robot
 //! may not cross.
 //!
-//! The layer is built afresh for each decision from the view memory's area histogram and the
-//! map as they are then: the grid is the area histogram's (0.25 m), and a decision on the
-//! largest shared map costs a few milliseconds (see `benches/`).
+//! The layer is built for each decision from the view memory's area histogram and the map as
+//! they are then, on the area histogram's grid (0.25 m). Its paths are searched afresh; over
+//! known floor the cells' anchors may come from the last decision's ([`AnchorCache`],
+//! [`PathLayer::build_cached`]): a view changes the inputs of a few hundred cells of the
+//! hospital's 12,000 free ones, and only those are tested again. The cells' tests and their
+//! steps run in parallel (see `benches/decision.rs` and docs/bench.md for the cost).
 
+use super::anchor_cache::{Anchor, AnchorCache};
 use super::occupancy_grid::{CellState, OccupancyGrid, cells_near};
 use crate::exploration::safety::{FloorTrust, path_is_safe};
 use crate::exploration::strategy::StrategyContext;
@@ -210,6 +214,33 @@ impl PathLayer {
         over: PlanOver,
         closed: &[Step],
     ) -> Option<Self> {
+        Self::build_from(ctx, area, occupancy, robot, over, closed, None)
+    }
+
+    /// [`Self::build_without`] over known floor, reading from `cache` the anchors of the
+    /// cells whose inputs did not change since the last layer it stored (see
+    /// [`AnchorCache`]): the same layer, faster when the map changed in few places.
+    pub fn build_cached(
+        ctx: &StrategyContext<'_>,
+        area: &AreaHistogram,
+        occupancy: &OccupancyGrid,
+        robot: Vec2,
+        closed: &[Step],
+        cache: &mut AnchorCache,
+    ) -> Option<Self> {
+        let over = PlanOver::KnownFloor;
+        Self::build_from(ctx, area, occupancy, robot, over, closed, Some(cache))
+    }
+
+    fn build_from(
+        ctx: &StrategyContext<'_>,
+        area: &AreaHistogram,
+        occupancy: &OccupancyGrid,
+        robot: Vec2,
+        over: PlanOver,
+        closed: &[Step],
+        cache: Option<&mut AnchorCache>,
+    ) -> Option<Self> {
         let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
         // The cells whose disc reaches the region's boundary, from each boundary edge's
         // neighbourhood: the test of every cell against every edge would cost the map's
@@ -229,25 +260,31 @@ impl PathLayer {
         let n = occupancy.cells.len();
         let cell_m = area.cell_m();
         // Each cell's anchor depends on that cell alone: the cells are tested in parallel.
-        let tested: Vec<(Vec2, bool, bool)> = (0..n)
-            .into_par_iter()
-            .map(|i| {
-                let c = area.centre(i);
-                if occupancy.cells[i] != CellState::Free {
-                    return (c, false, false);
-                }
-                if !near_boundary[i] && traversable_within(ctx, area, occupancy, c, radius, over) {
-                    return (c, false, true);
-                }
-                match shifted_points(c, cell_m).find(|&p| {
-                    clears_boundary(i, p)
-                        && traversable_within(ctx, area, occupancy, p, radius, over)
-                }) {
-                    Some(p) => (p, true, true),
-                    None => (c, false, false),
-                }
-            })
-            .collect();
+        let test = |i: usize| {
+            let c = area.centre(i);
+            if occupancy.cells[i] != CellState::Free {
+                return (c, false, false);
+            }
+            if !near_boundary[i] && traversable_within(ctx, area, occupancy, c, radius, over) {
+                return (c, false, true);
+            }
+            match shifted_points(c, cell_m).find(|&p| {
+                clears_boundary(i, p) && traversable_within(ctx, area, occupancy, p, radius, over)
+            }) {
+                Some(p) => (p, true, true),
+                None => (c, false, false),
+            }
+        };
+        let tested: Vec<Anchor> = match cache {
+            Some(cache) => cache.anchors(
+                occupancy,
+                ctx.map.safety_geometry(),
+                radius,
+                ctx.config.robot.radius_m,
+                test,
+            ),
+            None => (0..n).into_par_iter().map(test).collect(),
+        };
         let anchors: Vec<Vec2> = tested.iter().map(|t| t.0).collect();
         let shifted: Vec<bool> = tested.iter().map(|t| t.1).collect();
         let trav: Vec<bool> = tested.iter().map(|t| t.2).collect();

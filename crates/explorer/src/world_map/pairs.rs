@@ -212,6 +212,11 @@ impl PairWalls {
             .all(|k| distance_point_segment(p, &self.open[&k]) >= radius_m)
     }
 
+    /// The segments of the pairs still uncrossed, in key order.
+    pub fn segments(&self) -> impl Iterator<Item = Segment> + '_ {
+        self.open.values().copied()
+    }
+
     /// Number of pairs still uncrossed.
     pub fn len(&self) -> usize {
         self.open.len()

@@ -38,6 +38,23 @@ impl WorldMap {
             && self.floor.path_is_clear(from, to, radius_m)
     }
 
+    /// Everything [`Self::disc_is_safe`] and [`Self::path_is_safe`] keep a disc clear of, each
+    /// with the clearance it adds to the disc's radius: the obstacle lines and never-crossed
+    /// pairs (0), the wall faces (2σ). A disc farther than its radius plus that from all of
+    /// them is safe; one whose neighbourhood holds the same items as before is as safe as it
+    /// was.
+    pub fn safety_geometry(&self) -> impl Iterator<Item = (Segment, f64)> + '_ {
+        self.obstacles()
+            .map(|l| (l.segment, 0.0))
+            .chain(self.pairs.segments().map(|s| (s, 0.0)))
+            .chain(
+                self.floor
+                    .faces
+                    .iter()
+                    .map(|f| (f.segment, 2.0 * f.sigma_m)),
+            )
+    }
+
     /// [`Self::path_is_safe`] for a disc standing at `p`: every obstacle line, never-crossed
     /// pair and wall face keeps its clearance, including those a move from `p` would leave
     /// behind.

@@ -36,6 +36,7 @@ use crate::exploration::strategy::{
     Considered, Decision, Strategy, StrategyContext, top_considered,
 };
 use crate::measures::similarity::ViewPositions;
+use crate::planning::anchor_cache::AnchorCache;
 use crate::planning::occupancy_grid::OccupancyGrid;
 use crate::planning::path_layer::{PathLayer, PlanOver, Step};
 use crate::planning::tour::open_tour;
@@ -87,6 +88,9 @@ pub struct WholeMap {
     /// Spots of unproven floor a standoff view has been taken for.
     #[serde(default)]
     standoffs: Vec<Vec2>,
+    /// The path layer's anchors at the last decision (found again in full after a resume).
+    #[serde(skip)]
+    anchors: AnchorCache,
 }
 
 impl Default for WholeMap {
@@ -106,6 +110,7 @@ impl WholeMap {
             looks: 0,
             closed: Vec::new(),
             standoffs: Vec::new(),
+            anchors: AnchorCache::default(),
         }
     }
 
@@ -185,13 +190,13 @@ impl Strategy for WholeMap {
         // A closed step opens again once the map and the proven floor let it be driven.
         self.closed.retain(|c| !path_is_safe(ctx, c.from, c.to));
         let closed: Vec<Step> = self.closed.iter().map(|c| c.step).collect();
-        let Some(layer) = PathLayer::build_without(
+        let Some(layer) = PathLayer::build_cached(
             ctx,
             area,
             &occupancy,
             ctx.robot.position,
-            PlanOver::KnownFloor,
             &closed,
+            &mut self.anchors,
         ) else {
             return Err(Termination::NoCandidate);
         };

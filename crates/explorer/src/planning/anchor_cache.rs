@@ -189,10 +189,13 @@ mod tests {
         let mut new = vec![b, c];
         old.sort_unstable();
         new.sort_unstable();
-        let moved = changed(&old, &new);
-        assert_eq!(moved.len(), 2);
-        assert!(moved.iter().any(|(s, e)| s.a.y == 0.0 && *e == 0.0));
-        assert!(moved.iter().any(|(s, e)| s.a.y == 2.0 && *e == 0.1));
+        let mut moved = items(changed(&old, &new).into_iter());
+        moved.sort_unstable();
+        let mut expected = vec![a, c];
+        expected.sort_unstable();
+        assert_eq!(moved, expected, "the bits of each item round-trip");
         assert!(changed(&new, &new).is_empty());
+        assert_eq!(changed(&[], &new).len(), 2);
+        assert_eq!(changed(&old, &[]).len(), 2);
     }
 }

@@ -200,26 +200,14 @@ impl PathLayer {
         robot: Vec2,
         over: PlanOver,
     ) -> Option<Self> {
-        Self::build_without(ctx, area, occupancy, robot, over, &[])
+        Self::build_from(ctx, area, occupancy, robot, over, &[], None)
     }
 
-    /// [`Self::build`] with the `closed` steps left out of the graph: steps between
-    /// traversable cells that the planner has found it cannot drive (a leg still unsafe after
-    /// a view facing it).
-    pub fn build_without(
-        ctx: &StrategyContext<'_>,
-        area: &AreaHistogram,
-        occupancy: &OccupancyGrid,
-        robot: Vec2,
-        over: PlanOver,
-        closed: &[Step],
-    ) -> Option<Self> {
-        Self::build_from(ctx, area, occupancy, robot, over, closed, None)
-    }
-
-    /// [`Self::build_without`] over known floor, reading from `cache` the anchors of the
-    /// cells whose inputs did not change since the last layer it stored (see
-    /// [`AnchorCache`]): the same layer, faster when the map changed in few places.
+    /// [`Self::build`] over known floor with the `closed` steps left out of the graph (steps
+    /// between traversable cells that the planner has found it cannot drive: a leg still
+    /// unsafe after a view facing it), reading from `cache` the anchors of the cells whose
+    /// inputs did not change since the last layer it stored (see [`AnchorCache`]): the layer
+    /// a test of every cell gives, faster when the map changed in few places.
     pub fn build_cached(
         ctx: &StrategyContext<'_>,
         area: &AreaHistogram,

@@ -94,7 +94,7 @@ impl AnchorCache {
     /// [`crate::world_map::WorldMap::safety_geometry`] lists it), with `test` giving one cell's
     /// anchor for a disc of `radius_m` whose known-floor test reaches `robot_radius_m` round
     /// it: the stored anchor where none of the cell's inputs changed since the last call,
-    /// `test`'s everywhere else; then stores them.
+    /// `test`'s everywhere else. They are stored, and read from the store.
     pub fn anchors(
         &mut self,
         occupancy: &OccupancyGrid,
@@ -102,14 +102,13 @@ impl AnchorCache {
         radius_m: f64,
         robot_radius_m: f64,
         test: impl Fn(usize) -> Anchor + Sync,
-    ) -> Vec<Anchor> {
+    ) -> &[Anchor] {
         use rayon::prelude::*;
         let items = items(safety);
         let n = occupancy.cells.len();
         let comparable = self.grid == Some(occupancy.grid)
             && self.radius_m.to_bits() == radius_m.to_bits()
-            && self.robot_radius_m.to_bits() == robot_radius_m.to_bits()
-            && self.anchors.len() == n;
+            && self.robot_radius_m.to_bits() == robot_radius_m.to_bits();
         let anchors: Vec<Anchor> = if comparable {
             let dirty = self.dirty(occupancy, &items, radius_m, robot_radius_m);
             (0..n)
@@ -125,9 +124,9 @@ impl AnchorCache {
             robot_radius_m,
             occupancy: occupancy.cells.clone(),
             items,
-            anchors: anchors.clone(),
+            anchors,
         };
-        anchors
+        &self.anchors
     }
 
     /// Per cell, true when an input of its anchor test may differ from the stored one's: an

@@ -263,7 +263,8 @@ impl PathLayer {
                 None => (c, false, false),
             }
         };
-        let tested: Vec<Anchor> = match cache {
+        let found: Vec<Anchor>;
+        let tested: &[Anchor] = match cache {
             Some(cache) => cache.anchors(
                 occupancy,
                 ctx.map.safety_geometry(),
@@ -271,7 +272,10 @@ impl PathLayer {
                 ctx.config.robot.radius_m,
                 test,
             ),
-            None => (0..n).into_par_iter().map(test).collect(),
+            None => {
+                found = (0..n).into_par_iter().map(test).collect();
+                &found
+            }
         };
         let anchors: Vec<Vec2> = tested.iter().map(|t| t.0).collect();
         let shifted: Vec<bool> = tested.iter().map(|t| t.1).collect();

@@ -33,7 +33,7 @@ use super::feature::FeatureId;
 use super::index::BoxIndex;
 use super::pairs::moves_away;
 use super::seen_through::pieces_not_seen_through;
-use super::wall_faces::{WallFace, wall_faces};
+use super::wall_faces::{SPLIT_SIGMAS, WallFace, wall_faces};
 use crate::observation::FloorProfile;
 use crate::robot::PoseUncertainty;
 use serde::{Deserialize, Serialize};
@@ -49,9 +49,21 @@ pub const FLOOR_RAY_WEIGHT: f64 = 0.25;
 /// reaches past the wall with Gaussian errors.
 pub const FREE_RAY_SIGMAS: f64 = 3.0;
 
-/// A face piece is new unless an existing face lies within this of both its ends (or 2σ of
-/// the new piece, when larger), metres.
+/// Two faces are fits of one wall when both ends of one lie within this of the other, or
+/// within [`SPLIT_SIGMAS`] σ of their difference when that is larger ([`same_wall_m`]),
+/// metres: the raggedness of real walls, which a fit to a few points does not smooth away.
 pub const FACE_MERGE_M: f64 = 0.05;
+
+/// How far apart two faces of σ `a` and `b` may lie and still be fits of one wall, metres:
+/// [`SPLIT_SIGMAS`] σ of the difference of two independent fits (`σ = √(a² + b²)`), the
+/// distance within which a wall point counts as lying on a fitted line when a run is split
+/// ([`super::wall_faces`]), and at least [`FACE_MERGE_M`]. Measured on one face's band
+/// (2σ of the new face alone), a far fit of a wall already seen near, 2.2σ off it, was taken
+/// for a second wall in front of the first, and its band shut a 0.75 m doorway the robot had
+/// driven through (`lab_a_raw`, docs/floor.md).
+pub fn same_wall_m(a: f64, b: f64) -> f64 {
+    FACE_MERGE_M.max(SPLIT_SIGMAS * a.max(0.0).hypot(b.max(0.0)))
+}
 
 /// A face covered by an existing one is new all the same when its σ is below the existing
 /// face's by more than this factor: a nearer view of the same wall.
@@ -145,20 +157,19 @@ impl FloorLayer {
         i
     }
 
-    /// Adds a face unless existing faces at least as precise already cover it; true when
-    /// added. A face seen nearer than before is added over the coarser faces it covers, and
-    /// they take its σ: the coarse fit lies within its own 2σ of the wall, and the precise
-    /// face now marks where the wall is. Without that, a jamb first seen from across a room
-    /// keeps its wide band for good, and a door that the robot fits through with a few
-    /// centimetres to spare stays shut however near it looks.
+    /// Adds a face unless existing faces at least as precise already cover it (fits of the
+    /// same wall, [`same_wall_m`]); true when added. A face seen nearer than before is added
+    /// over the coarser faces it covers, and they move onto its line with its σ: the coarse fit
+    /// lies within its own error of the wall, and the precise face now marks where the wall
+    /// is. Without that, a jamb first seen from across a room keeps its wide band for good, and
+    /// a door that the robot fits through with a few centimetres to spare stays shut however
+    /// near it looks.
     pub(super) fn add_face(&mut self, face: WallFace) -> bool {
-        let tol = FACE_MERGE_M.max(2.0 * face.sigma_m);
-        let near = self
-            .index()
-            .faces
-            .near(&face.segment, tol.max(2.0 * self.max_sigma_m));
+        let reach = same_wall_m(face.sigma_m, self.max_sigma_m);
+        let near = self.index().faces.near(&face.segment, reach);
         let covered = near.iter().any(|&i| {
             let old = &self.faces[i as usize];
+            let tol = same_wall_m(face.sigma_m, old.sigma_m);
             old.sigma_m <= face.sigma_m * FACE_PRECISION_RATIO
                 && distance_point_segment(face.segment.a, &old.segment) <= tol
                 && distance_point_segment(face.segment.b, &old.segment) <= tol
@@ -166,14 +177,24 @@ impl FloorLayer {
         if covered {
             return false;
         }
+        let length = face.segment.length();
         for &i in &near {
-            let old = &mut self.faces[i as usize];
-            let old_tol = FACE_MERGE_M.max(2.0 * old.sigma_m);
+            let old = self.faces[i as usize];
+            let tol = same_wall_m(face.sigma_m, old.sigma_m);
             if old.sigma_m > face.sigma_m
-                && distance_point_segment(old.segment.a, &face.segment) <= old_tol
-                && distance_point_segment(old.segment.b, &face.segment) <= old_tol
+                && length > 1e-9
+                && distance_point_segment(old.segment.a, &face.segment) <= tol
+                && distance_point_segment(old.segment.b, &face.segment) <= tol
             {
-                old.sigma_m = face.sigma_m;
+                // Onto the precise face's line, keeping the coarse face's extent along it.
+                let dir = face.segment.delta() / length;
+                let onto = |p: Vec2| face.segment.a + dir * (p - face.segment.a).dot(dir);
+                let moved = WallFace {
+                    segment: Segment::new(onto(old.segment.a), onto(old.segment.b)),
+                    sigma_m: face.sigma_m,
+                };
+                self.faces[i as usize] = moved;
+                self.index_mut().faces.set(i, &moved.segment, 0.0);
             }
         }
         let i = self.faces.len() as u32;
@@ -411,6 +432,13 @@ mod tests {
         assert_eq!(layer.faces.len(), 2);
         assert!(layer.faces.iter().all(|f| (f.sigma_m - 0.01).abs() < 1e-12));
         assert!(
+            layer.faces.iter().all(|f| (f.segment.a.y - 1.0).abs() < 1e-12
+                && (f.segment.b.y - 1.0).abs() < 1e-12),
+            "the coarse face lies on the fine one's line: {:?}",
+            layer.faces
+        );
+        assert!((layer.faces[0].segment.a.x, layer.faces[0].segment.b.x) == (0.0, 1.0));
+        assert!(
             layer.path_is_clear(a, b, 0.3),
             "0.33 ≥ 0.3 + 2σ of both faces"
         );
@@ -422,6 +450,32 @@ mod tests {
             sigma_m: 0.01,
         }));
         assert!((partial.faces[0].sigma_m - 0.05).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_far_fit_of_a_wall_seen_near_is_the_same_wall_and_leaves_the_doorway_open() {
+        let mut layer = FloorLayer::default();
+        let near = WallFace {
+            segment: Segment::new(Vec2::new(0.0, 1.0), Vec2::new(1.0, 1.0)),
+            sigma_m: 0.005,
+        };
+        assert!(layer.add_face(near));
+        // Fitted from across the room: one end 2.2σ in front of the wall, the other 0.8σ.
+        let far = WallFace {
+            segment: Segment::new(Vec2::new(0.3, 0.89), Vec2::new(0.5, 0.96)),
+            sigma_m: 0.05,
+        };
+        assert!(!layer.add_face(far), "within 3σ of the difference");
+        assert_eq!(layer.faces.len(), 1);
+        // The robot keeps its radius and 2σ of the near fit from the wall, not of the far one.
+        assert!(layer.disc_is_clear(Vec2::new(0.4, 0.68), 0.3));
+        // A surface 0.2 m in front of the wall, seen as precisely, is another wall.
+        let jamb = WallFace {
+            segment: Segment::new(Vec2::new(0.3, 0.8), Vec2::new(0.5, 0.8)),
+            sigma_m: 0.02,
+        };
+        assert!(layer.add_face(jamb));
+        assert!(!layer.disc_is_clear(Vec2::new(0.4, 0.68), 0.3));
     }
 
     #[test]

@@ -206,6 +206,48 @@ fn whole_map_with_the_floor_leaves_a_room_by_the_middle_of_a_narrow_door() {
     );
 }
 
+/// A lab (`ipa_bormann2016/lab_a_raw`, from `../shared/data`) whose first room opens on the
+/// next through a 0.75 m gap under a box. The robot drives through; a view from 3.7 m away
+/// then fits the box's lower edge 11 cm (2.2σ of that far fit) in front of the face a view
+/// from 1 m had fitted. Taken for a second wall, its band shut the gap, and the run ended
+/// `unreachable` at 12.8 % after 37 moves; two fits within 3σ of their difference are one
+/// wall (docs/floor.md, "Two fits of one wall").
+#[test]
+fn whole_map_with_the_floor_takes_a_far_fit_of_a_wall_seen_near_for_the_same_wall() {
+    let Some(result) = whole_map_on_a_shared_map("ipa_bormann2016/lab_a_raw.yaml", 100) else {
+        return;
+    };
+    let sum = &result.summary;
+    assert_eq!(sum.collisions, 0);
+    assert_eq!(sum.terminated, Termination::MaxMoves, "ended early");
+    assert!(
+        sum.area_seen_pct >= 25.0,
+        "stayed in the first rooms: {:.1} %",
+        sum.area_seen_pct
+    );
+}
+
+/// An office (`ros_slam_real/yujin_rnd_office`, from `../shared/data`) whose main corridor
+/// narrows between a post on one side and a cabinet on the other to a diagonal band a few
+/// centimetres wider than the robot's: a straight leg drives it, but no chain of the path
+/// layer's quarter-metre steps fits it once both sides are in the map. Without the legs it
+/// drove as steps of the layer, the robot passed it eastwards and ended `unreachable` at the
+/// corridor's end, at 64.5 % after 53 moves (docs/planning.md, "Legs driven are steps").
+#[test]
+fn whole_map_with_the_floor_drives_back_along_a_leg_it_drove() {
+    let Some(result) = whole_map_on_a_shared_map("ros_slam_real/yujin_rnd_office.yaml", 100) else {
+        return;
+    };
+    let sum = &result.summary;
+    assert_eq!(sum.collisions, 0);
+    assert_eq!(sum.terminated, Termination::MaxMoves, "ended early");
+    assert!(
+        sum.area_seen_pct >= 75.0,
+        "shut behind the corridor's narrows: {:.1} %",
+        sum.area_seen_pct
+    );
+}
+
 /// `complete` means nothing is left to see: a run that ends by its own rule below 99 % says
 /// `unreachable`. With 3 cm corner range noise and 5 % odometry noise (seed 3) the robot's
 /// estimate drifts 0.2 m, and the path layer can close a gap beside a long wall, leaving a
@@ -217,7 +259,7 @@ fn whole_map_does_not_call_a_run_complete_while_a_frontier_it_looked_from_remain
     let scene = load("basic", RobotConfig::default().radius_m).expect("built-in scene");
     let mut spec = RunSpec::new(scene);
     spec.settings.seed = 3;
-    spec.settings.max_moves = Some(400);
+    spec.settings.max_moves = Some(600);
     spec.settings.set_sensor("corners+floor").expect("sensor");
     spec.settings.corner_noise = CornerNoise {
         bearing_sigma_rad: 0.5_f64.to_radians(),

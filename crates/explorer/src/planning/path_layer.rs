@@ -28,6 +28,11 @@
 //! midpoint and clear of the map along it, so a path never cuts a corner of what the robot
 //! may not cross.
 //!
+//! A strategy may hand the layer what the robot learned by driving ([`Driving`]): steps it
+//! found it cannot drive are left out, and straight legs it drove join the cells at their ends
+//! where the steps do not, while the map finds them safe, so a squeeze between two jambs that a
+//! leg passed and no chain of quarter-metre steps fits stays open behind the robot.
+//!
 //! The layer is built for each decision from the view memory's area histogram and the map as
 //! they are then, on the area histogram's grid (0.25 m). Its paths are searched afresh; over
 //! known floor the cells' anchors may come from the last decision's ([`AnchorCache`],
@@ -191,6 +196,22 @@ const UNREACHED: u64 = u64::MAX;
 /// A step of the layer from one cell to an adjacent one, by cell index.
 pub type Step = (usize, usize);
 
+/// What the robot has learned by driving, for [`PathLayer::build_cached`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Driving<'a> {
+    /// Steps between traversable cells that the planner found it cannot drive (a leg still
+    /// unsafe after a view facing it): left out of the graph.
+    pub closed: &'a [Step],
+    /// Straight legs the robot drove, from and to (map frame): each is a step between the
+    /// cells at its ends where no chain of the grid's steps joins them, while the map finds
+    /// the drive between their anchors safe. The 8-neighbour steps between anchors a quarter
+    /// metre apart cannot follow every straight drive: between a jamb on one side and a post
+    /// on the other a corridor leaves a diagonal band a few centimetres wider than the
+    /// robot's, which a leg drove through and no chain of anchors fits, and the robot was
+    /// shut out of the building behind it (`yujin_rnd_office`, docs/planning.md).
+    pub driven: &'a [(Vec2, Vec2)],
+}
+
 impl PathLayer {
     /// The layer for the robot at `robot`, or `None` when the robot stands outside the grid.
     pub fn build(
@@ -200,24 +221,24 @@ impl PathLayer {
         robot: Vec2,
         over: PlanOver,
     ) -> Option<Self> {
-        Self::build_from(ctx, area, occupancy, robot, over, &[], None)
+        Self::build_from(ctx, area, occupancy, robot, over, Driving::default(), None)
     }
 
-    /// [`Self::build`] over known floor with the `closed` steps left out of the graph (steps
-    /// between traversable cells that the planner has found it cannot drive: a leg still
-    /// unsafe after a view facing it), reading from `cache` the anchors of the cells whose
-    /// inputs did not change since the last layer it stored (see [`AnchorCache`]): the layer
-    /// a test of every cell gives, faster when the map changed in few places.
+    /// [`Self::build`] over known floor with what the robot learned by driving
+    /// ([`Driving`]: steps it could not drive are left out, legs it drove are steps), reading
+    /// from `cache` the anchors of the cells whose inputs did not change since the last layer
+    /// it stored (see [`AnchorCache`]): the layer a test of every cell gives, faster when the
+    /// map changed in few places.
     pub fn build_cached(
         ctx: &StrategyContext<'_>,
         area: &AreaHistogram,
         occupancy: &OccupancyGrid,
         robot: Vec2,
-        closed: &[Step],
+        driving: Driving<'_>,
         cache: &mut AnchorCache,
     ) -> Option<Self> {
         let over = PlanOver::KnownFloor;
-        Self::build_from(ctx, area, occupancy, robot, over, closed, Some(cache))
+        Self::build_from(ctx, area, occupancy, robot, over, driving, Some(cache))
     }
 
     fn build_from(
@@ -226,7 +247,7 @@ impl PathLayer {
         occupancy: &OccupancyGrid,
         robot: Vec2,
         over: PlanOver,
-        closed: &[Step],
+        driving: Driving<'_>,
         cache: Option<&mut AnchorCache>,
     ) -> Option<Self> {
         let radius = ctx.config.robot.radius_m + ctx.config.safety.margin_m;
@@ -287,7 +308,7 @@ impl PathLayer {
         };
         let nx = occupancy.grid.nx;
         // Every edge of the search asks: sorted, so that the question costs a binary search.
-        let mut closed = closed.to_vec();
+        let mut closed = driving.closed.to_vec();
         closed.sort_unstable();
         // A diagonal step beside an untraversable cell is driven only when the disc clears
         // the map all along it and is traversable at its midpoint: a door's jamb and a box
@@ -328,7 +349,52 @@ impl PathLayer {
                     .collect()
             })
             .collect();
-        let reached = pathfinding::prelude::dijkstra_all(&start, |&i| steps[i].iter().copied());
+        let search = |steps: &[Vec<(usize, u64)>]| {
+            pathfinding::prelude::dijkstra_all(&start, |&i| steps[i].iter().copied())
+        };
+        let mut reached = search(&steps);
+        // The legs driven, between the anchors of the cells at their ends: a leg joins cells
+        // the steps do not, while the map finds the drive between the anchors safe. Only
+        // there: elsewhere a leg's straight length would undercut the grid's path costs along
+        // the robot's trail, and draw it back to where it has been.
+        let mut legs: Vec<Step> = driving
+            .driven
+            .iter()
+            .filter_map(|&(p, q)| {
+                let (i, j) = (area.cell_of(p)?, area.cell_of(q)?);
+                Some((i.min(j), i.max(j)))
+            })
+            .filter(|&(i, j)| {
+                i != j
+                    && (trav[i] || i == start)
+                    && (trav[j] || j == start)
+                    && closed.binary_search(&(i, j)).is_err()
+                    && closed.binary_search(&(j, i)).is_err()
+            })
+            .collect();
+        legs.sort_unstable();
+        legs.dedup();
+        let mut steps = steps;
+        loop {
+            let is_reached = |i: usize| i == start || reached.contains_key(&i);
+            let (bridging, rest): (Vec<Step>, Vec<Step>) = legs
+                .into_iter()
+                .partition(|&(i, j)| is_reached(i) != is_reached(j));
+            legs = rest;
+            let bridges: Vec<Step> = bridging
+                .into_par_iter()
+                .filter(|&(i, j)| ctx.map.path_is_safe(anchors[i], anchors[j], radius))
+                .collect();
+            if bridges.is_empty() {
+                break;
+            }
+            for (i, j) in bridges {
+                let c = step(i, j);
+                steps[i].push((j, c));
+                steps[j].push((i, c));
+            }
+            reached = search(&steps);
+        }
         let mut reachable: Vec<usize> = reached.keys().copied().collect();
         reachable.push(start);
         reachable.sort_unstable();

@@ -5,7 +5,8 @@
 //! Each decision:
 //! 1. feeds the last view back into obstacle importance (§5.2.1), as `joint` does, but only
 //!    after a view taken at a target, the pose whose view the gain predicted;
-//! 2. builds the occupancy grid and the path layer ([`crate::planning`]);
+//! 2. builds the occupancy grid and the path layer ([`crate::planning`]), with the legs it
+//!    drove as steps ([`crate::planning::path_layer::Driving`]);
 //! 3. scores every viewpoint anywhere reachable ([`crate::planning::viewpoints`]): obstacle
 //!    sides, hypotheses (lines no sight line has tested) and the boundary of the seen area;
 //! 4. orders the competitive viewpoints — utility at least
@@ -38,7 +39,7 @@ use crate::exploration::strategy::{
 use crate::measures::similarity::ViewPositions;
 use crate::planning::anchor_cache::AnchorCache;
 use crate::planning::occupancy_grid::OccupancyGrid;
-use crate::planning::path_layer::{PathLayer, PlanOver, Step};
+use crate::planning::path_layer::{Driving, PathLayer, PlanOver, Step};
 use crate::planning::tour::open_tour;
 use crate::planning::viewpoints::{
     PlannerSettings, Scoring, TOUR_SIZE, Target, VISITED_RADIUS_M, Viewpoint, Visited,
@@ -88,6 +89,13 @@ pub struct WholeMap {
     /// Spots of unproven floor a standoff view has been taken for.
     #[serde(default)]
     standoffs: Vec<Vec2>,
+    /// Straight legs the robot drove between decisions, from and to: steps of the path layer
+    /// where its grid does not join their ends ([`Driving::driven`]).
+    #[serde(default)]
+    driven: Vec<(Vec2, Vec2)>,
+    /// Where the robot stood at the last decision.
+    #[serde(default)]
+    last_position: Option<Vec2>,
     /// The path layer's anchors at the last decision (found again in full after a resume).
     #[serde(skip)]
     anchors: AnchorCache,
@@ -110,6 +118,8 @@ impl WholeMap {
             looks: 0,
             closed: Vec::new(),
             standoffs: Vec::new(),
+            driven: Vec::new(),
+            last_position: None,
             anchors: AnchorCache::default(),
         }
     }
@@ -185,6 +195,14 @@ impl Strategy for WholeMap {
             self.visited.push(c.position, c.heading_rad);
             self.committed = None;
         }
+        let here = ctx.robot.position;
+        if let Some(from) = self.last_position.replace(here)
+            && (here - from).length() > 1e-6
+            && here.is_finite()
+            && from.is_finite()
+        {
+            self.driven.push((from, here));
+        }
         let area = memory.area();
         let occupancy = OccupancyGrid::build(ctx, area);
         // A closed step opens again once the map and the proven floor let it be driven.
@@ -195,7 +213,10 @@ impl Strategy for WholeMap {
             area,
             &occupancy,
             ctx.robot.position,
-            &closed,
+            Driving {
+                closed: &closed,
+                driven: &self.driven,
+            },
             &mut self.anchors,
         ) else {
             return Err(Termination::NoCandidate);

@@ -159,11 +159,14 @@ impl FloorLayer {
 
     /// Adds a face unless existing faces at least as precise already cover it (fits of the
     /// same wall, [`same_wall_m`]); true when added. A face seen nearer than before is added
-    /// over the coarser faces it covers, and they move onto its line with its σ: the coarse fit
-    /// lies within its own error of the wall, and the precise face now marks where the wall
-    /// is. Without that, a jamb first seen from across a room keeps its wide band for good, and
-    /// a door that the robot fits through with a few centimetres to spare stays shut however
-    /// near it looks.
+    /// over the coarser faces it covers (within their own 2σ), and they take its σ: the coarse
+    /// fit lies within its own 2σ of the wall, and the precise face now marks where the wall
+    /// is. Without that, a jamb first seen from across a room keeps its wide band for good,
+    /// and a door that the robot fits through with a few centimetres to spare stays shut
+    /// however near it looks. The coarse faces keep their place: under odometry drift two
+    /// fits of one wall from far-apart poses disagree by more than their σ, and with the older
+    /// moved onto the newer's line the robot hit the inner box of `hidden-room` at 5 %
+    /// odometry noise (seed 3), where kept in place it does not.
     pub(super) fn add_face(&mut self, face: WallFace) -> bool {
         let reach = same_wall_m(face.sigma_m, self.max_sigma_m);
         let near = self.index().faces.near(&face.segment, reach);
@@ -177,24 +180,14 @@ impl FloorLayer {
         if covered {
             return false;
         }
-        let length = face.segment.length();
         for &i in &near {
-            let old = self.faces[i as usize];
-            let tol = same_wall_m(face.sigma_m, old.sigma_m);
+            let old = &mut self.faces[i as usize];
+            let old_tol = FACE_MERGE_M.max(2.0 * old.sigma_m);
             if old.sigma_m > face.sigma_m
-                && length > 1e-9
-                && distance_point_segment(old.segment.a, &face.segment) <= tol
-                && distance_point_segment(old.segment.b, &face.segment) <= tol
+                && distance_point_segment(old.segment.a, &face.segment) <= old_tol
+                && distance_point_segment(old.segment.b, &face.segment) <= old_tol
             {
-                // Onto the precise face's line, keeping the coarse face's extent along it.
-                let dir = face.segment.delta() / length;
-                let onto = |p: Vec2| face.segment.a + dir * (p - face.segment.a).dot(dir);
-                let moved = WallFace {
-                    segment: Segment::new(onto(old.segment.a), onto(old.segment.b)),
-                    sigma_m: face.sigma_m,
-                };
-                self.faces[i as usize] = moved;
-                self.index_mut().faces.set(i, &moved.segment, 0.0);
+                old.sigma_m = face.sigma_m;
             }
         }
         let i = self.faces.len() as u32;
@@ -431,13 +424,6 @@ mod tests {
         assert!(layer.add_face(fine));
         assert_eq!(layer.faces.len(), 2);
         assert!(layer.faces.iter().all(|f| (f.sigma_m - 0.01).abs() < 1e-12));
-        assert!(
-            layer.faces.iter().all(|f| (f.segment.a.y - 1.0).abs() < 1e-12
-                && (f.segment.b.y - 1.0).abs() < 1e-12),
-            "the coarse face lies on the fine one's line: {:?}",
-            layer.faces
-        );
-        assert!((layer.faces[0].segment.a.x, layer.faces[0].segment.b.x) == (0.0, 1.0));
         assert!(
             layer.path_is_clear(a, b, 0.3),
             "0.33 ≥ 0.3 + 2σ of both faces"

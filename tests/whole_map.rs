@@ -162,6 +162,23 @@ fn whole_map_on_a_shared_map(map: &str, max_moves: usize) -> Option<RunResult> {
     Some(run(&spec, s.as_mut(), |_| {}).expect("run"))
 }
 
+/// Whole-map with the floor on a shared map runs to `max_moves` without a collision and sees
+/// at least `min_pct` of it, or `why` names where it stayed; skipped when `../shared/data` is
+/// absent.
+fn goes_on_past(map: &str, max_moves: usize, min_pct: f64, why: &str) {
+    let Some(result) = whole_map_on_a_shared_map(map, max_moves) else {
+        return;
+    };
+    let sum = &result.summary;
+    assert_eq!(sum.collisions, 0);
+    assert_eq!(sum.terminated, Termination::MaxMoves, "ended early");
+    assert!(
+        sum.area_seen_pct >= min_pct,
+        "{why}: {:.1} %",
+        sum.area_seen_pct
+    );
+}
+
 /// A real office plan (`ipa_bormann2016/office_i`, from `../shared/data`) whose first room is
 /// left through a 0.9 m gap under the end of a wall, and whose rooms open on the corridors by
 /// doors of 0.85 m: 0.25 m more than the robot. The floor the way out of the first room needs
@@ -193,16 +210,11 @@ fn whole_map_with_the_floor_steps_back_to_prove_the_floor_under_a_wall_end() {
 /// layer shut").
 #[test]
 fn whole_map_with_the_floor_leaves_a_room_by_the_middle_of_a_narrow_door() {
-    let Some(result) = whole_map_on_a_shared_map("amrl_vector/amrl_NYU19.yaml", 200) else {
-        return;
-    };
-    let sum = &result.summary;
-    assert_eq!(sum.collisions, 0);
-    assert_eq!(sum.terminated, Termination::MaxMoves, "ended early");
-    assert!(
-        sum.area_seen_pct >= 20.0,
-        "stayed behind a door: {:.1} %",
-        sum.area_seen_pct
+    goes_on_past(
+        "amrl_vector/amrl_NYU19.yaml",
+        200,
+        20.0,
+        "stayed behind a door",
     );
 }
 
@@ -214,37 +226,28 @@ fn whole_map_with_the_floor_leaves_a_room_by_the_middle_of_a_narrow_door() {
 /// wall (docs/floor.md, "Two fits of one wall").
 #[test]
 fn whole_map_with_the_floor_takes_a_far_fit_of_a_wall_seen_near_for_the_same_wall() {
-    let Some(result) = whole_map_on_a_shared_map("ipa_bormann2016/lab_a_raw.yaml", 100) else {
-        return;
-    };
-    let sum = &result.summary;
-    assert_eq!(sum.collisions, 0);
-    assert_eq!(sum.terminated, Termination::MaxMoves, "ended early");
-    assert!(
-        sum.area_seen_pct >= 25.0,
-        "stayed in the first rooms: {:.1} %",
-        sum.area_seen_pct
+    goes_on_past(
+        "ipa_bormann2016/lab_a_raw.yaml",
+        100,
+        25.0,
+        "stayed in the first rooms",
     );
 }
 
 /// An office (`ros_slam_real/yujin_rnd_office`, from `../shared/data`) whose main corridor
 /// narrows between a post on one side and a cabinet on the other to a diagonal band a few
 /// centimetres wider than the robot's: a straight leg drives it, but no chain of the path
-/// layer's quarter-metre steps fits it once both sides are in the map. Without the legs it
-/// drove as steps of the layer, the robot passed it eastwards and ended `unreachable` at the
-/// corridor's end, at 64.5 % after 53 moves (docs/planning.md, "Legs driven are steps").
+/// layer's quarter-metre steps fits it once both sides are in the map. A planner without the
+/// legs it drove as steps of the layer can pass it eastwards and end `unreachable` at the
+/// corridor's end (64.5 % after 53 moves in one such run; docs/planning.md, "Legs driven are
+/// steps").
 #[test]
 fn whole_map_with_the_floor_drives_back_along_a_leg_it_drove() {
-    let Some(result) = whole_map_on_a_shared_map("ros_slam_real/yujin_rnd_office.yaml", 100) else {
-        return;
-    };
-    let sum = &result.summary;
-    assert_eq!(sum.collisions, 0);
-    assert_eq!(sum.terminated, Termination::MaxMoves, "ended early");
-    assert!(
-        sum.area_seen_pct >= 75.0,
-        "shut behind the corridor's narrows: {:.1} %",
-        sum.area_seen_pct
+    goes_on_past(
+        "ros_slam_real/yujin_rnd_office.yaml",
+        100,
+        75.0,
+        "shut behind the corridor's narrows",
     );
 }
 

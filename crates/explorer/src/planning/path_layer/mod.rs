@@ -8,11 +8,11 @@
 //! the map (obstacle lines, feature pairs, wall faces), and covers only known cells (seen or
 //! proven free). Paths run between anchors.
 //!
-//! Under a rule whose floor views must prove ([`FloorTrust::needs_looking`]: `certified`, and
+//! Under a rule whose floor views must prove ([`FloorTrust::needs_looking`](crate::exploration::safety::FloorTrust::needs_looking): `certified`, and
 //! `certified-or-seen` with a camera that reports the floor, whose rays must have seen it), a
 //! strategy chooses what the layer plans over ([`PlanOver`]):
 //! - [`PlanOver::ProvenFloor`]: the disc must also lie on floor proven free (or seen by a
-//!   floor ray, [`FloorTrust::disc_is_trusted`]), so every path
+//!   floor ray, [`FloorTrust::disc_is_trusted`](crate::exploration::safety::FloorTrust::disc_is_trusted)), so every path
 //!   the layer finds can be driven now. The frontier peers plan so: they choose a goal by
 //!   its path, and a goal behind unproven floor would be blacklisted as unreachable.
 //! - [`PlanOver::KnownFloor`]: a path may lead over floor seen but not yet proven free; the
@@ -40,17 +40,30 @@
 //! hospital's 12,000 free ones, and only those are tested again. The cells' tests and their
 //! steps run in parallel (see `benches/decision.rs` and docs/bench.md for the cost).
 
+mod driven;
+mod footing;
+mod legs;
+
+pub use driven::Driving;
+pub use footing::{ANCHOR_SHIFTS, traversable};
+
 use super::anchor_cache::{Anchor, AnchorCache};
 use super::occupancy_grid::{CellState, OccupancyGrid, cells_near};
-use crate::exploration::safety::{FloorTrust, path_is_safe};
 use crate::exploration::strategy::StrategyContext;
 use crate::view_memory::AreaHistogram;
+use driven::Graph;
+use footing::{region_edges, shifted_points, traversable_within};
 use rayon::prelude::*;
 use std::collections::HashMap;
-use vantage_geometry::{Grid, Segment, Vec2};
+use vantage_geometry::{Grid, Vec2};
 
 /// Cost units per metre (Dijkstra needs integer costs).
 pub const COST_PER_M: f64 = 1000.0;
+
+/// The cost of a straight step from `a` to `b`, in [`COST_PER_M`] units.
+fn step_cost(a: Vec2, b: Vec2) -> u64 {
+    ((b - a).length() * COST_PER_M).round() as u64
+}
 
 /// What the path layer plans over when views must prove the floor (see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,79 +72,6 @@ pub enum PlanOver {
     ProvenFloor,
     /// Known floor: seen or proven; only the legs driven must be proven.
     KnownFloor,
-}
-
-/// True when a disc of `radius_m` at `p` clears the region boundary and the map, and covers
-/// only known cells (and, planning over proven floor under the certified rule, lies on it).
-pub fn traversable(
-    ctx: &StrategyContext<'_>,
-    area: &AreaHistogram,
-    grid: &OccupancyGrid,
-    p: Vec2,
-    radius_m: f64,
-    over: PlanOver,
-) -> bool {
-    let clears_boundary = ctx.region.boundary_distance(p) >= radius_m;
-    clears_boundary && traversable_within(ctx, area, grid, p, radius_m, over)
-}
-
-/// [`traversable`] for a point whose disc is known to clear the region's boundary.
-fn traversable_within(
-    ctx: &StrategyContext<'_>,
-    area: &AreaHistogram,
-    grid: &OccupancyGrid,
-    p: Vec2,
-    radius_m: f64,
-    over: PlanOver,
-) -> bool {
-    // A cell's centre was tested against the region when the histogram was built, by the
-    // same polygon test on the same point: its answer stands (the test costs the polygon's
-    // edges, and every cell of the map asks it).
-    let centre_inside = area.cell_of(p).is_some_and(|i| area.centre(i) == p);
-    if !centre_inside && !ctx.region.contains(p) {
-        return false;
-    }
-    // Known, not necessarily free: clearance from obstacle lines is the map's test below.
-    let known = |q: Vec2| {
-        area.cell_of(q).is_some_and(|i| {
-            matches!(
-                grid.cells[i],
-                CellState::Free | CellState::Occupied | CellState::Wall
-            )
-        })
-    };
-    let r = ctx.config.robot.radius_m;
-    if ![
-        p,
-        p + Vec2::X * r,
-        p - Vec2::X * r,
-        p + Vec2::Y * r,
-        p - Vec2::Y * r,
-    ]
-    .into_iter()
-    .all(known)
-    {
-        return false;
-    }
-    // Discs of r + d²/8r at two cell centres d ≤ √2 cells apart cover the capsule of radius r
-    // between them, so the drive between adjacent proven cells is proven too.
-    let d = std::f64::consts::SQRT_2 * area.cell_m();
-    if over == PlanOver::ProvenFloor
-        && !FloorTrust::of(ctx).disc_is_trusted(ctx.free, p, r + d * d / (8.0 * r.max(1e-3)))
-    {
-        return false;
-    }
-    ctx.map.disc_is_safe(p, radius_m)
-}
-
-/// The edges of the region's polygon, as [`crate::region::Region::boundary_distance`] measures
-/// them.
-fn region_edges(ctx: &StrategyContext<'_>) -> Vec<Segment> {
-    let poly = &ctx.region.polygon;
-    let n = poly.len();
-    (0..n)
-        .map(|i| Segment::new(poly[i], poly[(i + 1) % n]))
-        .collect()
 }
 
 /// Traversable cells and the shortest paths to them from the robot's cell.
@@ -152,39 +92,6 @@ pub struct PathLayer {
     cost: Vec<u64>,
 }
 
-/// Shifts off a cell's centre, in cells, tried in order when the disc at the centre is not
-/// traversable: a door of 0.8 m leaves a robot of 0.25 m radius plus its margins a band of a
-/// few centimetres to stand in, which the centres of 0.25 m cells miss more often than not.
-/// Each shift keeps the point inside its cell (|shift| < ½ on each axis).
-pub const ANCHOR_SHIFTS: [(f64, f64); 12] = [
-    (0.25, 0.0),
-    (-0.25, 0.0),
-    (0.0, 0.25),
-    (0.0, -0.25),
-    (0.25, 0.25),
-    (-0.25, 0.25),
-    (0.25, -0.25),
-    (-0.25, -0.25),
-    (0.4, 0.0),
-    (-0.4, 0.0),
-    (0.0, 0.4),
-    (0.0, -0.4),
-];
-
-/// The points of [`ANCHOR_SHIFTS`] off the centre `c` of a cell of `cell_m` metres.
-fn shifted_points(c: Vec2, cell_m: f64) -> impl Iterator<Item = Vec2> {
-    ANCHOR_SHIFTS
-        .iter()
-        .map(move |&(x, y)| c + Vec2::new(x, y) * cell_m)
-}
-
-/// True when a leg from `from` to `to` is one [`PathLayer::smoothed`] may drive: longer than a
-/// millimetre, at most `max_leg_m`, and safe ([`path_is_safe`]).
-fn is_leg(ctx: &StrategyContext<'_>, from: Vec2, to: Vec2, max_leg_m: f64) -> bool {
-    let d = (to - from).length();
-    d > 1e-3 && d <= max_leg_m && path_is_safe(ctx, from, to)
-}
-
 /// How far from a cell's centre, in cells, a point of a step from it can lie: a shifted
 /// anchor (at most 0.4 of a cell off on an axis) or the midpoint of a diagonal step between
 /// two anchors (half a cell's diagonal plus the anchors' shifts).
@@ -195,22 +102,6 @@ const UNREACHED: u64 = u64::MAX;
 
 /// A step of the layer from one cell to an adjacent one, by cell index.
 pub type Step = (usize, usize);
-
-/// What the robot has learned by driving, for [`PathLayer::build_cached`].
-#[derive(Debug, Clone, Copy, Default)]
-pub struct Driving<'a> {
-    /// Steps between traversable cells that the planner found it cannot drive (a leg still
-    /// unsafe after a view facing it): left out of the graph.
-    pub closed: &'a [Step],
-    /// Straight legs the robot drove, from and to (map frame): each is a step between the
-    /// cells at its ends where no chain of the grid's steps joins them, while the map finds
-    /// the drive between their anchors safe. The 8-neighbour steps between anchors a quarter
-    /// metre apart cannot follow every straight drive: between a jamb on one side and a post
-    /// on the other a corridor leaves a diagonal band a few centimetres wider than the
-    /// robot's, which a leg drove through and no chain of anchors fits, and the robot was
-    /// shut out of the building behind it (`yujin_rnd_office`, docs/planning.md).
-    pub driven: &'a [(Vec2, Vec2)],
-}
 
 impl PathLayer {
     /// The layer for the robot at `robot`, or `None` when the robot stands outside the grid.
@@ -302,10 +193,7 @@ impl PathLayer {
         let shifted: Vec<bool> = tested.iter().map(|t| t.1).collect();
         let trav: Vec<bool> = tested.iter().map(|t| t.2).collect();
         let start = area.cell_of(robot)?;
-        let step = |a: usize, b: usize| {
-            let d = anchors[a] - anchors[b];
-            (d.length() * COST_PER_M).round() as u64
-        };
+        let step = |a: usize, b: usize| step_cost(anchors[a], anchors[b]);
         let nx = occupancy.grid.nx;
         // Every edge of the search asks: sorted, so that the question costs a binary search.
         let mut closed = driving.closed.to_vec();
@@ -352,49 +240,23 @@ impl PathLayer {
         let search = |steps: &[Vec<(usize, u64)>]| {
             pathfinding::prelude::dijkstra_all(&start, |&i| steps[i].iter().copied())
         };
-        let mut reached = search(&steps);
-        // The legs driven, between the anchors of the cells at their ends: a leg joins cells
-        // the steps do not, while the map finds the drive between the anchors safe. Only
-        // there: elsewhere a leg's straight length would undercut the grid's path costs along
-        // the robot's trail, and draw it back to where it has been.
-        let mut legs: Vec<Step> = driving
-            .driven
-            .iter()
-            .filter_map(|&(p, q)| {
-                let (i, j) = (area.cell_of(p)?, area.cell_of(q)?);
-                Some((i.min(j), i.max(j)))
-            })
-            .filter(|&(i, j)| {
-                i != j
-                    && (trav[i] || i == start)
-                    && (trav[j] || j == start)
-                    && closed.binary_search(&(i, j)).is_err()
-                    && closed.binary_search(&(j, i)).is_err()
-            })
-            .collect();
-        legs.sort_unstable();
-        legs.dedup();
+        let reached = search(&steps);
         let mut steps = steps;
-        loop {
-            let is_reached = |i: usize| i == start || reached.contains_key(&i);
-            let (bridging, rest): (Vec<Step>, Vec<Step>) = legs
-                .into_iter()
-                .partition(|&(i, j)| is_reached(i) != is_reached(j));
-            legs = rest;
-            let bridges: Vec<Step> = bridging
-                .into_par_iter()
-                .filter(|&(i, j)| ctx.map.path_is_safe(anchors[i], anchors[j], radius))
-                .collect();
-            if bridges.is_empty() {
-                break;
-            }
-            for (i, j) in bridges {
-                let c = step(i, j);
-                steps[i].push((j, c));
-                steps[j].push((i, c));
-            }
-            reached = search(&steps);
-        }
+        let reached = driven::bridge(
+            ctx,
+            area,
+            driving.driven,
+            Graph {
+                anchors: &anchors,
+                trav: &trav,
+                start,
+                closed: &closed,
+                radius,
+            },
+            &mut steps,
+            reached,
+            search,
+        );
         let mut reachable: Vec<usize> = reached.keys().copied().collect();
         reachable.push(start);
         reachable.sort_unstable();
@@ -494,63 +356,5 @@ impl PathLayer {
         }
         path.reverse();
         path
-    }
-
-    /// The path to `goal` smoothed to straight legs: from `from`, each leg ends at the farthest
-    /// cell of the path that a drive of at most `max_leg_m` reaches safely
-    /// ([`path_is_safe`]). The points exclude `from`. The first leg is the one the robot
-    /// drives now, and `None` means it has no safe drive, to an anchor or to another point of
-    /// a cell of the path ([`Self::shifted_first_leg`]); a later leg with none (the map's
-    /// checks there are judged again when the robot gets there) keeps the path's next cell.
-    pub fn smoothed(
-        &self,
-        ctx: &StrategyContext<'_>,
-        from: Vec2,
-        goal: usize,
-        max_leg_m: f64,
-    ) -> Option<Vec<Vec2>> {
-        let cells = self.cells_to(goal);
-        let mut legs = Vec::new();
-        let mut at = from;
-        let mut next = 0;
-        while next < cells.len() {
-            let safe = (next..cells.len())
-                .rev()
-                .find(|&k| is_leg(ctx, at, self.centre(cells[k]), max_leg_m));
-            let (k, w) = match safe {
-                Some(k) => (k, self.centre(cells[k])),
-                None if legs.is_empty() => self.shifted_first_leg(ctx, at, &cells, max_leg_m)?,
-                None => (next, self.centre(cells[next])),
-            };
-            at = w;
-            legs.push(at);
-            next = k + 1;
-        }
-        Some(legs)
-    }
-
-    /// The first leg of [`Self::smoothed`] when no drive to a cell's anchor is safe: a drive
-    /// to another point of a cell of the path (its centre or [`ANCHOR_SHIFTS`], the anchor
-    /// itself, already tried, left out), the farthest cell first.
-    /// A door a few centimetres wider than the robot's swept band passes only along its
-    /// middle, and the anchors of the cells in it, at their centres when those are
-    /// traversable, may lie off that line by up to half a cell.
-    fn shifted_first_leg(
-        &self,
-        ctx: &StrategyContext<'_>,
-        from: Vec2,
-        cells: &[usize],
-        max_leg_m: f64,
-    ) -> Option<(usize, Vec2)> {
-        let cell_m = self.grid.cell_m;
-        (0..cells.len()).rev().find_map(|k| {
-            let c = self.grid.centre(cells[k]);
-            let anchor = self.centre(cells[k]);
-            std::iter::once(c)
-                .chain(shifted_points(c, cell_m))
-                .filter(|&w| w != anchor)
-                .find(|&w| is_leg(ctx, from, w, max_leg_m))
-                .map(|w| (k, w))
-        })
     }
 }
